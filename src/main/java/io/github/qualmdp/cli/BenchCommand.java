@@ -1,0 +1,22 @@
+package io.github.qualmdp.cli;
+
+import picocli.CommandLine.Command;
+
+/**
+ * {@code qualmdp bench …}: benchmarks that print numbers (speed and memory goals live here, never
+ * in timed unit tests). Each subcommand measures one stage, side by side with its reference when
+ * there is one, and prints ratios.
+ */
+@Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = "Benchmarks of the pipeline's stages; each prints its figures.",
+        subcommands = {
+        })
+public final class BenchCommand implements Runnable {
+    @picocli.CommandLine.Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+}

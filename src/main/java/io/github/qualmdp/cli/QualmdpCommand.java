@@ -1,0 +1,23 @@
+package io.github.qualmdp.cli;
+
+import picocli.CommandLine.Command;
+
+/** The top-level {@code qualmdp} command: a holder of the pipeline's subcommands. */
+@Command(name = "qualmdp", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {
+            "Learns qualitative Markov decision processes from exploration data of a continuous world",
+            "and solves them (Reyes, Sucar, Morales, Ibarguengoytia: Learning Qualitative MDPs).",
+            "",
+            "Run 'qualmdp COMMAND --help' for a command's options."},
+        subcommands = {
+            BenchCommand.class,
+        })
+public final class QualmdpCommand implements Runnable {
+    @picocli.CommandLine.Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+}

@@ -1,0 +1,54 @@
+package io.github.qualmdp.data;
+
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * One state variable of a transition log, by its base name ({@code x}, {@code boundX}); the log
+ * holds it twice, as {@code name_t} and {@code name_t1}. A variable is numeric (continuous) when
+ * {@code values} is empty, nominal (discrete) otherwise; a nominal value is stored as its index.
+ */
+public record StateVariable(String name, List<String> values) {
+    /** Suffix of the attribute that holds the value at time t. */
+    public static final String AT_T = "_t";
+    /** Suffix of the attribute that holds the value at time t+1. */
+    public static final String AT_T1 = "_t1";
+
+    public StateVariable {
+        Objects.requireNonNull(name, "name");
+        if (name.isBlank()) {
+            throw new IllegalArgumentException("state variable name is blank");
+        }
+        values = List.copyOf(values);
+        if (values.stream().distinct().count() != values.size()) {
+            throw new IllegalArgumentException("state variable " + name + " has duplicate values " + values);
+        }
+    }
+
+    /** A continuous variable. */
+    public static StateVariable numeric(String name) {
+        return new StateVariable(name, List.of());
+    }
+
+    /** A discrete variable with the given values, in order. */
+    public static StateVariable nominal(String name, List<String> values) {
+        if (values.isEmpty()) {
+            throw new IllegalArgumentException("nominal variable " + name + " has no values");
+        }
+        return new StateVariable(name, values);
+    }
+
+    public boolean isNumeric() {
+        return values.isEmpty();
+    }
+
+    /** {@code name_t}. */
+    public String atT() {
+        return name + AT_T;
+    }
+
+    /** {@code name_t1}. */
+    public String atT1() {
+        return name + AT_T1;
+    }
+}
