@@ -1,0 +1,67 @@
+package io.github.qualmdp.qtree;
+
+import io.github.qualmdp.data.DiscreteDataset;
+import io.github.qualmdp.data.DiscreteVariable;
+import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.data.WekaSupport;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+
+import weka.core.Attribute;
+import weka.core.DenseInstance;
+import weka.core.Instances;
+
+/**
+ * The files for the Weka GUI (DESIGN.md §3), each written atomically with full precision:
+ * {@code reward.arff} (step 1's input: reward variables at t and the nominal reward class, last),
+ * {@code qualified.arff} (step 4: {@code Q_t, d_t…, action, Q_t1, d_t1…}) and
+ * {@code qualified-<action>.arff} (steps 5–6: {@code Q_t, d_t…, Q_t1, d_t1…}), all nominal with
+ * headers naming the q-states. ARFF does not store a class index: set it after loading.
+ */
+public final class WekaExports {
+    private WekaExports() {
+    }
+
+    /** Nominal instances of a discrete data set, one attribute per variable. */
+    public static Instances toInstances(DiscreteDataset d, String relation) {
+        WekaSupport.init();
+        ArrayList<Attribute> atts = new ArrayList<>();
+        for (DiscreteVariable v : d.variables()) {
+            atts.add(new Attribute(v.name(), new ArrayList<>(v.values())));
+        }
+        Instances inst = new Instances(relation, atts, d.rows());
+        int w = d.width();
+        for (int r = 0; r < d.rows(); r++) {
+            double[] vals = new double[w];
+            for (int c = 0; c < w; c++) {
+                vals[c] = d.column(c)[r];
+            }
+            inst.add(new DenseInstance(1.0, vals));
+        }
+        return inst;
+    }
+
+    /** Writes {@code reward.arff}. */
+    public static void writeReward(RewardTree tree, Path file, boolean force) {
+        TransitionIO.writeArff(tree.instances(), file, force);
+    }
+
+    /** Writes {@code qualified.arff}. */
+    public static void writeQualified(QualifiedDataset q, Path file, boolean force) {
+        TransitionIO.writeArff(toInstances(q.all(), "qualified"), file, force);
+    }
+
+    /** Writes {@code qualified-<action>.arff} for every action into {@code dir}. */
+    public static void writePerAction(QualifiedDataset q, Path dir, boolean force) {
+        for (int a = 0; a < q.actions().size(); a++) {
+            TransitionIO.writeArff(toInstances(q.forAction(a), "qualified-" + q.actions().get(a)),
+                    dir.resolve(perActionFileName(q.actions().get(a))), force);
+        }
+    }
+
+    /** {@code qualified-<action>.arff}, with characters unsafe in file names replaced by {@code _}. */
+    public static String perActionFileName(String action) {
+        return "qualified-" + action.replaceAll("[^A-Za-z0-9._-]", "_") + ".arff";
+    }
+}
