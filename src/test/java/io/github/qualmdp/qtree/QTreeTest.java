@@ -67,7 +67,7 @@ class QTreeTest {
         return Combinators.combine(x, y).as((a, b) -> new double[] {a, b});
     }
 
-    @Property(tries = 2000)
+    @Property(tries = 2000, seed = "20261214")
     void everyPointOfTheDomainLiesInExactlyTheBoxLookupReturns(@ForAll("points") double[] p) {
         int inside = 0;
         int which = -1;
