@@ -213,10 +213,11 @@ public final class TransitionIO {
                 values.add(List.of());
             }
         }
-        Layout layout = Layout.of(names, nominal, values, file.toString());
         if (rows.isEmpty()) {
+            // before the layout: with no rows the action column has no values, and a schema needs one
             throw InvalidInputException.at(file, "holds no data rows");
         }
+        Layout layout = Layout.of(names, nominal, values, file.toString());
         List<Map<String, Integer>> index = new ArrayList<>();
         for (int c = 0; c < w; c++) {
             Map<String, Integer> m = new LinkedHashMap<>();
