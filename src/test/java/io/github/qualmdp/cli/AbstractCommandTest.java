@@ -1,0 +1,123 @@
+package io.github.qualmdp.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.StateVariable;
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.data.TransitionSchema;
+import io.github.qualmdp.qtree.QTree;
+import io.github.qualmdp.qtree.QTreeJson;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import picocli.CommandLine;
+
+class AbstractCommandTest {
+    static final TransitionSchema SCHEMA = new TransitionSchema(List.of(StateVariable.numeric("x"),
+            StateVariable.numeric("y"), StateVariable.numeric("z"),
+            StateVariable.nominal("b", List.of("lo", "hi"))), List.of("right", "left"));
+
+    record Run(int code, String out, String err) {
+    }
+
+    static Run run(String... args) {
+        CommandLine cl = Cli.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cl.setOut(new PrintWriter(out, true));
+        cl.setErr(new PrintWriter(err, true));
+        int code = cl.execute(args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    static TransitionDataset log(int n, boolean constantReward) {
+        SplittableRandom rnd = new SplittableRandom(4);
+        TransitionDataset.Builder b = new TransitionDataset.Builder(SCHEMA, n);
+        for (int i = 0; i < n; i++) {
+            double x = rnd.nextDouble(10);
+            double y = rnd.nextDouble(10);
+            double z = rnd.nextDouble(3);
+            int a = rnd.nextInt(2);
+            double r = constantReward ? 1 : x > 6 && y > 5 ? 10 : 0;
+            b.add(new double[] {x, y, z, x < 5 ? 0 : 1}, a, new double[] {x, y, z, x < 5 ? 0 : 1}, r);
+        }
+        return b.build();
+    }
+
+    @Test
+    void writesEveryExportAndAReadableQTree(@TempDir Path dir) throws Exception {
+        Path data = dir.resolve("log.arff");
+        TransitionIO.writeArff(log(3000, false), "log", data, false);
+        Path out = dir.resolve("out");
+        Run r = run("abstract", "--data", data.toString(), "--reward-vars", "x,y", "--discretize", "z=1,2",
+                "--out", out.toString());
+        assertEquals(0, r.code(), r.err());
+        for (String f : new String[] {"reward.arff", "qualified.arff", "qualified-right.arff", "qualified-left.arff",
+            "qtree.txt", "qtree.json"}) {
+            assertTrue(Files.isRegularFile(out.resolve(f)), f);
+        }
+        QTree q = QTreeJson.read(out.resolve("qtree.json"));
+        assertEquals(List.of("x", "y"), q.variables());
+        assertTrue(q.size() >= 3, q.toString());
+        assertTrue(r.out().contains("discretized z into 3 bins"), r.out());
+        // the folder is ours now: a second run rewrites it without --force
+        assertEquals(0, run("abstract", "--data", data.toString(), "--out", out.toString(), "--j48-pruned").code());
+        Path foreign = dir.resolve("foreign");
+        Files.createDirectories(foreign);
+        Files.writeString(foreign.resolve("notes.txt"), "mine");
+        Run refused = run("abstract", "--data", data.toString(), "--out", foreign.toString());
+        assertEquals(2, refused.code());
+        assertTrue(refused.err().contains("--force"), refused.err());
+        assertEquals(0, run("abstract", "--data", data.toString(), "--out", foreign.toString(), "--force").code());
+    }
+
+    @Test
+    void singleRewardValueGivesOneQState(@TempDir Path dir) {
+        Path data = dir.resolve("flat.arff");
+        TransitionIO.writeArff(log(200, true), "flat", data, false);
+        Run r = run("abstract", "--data", data.toString(), "--out", dir.resolve("o").toString());
+        assertEquals(0, r.code(), r.err());
+        assertEquals(1, QTreeJson.read(dir.resolve("o/qtree.json")).size());
+    }
+
+    @Test
+    void badInputExitsWithTwoAndAClearMessage(@TempDir Path dir) throws Exception {
+        Path data = dir.resolve("log.arff");
+        TransitionIO.writeArff(log(300, false), "log", data, false);
+        String out = dir.resolve("o").toString();
+        assertBad(run("abstract", "--data", data.toString(), "--reward-vars", "x,w", "--out", out), "'w'");
+        assertBad(run("abstract", "--data", data.toString(), "--reward-vars", "b", "--out", out), "not numeric");
+        assertBad(run("abstract", "--data", data.toString(), "--discretize", "z=3,1", "--out", out), "increase");
+        assertBad(run("abstract", "--data", data.toString(), "--discretize", "b=#3", "--out", out), "nominal");
+        assertBad(run("abstract", "--data", data.toString(), "--j48-confidence", "1.5", "--out", out), "confidence");
+        assertBad(run("abstract", "--data", dir.resolve("none.arff").toString(), "--out", out), "no such file");
+        String header = "x_t,y_t,action,x_t1,y_t1,reward";
+        assertBad(csv(dir, "noreward.csv", "x_t,y_t,action,x_t1,y_t1", "1,2,right,1,2", out), "reward");
+        assertBad(csv(dir, "nonnum.csv", header, "1,2,right,1,2,big", out), "not a number");
+        assertBad(csv(dir, "missing.csv", header, "1,,right,1,2,0", out), "missing");
+        assertBad(csv(dir, "noaction.csv", "x_t,y_t,x_t1,y_t1,reward", "1,2,1,2,0", out), "action");
+        assertBad(csv(dir, "empty.csv", header, "", out), "no data rows");
+    }
+
+    static Run csv(Path dir, String name, String header, String row, String out) throws Exception {
+        Path f = dir.resolve(name);
+        Files.writeString(f, header + "\n" + row + "\n");
+        return run("abstract", "--data", f.toString(), "--out", out);
+    }
+
+    static void assertBad(Run r, String fragment) {
+        assertEquals(2, r.code(), r.err() + r.out());
+        assertTrue(r.err().contains(fragment), r.err());
+        assertTrue(!r.err().contains("Exception"), r.err());
+    }
+}
