@@ -75,6 +75,12 @@ class RewardTreeTest {
         QTree q = tree.qtree();
         double[] xs = q.thresholds(0);
         double[] ys = q.thresholds(1);
+        double worst = 0;
+        for (int i = 0; i < 4; i++) {
+            worst = Math.max(worst, nearest(i < 2 ? xs : ys, i < 2 ? SyntheticLogs.GOAL[i] : SyntheticLogs.GOAL[i]));
+            worst = Math.max(worst, nearest(i < 2 ? xs : ys, SyntheticLogs.PIT[i]));
+        }
+        System.out.println("synthetic log, 20000 rows: worst region-edge distance " + worst + " m");
         for (double e : new double[] {SyntheticLogs.GOAL[0], SyntheticLogs.GOAL[1], SyntheticLogs.PIT[0], SyntheticLogs.PIT[1]}) {
             assertTrue(nearest(xs, e) < 0.1, "x edge " + e + " thresholds " + Arrays.toString(xs));
         }
