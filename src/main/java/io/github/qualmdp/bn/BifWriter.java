@@ -1,0 +1,160 @@
+package io.github.qualmdp.bn;
+
+import io.github.qualmdp.data.DiscreteVariable;
+import io.github.qualmdp.files.OutputFiles;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.regex.Pattern;
+
+/**
+ * Writes a {@link Dbn} as XML BIF 0.3 ({@code dbn-<action>.xml}), the format Weka's Bayes net
+ * editor and {@code weka.classifiers.bayes.net.BIFReader} read. Every node becomes a VARIABLE
+ * (names and values XML-escaped); a t+1 node's DEFINITION lists its parents as GIVEN in the CPT's
+ * parent order and its TABLE row by row in the CPT's row order (last parent fastest, which is
+ * Weka's order too), probabilities in Java's shortest round-trip decimal form. The t nodes, which
+ * the DBN conditions on, get a uniform table. Layout positions put slice t left and t+1 right.
+ * Names must be non-empty, unique, free of control characters and of leading or trailing blanks
+ * (Weka trims some of them), else {@link IllegalArgumentException}.
+ */
+public final class BifWriter {
+    private static final Pattern ACTION = Pattern.compile("[A-Za-z0-9._-]+");
+
+    private BifWriter() {
+    }
+
+    /** The file name of an action's DBN: {@code dbn-<action>.xml}. */
+    public static String fileName(String action) {
+        if (action == null || !ACTION.matcher(action).matches()) {
+            throw new IllegalArgumentException("action '" + action + "' cannot name a file: use letters, digits, . _ -");
+        }
+        return "dbn-" + action + ".xml";
+    }
+
+    /** Writes {@code dbn} to {@code folder/dbn-<action>.xml} atomically; returns the path. */
+    public static Path write(Dbn dbn, Path folder, boolean force) {
+        Path target = folder.resolve(fileName(dbn.action()));
+        String xml = toXml(dbn);
+        OutputFiles.writeString(target, force, xml);
+        return target;
+    }
+
+    /** The XML BIF 0.3 text of {@code dbn}. */
+    public static String toXml(Dbn dbn) {
+        java.io.StringWriter sw = new java.io.StringWriter(1 << 12);
+        try {
+            write(dbn, sw);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return sw.toString();
+    }
+
+    /** Writes the XML BIF 0.3 text of {@code dbn} to {@code out} (not closed). */
+    public static void write(Dbn dbn, Writer out) throws IOException {
+        List<DiscreteVariable> nodes = dbn.nodes();
+        checkNames(nodes);
+        int n = dbn.sliceSize();
+        out.append("<?xml version=\"1.0\"?>\n")
+                .append("<!-- DTD for the XMLBIF 0.3 format -->\n")
+                .append("<!DOCTYPE BIF [\n")
+                .append("\t<!ELEMENT BIF ( NETWORK )*>\n")
+                .append("\t      <!ATTLIST BIF VERSION CDATA #REQUIRED>\n")
+                .append("\t<!ELEMENT NETWORK ( NAME, ( PROPERTY | VARIABLE | DEFINITION )* )>\n")
+                .append("\t<!ELEMENT NAME (#PCDATA)>\n")
+                .append("\t<!ELEMENT VARIABLE ( NAME, ( OUTCOME |  PROPERTY )* ) >\n")
+                .append("\t      <!ATTLIST VARIABLE TYPE (nature|decision|utility) \"nature\">\n")
+                .append("\t<!ELEMENT OUTCOME (#PCDATA)>\n")
+                .append("\t<!ELEMENT DEFINITION ( FOR | GIVEN | TABLE | PROPERTY )* >\n")
+                .append("\t<!ELEMENT FOR (#PCDATA)>\n")
+                .append("\t<!ELEMENT GIVEN (#PCDATA)>\n")
+                .append("\t<!ELEMENT TABLE (#PCDATA)>\n")
+                .append("\t<!ELEMENT PROPERTY (#PCDATA)>\n")
+                .append("]>\n\n")
+                .append("<BIF VERSION=\"0.3\">\n<NETWORK>\n")
+                .append("<NAME>").append(escape("dbn-" + dbn.action())).append("</NAME>\n");
+        for (int v = 0; v < nodes.size(); v++) {
+            DiscreteVariable var = nodes.get(v);
+            out.append("<VARIABLE TYPE=\"nature\">\n<NAME>").append(escape(var.name())).append("</NAME>\n");
+            for (String value : var.values()) {
+                out.append("<OUTCOME>").append(escape(value)).append("</OUTCOME>\n");
+            }
+            int x = v < n ? 60 : 320;
+            int y = 60 + 90 * (v % n);
+            out.append("<PROPERTY>position = (").append(Integer.toString(x)).append(", ")
+                    .append(Integer.toString(y)).append(")</PROPERTY>\n</VARIABLE>\n");
+        }
+        for (int v = 0; v < n; v++) {
+            int r = nodes.get(v).cardinality();
+            out.append("<DEFINITION>\n<FOR>").append(escape(nodes.get(v).name())).append("</FOR>\n<TABLE>\n");
+            for (int k = 0; k < r; k++) {
+                out.append(Double.toString(1.0 / r)).append(' ');
+            }
+            out.append("\n</TABLE>\n</DEFINITION>\n");
+        }
+        for (Cpt cpt : dbn.cpts()) {
+            out.append("<DEFINITION>\n<FOR>").append(escape(nodes.get(cpt.node()).name())).append("</FOR>\n");
+            for (int p : cpt.parents()) {
+                out.append("<GIVEN>").append(escape(nodes.get(p).name())).append("</GIVEN>\n");
+            }
+            out.append("<TABLE>\n");
+            double[] t = cpt.tableView();
+            int r = cpt.cardinality();
+            for (int row = 0; row < cpt.rows(); row++) {
+                for (int k = 0; k < r; k++) {
+                    out.append(Double.toString(t[row * r + k])).append(' ');
+                }
+                out.append('\n');
+            }
+            out.append("</TABLE>\n</DEFINITION>\n");
+        }
+        out.append("</NETWORK>\n</BIF>\n");
+    }
+
+    private static void checkNames(List<DiscreteVariable> nodes) {
+        Set<String> names = new HashSet<>();
+        for (DiscreteVariable v : nodes) {
+            checkText("node name", v.name());
+            if (!names.add(v.name())) {
+                throw new IllegalArgumentException("node name '" + v.name() + "' used twice");
+            }
+            for (String value : v.values()) {
+                checkText("value of " + v.name(), value);
+            }
+        }
+    }
+
+    private static void checkText(String what, String s) {
+        if (s.isEmpty() || !s.strip().equals(s)) {
+            throw new IllegalArgumentException(what + " '" + s + "': empty or with leading/trailing blanks");
+        }
+        for (int i = 0; i < s.length(); i++) {
+            char c = s.charAt(i);
+            if (c < 0x20 || c == 0xFFFE || c == 0xFFFF) {
+                throw new IllegalArgumentException(what + " '" + s + "' holds control character " + (int) c);
+            }
+        }
+    }
+
+    /** XML escape of the five special characters. */
+    static String escape(String s) {
+        StringBuilder b = new StringBuilder(s.length() + 8);
+        for (int i = 0; i < s.length(); i++) {
+            char c = s.charAt(i);
+            switch (c) {
+                case '&' -> b.append("&amp;");
+                case '<' -> b.append("&lt;");
+                case '>' -> b.append("&gt;");
+                case '"' -> b.append("&quot;");
+                case '\'' -> b.append("&apos;");
+                default -> b.append(c);
+            }
+        }
+        return b.toString();
+    }
+}

@@ -1,0 +1,120 @@
+package io.github.qualmdp.bn;
+
+import io.github.qualmdp.data.DiscreteDataset;
+
+import java.util.Arrays;
+import java.util.Objects;
+
+/**
+ * The K2 structure search of Cooper and Herskovits (1992): nodes are visited in the ordering;
+ * each starts with no parents and greedily takes, among its predecessors in the ordering that are
+ * not yet parents (and that the {@link ParentFilter} allows), the one whose addition gives the
+ * highest score, as long as that score is strictly higher than the current one and the node has
+ * fewer than u parents.
+ *
+ * <p>Ties: candidates are tried in ordering order and a candidate replaces the best so far only
+ * when its score is strictly greater, so on an exact tie the candidate that comes earliest in the
+ * ordering wins; a candidate that only ties with the current score is not added. This is what
+ * Weka's {@code K2} does ({@code if (fScore > fBestScore)} over {@code nOrder[0..iOrder-1]}).
+ *
+ * <p>Counting: one pass over the rows per (node, candidate parent set) into a reused int array,
+ * the configuration index kept per row in a reused int array and updated in one pass when a parent
+ * is added; no boxing, no maps. Stateless and thread-safe; each call allocates its own buffers.
+ */
+public final class K2 {
+    /** Largest count table (cells) a candidate may need; beyond it the search refuses the data set. */
+    static final long MAX_CELLS = 1L << 28;
+
+    private K2() {
+    }
+
+    /** K2 over all predecessors. */
+    public static Structure search(DiscreteDataset data, K2Options options) {
+        return search(data, options, ParentFilter.ANY);
+    }
+
+    /** K2 over the predecessors that {@code filter} allows. */
+    public static Structure search(DiscreteDataset data, K2Options options, ParentFilter filter) {
+        Objects.requireNonNull(data, "data");
+        Objects.requireNonNull(options, "options");
+        Objects.requireNonNull(filter, "filter");
+        int width = data.width();
+        int rows = data.rows();
+        int[] order = options.orderingFor(width);
+        int u = options.maxParents();
+        LocalScorer scorer = new LocalScorer(options.score(), rows);
+        int[] card = new int[width];
+        for (int v = 0; v < width; v++) {
+            card[v] = data.variable(v).cardinality();
+        }
+        int[] cell = new int[rows];
+        int[] buf = new int[64];
+        int[][] parents = new int[width][];
+        double[] scores = new double[width];
+        boolean[] isParent = new boolean[width];
+
+        for (int pos = 0; pos < width; pos++) {
+            int node = order[pos];
+            int r = card[node];
+            int[] x = data.column(node);
+            System.arraycopy(x, 0, cell, 0, rows); // cell = config * r + value, config 0
+            int q = 1;
+            buf = ensure(buf, r);
+            Arrays.fill(buf, 0, r, 0);
+            for (int k = 0; k < rows; k++) {
+                buf[x[k]]++;
+            }
+            double best = scorer.logScore(buf, 1, r);
+            int[] chosen = new int[Math.min(u, pos)];
+            int nChosen = 0;
+            Arrays.fill(isParent, false);
+            while (nChosen < u) {
+                int bestCand = -1;
+                for (int pos2 = 0; pos2 < pos; pos2++) {
+                    int cand = order[pos2];
+                    if (isParent[cand] || !filter.allows(node, cand)) {
+                        continue;
+                    }
+                    int cc = card[cand];
+                    long cells = (long) q * cc * r;
+                    if (cells > MAX_CELLS) {
+                        throw new IllegalArgumentException("K2: node " + data.variable(node).name() + " with "
+                                + (nChosen + 1) + " parents would need " + cells + " counts; lower maxParents");
+                    }
+                    int size = (int) cells;
+                    buf = ensure(buf, size);
+                    Arrays.fill(buf, 0, size, 0);
+                    int stride = q * r;
+                    int[] xc = data.column(cand);
+                    // the candidate is the slowest digit of the configuration
+                    for (int k = 0; k < rows; k++) {
+                        buf[xc[k] * stride + cell[k]]++;
+                    }
+                    double s = scorer.logScore(buf, q * cc, r);
+                    if (s > best) {
+                        best = s;
+                        bestCand = cand;
+                    }
+                }
+                if (bestCand < 0) {
+                    break;
+                }
+                int stride = q * r;
+                int[] xc = data.column(bestCand);
+                for (int k = 0; k < rows; k++) {
+                    cell[k] += xc[k] * stride;
+                }
+                q *= card[bestCand];
+                isParent[bestCand] = true;
+                chosen[nChosen++] = bestCand;
+            }
+            parents[node] = Arrays.copyOf(chosen, nChosen);
+            scores[node] = best;
+        }
+        return new Structure(order, parents, scores);
+    }
+
+    private static int[] ensure(int[] buf, int size) {
+        return buf.length >= size ? buf : new int[Math.max(size, 2 * buf.length)];
+    }
+}

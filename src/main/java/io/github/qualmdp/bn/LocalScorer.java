@@ -1,0 +1,83 @@
+package io.github.qualmdp.bn;
+
+import org.apache.commons.math3.special.Gamma;
+
+/**
+ * Evaluates a {@link Score} on count arrays, reading lnΓ(n + a) from cached tables for integer
+ * n up to a cap (and from {@code Gamma.logGamma} above it, which is what the tables hold). One per
+ * search; not thread-safe.
+ */
+final class LocalScorer {
+    /** Largest n kept in a table: 2^16 + 1 doubles (512 KiB) per offset. */
+    static final int TABLE_CAP = 1 << 16;
+
+    private final Score score;
+    private final int tableSize;
+    private double[] offsets = new double[8];
+    private double[][] tables = new double[8][];
+    private int tableCount;
+
+    /** A scorer whose tables cover counts up to {@code maxCount} (0: no tables, direct evaluation). */
+    LocalScorer(Score score, long maxCount) {
+        this.score = score;
+        this.tableSize = maxCount <= 0 ? 0 : (int) Math.min(maxCount, TABLE_CAP) + 1;
+    }
+
+    /** The score of {@code counts[j * r + k]} for {@code q} configurations of a node with {@code r} values. */
+    double logScore(int[] counts, int q, int r) {
+        double alpha = score.cellAlpha(q, r);
+        double rAlpha = r * alpha;
+        double[] ta = table(alpha);
+        double[] tr = table(rAlpha);
+        double lgAlpha = Gamma.logGamma(alpha);
+        double lgRAlpha = Gamma.logGamma(rAlpha);
+        double s = 0;
+        for (int j = 0, base = 0; j < q; j++, base += r) {
+            int nij = 0;
+            for (int k = 0; k < r; k++) {
+                nij += counts[base + k];
+            }
+            if (nij == 0) {
+                continue; // contributes exactly 0
+            }
+            double term = lgRAlpha - lg(tr, nij, rAlpha);
+            for (int k = 0; k < r; k++) {
+                int n = counts[base + k];
+                if (n != 0) {
+                    term += lg(ta, n, alpha) - lgAlpha;
+                }
+            }
+            s += term;
+        }
+        return s;
+    }
+
+    private static double lg(double[] table, int n, double offset) {
+        return table != null && n < table.length ? table[n] : Gamma.logGamma(n + offset);
+    }
+
+    private double[] table(double offset) {
+        if (tableSize == 0) {
+            return null;
+        }
+        for (int i = 0; i < tableCount; i++) {
+            if (offsets[i] == offset) {
+                return tables[i];
+            }
+        }
+        if (tableCount == 16) {
+            return null; // many distinct offsets (BDeu with many q): evaluate directly
+        }
+        double[] t = new double[tableSize];
+        for (int n = 0; n < tableSize; n++) {
+            t[n] = Gamma.logGamma(n + offset);
+        }
+        if (tableCount == offsets.length) {
+            offsets = java.util.Arrays.copyOf(offsets, 2 * tableCount);
+            tables = java.util.Arrays.copyOf(tables, 2 * tableCount);
+        }
+        offsets[tableCount] = offset;
+        tables[tableCount++] = t;
+        return t;
+    }
+}
