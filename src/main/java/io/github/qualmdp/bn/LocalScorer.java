@@ -8,8 +8,8 @@ import org.apache.commons.math3.special.Gamma;
  * search; not thread-safe.
  */
 final class LocalScorer {
-    /** Largest n kept in a table: 2^16 + 1 doubles (512 KiB) per offset. */
-    static final int TABLE_CAP = 1 << 16;
+    /** Largest n kept in a table: 2^12 + 1 doubles (32 KiB) per offset; larger counts are rare cells. */
+    static final int TABLE_CAP = 1 << 12;
 
     private final Score score;
     private final int tableSize;

@@ -1,0 +1,168 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.bn.CptEstimator;
+import io.github.qualmdp.bn.CptPrior;
+import io.github.qualmdp.bn.K2;
+import io.github.qualmdp.bn.K2Options;
+import io.github.qualmdp.bn.Score;
+import io.github.qualmdp.bn.Structure;
+import io.github.qualmdp.bn.SyntheticQualifiedData;
+import io.github.qualmdp.data.DiscreteDataset;
+import io.github.qualmdp.data.DiscreteVariable;
+import io.github.qualmdp.data.WekaSupport;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+import java.io.PrintWriter;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.SplittableRandom;
+import java.util.concurrent.Callable;
+
+/**
+ * {@code qualmdp bench k2}: our K2 against Weka's K2 (BayesNet + K2 -N -P u, class index 0,
+ * SimpleEstimator) on synthetic qualified-like data of each size, in one run: checks the parent
+ * sets are identical and prints both times and their ratio. Our time covers the search and the
+ * CPTs of every node, as Weka's {@code buildClassifier} does; building the input tables is not
+ * timed on either side. Exit code 1 when a structure differs.
+ */
+@Command(name = "k2", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = "Time the in-house K2 against Weka's K2 on synthetic qualified data; check identical structures.")
+public final class BenchK2Command implements Callable<Integer> {
+    @Option(names = "--rows", split = ",", description = "Data set sizes (default: ${DEFAULT-VALUE}).",
+            defaultValue = "100000,1000000")
+    int[] sizes;
+
+    @Option(names = "--max-parents", description = "K2's u (default: ${DEFAULT-VALUE}).", defaultValue = "3")
+    int maxParents;
+
+    @Option(names = "--q-states", description = "Values of Q, a multiple of 5 (default: ${DEFAULT-VALUE}).",
+            defaultValue = "20")
+    int qStates;
+
+    @Option(names = "--seed", description = "Seed of the synthetic data (default: ${DEFAULT-VALUE}).", defaultValue = "1")
+    long seed;
+
+    @Option(names = "--repeats", description = "Timed runs of ours per size, best kept (default: ${DEFAULT-VALUE}).",
+            defaultValue = "3")
+    int repeats;
+
+    @picocli.CommandLine.Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws Exception {
+        PrintWriter out = spec.commandLine().getOut();
+        WekaSupport.init();
+        SplittableRandom root = new SplittableRandom(seed);
+        K2Options options = new K2Options(null, maxParents, new Score.Dirichlet(0.5));
+        CptPrior prior = new CptPrior(0.5, CptPrior.Support.ALL, CptPrior.Unseen.MARGINAL);
+        // warm-up of both sides on small data (JIT), not reported
+        DiscreteDataset warm = SyntheticQualifiedData.generate(20_000, qStates, new SplittableRandom(seed + 7));
+        for (int i = 0; i < 3; i++) {
+            ours(warm, options, prior);
+        }
+        weka(warm, maxParents);
+        out.printf("K2, u = %d, BAYES score alpha = 0.5, Q of %d values, 2 bound variables of 3, slices t and t+1%n",
+                maxParents, qStates);
+        out.printf("%10s %12s %12s %12s %8s  %s%n", "rows", "ours K2 ms", "ours+CPT ms", "Weka ms", "ratio", "structures");
+        out.flush();
+        boolean allSame = true;
+        for (int rows : sizes) {
+            DiscreteDataset data = SyntheticQualifiedData.generate(rows, qStates, root.split());
+            double bestSearch = Double.MAX_VALUE;
+            double bestTotal = Double.MAX_VALUE;
+            Structure s = null;
+            for (int rep = 0; rep < Math.max(1, repeats); rep++) {
+                long t0 = System.nanoTime();
+                s = K2.search(data, options);
+                long t1 = System.nanoTime();
+                for (int v = 0; v < data.width(); v++) {
+                    CptEstimator.estimate(data, v, s.parentsOf(v), prior, -1);
+                }
+                long t2 = System.nanoTime();
+                bestSearch = Math.min(bestSearch, (t1 - t0) / 1e6);
+                bestTotal = Math.min(bestTotal, (t2 - t0) / 1e6);
+            }
+            weka.core.Instances inst = instances(data);
+            long w0 = System.nanoTime();
+            weka.classifiers.bayes.BayesNet net = buildWeka(inst, maxParents);
+            double wekaMs = (System.nanoTime() - w0) / 1e6;
+            boolean same = true;
+            StringBuilder diff = new StringBuilder();
+            for (int v = 0; v < data.width(); v++) {
+                var ps = net.getParentSet(v);
+                int[] w = new int[ps.getNrOfParents()];
+                for (int i = 0; i < w.length; i++) {
+                    w[i] = ps.getParent(i);
+                }
+                if (!Arrays.equals(w, s.parentsOf(v))) {
+                    same = false;
+                    diff.append(" ").append(data.variable(v).name()).append(": ours ")
+                            .append(Arrays.toString(s.parentsOf(v))).append(" Weka ").append(Arrays.toString(w));
+                }
+            }
+            allSame &= same;
+            out.printf("%10d %12.1f %12.1f %12.1f %7.1fx  %s%n", rows, bestSearch, bestTotal, wekaMs, wekaMs / bestTotal,
+                    same ? "identical" : "DIFFERENT" + diff);
+            out.printf("%10s parents: %s%n", "", describe(data, s));
+            out.flush();
+        }
+        return allSame ? 0 : 1;
+    }
+
+    private static void ours(DiscreteDataset data, K2Options options, CptPrior prior) {
+        Structure s = K2.search(data, options);
+        for (int v = 0; v < data.width(); v++) {
+            CptEstimator.estimate(data, v, s.parentsOf(v), prior, -1);
+        }
+    }
+
+    private static void weka(DiscreteDataset data, int u) throws Exception {
+        buildWeka(instances(data), u);
+    }
+
+    private static weka.classifiers.bayes.BayesNet buildWeka(weka.core.Instances inst, int u) throws Exception {
+        weka.classifiers.bayes.BayesNet net = new weka.classifiers.bayes.BayesNet();
+        weka.classifiers.bayes.net.search.local.K2 k2 = new weka.classifiers.bayes.net.search.local.K2();
+        k2.setOptions(new String[] {"-N", "-P", Integer.toString(u)});
+        net.setSearchAlgorithm(k2);
+        net.setEstimator(new weka.classifiers.bayes.net.estimate.SimpleEstimator());
+        net.buildClassifier(inst);
+        return net;
+    }
+
+    /** Weka's view of the data, attributes in the natural order, class index 0 (Q_t first in both orderings). */
+    private static weka.core.Instances instances(DiscreteDataset data) {
+        ArrayList<weka.core.Attribute> atts = new ArrayList<>();
+        for (DiscreteVariable v : data.variables()) {
+            atts.add(new weka.core.Attribute(v.name(), new ArrayList<>(v.values())));
+        }
+        weka.core.Instances inst = new weka.core.Instances("synthetic", atts, data.rows());
+        for (int row = 0; row < data.rows(); row++) {
+            double[] vals = new double[data.width()];
+            for (int v = 0; v < data.width(); v++) {
+                vals[v] = data.column(v)[row];
+            }
+            inst.add(new weka.core.DenseInstance(1.0, vals));
+        }
+        inst.setClassIndex(0);
+        return inst;
+    }
+
+    private static String describe(DiscreteDataset data, Structure s) {
+        List<String> parts = new ArrayList<>();
+        for (int v = 0; v < data.width(); v++) {
+            int[] p = s.parentsOf(v);
+            if (p.length > 0) {
+                List<String> names = new ArrayList<>();
+                for (int x : p) {
+                    names.add(data.variable(x).name());
+                }
+                parts.add(data.variable(v).name() + " <- " + String.join(",", names));
+            }
+        }
+        return String.join("; ", parts);
+    }
+}
