@@ -23,7 +23,10 @@ public sealed interface Score permits Score.CooperHerskovits, Score.Dirichlet, S
     /** The text that {@link #parse(String)} reads back: {@code ch}, {@code dirichlet:0.5}, {@code bdeu:10}. */
     String label();
 
-    /** The score of the counts in {@code table} (evaluated directly, in the same order as the search). */
+    /**
+     * The score of the counts in {@code table}. K2 numbers the configurations of a parent set in
+     * another order (first-added parent fastest), so its node scores may differ in the last bits.
+     */
     default double logScore(CountTable table) {
         return new LocalScorer(this, 0).logScore(table.countsView(), table.rows(), table.cardinality());
     }
