@@ -1,0 +1,33 @@
+package io.github.qualmdp.scenario;
+
+/**
+ * The closed navigation area {@code [xMin, xMax] x [yMin, yMax]} in metres; requires finite
+ * bounds with {@code xMin < xMax} and {@code yMin < yMax}.
+ */
+public record Area(double xMin, double xMax, double yMin, double yMax) {
+    public Area {
+        Checks.finite("xMin", xMin);
+        Checks.finite("xMax", xMax);
+        Checks.finite("yMin", yMin);
+        Checks.finite("yMax", yMax);
+        if (!(xMin < xMax)) {
+            throw new IllegalArgumentException("xMin = " + xMin + " must be < xMax = " + xMax);
+        }
+        if (!(yMin < yMax)) {
+            throw new IllegalArgumentException("yMin = " + yMin + " must be < yMax = " + yMax);
+        }
+    }
+
+    /** True when {@code (x, y)} lies in the closed area. */
+    public boolean contains(double x, double y) {
+        return x >= xMin && x <= xMax && y >= yMin && y <= yMax;
+    }
+
+    public double width() {
+        return xMax - xMin;
+    }
+
+    public double height() {
+        return yMax - yMin;
+    }
+}

@@ -1,0 +1,77 @@
+package io.github.qualmdp.scenario;
+
+import io.github.qualmdp.files.InvalidInputException;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
+import java.util.List;
+
+/**
+ * Finds and reads scenarios: a file path, or the name of a scenario bundled in the jar (classpath
+ * {@code scenarios/<name>.json}, from the repository's top-level {@code scenarios/} folder).
+ */
+public final class Scenarios {
+    /** The scenario used when a command is given none. */
+    public static final String DEFAULT = "goals-and-pits";
+
+    private static final List<String> BUNDLED = List.of("one-goal", "multi-goal", "goals-and-pits", "mixed");
+
+    private Scenarios() {
+    }
+
+    /** The names of the bundled scenarios, in the order of the paper's configurations. */
+    public static List<String> bundledNames() {
+        return BUNDLED;
+    }
+
+    /**
+     * Loads {@code nameOrPath}: an existing file, else a bundled scenario by name.
+     *
+     * @throws InvalidInputException for a missing file or unknown name (listing the bundled names),
+     *                               or a file that does not parse or validate
+     */
+    public static Scenario load(String nameOrPath) {
+        Path file = null;
+        try {
+            file = Path.of(nameOrPath);
+        } catch (InvalidPathException e) {
+            // not a path: try it as a name
+        }
+        if (file != null && Files.isRegularFile(file)) {
+            return read(file);
+        }
+        if (BUNDLED.contains(nameOrPath)) {
+            String res = "scenarios/" + nameOrPath + ".json";
+            try (InputStream in = Scenarios.class.getClassLoader().getResourceAsStream(res)) {
+                if (in == null) {
+                    throw new IllegalStateException("bundled scenario " + res + " is missing from the classpath");
+                }
+                return ScenarioReader.read(in, res + " (bundled)", nameOrPath);
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot read bundled " + res, e);
+            }
+        }
+        throw new InvalidInputException(nameOrPath + ": no such scenario file, nor a bundled scenario (bundled: "
+                + String.join(", ", BUNDLED) + ")");
+    }
+
+    /** Reads and validates a scenario file. */
+    public static Scenario read(Path file) {
+        if (!Files.isRegularFile(file)) {
+            throw InvalidInputException.at(file, "no such file");
+        }
+        String base = file.getFileName().toString();
+        if (base.toLowerCase(java.util.Locale.ROOT).endsWith(".json")) {
+            base = base.substring(0, base.length() - 5);
+        }
+        try (InputStream in = Files.newInputStream(file)) {
+            return ScenarioReader.read(in, file.toString(), base);
+        } catch (IOException e) {
+            throw new InvalidInputException(file + ": cannot read: " + e.getMessage(), e);
+        }
+    }
+}
