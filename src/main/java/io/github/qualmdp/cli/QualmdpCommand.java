@@ -10,6 +10,7 @@ import picocli.CommandLine.Command;
             "",
             "Run 'qualmdp COMMAND --help' for a command's options."},
         subcommands = {
+            ExploreCommand.class,
             BenchCommand.class,
         })
 public final class QualmdpCommand implements Runnable {

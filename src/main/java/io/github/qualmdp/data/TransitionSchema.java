@@ -33,7 +33,13 @@ public record TransitionSchema(List<StateVariable> variables, String actionName,
             throw new IllegalArgumentException("duplicate actions " + actions);
         }
         Set<String> names = new HashSet<>();
-        for (String n : attributeNames()) {
+        // the fields are not yet assigned in a compact constructor: list the names from the parameters
+        List<String> all = new ArrayList<>();
+        variables.forEach(v -> all.add(v.atT()));
+        all.add(actionName);
+        variables.forEach(v -> all.add(v.atT1()));
+        all.add(rewardName);
+        for (String n : all) {
             if (!names.add(n)) {
                 throw new IllegalArgumentException("duplicate attribute name " + n);
             }

@@ -1,0 +1,94 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code qualmdp bench explore}: speed of random exploration and of writing its ARFF. */
+@Command(name = "explore", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {"Times the random exploration of a scenario (default 1,000,000 transitions): warm-up,",
+            "then repetitions; prints the median time and rows/s, then the time to write the ARFF",
+            "(to a temporary file, deleted afterwards)."})
+public final class BenchExploreCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = "mixed",
+            description = "Scenario file or bundled name (default: ${DEFAULT-VALUE}).")
+    String scenario;
+
+    @Option(names = "--transitions", paramLabel = "N", defaultValue = "1000000",
+            description = "Transitions per run (default: ${DEFAULT-VALUE}).")
+    int transitions;
+
+    @Option(names = "--repetitions", paramLabel = "N", defaultValue = "5",
+            description = "Timed runs after the warm-up (default: ${DEFAULT-VALUE}).")
+    int repetitions;
+
+    @Option(names = "--no-write", description = "Skip timing the ARFF writing.")
+    boolean noWrite;
+
+    @Override
+    public Integer call() {
+        Scenario s = Scenarios.load(scenario);
+        World w = new World(s);
+        PrintWriter out = spec.commandLine().getOut();
+        int len = s.exploration().episodeLength();
+        long sink = 0;
+        for (int i = 0; i < 2; i++) {
+            sink += Explorer.explore(w, transitions, len, i, null).size();
+        }
+        double[] secs = new double[Math.max(1, repetitions)];
+        TransitionDataset last = null;
+        for (int i = 0; i < secs.length; i++) {
+            long t0 = System.nanoTime();
+            last = Explorer.explore(w, transitions, len, 100 + i, null);
+            secs[i] = (System.nanoTime() - t0) / 1e9;
+            sink += last.size();
+        }
+        Arrays.sort(secs);
+        double med = secs[secs.length / 2];
+        out.printf(Locale.ROOT, "explore %s: %,d transitions, median %.3f s over %d runs (min %.3f, max %.3f),"
+                        + " %,.0f rows/s%n", s.name(), transitions, med, secs.length, secs[0],
+                secs[secs.length - 1], transitions / med);
+        if (!noWrite) {
+            try {
+                Path tmp = Files.createTempFile("qualmdp-bench-", ".arff");
+                try {
+                    long t0 = System.nanoTime();
+                    TransitionIO.writeArff(last, s.name(), tmp, true);
+                    double ws = (System.nanoTime() - t0) / 1e9;
+                    out.printf(Locale.ROOT, "write ARFF: %.3f s, %,d bytes (%,.0f rows/s)%n", ws, Files.size(tmp),
+                            transitions / ws);
+                } finally {
+                    Files.deleteIfExists(tmp);
+                }
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+        }
+        if (sink == 42) {
+            out.println();
+        }
+        out.flush();
+        return 0;
+    }
+}

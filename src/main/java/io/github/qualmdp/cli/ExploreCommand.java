@@ -1,0 +1,86 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code qualmdp explore}: random exploration of a scenario's world into an exploration ARFF. */
+@Command(name = "explore", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        sortOptions = false,
+        description = {
+            "Explores a scenario's simulated world at random and writes the transitions as an ARFF file "
+                + "(x_t, y_t, boundX_t, boundY_t, action, x_t1, y_t1, boundX_t1, boundY_t1, reward), "
+                + "the input of 'qualmdp learn'. Episodes start at uniformly drawn free positions and take "
+                + "uniformly random actions; the same scenario and seed give a byte-identical file.",
+            ""},
+        footer = {"", "Bundled scenarios: one-goal, multi-goal, goals-and-pits, mixed.",
+            "Example: qualmdp explore mixed --transitions 50000 --seed 7"})
+public final class ExploreCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = Scenarios.DEFAULT,
+            description = "A scenario JSON file or the name of a bundled scenario (default: ${DEFAULT-VALUE}).")
+    String scenario;
+
+    @Option(names = "--out", paramLabel = "FILE",
+            description = "Output ARFF file (default: output/<scenario name>/exploration.arff).")
+    Path out;
+
+    @Option(names = "--seed", paramLabel = "N",
+            description = "Seed of every random choice (default: the scenario's exploration.seed).")
+    Long seed;
+
+    @Option(names = "--transitions", paramLabel = "N",
+            description = "Number of transitions (rows) to collect (default: the scenario's exploration.transitions).")
+    Integer transitions;
+
+    @Option(names = "--episode-length", paramLabel = "N",
+            description = "Steps per episode before restarting at a random free position"
+                    + " (default: the scenario's exploration.episodeLength).")
+    Integer episodeLength;
+
+    @Option(names = "--force", description = "Overwrite the output file if it exists.")
+    boolean force;
+
+    @Override
+    public Integer call() {
+        Scenario s = Scenarios.load(scenario);
+        int n = transitions != null ? transitions : s.exploration().transitions();
+        int len = episodeLength != null ? episodeLength : s.exploration().episodeLength();
+        long sd = seed != null ? seed : s.exploration().seed();
+        if (n <= 0) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--transitions must be > 0, got " + n);
+        }
+        if (len <= 0) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--episode-length must be > 0, got " + len);
+        }
+        Path file = out != null ? out : Path.of("output", s.name(), "exploration.arff");
+        OutputFiles.checkWritable(file, force);
+        World w = new World(s);
+        TransitionDataset data;
+        try (Progress p = Progress.start("explore " + s.name(), n)) {
+            data = Explorer.explore(w, n, len, sd, p.step());
+        }
+        TransitionIO.writeArff(data, s.name(), file, force);
+        spec.commandLine().getOut().println("explored " + s.name() + ": " + data.size()
+                + " transitions (episodes of " + len + ", seed " + sd + ") -> " + file);
+        spec.commandLine().getOut().flush();
+        return 0;
+    }
+}
