@@ -24,7 +24,8 @@ import weka.core.converters.ArffSaver;
 
 /**
  * Reads and writes transition logs (DESIGN.md §3). Writing produces the exploration ARFF through
- * Weka's {@link ArffSaver} with 17 decimal places, so every coordinate reads back exactly.
+ * Weka's {@link ArffSaver} with enough decimal places ({@value #MAX_DECIMAL_PLACES}) that every number
+ * reads back exactly (the shortest decimal that does, never padded).
  * Reading accepts ARFF or CSV ({@code .csv}) of the exploration shape with any variable names:
  * state variables as pairs {@code name_t} / {@code name_t1}, a nominal attribute {@code action}
  * and a numeric attribute {@code reward}; attributes may come in any order. In CSV a column is
@@ -32,6 +33,13 @@ import weka.core.converters.ArffSaver;
  * Every problem is an {@link InvalidInputException} naming the file (and line for CSV).
  */
 public final class TransitionIO {
+    /**
+     * Decimal places for ArffSaver. Weka formats with a DecimalFormat that starts from the shortest
+     * decimal that reads back as the same double and only cuts it at this many places: 17 cut
+     * values below 0.1 (0.012345678901234567 has 18 places), so allow as many as a double can have.
+     */
+    static final int MAX_DECIMAL_PLACES = 340;
+
     private TransitionIO() {
     }
 
@@ -73,7 +81,7 @@ public final class TransitionIO {
         WekaSupport.init();
         OutputFiles.write(file, force, out -> {
             ArffSaver saver = new ArffSaver();
-            saver.setMaxDecimalPlaces(17);
+            saver.setMaxDecimalPlaces(MAX_DECIMAL_PLACES);
             saver.setInstances(instances);
             saver.setDestination(out);
             saver.writeBatch();
