@@ -14,7 +14,7 @@ import java.util.stream.Collectors;
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.StreamReadFeature;
-import com.fasterxml.jackson.databind.DatabindException;
+import com.fasterxml.jackson.core.exc.StreamReadException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.MapperFeature;
@@ -191,11 +191,19 @@ final class ScenarioReader {
             return new InvalidInputException(where + ": field '" + field + "': expected "
                     + expected(m.getTargetType()), e);
         }
-        if (e instanceof DatabindException d && !(e instanceof JsonMappingException jm && jm.getPath().isEmpty())) {
-            return new InvalidInputException(where + ": field '" + path((JsonMappingException) d) + "': "
-                    + e.getOriginalMessage(), e);
+        String field = e instanceof JsonMappingException jm ? path(jm) : "";
+        Throwable syntax = e;
+        while (syntax.getCause() instanceof JsonProcessingException c && syntax != c) {
+            syntax = c;
         }
-        return new InvalidInputException(where + ": malformed JSON: " + e.getOriginalMessage().replace('\n', ' '), e);
+        if (syntax instanceof StreamReadException r) {
+            JsonLocation at = r.getLocation();
+            String w = at == null || at.getLineNr() < 0 ? where : source + ":" + at.getLineNr() + ":" + at.getColumnNr();
+            return new InvalidInputException(w + ": malformed JSON" + (field.isEmpty() ? "" : " in field '" + field + "'")
+                    + ": " + r.getOriginalMessage().replace('\n', ' '), e);
+        }
+        return new InvalidInputException(where + (field.isEmpty() ? "" : ": field '" + field + "'") + ": "
+                + e.getOriginalMessage().replace('\n', ' '), e);
     }
 
     private static String path(JsonMappingException e) {

@@ -1,0 +1,155 @@
+package io.github.qualmdp.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.data.TransitionIO;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.net.URISyntaxException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+
+import picocli.CommandLine;
+
+class ExploreCommandTest {
+    /** Result of one CLI run: status, standard output and error. */
+    record Run(int status, String out, String err) {
+    }
+
+    static Run run(String... args) {
+        CommandLine cl = Cli.commandLine();
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        cl.setOut(new PrintWriter(out, true));
+        cl.setErr(new PrintWriter(err, true));
+        int status = cl.execute(args);
+        return new Run(status, out.toString(), err.toString());
+    }
+
+    static Path bad(String name) {
+        try {
+            return Path.of(ExploreCommandTest.class.getResource("/scenarios-bad/" + name).toURI());
+        } catch (URISyntaxException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    static Stream<Arguments> badScenarios() {
+        return Stream.of(
+                Arguments.of("malformed.json", "malformed JSON"),
+                Arguments.of("malformed-nested.json", "malformed-nested.json:3:89: malformed JSON"),
+                Arguments.of("empty.json", "empty file"),
+                Arguments.of("unknown-field.json", "unknown field 'stpe'"),
+                Arguments.of("unknown-region-field.json", "unknown field 'regions[0].colour'"),
+                Arguments.of("missing-area.json", "area: missing"),
+                Arguments.of("x-min-not-below-max.json", "area: xMin"),
+                Arguments.of("y-min-not-below-max.json", "area: yMin"),
+                Arguments.of("step-zero.json", "step = 0"),
+                Arguments.of("step-negative.json", "step = -0.5"),
+                Arguments.of("step-not-a-number.json", "field 'step': expected a number"),
+                Arguments.of("slip-above-one.json", "noise: slip = 1.5"),
+                Arguments.of("slip-negative.json", "noise: slip = -0.1"),
+                Arguments.of("sigma-negative.json", "noise: sigma = -0.05"),
+                Arguments.of("discount-one.json", "discount = 1"),
+                Arguments.of("discount-zero.json", "discount = 0"),
+                Arguments.of("region-outside.json", "regions[0] (goal)"),
+                Arguments.of("region-unknown-shape.json", "regions[0].shape"),
+                Arguments.of("region-missing-reward.json", "regions[0].reward: missing"),
+                Arguments.of("obstacle-outside.json", "obstacles[0]"),
+                Arguments.of("start-in-obstacle.json", "start (4.12, 5.0) is inside obstacles[0]"),
+                Arguments.of("start-outside.json", "start (-1.0, 5.0) is outside the area"),
+                Arguments.of("no-free-space.json", "obstacles cover the whole area"),
+                Arguments.of("transitions-zero.json", "exploration: transitions = 0"),
+                Arguments.of("transitions-not-integer.json", "field 'exploration.transitions': expected an integer"),
+                Arguments.of("episode-length-negative.json", "exploration: episodeLength = -3"));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("badScenarios")
+    void aBadScenarioIsBadInputNamingFileAndField(String file, String expected, @TempDir Path dir) {
+        Path out = dir.resolve("e.arff");
+        Run r = run("explore", bad(file).toString(), "--out", out.toString());
+        assertEquals(Cli.BAD_INPUT, r.status(), r.err());
+        String line = r.err().strip();
+        assertEquals(1, line.lines().count(), "one line: " + line);
+        assertTrue(line.startsWith("qualmdp: " + bad(file)), line);
+        assertTrue(line.contains(expected), "expected '" + expected + "' in: " + line);
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
+    void malformedJsonNamesLineAndColumn() {
+        Run r = run("explore", bad("malformed.json").toString());
+        assertTrue(r.err().matches("(?s)qualmdp: .*malformed\\.json:\\d+:\\d+: malformed JSON.*"), r.err());
+    }
+
+    @Test
+    void writesTheArffAndRefusesToOverwriteWithoutForce(@TempDir Path dir) throws IOException {
+        Path out = dir.resolve("sub/exploration.arff");
+        Run r = run("explore", "one-goal", "--out", out.toString(), "--transitions", "500", "--seed", "3");
+        assertEquals(0, r.status(), r.err());
+        assertTrue(r.out().contains("500") && r.out().contains(out.toString()), r.out());
+        TransitionDataset d = TransitionIO.read(out);
+        assertEquals(500, d.size());
+        byte[] first = Files.readAllBytes(out);
+
+        Run again = run("explore", "one-goal", "--out", out.toString(), "--transitions", "600");
+        assertEquals(Cli.BAD_INPUT, again.status());
+        assertTrue(again.err().contains("--force"), again.err());
+        assertArrayEquals(first, Files.readAllBytes(out), "untouched without --force");
+
+        Run forced = run("explore", "one-goal", "--out", out.toString(), "--transitions", "600", "--force");
+        assertEquals(0, forced.status(), forced.err());
+        assertEquals(600, TransitionIO.read(out).size());
+        try (Stream<Path> s = Files.list(out.getParent())) {
+            assertEquals(1, s.count(), "no temporary files left behind");
+        }
+    }
+
+    @Test
+    void sameOptionsGiveTheSameFileAndTheScenarioSeedIsTheDefault(@TempDir Path dir) throws IOException {
+        Path a = dir.resolve("a.arff");
+        Path b = dir.resolve("b.arff");
+        Path c = dir.resolve("c.arff");
+        assertEquals(0, run("explore", "mixed", "--out", a.toString(), "--transitions", "300").status());
+        assertEquals(0, run("explore", "scenarios/mixed.json", "--out", b.toString(), "--transitions", "300",
+                "--seed", "1").status());
+        assertEquals(0, run("explore", "mixed", "--out", c.toString(), "--transitions", "300", "--seed", "2")
+                .status());
+        assertArrayEquals(Files.readAllBytes(a), Files.readAllBytes(b));
+        assertFalse(java.util.Arrays.equals(Files.readAllBytes(a), Files.readAllBytes(c)));
+        assertTrue(Files.readString(a).startsWith("@relation mixed"));
+    }
+
+    @Test
+    void badOptionsAndUnknownScenariosAreBadInput(@TempDir Path dir) {
+        Run r = run("explore", "atlantis", "--out", dir.resolve("x.arff").toString());
+        assertEquals(Cli.BAD_INPUT, r.status());
+        assertTrue(r.err().contains("one-goal") && r.err().contains("mixed"), r.err());
+        Run n = run("explore", "one-goal", "--out", dir.resolve("y.arff").toString(), "--transitions", "0");
+        assertEquals(Cli.BAD_INPUT, n.status());
+        assertTrue(n.err().contains("--transitions"), n.err());
+    }
+
+    @Test
+    void helpDescribesTheCommand() {
+        Run r = run("explore", "--help");
+        assertEquals(0, r.status());
+        for (String s : new String[] {"SCENARIO", "--out", "--seed", "--transitions", "--episode-length", "--force"}) {
+            assertTrue(r.out().contains(s), s);
+        }
+    }
+}
