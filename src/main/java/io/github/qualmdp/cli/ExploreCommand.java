@@ -70,7 +70,7 @@ public final class ExploreCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--episode-length must be > 0, got " + len);
         }
-        Path file = out != null ? out : Path.of("output", s.name(), "exploration.arff");
+        Path file = out != null ? out : defaultOut(s);
         OutputFiles.checkWritable(file, force);
         World w = new World(s);
         TransitionDataset data;
@@ -82,5 +82,14 @@ public final class ExploreCommand implements Callable<Integer> {
                 + " transitions (episodes of " + len + ", seed " + sd + ") -> " + file);
         spec.commandLine().getOut().flush();
         return 0;
+    }
+
+    /** {@code output/<scenario name>/exploration.arff}, the name reduced to letters, digits, '.', '_' and '-'. */
+    static Path defaultOut(Scenario s) {
+        String safe = s.name().replaceAll("[^A-Za-z0-9._-]", "_");
+        if (safe.equals(".") || safe.equals("..")) {
+            safe = "_";
+        }
+        return Path.of("output", safe, "exploration.arff");
     }
 }

@@ -152,4 +152,10 @@ class ExploreCommandTest {
             assertTrue(r.out().contains(s), s);
         }
     }
+
+    @Test
+    void defaultOutputIsUnderOutputNamedByTheScenario() {
+        assertEquals(Path.of("output", "mixed", "exploration.arff"),
+                ExploreCommand.defaultOut(io.github.qualmdp.scenario.Scenarios.load("mixed")));
+    }
 }
