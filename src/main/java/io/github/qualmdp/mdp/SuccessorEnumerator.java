@@ -1,0 +1,106 @@
+package io.github.qualmdp.mdp;
+
+import io.github.qualmdp.bn.Cpt;
+import io.github.qualmdp.bn.Dbn;
+
+import java.util.Arrays;
+
+/**
+ * Enumerates the successor distribution of (state, action) of a factored MDP: the product of the
+ * t+1 CPTs, taken by the chain rule in the t+1 node order, depth first, skipping every branch of
+ * probability zero (so no zero entry is ever produced). Successors come out in increasing flat
+ * index (the first factor is the outermost loop, values ascending). Reuses its buffers: one
+ * instance per thread.
+ */
+final class SuccessorEnumerator {
+    private final int n;
+    private final int[] card;
+    private final double[][][] tables; // [action][var]
+    private final int[][][] parents;
+    private final int[][][] parentCards;
+    private final int[] assignment;
+    private int[] outStates = new int[16];
+    private double[] outProbs = new double[16];
+    private int count;
+
+    SuccessorEnumerator(FactoredMdp mdp) {
+        n = mdp.factorCount();
+        card = mdp.cardinalities();
+        int actions = mdp.actions().size();
+        tables = new double[actions][n][];
+        parents = new int[actions][n][];
+        parentCards = new int[actions][n][];
+        for (int a = 0; a < actions; a++) {
+            Dbn d = mdp.dbn(a);
+            for (int i = 0; i < n; i++) {
+                Cpt c = d.cptOf(i);
+                tables[a][i] = c.tableView();
+                parents[a][i] = c.parents();
+                parentCards[a][i] = c.parentCardinalities();
+            }
+        }
+        assignment = new int[2 * n];
+    }
+
+    /** Enumerates the successors of {@code state} under {@code action}; returns their number. */
+    int enumerate(int state, int action) {
+        int rest = state;
+        for (int i = n - 1; i >= 0; i--) {
+            assignment[i] = rest % card[i];
+            rest /= card[i];
+        }
+        count = 0;
+        dfs(action, 0, 1.0, 0);
+        return count;
+    }
+
+    /** Successor {@code k} of the last enumeration. */
+    int state(int k) {
+        return outStates[k];
+    }
+
+    /** Probability of successor {@code k} of the last enumeration. */
+    double probability(int k) {
+        return outProbs[k];
+    }
+
+    int[] statesView() {
+        return outStates;
+    }
+
+    double[] probabilitiesView() {
+        return outProbs;
+    }
+
+    private void dfs(int action, int i, double p, int index) {
+        if (i == n) {
+            if (count == outStates.length) {
+                outStates = Arrays.copyOf(outStates, 2 * count);
+                outProbs = Arrays.copyOf(outProbs, 2 * count);
+            }
+            outStates[count] = index;
+            outProbs[count] = p;
+            count++;
+            return;
+        }
+        int[] par = parents[action][i];
+        int[] pc = parentCards[action][i];
+        int row = 0;
+        for (int j = 0; j < par.length; j++) {
+            row = row * pc[j] + assignment[par[j]];
+        }
+        int c = card[i];
+        double[] table = tables[action][i];
+        int base = row * c;
+        for (int v = 0; v < c; v++) {
+            double q = table[base + v];
+            if (q > 0) {
+                double pq = p * q;
+                if (pq > 0) {
+                    assignment[n + i] = v;
+                    dfs(action, i + 1, pq, index * c + v);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,209 @@
+package io.github.qualmdp.mdp;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+
+/**
+ * Value iteration over a {@link FlatMdp}: V<sub>k+1</sub>(s) = R(s) + γ max<sub>a</sub>
+ * Σ<sub>s'</sub> P(s'|s,a) V<sub>k</sub>(s'), from V<sub>0</sub> = 0, until the Bellman residual
+ * ‖V<sub>k+1</sub> − V<sub>k</sub>‖<sub>∞</sub> is below ε(1−γ)/(2γ) (the greedy policy of
+ * V<sub>k+1</sub> is then ε-optimal) or the sweep cap is reached.
+ *
+ * <p>Jacobi sweeps split the states into contiguous chunks of about equal non-zeros over a small
+ * fixed pool ({@code threads − 1} workers plus the calling thread); each state is computed the same
+ * way whatever the thread count, so the result is identical for every thread count. With one
+ * thread (or fewer than {@value #MIN_NON_ZEROS_PER_THREAD} non-zeros per thread) there is no pool.
+ * Gauss–Seidel sweeps update in place in increasing state order on the calling thread.
+ *
+ * <p>The returned policy is greedy with respect to the returned values, ties broken towards the
+ * lowest action index among actions whose Q-value is within 1e-12·max(1,|Q<sub>best</sub>|) of the
+ * best. Excluded states (see {@link FactoredMdp}) get {@link Policy#NONE}.
+ */
+public final class ValueIteration {
+    /** Below this many non-zeros per thread, Jacobi sweeps stay on the calling thread. */
+    public static final int MIN_NON_ZEROS_PER_THREAD = 1 << 16;
+
+    private ValueIteration() {
+    }
+
+    /** Solves {@code mdp}. */
+    public static Solution solve(FlatMdp mdp, ValueIterationOptions options) {
+        return solve(mdp, options, null, MIN_NON_ZEROS_PER_THREAD);
+    }
+
+    /** Solves {@code mdp}, telling {@code listener} (may be null) after each sweep. */
+    public static Solution solve(FlatMdp mdp, ValueIterationOptions options, SweepListener listener) {
+        return solve(mdp, options, listener, MIN_NON_ZEROS_PER_THREAD);
+    }
+
+    static Solution solve(FlatMdp mdp, ValueIterationOptions o, SweepListener listener, long minNonZerosPerThread) {
+        long start = System.nanoTime();
+        int s = mdp.states;
+        double gamma = o.gamma();
+        double threshold = o.stopThreshold();
+        double[] v = new double[s];
+        double residual = Double.POSITIVE_INFINITY;
+        int it = 0;
+        if (o.sweep() == Sweep.GAUSS_SEIDEL) {
+            while (it < o.maxIterations()) {
+                long t0 = System.nanoTime();
+                residual = sweep(0, s, mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob, mdp.reward, gamma, v, v);
+                it++;
+                if (listener != null) {
+                    listener.afterSweep(it, residual, System.nanoTime() - t0);
+                }
+                if (residual < threshold) {
+                    break;
+                }
+            }
+        } else {
+            long nnz = mdp.nonZeros();
+            int threads = (int) Math.max(1, Math.min(o.threads(), Math.min(s, nnz / Math.max(1, minNonZerosPerThread))));
+            double[] next = new double[s];
+            if (threads == 1) {
+                while (it < o.maxIterations()) {
+                    long t0 = System.nanoTime();
+                    residual = sweep(0, s, mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob, mdp.reward, gamma, v,
+                            next);
+                    double[] t = v;
+                    v = next;
+                    next = t;
+                    it++;
+                    if (listener != null) {
+                        listener.afterSweep(it, residual, System.nanoTime() - t0);
+                    }
+                    if (residual < threshold) {
+                        break;
+                    }
+                }
+            } else {
+                int[] bounds = chunks(mdp, threads);
+                ExecutorService pool = Executors.newFixedThreadPool(threads - 1, r -> {
+                    Thread t = new Thread(r, "value-iteration");
+                    t.setDaemon(true);
+                    return t;
+                });
+                try {
+                    List<Future<Double>> futures = new ArrayList<>(threads - 1);
+                    while (it < o.maxIterations()) {
+                        long t0 = System.nanoTime();
+                        final double[] in = v;
+                        final double[] out = next;
+                        futures.clear();
+                        for (int c = 1; c < threads; c++) {
+                            final int lo = bounds[c];
+                            final int hi = bounds[c + 1];
+                            futures.add(pool.submit(() -> sweep(lo, hi, mdp.actionCount, mdp.rowPtr, mdp.colIdx,
+                                    mdp.prob, mdp.reward, gamma, in, out)));
+                        }
+                        double res = sweep(bounds[0], bounds[1], mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob,
+                                mdp.reward, gamma, in, out);
+                        for (Future<Double> f : futures) {
+                            res = Math.max(res, f.get());
+                        }
+                        residual = res;
+                        v = out;
+                        next = in;
+                        it++;
+                        if (listener != null) {
+                            listener.afterSweep(it, residual, System.nanoTime() - t0);
+                        }
+                        if (residual < threshold) {
+                            break;
+                        }
+                    }
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                    throw new IllegalStateException("value iteration interrupted", e);
+                } catch (ExecutionException e) {
+                    throw new IllegalStateException("value iteration worker failed", e.getCause());
+                } finally {
+                    pool.shutdownNow();
+                }
+            }
+        }
+        int[] policy = greedy(mdp, v, gamma);
+        return new Solution(v, policy, it, residual, System.nanoTime() - start);
+    }
+
+    /** Chunk bounds over states with about equal non-zeros: chunk c is [b[c], b[c+1]). */
+    static int[] chunks(FlatMdp mdp, int threads) {
+        int[] b = new int[threads + 1];
+        long nnz = mdp.nonZeros();
+        int a = mdp.actionCount;
+        int s = 0;
+        for (int c = 1; c < threads; c++) {
+            long target = nnz * c / threads;
+            while (s < mdp.states && mdp.rowPtr[s * a] < target) {
+                s++;
+            }
+            b[c] = s;
+        }
+        b[threads] = mdp.states;
+        return b;
+    }
+
+    /**
+     * One sweep over states [lo, hi): out[s] = R(s) + γ max_a Σ P·in. In place when
+     * {@code in == out} (Gauss–Seidel). Returns max |out[s] − in[s]| over the chunk.
+     */
+    static double sweep(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob, double[] reward,
+                        double gamma, double[] in, double[] out) {
+        double res = 0;
+        int k = rowPtr[lo * actions];
+        for (int s = lo; s < hi; s++) {
+            int row = s * actions;
+            double best = Double.NEGATIVE_INFINITY;
+            for (int a = 1; a <= actions; a++) {
+                int end = rowPtr[row + a];
+                double sum = 0;
+                for (; k < end; k++) {
+                    sum += prob[k] * in[col[k]];
+                }
+                if (sum > best) {
+                    best = sum;
+                }
+            }
+            double nv = reward[s] + gamma * best;
+            double d = Math.abs(nv - in[s]);
+            if (d > res) {
+                res = d;
+            }
+            out[s] = nv;
+        }
+        return res;
+    }
+
+    /** The greedy policy of {@code v} with the documented tie-break; NONE for excluded states. */
+    static int[] greedy(FlatMdp mdp, double[] v, double gamma) {
+        int a = mdp.actionCount;
+        int[] policy = new int[mdp.states];
+        double[] q = new double[a];
+        for (int s = 0; s < mdp.states; s++) {
+            if (!mdp.isIncluded(s)) {
+                policy[s] = Policy.NONE;
+                continue;
+            }
+            qValues(mdp, v, gamma, s, q);
+            policy[s] = Greedy.select(q, a);
+        }
+        return policy;
+    }
+
+    /** q[a] = R(s) + γ Σ P(s'|s,a) v(s'). */
+    static void qValues(FlatMdp mdp, double[] v, double gamma, int s, double[] q) {
+        int a = mdp.actionCount;
+        for (int ac = 0; ac < a; ac++) {
+            int row = s * a + ac;
+            double sum = 0;
+            for (int k = mdp.rowPtr[row]; k < mdp.rowPtr[row + 1]; k++) {
+                sum += mdp.prob[k] * v[mdp.colIdx[k]];
+            }
+            q[ac] = mdp.reward[s] + gamma * sum;
+        }
+    }
+}
