@@ -84,6 +84,13 @@ public final class PolicyIteration {
                     .solve(new ArrayRealVector(mdp.reward, false));
             return x.toArray();
         }
+        return evaluateIteratively(mdp, pi, gamma, guess, maxSweeps);
+    }
+
+    /** The values of policy {@code pi} by Gauss–Seidel sweeps from {@code guess}. */
+    static double[] evaluateIteratively(FlatMdp mdp, int[] pi, double gamma, double[] guess, int maxSweeps) {
+        int s = mdp.states;
+        int a = mdp.actionCount;
         double[] v = guess.clone();
         for (int sweep = 0; sweep < maxSweeps; sweep++) {
             double delta = 0;
