@@ -10,6 +10,7 @@ import picocli.CommandLine.Command;
 @Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Benchmarks of the pipeline's stages; each prints its figures.",
         subcommands = {
+            BenchViCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @picocli.CommandLine.Spec

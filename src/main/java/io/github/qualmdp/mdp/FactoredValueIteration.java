@@ -7,7 +7,8 @@ import io.github.qualmdp.bn.Dbn;
  * Value iteration computed through the DBN factors, without a flat transition matrix: the
  * expectation Σ<sub>s'</sub> P(s'|s,a) V(s') is evaluated for every (state, action) at every sweep
  * by nested sums over the t+1 nodes in their order (x'<sub>1</sub> outermost), each node's CPT
- * row chosen from the t values and the t+1 values already fixed, zero entries skipped. It shares no
+ * row chosen from the t values and the t+1 values already fixed, over the row's non-zero entries
+ * only. It shares no
  * code with {@link FlatMdp} or its enumerator, so it is an independent check of
  * {@link ValueIteration}; it is meant for the pipeline's small models (hundreds of states).
  *
@@ -18,8 +19,12 @@ import io.github.qualmdp.bn.Dbn;
 public final class FactoredValueIteration {
     private final int n;
     private final int[] card;
-    private final double[][][] tables;
     private final int[][][] parents;
+    // per action and t+1 node, the non-zero entries of each CPT row: row r holds
+    // values nzValue[nzStart[r] … nzStart[r+1]-1] with probabilities nzProb[…]
+    private final int[][][] nzStart;
+    private final int[][][] nzValue;
+    private final double[][][] nzProb;
     private final int[] assignment;
     private double[] v;
 
@@ -27,14 +32,41 @@ public final class FactoredValueIteration {
         n = mdp.factorCount();
         card = mdp.cardinalities();
         int actions = mdp.actions().size();
-        tables = new double[actions][n][];
         parents = new int[actions][n][];
+        nzStart = new int[actions][n][];
+        nzValue = new int[actions][n][];
+        nzProb = new double[actions][n][];
         for (int a = 0; a < actions; a++) {
             Dbn d = mdp.dbn(a);
             for (int i = 0; i < n; i++) {
                 Cpt c = d.cptOf(i);
-                tables[a][i] = c.tableView();
                 parents[a][i] = c.parents();
+                double[] t = c.tableView();
+                int rows = c.rows();
+                int k = c.cardinality();
+                int nz = 0;
+                for (double p : t) {
+                    if (p != 0) {
+                        nz++;
+                    }
+                }
+                int[] start = new int[rows + 1];
+                int[] val = new int[nz];
+                double[] prob = new double[nz];
+                int m = 0;
+                for (int r = 0; r < rows; r++) {
+                    for (int v = 0; v < k; v++) {
+                        if (t[r * k + v] != 0) {
+                            val[m] = v;
+                            prob[m] = t[r * k + v];
+                            m++;
+                        }
+                    }
+                    start[r + 1] = m;
+                }
+                nzStart[a][i] = start;
+                nzValue[a][i] = val;
+                nzProb[a][i] = prob;
             }
         }
         assignment = new int[2 * n];
@@ -130,14 +162,13 @@ public final class FactoredValueIteration {
             row = row * (p < n ? card[p] : card[p - n]) + assignment[p];
         }
         int c = card[i];
-        double[] t = tables[action][i];
+        int[] val = nzValue[action][i];
+        double[] prob = nzProb[action][i];
+        int end = nzStart[action][i][row + 1];
         double sum = 0;
-        for (int val = 0; val < c; val++) {
-            double q = t[row * c + val];
-            if (q != 0) {
-                assignment[n + i] = val;
-                sum += q * expect(action, i + 1, prefix * c + val);
-            }
+        for (int k = nzStart[action][i][row]; k < end; k++) {
+            assignment[n + i] = val[k];
+            sum += prob[k] * expect(action, i + 1, prefix * c + val[k]);
         }
         return sum;
     }

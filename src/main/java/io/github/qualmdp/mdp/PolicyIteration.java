@@ -20,7 +20,7 @@ import org.apache.commons.math3.linear.RealVector;
  */
 public final class PolicyIteration {
     /** Largest state count evaluated by a direct (dense LU) solve. */
-    public static final int DIRECT_LIMIT = 1500;
+    public static final int DIRECT_LIMIT = 200;
 
     private PolicyIteration() {
     }
