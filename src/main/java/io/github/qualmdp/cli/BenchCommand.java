@@ -13,6 +13,7 @@ import picocli.CommandLine.Command;
             BenchExploreCommand.class,
             BenchK2Command.class,
             BenchQtreeCommand.class,
+            BenchViCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @picocli.CommandLine.Spec
