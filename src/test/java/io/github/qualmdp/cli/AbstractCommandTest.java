@@ -90,6 +90,23 @@ class AbstractCommandTest {
         assertEquals(1, QTreeJson.read(dir.resolve("o/qtree.json")).size());
     }
 
+    /** A simulated world without reward regions: explore, then abstract, gives a single q-state. */
+    @Test
+    void exploredWorldWithoutRegionsGivesOneQState(@TempDir Path dir) throws Exception {
+        Path scenario = Path.of(AbstractCommandTest.class.getResource("/cli/no-regions.json").toURI());
+        Path data = dir.resolve("exploration.arff");
+        Run explored = run("explore", scenario.toString(), "--out", data.toString());
+        assertEquals(0, explored.code(), explored.err());
+        assertEquals(1, java.util.Arrays.stream(TransitionIO.read(data).rewards()).distinct().count(),
+                "the log should hold one reward value");
+        Run r = run("abstract", "--data", data.toString(), "--out", dir.resolve("o").toString());
+        assertEquals(0, r.code(), r.err());
+        QTree q = QTreeJson.read(dir.resolve("o/qtree.json"));
+        assertEquals(1, q.size(), q.toString());
+        assertEquals(-1, q.state(0).reward(), 0);
+        assertTrue(r.out().contains("Q-tree: 1 q-states"), r.out());
+    }
+
     @Test
     void badInputExitsWithTwoAndAClearMessage(@TempDir Path dir) throws Exception {
         Path data = dir.resolve("log.arff");
