@@ -3,11 +3,18 @@ package io.github.qualmdp.cli;
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionSchema;
+import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.J48Options;
 import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.qtree.QualifiedDataset;
+import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.RewardTree;
+import io.github.qualmdp.scenario.Area;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
 
 import java.io.PrintWriter;
 import java.lang.management.ManagementFactory;
@@ -24,13 +31,16 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp bench qtree}: time and peak heap of J48 (step 1), the Q-tree conversion with its
- * statistics (step 2) and qualification (steps 3–6) on a synthetic log of the robot world's shape
- * (x, y in [0, 10], bound sensors, four moves of 0.5 m, a goal, a pit and a circle-free layout).
+ * {@code qualmdp bench qtree}: time and peak heap of making the log, J48 (step 1), the Q-tree
+ * conversion with its statistics (step 2) and qualification (steps 3–6). The log comes from the
+ * simulator's random exploration of a scenario ({@code --scenario}, the scenario's episode length,
+ * {@code --seed} or the scenario's exploration seed; the Q-tree's domain is the scenario's area),
+ * or with {@code --synthetic} from a simple generator of the robot world's shape (independent
+ * uniform positions, a goal and a pit; domain from the data).
  * Peak heap is the sum over heap memory pools of their peak usage, reset before each stage.
  */
 @Command(name = "qtree", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = "Times J48, the Q-tree and qualification on a large synthetic log; prints peak heap.")
+        description = "Times exploration, J48, the Q-tree and qualification on a large log; prints peak heap.")
 public final class BenchQtreeCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -38,17 +48,44 @@ public final class BenchQtreeCommand implements Callable<Integer> {
     @Option(names = "--transitions", paramLabel = "N", description = "Log size (default: ${DEFAULT-VALUE}).")
     int transitions = 1_000_000;
 
-    @Option(names = "--seed", description = "Random seed (default: ${DEFAULT-VALUE}).")
-    long seed = 1;
+    @Option(names = "--seed", paramLabel = "N",
+            description = "Random seed (default: the scenario's exploration seed; 1 with --synthetic).")
+    Long seed;
+
+    @Option(names = "--scenario", paramLabel = "SCENARIO",
+            description = "Scenario JSON file or bundled scenario name to explore (default: ${DEFAULT-VALUE}).")
+    String scenario = Scenarios.DEFAULT;
+
+    @Option(names = "--synthetic", description = "Use the synthetic generator instead of the simulator.")
+    boolean synthetic;
 
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
-        out.printf("qualmdp bench qtree: %,d synthetic transitions, seed %d, J48 %s, max heap %d MB%n", transitions,
-                seed, J48Options.DEFAULTS.wekaOptions(), Runtime.getRuntime().maxMemory() >> 20);
-        TransitionDataset data = stage(out, "generate log", () -> log(transitions, seed));
+        if (transitions <= 0) {
+            throw new InvalidInputException("--transitions must be > 0, got " + transitions);
+        }
+        TransitionDataset data;
+        Box domain;
+        if (synthetic) {
+            long s = seed == null ? 1 : seed;
+            out.printf("qualmdp bench qtree: %,d synthetic transitions, seed %d, J48 %s, max heap %d MB%n",
+                    transitions, s, J48Options.DEFAULTS.wekaOptions(), Runtime.getRuntime().maxMemory() >> 20);
+            data = stage(out, "generate log", () -> log(transitions, s));
+            domain = null;
+        } else {
+            Scenario sc = Scenarios.load(scenario);
+            long s = seed == null ? sc.exploration().seed() : seed;
+            out.printf("qualmdp bench qtree: %,d transitions explored in %s, seed %d, J48 %s, max heap %d MB%n",
+                    transitions, sc.name(), s, J48Options.DEFAULTS.wekaOptions(), Runtime.getRuntime().maxMemory() >> 20);
+            World world = new World(sc);
+            data = stage(out, "explore (simulator)", () -> Explorer.explore(world, transitions,
+                    sc.exploration().episodeLength(), s, null));
+            Area a = sc.area();
+            domain = Box.domain(new double[] {a.xMin(), a.yMin()}, new double[] {a.xMax(), a.yMax()});
+        }
         RewardTree tree = stage(out, "J48 + Q-tree (step 1-2)", () -> RewardTree.learn(data, List.of("x", "y"),
-                RewardTree.DEFAULT_MAX_CLASSES, J48Options.DEFAULTS));
+                RewardTree.DEFAULT_MAX_CLASSES, J48Options.DEFAULTS, domain));
         QTree q = tree.qtree();
         QTree again = stage(out, "Q-tree statistics only", () -> q.withStatistics(data));
         out.printf("  Q-tree: %d q-states, depth %d (%s)%n", again.size(), again.depth(), again.equals(q) ? "same" : "differs");
