@@ -12,6 +12,11 @@ import picocli.CommandLine.Command;
         subcommands = {
             ExploreCommand.class,
             AbstractCommand.class,
+            LearnCommand.class,
+            RunCommand.class,
+            ActCommand.class,
+            EvaluateCommand.class,
+            CompareCommand.class,
             BenchCommand.class,
         })
 public final class QualmdpCommand implements Runnable {

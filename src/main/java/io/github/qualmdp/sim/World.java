@@ -211,6 +211,19 @@ public final class World {
         move(x, y, action, u, zx, zy, out);
     }
 
+    /**
+     * The state the robot observes at {@code (x, y)}, in {@link #schema()} order: x, y, and with
+     * bound sensors the indices of boundX and boundY. Writes to {@code out}.
+     */
+    public void observe(double x, double y, double[] out) {
+        out[0] = x;
+        out[1] = y;
+        if (scenario.boundSensors()) {
+            out[2] = boundX(x);
+            out[3] = boundY(y);
+        }
+    }
+
     /** A position drawn uniformly over the free area (rejection sampling); writes to {@code out}. */
     public void randomFreePosition(SplittableRandom rng, double[] out) {
         for (long attempt = 0; attempt < 100_000_000L; attempt++) {

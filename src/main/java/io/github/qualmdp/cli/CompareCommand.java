@@ -1,0 +1,109 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.eval.ComparisonTable;
+import io.github.qualmdp.eval.Evaluator;
+import io.github.qualmdp.eval.Experiment;
+import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.ScenarioResult;
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/**
+ * {@code qualmdp compare}: the paper's Table 1, measured. For every scenario and exploration
+ * seed, learns the qualitative MDP and the grid baseline from the same samples, times their
+ * solution (median of {@code --repeat} solves, flattening included) and scores them against the
+ * oracle; writes {@code table.md} and {@code table.csv} (folder marked by {@code compare.json}).
+ */
+@Command(name = "compare", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {"Reproduces the paper's Table 1: qualitative MDP vs the 50 cm grid on each scenario,",
+            "over several exploration seeds; prints it as Markdown and writes table.md and table.csv."})
+public final class CompareCommand implements Callable<Integer> {
+    /** The marker of a folder written by {@code compare}. */
+    static final String MARKER = "compare.json";
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = "Scenario files or bundled names (default: the four bundled ones).")
+    List<String> scenarios = new ArrayList<>();
+
+    @Option(names = "--seeds", split = ",", paramLabel = "N", description = "Exploration seeds (default: 1,2,3).")
+    List<Long> seeds = new ArrayList<>(List.of(1L, 2L, 3L));
+
+    @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time; the median is reported (default: ${DEFAULT-VALUE}).")
+    int repeat = 11;
+
+    @Option(names = "--transitions", paramLabel = "N", description = "Transitions per exploration (default: the scenario's).")
+    Integer transitions;
+
+    @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline (default: ${DEFAULT-VALUE}).")
+    double gridCell = 0.5;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
+    int episodes = Evaluator.Options.defaults().episodes();
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/compare).")
+    Path out = Path.of("output", "compare");
+
+    @Option(names = "--force", description = "Write into a non-empty folder that holds no " + MARKER + ".")
+    boolean force;
+
+    @Mixin
+    ModelFlags model = new ModelFlags();
+
+    @Override
+    public Integer call() {
+        PrintWriter w = spec.commandLine().getOut();
+        List<String> names = scenarios.isEmpty() ? Scenarios.bundledNames() : scenarios;
+        if (seeds.isEmpty()) {
+            throw new InvalidInputException("--seeds: give at least one seed");
+        }
+        List<Scenario> loaded = names.stream().map(Scenarios::load).toList();
+        OutputFiles.prepareFolder(out, MARKER, force);
+        List<ScenarioResult> results = new ArrayList<>();
+        for (Scenario s : loaded) {
+            for (long seed : seeds) {
+                Experiment.Settings st;
+                try {
+                    st = new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
+                            s.exploration().episodeLength(), seed, gridCell, Oracle.Options.defaults(s),
+                            new Evaluator.Options(episodes, Evaluator.Options.defaults().seed()), repeat,
+                            model.options(s.discount()));
+                } catch (IllegalArgumentException e) {
+                    throw new InvalidInputException("compare: " + e.getMessage());
+                }
+                Experiment.Outcome o = Experiment.run(s, st, out.resolve("oracle-" + s.name() + ".bin"), x -> { });
+                results.add(o.result());
+                w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
+                RunCommand.print(w, o.result());
+                w.flush();
+            }
+        }
+        ComparisonTable t = ComparisonTable.of(results);
+        OutputFiles.writeString(out.resolve("table.md"), true, t.markdown());
+        OutputFiles.writeString(out.resolve("table.csv"), true, t.csv());
+        OutputFiles.writeString(out.resolve(MARKER), true, "{\"format\": \"qualmdp-compare/1\", \"scenarios\": "
+                + names.size() + ", \"seeds\": " + seeds.size() + "}\n");
+        w.println();
+        w.print(t.markdown());
+        w.printf("wrote %s%n", out);
+        w.flush();
+        return 0;
+    }
+}

@@ -1,0 +1,86 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.eval.Evaluator;
+import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.Returns;
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.learn.CompiledPolicy;
+import io.github.qualmdp.learn.ModelJson;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.World;
+
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/**
+ * {@code qualmdp evaluate}: scores a model file's policy in a scenario's simulator against the
+ * oracle and a random walk, with common random numbers. The oracle is cached as
+ * {@code oracle.bin} beside the model when that folder is a run folder.
+ */
+@Command(name = "evaluate", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = "Scores a learned policy in the simulator: J, normalized score, oracle and random returns.")
+public final class EvaluateCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--model", required = true, paramLabel = "MODEL", description = "A model.json written by run or learn.")
+    Path model;
+
+    @Option(names = "--scenario", paramLabel = "SCENARIO", description = "Scenario file or bundled name (default: " + Scenarios.DEFAULT + ").")
+    String scenario = Scenarios.DEFAULT;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
+    int episodes = Evaluator.Options.defaults().episodes();
+
+    @Option(names = "--eval-seed", paramLabel = "N", description = "Seed of the starts and streams (default: ${DEFAULT-VALUE}).")
+    long evalSeed = Evaluator.Options.defaults().seed();
+
+    @Option(names = "--oracle-cell", paramLabel = "M", description = "Cell size of the oracle's grid (default: step / 10).")
+    Double oracleCell;
+
+    @Option(names = "--oracle-samples", paramLabel = "N", description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
+    int oracleSamples = 64;
+
+    @Override
+    public Integer call() {
+        PrintWriter w = spec.commandLine().getOut();
+        CompiledPolicy policy = ModelJson.readPolicy(model);
+        Scenario s = Scenarios.load(scenario);
+        World world = new World(s);
+        if (!world.schema().equals(policy.abstraction().schema())) {
+            throw new InvalidInputException(model + ": the model's state variables and actions do not match scenario "
+                    + s.name());
+        }
+        Oracle.Options oo;
+        Evaluator ev;
+        try {
+            oo = new Oracle.Options(oracleCell != null ? oracleCell : s.step() / 10, oracleSamples, 7L);
+            ev = new Evaluator(world, s.discount(), new Evaluator.Options(episodes, evalSeed));
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("evaluate: " + e.getMessage());
+        }
+        Path dir = model.toAbsolutePath().getParent();
+        Oracle oracle = Files.isRegularFile(dir.resolve(RunFiles.MARKER))
+                ? Oracle.cached(s, world, s.discount(), oo, dir.resolve("oracle.bin"))
+                : Oracle.solve(s, world, s.discount(), oo);
+        Returns jo = ev.evaluate(oracle);
+        Returns jr = ev.evaluateRandom();
+        Returns j = ev.evaluate(policy::act);
+        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %.4f%n", j.mean(), j.standardError(),
+                Returns.normalizedScore(j.mean(), jr.mean(), jo.mean()));
+        w.printf(Locale.ROOT, "oracle J = %.4f ± %.4f (%d cells)   random J = %.4f ± %.4f   (%d episodes, horizon %d)%n",
+                jo.mean(), jo.standardError(), oracle.states(), jr.mean(), jr.standardError(), ev.episodes(),
+                ev.horizon());
+        w.flush();
+        return 0;
+    }
+}

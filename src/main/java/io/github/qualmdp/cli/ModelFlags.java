@@ -1,0 +1,111 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.bn.CptPrior;
+import io.github.qualmdp.bn.K2Options;
+import io.github.qualmdp.bn.Score;
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.mdp.Sweep;
+import io.github.qualmdp.mdp.ValueIterationOptions;
+
+import java.util.Locale;
+
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+
+/**
+ * The flags of the whole learning pipeline: the abstraction's ({@link AbstractionFlags}), K2's
+ * ({@code --max-parents}, {@code --score}, {@code --alpha}), the CPT prior, and the solver's.
+ * {@link #options(double)} turns them into validated {@link LearnOptions}.
+ */
+public final class ModelFlags {
+    @Mixin
+    AbstractionFlags abstraction = new AbstractionFlags();
+
+    @Option(names = "--max-parents", paramLabel = "U",
+            description = "K2: most parents per node (default: ${DEFAULT-VALUE}).")
+    int maxParents = K2Options.DEFAULT_MAX_PARENTS;
+
+    @Option(names = "--score", paramLabel = "SCORE",
+            description = {"K2's Bayesian-Dirichlet score: ch (Cooper-Herskovits, alpha = 1; default),",
+                "dirichlet (alpha per cell, see --alpha) or bdeu (equivalent sample size --alpha)."})
+    String score = "ch";
+
+    @Option(names = "--alpha", paramLabel = "A",
+            description = "Pseudo-count of the dirichlet score (default 1) or equivalent sample size of bdeu (default 1).")
+    Double alpha;
+
+    @Option(names = "--cpt-prior", paramLabel = "PRIOR",
+            description = {"CPT estimation: <seen|all>:<alpha>[:<marginal|stay>] (default: seen:0.5:marginal:",
+                "pseudo-counts only on values seen after a parent configuration; an unseen one gets the marginal)."})
+    String cptPrior;
+
+    @Option(names = "--epsilon", paramLabel = "EPS",
+            description = "Value iteration: the greedy policy is EPS-optimal (default: ${DEFAULT-VALUE}).")
+    double epsilon = ValueIterationOptions.DEFAULT_EPSILON;
+
+    @Option(names = "--sweep", paramLabel = "SWEEP",
+            description = "Value iteration sweep: jacobi or gauss-seidel (default: gauss-seidel).")
+    String sweep = "gauss-seidel";
+
+    /** The learning options with discount {@code gamma}. */
+    public LearnOptions options(double gamma) {
+        Score s = score();
+        K2Options k2;
+        try {
+            k2 = K2Options.defaults().withMaxParents(maxParents).withScore(s);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--max-parents: " + e.getMessage());
+        }
+        CptPrior prior;
+        try {
+            prior = cptPrior == null ? CptPrior.defaults() : CptPrior.parse(cptPrior);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--cpt-prior: " + e.getMessage());
+        }
+        ValueIterationOptions vi;
+        try {
+            vi = ValueIterationOptions.defaults().withGamma(gamma).withEpsilon(epsilon).withSweep(sweep());
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("solver: " + e.getMessage());
+        }
+        return new LearnOptions(abstraction.rewardVars(), abstraction.rewardClasses(), abstraction.j48(),
+                abstraction.discretizers(), k2, prior, vi, null);
+    }
+
+    private Sweep sweep() {
+        return switch (sweep.toLowerCase(Locale.ROOT)) {
+            case "jacobi" -> Sweep.JACOBI;
+            case "gauss-seidel", "gs", "gauss_seidel" -> Sweep.GAUSS_SEIDEL;
+            default -> throw new InvalidInputException("--sweep: '" + sweep + "', expected jacobi or gauss-seidel");
+        };
+    }
+
+    private Score score() {
+        String kind = score.toLowerCase(Locale.ROOT);
+        try {
+            if (kind.contains(":")) {
+                if (alpha != null) {
+                    throw new InvalidInputException("--alpha: give either --score KIND:VALUE or --alpha, not both");
+                }
+                return Score.parse(kind);
+            }
+            return switch (kind) {
+                case "ch", "k2", "cooper-herskovits" -> {
+                    if (alpha != null) {
+                        throw new InvalidInputException("--alpha: the ch score has alpha = 1; use --score dirichlet");
+                    }
+                    yield Score.parse("ch");
+                }
+                case "dirichlet", "bayes" -> Score.parse("dirichlet:" + (alpha == null ? 1.0 : alpha));
+                case "bdeu" -> Score.parse("bdeu:" + (alpha == null ? 1.0 : alpha));
+                default -> throw new InvalidInputException("--score: '" + score
+                        + "', expected ch, dirichlet or bdeu");
+            };
+        } catch (InvalidInputException e) {
+            throw e;
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--score/--alpha: " + e.getMessage());
+        }
+    }
+}

@@ -1,0 +1,178 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.eval.Evaluator;
+import io.github.qualmdp.eval.Experiment;
+import io.github.qualmdp.eval.ModelScore;
+import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.RunReport;
+import io.github.qualmdp.eval.ScenarioResult;
+import io.github.qualmdp.files.Hashes;
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import java.util.concurrent.Callable;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/**
+ * {@code qualmdp run}: the main job. Explores a scenario, learns the qualitative MDP and the grid
+ * baseline from the same samples, solves both, scores them against the oracle and writes every
+ * file of DESIGN.md §3 into {@code output/<scenario>/}, {@code run.json} last. A folder that holds
+ * a {@code run.json} is an earlier run and is replaced; any other non-empty folder needs
+ * {@code --force}.
+ */
+@Command(name = "run", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        description = {"Runs every stage on a scenario: exploration, the qualitative MDP (J48 -> Q-tree -> K2 DBNs",
+            "-> value iteration), the 50 cm grid baseline, the oracle, and the evaluation of both policies.",
+            "Writes exploration.arff, the Weka exports, model.json, grid-model.json, dbn-<action>.xml,",
+            "report.md and run.json into the output folder."})
+public final class RunCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
+            description = "Scenario file or bundled name (default: " + Scenarios.DEFAULT + "; bundled: one-goal, "
+                    + "multi-goal, goals-and-pits, mixed).")
+    String scenario = Scenarios.DEFAULT;
+
+    @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/<scenario>).")
+    Path out;
+
+    @Option(names = "--seed", paramLabel = "N", description = "Exploration seed (default: the scenario's).")
+    Long seed;
+
+    @Option(names = "--transitions", paramLabel = "N", description = "Transitions to explore (default: the scenario's).")
+    Integer transitions;
+
+    @Option(names = "--episode-length", paramLabel = "N", description = "Steps per exploration episode (default: the scenario's).")
+    Integer episodeLength;
+
+    @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline in metres (default: ${DEFAULT-VALUE}).")
+    double gridCell = 0.5;
+
+    @Option(names = "--oracle-cell", paramLabel = "M", description = "Cell size of the oracle's grid (default: step / 10).")
+    Double oracleCell;
+
+    @Option(names = "--oracle-samples", paramLabel = "N", description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
+    int oracleSamples = 64;
+
+    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
+    int episodes = Evaluator.Options.defaults().episodes();
+
+    @Option(names = "--eval-seed", paramLabel = "N", description = "Seed of the evaluation's starts and streams (default: ${DEFAULT-VALUE}).")
+    long evalSeed = Evaluator.Options.defaults().seed();
+
+    @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time (median reported; default: ${DEFAULT-VALUE}).")
+    int repeat = 5;
+
+    @Option(names = "--force", description = "Write into a non-empty folder that holds no run.json.")
+    boolean force;
+
+    @Mixin
+    ModelFlags model = new ModelFlags();
+
+    @Override
+    public Integer call() {
+        PrintWriter w = spec.commandLine().getOut();
+        Scenario s = Scenarios.load(scenario);
+        Path dir = out != null ? out : Path.of("output", s.name());
+        Experiment.Settings st = settings(s);
+        OutputFiles.prepareFolder(dir, RunFiles.MARKER, force);
+        w.printf(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)…%n", s.name(), st.transitions(), st.seed());
+        w.flush();
+        Experiment.Outcome o;
+        try (Progress p = Progress.start("explore", st.transitions())) {
+            o = Experiment.run(s, st, dir.resolve("oracle.bin"), p.step());
+        }
+        Path arff = dir.resolve("exploration.arff");
+        TransitionIO.writeArff(o.data(), s.name(), arff, true);
+        String sha = Hashes.sha256(arff);
+        RunFiles.writeQualitative(dir, o.data(), o.qualitative(),
+                RunFiles.provenance(sha, o.data().size(), st.seed(), o.qualitative().options()));
+        RunFiles.writeGrid(dir, o.grid(), RunFiles.provenance(sha, o.data().size(), st.seed(), o.grid().options()));
+        OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o));
+        OutputFiles.writeString(dir.resolve(RunFiles.MARKER), true, runJson(s, st, sha, o));
+        print(w, o.result());
+        w.printf("wrote %s%n", dir);
+        w.flush();
+        return 0;
+    }
+
+    private Experiment.Settings settings(Scenario s) {
+        LearnOptions lo = model.options(s.discount());
+        Oracle.Options oo;
+        Evaluator.Options eo;
+        try {
+            oo = new Oracle.Options(oracleCell != null ? oracleCell : s.step() / 10, oracleSamples, 7L);
+            eo = new Evaluator.Options(episodes, evalSeed);
+            return new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
+                    episodeLength != null ? episodeLength : s.exploration().episodeLength(),
+                    seed != null ? seed : s.exploration().seed(), gridCell, oo, eo, repeat, lo);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("run: " + e.getMessage());
+        }
+    }
+
+    static void print(PrintWriter w, ScenarioResult r) {
+        w.printf(Locale.ROOT, "oracle J = %.3f, random J = %.3f%n", r.oracle().mean(), r.random().mean());
+        for (ModelScore m : r.models()) {
+            w.printf(Locale.ROOT, "%-12s %5d q-states %6d states %8d transitions  solve %.2e s  J = %.3f  score = %.3f%n",
+                    m.model(), m.qStates(), m.states(), m.nonZeros(), m.solveSeconds(), m.returns().mean(), m.score());
+        }
+    }
+
+    private String runJson(Scenario s, Experiment.Settings st, String sha, Experiment.Outcome o) {
+        Map<String, Object> j = new LinkedHashMap<>();
+        j.put("format", "qualmdp-run/1");
+        j.put("command", "run");
+        j.put("scenario", s.name());
+        j.put("scenarioSha256", Hashes.sha256(s.toString()));
+        j.put("seed", st.seed());
+        j.put("transitions", st.transitions());
+        j.put("episodeLength", st.episodeLength());
+        j.put("gridCell", st.gridCell());
+        j.put("oracle", st.oracle().toString());
+        j.put("evaluation", st.evaluation().toString());
+        j.put("explorationSha256", sha);
+        j.put("versions", RunFiles.versions());
+        j.put("timingsMillis", o.timingsMillis());
+        Map<String, Object> res = new LinkedHashMap<>();
+        ScenarioResult r = o.result();
+        res.put("oracleJ", r.oracle().mean());
+        res.put("randomJ", r.random().mean());
+        for (ModelScore m : r.models()) {
+            Map<String, Object> mm = new LinkedHashMap<>();
+            mm.put("qStates", m.qStates());
+            mm.put("states", m.states());
+            mm.put("nonZeros", m.nonZeros());
+            mm.put("learnSeconds", m.learnSeconds());
+            mm.put("solveSeconds", m.solveSeconds());
+            mm.put("J", m.returns().mean());
+            mm.put("score", m.score());
+            res.put(m.model(), mm);
+        }
+        j.put("results", res);
+        try {
+            return new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(j) + "\n";
+        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+}

@@ -1,0 +1,122 @@
+package io.github.qualmdp.eval;
+
+import io.github.qualmdp.sim.World;
+
+import java.util.SplittableRandom;
+import java.util.stream.IntStream;
+
+/**
+ * Scores controllers in the simulator with common random numbers (DESIGN.md §2): every
+ * controller is run from the same uniformly drawn free start positions, and episode {@code i}
+ * draws its moves from the same random stream whatever the controller does, so differences in
+ * return come from the decisions alone. The return of an episode is {@code Σ γ^t r_t} over a
+ * horizon {@code H} with {@code γ^H < 1e-3}, {@code r_t} the reward of the position left at
+ * step t. Results depend only on the world, the options and the controller.
+ */
+public final class Evaluator {
+    private final World world;
+    private final double gamma;
+    private final int horizon;
+    private final double[][] starts;
+    private final long[] episodeSeeds;
+
+    /** Evaluation settings: the number of episodes and the seed of starts and streams. */
+    public record Options(int episodes, long seed) {
+        public Options {
+            if (episodes < 1) {
+                throw new IllegalArgumentException("episodes must be >= 1, got " + episodes);
+            }
+        }
+
+        /** 1,000 episodes from seed 12345. */
+        public static Options defaults() {
+            return new Options(1000, 12345L);
+        }
+    }
+
+    public Evaluator(World world, double gamma, Options options) {
+        if (!(gamma > 0 && gamma < 1)) {
+            throw new IllegalArgumentException("gamma must be in (0, 1), got " + gamma);
+        }
+        this.world = world;
+        this.gamma = gamma;
+        this.horizon = horizon(gamma);
+        SplittableRandom master = new SplittableRandom(options.seed());
+        SplittableRandom startRng = master.split();
+        int n = options.episodes();
+        starts = new double[n][];
+        episodeSeeds = new long[n];
+        for (int i = 0; i < n; i++) {
+            starts[i] = new double[2];
+            world.randomFreePosition(startRng, starts[i]);
+            episodeSeeds[i] = master.nextLong();
+        }
+    }
+
+    /** The smallest H with {@code γ^H < 1e-3}. */
+    public static int horizon(double gamma) {
+        return (int) Math.floor(Math.log(1e-3) / Math.log(gamma)) + 1;
+    }
+
+    public int horizon() {
+        return horizon;
+    }
+
+    public int episodes() {
+        return starts.length;
+    }
+
+    /** Mean discounted return of {@code controller}, which must be safe to call from several threads. */
+    public Returns evaluate(Controller controller) {
+        double[] r = IntStream.range(0, starts.length).parallel()
+                .mapToDouble(i -> episode(i, controller)).toArray();
+        return Returns.of(r);
+    }
+
+    /** Mean discounted return of the uniformly random controller (its own per-episode stream). */
+    public Returns evaluateRandom() {
+        int actions = world.schema().actions().size();
+        double[] r = IntStream.range(0, starts.length).parallel().mapToDouble(i -> {
+            SplittableRandom act = new SplittableRandom(episodeSeeds[i] ^ 0x9E3779B97F4A7C15L);
+            return episode(i, s -> act.nextInt(actions));
+        }).toArray();
+        return Returns.of(r);
+    }
+
+    /** Positions visited by {@code controller} in episode {@code i} (for figures and tests). */
+    public double[][] trajectory(int i, Controller controller) {
+        double[][] out = new double[horizon + 1][];
+        SplittableRandom dyn = new SplittableRandom(episodeSeeds[i]);
+        double[] pos = starts[i].clone();
+        double[] next = new double[2];
+        double[] obs = new double[world.schema().size()];
+        out[0] = pos.clone();
+        for (int t = 0; t < horizon; t++) {
+            world.observe(pos[0], pos[1], obs);
+            world.move(pos[0], pos[1], controller.act(obs), dyn, next);
+            pos[0] = next[0];
+            pos[1] = next[1];
+            out[t + 1] = pos.clone();
+        }
+        return out;
+    }
+
+    private double episode(int i, Controller controller) {
+        SplittableRandom dyn = new SplittableRandom(episodeSeeds[i]);
+        double x = starts[i][0];
+        double y = starts[i][1];
+        double[] next = new double[2];
+        double[] obs = new double[world.schema().size()];
+        double ret = 0;
+        double disc = 1;
+        for (int t = 0; t < horizon; t++) {
+            ret += disc * world.reward(x, y);
+            world.observe(x, y, obs);
+            world.move(x, y, controller.act(obs), dyn, next);
+            x = next[0];
+            y = next[1];
+            disc *= gamma;
+        }
+        return ret;
+    }
+}

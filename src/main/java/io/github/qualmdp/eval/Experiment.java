@@ -1,0 +1,109 @@
+package io.github.qualmdp.eval;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.LongConsumer;
+
+/**
+ * One measured run on a scenario: random exploration with a seed, the qualitative MDP and the
+ * uniform-grid baseline learned from the same samples, the oracle, and every policy scored in
+ * the simulator with common random numbers. Everything but the timings is a function of the
+ * scenario and the settings.
+ */
+public final class Experiment {
+    private Experiment() {
+    }
+
+    /**
+     * Settings of a run: exploration size, episode length and seed; the grid baseline's cell;
+     * the oracle and evaluation settings; how many times each model is solved to time it (the
+     * median is reported); the learning options (their discount is replaced by the scenario's).
+     */
+    public record Settings(int transitions, int episodeLength, long seed, double gridCell, Oracle.Options oracle,
+                           Evaluator.Options evaluation, int solveRepeats, LearnOptions learn) {
+        public Settings {
+            if (transitions < 1) {
+                throw new IllegalArgumentException("transitions must be >= 1, got " + transitions);
+            }
+            if (episodeLength < 1) {
+                throw new IllegalArgumentException("episode length must be >= 1, got " + episodeLength);
+            }
+            if (!(gridCell > 0)) {
+                throw new IllegalArgumentException("grid cell must be > 0, got " + gridCell);
+            }
+            if (solveRepeats < 1) {
+                throw new IllegalArgumentException("solve repeats must be >= 1, got " + solveRepeats);
+            }
+        }
+
+        /** The scenario's exploration block, a 0.5 m grid, default oracle and evaluation, 5 solves. */
+        public static Settings defaults(Scenario s) {
+            return new Settings(s.exploration().transitions(), s.exploration().episodeLength(),
+                    s.exploration().seed(), 0.5, Oracle.Options.defaults(s), Evaluator.Options.defaults(), 5,
+                    LearnOptions.defaults(s.discount()));
+        }
+    }
+
+    /** What a run produced: the data, both models, the oracle, the measurements and timings (ms). */
+    public record Outcome(Scenario scenario, World world, TransitionDataset data, LearnedModel qualitative,
+                          LearnedModel grid, Oracle oracle, ScenarioResult result, Map<String, Long> timingsMillis) {
+    }
+
+    /** Runs every stage; the oracle comes from {@code oracleCache} when it holds it (null: no cache). */
+    public static Outcome run(Scenario scenario, Settings st, Path oracleCache, LongConsumer exploreProgress) {
+        Map<String, Long> ms = new LinkedHashMap<>();
+        World world = new World(scenario);
+        long t = System.nanoTime();
+        TransitionDataset data = Explorer.explore(world, st.transitions(), st.episodeLength(), st.seed(),
+                exploreProgress);
+        ms.put("explore", millis(t));
+        LearnOptions lo = st.learn().withSolver(st.learn().solver().withGamma(scenario.discount()));
+        LearnedModel q = Learner.qualitative(data, lo);
+        ms.put("learnQualitative", q.learnNanos() / 1_000_000);
+        LearnedModel g = Learner.grid(data, st.gridCell(), lo);
+        ms.put("learnGrid", g.learnNanos() / 1_000_000);
+        t = System.nanoTime();
+        Oracle oracle = oracleCache == null ? Oracle.solve(scenario, world, scenario.discount(), st.oracle())
+                : Oracle.cached(scenario, world, scenario.discount(), st.oracle(), oracleCache);
+        ms.put("oracle", millis(t));
+        t = System.nanoTime();
+        Evaluator ev = new Evaluator(world, scenario.discount(), st.evaluation());
+        Returns jo = ev.evaluate(oracle);
+        Returns jr = ev.evaluateRandom();
+        List<ModelScore> scores = new ArrayList<>();
+        for (LearnedModel m : List.of(q, g)) {
+            scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+        }
+        ms.put("evaluate", millis(t));
+        ScenarioResult r = new ScenarioResult(scenario.name(), st.seed(), data.size(), oracle.states(), jo, jr, scores);
+        return new Outcome(scenario, world, data, q, g, oracle, r, ms);
+    }
+
+    /** The score row of a model: sizes, times (median of {@code repeats} solves), returns, score. */
+    public static ModelScore score(LearnedModel m, Returns j, Returns oracle, Returns random, int repeats) {
+        long[] solves = new long[repeats];
+        for (int i = 0; i < repeats; i++) {
+            solves[i] = Learner.timeSolve(m);
+        }
+        Arrays.sort(solves);
+        double solve = solves[repeats / 2] / 1e9;
+        return new ModelScore(m.kind().label(), m.qStates(), m.states(), m.nonZeros(), m.learnNanos() / 1e9, solve, j,
+                Returns.normalizedScore(j.mean(), random.mean(), oracle.mean()));
+    }
+
+    private static long millis(long t0) {
+        return (System.nanoTime() - t0) / 1_000_000;
+    }
+}

@@ -1,0 +1,78 @@
+package io.github.qualmdp.eval;
+
+import io.github.qualmdp.bn.Cpt;
+import io.github.qualmdp.bn.Dbn;
+import io.github.qualmdp.bn.DbnLearner;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.qtree.QTreeText;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * {@code report.md} of one run: the comparison of the qualitative MDP with the grid baseline
+ * against the oracle and a random walk, the Q-tree, and the learned DBN structures in words.
+ * Holds no timings (they vary from run to run and live in {@code run.json}), so the same
+ * scenario and seed give the same bytes.
+ */
+public final class RunReport {
+    private RunReport() {
+    }
+
+    /** The Markdown text of the report. */
+    public static String markdown(Experiment.Outcome o) {
+        ScenarioResult r = o.result();
+        StringBuilder b = new StringBuilder();
+        b.append("# qualmdp run: ").append(o.scenario().name()).append("\n\n");
+        b.append(o.scenario().description()).append("\n\n");
+        b.append("Exploration: ").append(r.transitions()).append(" transitions, seed ").append(r.seed())
+                .append(". Evaluation: ").append(r.oracle().episodes())
+                .append(" episodes from uniformly drawn free starts, common random numbers, discount ")
+                .append(o.scenario().discount()).append(".\n\n");
+        b.append("## Comparison\n\n");
+        b.append("| policy | q-states / cells | factored states | non-zero transitions | J (± s.e.) | normalized score |\n");
+        b.append("|---|---:|---:|---:|---:|---:|\n");
+        for (ModelScore m : r.models()) {
+            b.append("| ").append(m.model()).append(" | ").append(m.qStates()).append(" | ").append(m.states())
+                    .append(" | ").append(m.nonZeros()).append(" | ").append(j(m.returns()))
+                    .append(" | ").append(ComparisonTable.num(m.score(), 3)).append(" |\n");
+        }
+        b.append("| oracle (").append(r.oracleStates()).append(" cells) | | | | ").append(j(r.oracle()))
+                .append(" | 1 |\n");
+        b.append("| random | | | | ").append(j(r.random())).append(" | 0 |\n\n");
+        b.append("Normalized score = (J − J_random) / (J_oracle − J_random).\n\n");
+        b.append("## Q-tree (qualitative model)\n\n```\n").append(QTreeText.format(o.qualitative().abstraction().qtree()))
+                .append("```\n\n");
+        b.append("## Learned transition structures (qualitative model)\n\n");
+        b.append(structures(o.qualitative()));
+        b.append("\n## Learned transition structures (grid model)\n\n");
+        b.append(structures(o.grid()));
+        return b.toString();
+    }
+
+    /** Each action's DBN in words: every t+1 node with its parents. */
+    public static String structures(LearnedModel m) {
+        StringBuilder b = new StringBuilder();
+        for (DbnLearner.Learned l : m.dbns()) {
+            Dbn d = l.dbn();
+            b.append("- **").append(d.action()).append("**: ");
+            List<String> parts = new ArrayList<>();
+            for (int i = 0; i < d.sliceSize(); i++) {
+                Cpt c = d.cptOf(i);
+                List<String> ps = new ArrayList<>();
+                for (int p : c.parents()) {
+                    ps.add(d.nodes().get(p).name());
+                }
+                parts.add(d.nodes().get(c.node()).name() + " depends on "
+                        + (ps.isEmpty() ? "nothing" : String.join(", ", ps)));
+            }
+            b.append(String.join("; ", parts)).append(".\n");
+        }
+        return b.toString();
+    }
+
+    private static String j(Returns r) {
+        return String.format(Locale.ROOT, "%.3f ± %.3f", r.mean(), r.standardError());
+    }
+}

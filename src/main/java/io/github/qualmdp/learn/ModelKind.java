@@ -1,0 +1,20 @@
+package io.github.qualmdp.learn;
+
+/** Which abstraction a learned model is built on. */
+public enum ModelKind {
+    /** The paper's q-states: one per leaf of the J48 reward tree. */
+    QUALITATIVE("qualitative"),
+    /** The paper's baseline: a uniform grid over the reward variables. */
+    GRID("grid");
+
+    private final String label;
+
+    ModelKind(String label) {
+        this.label = label;
+    }
+
+    /** The name used in files and tables. */
+    public String label() {
+        return label;
+    }
+}

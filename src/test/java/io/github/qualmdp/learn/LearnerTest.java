@@ -1,0 +1,123 @@
+package io.github.qualmdp.learn;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.bn.Cpt;
+import io.github.qualmdp.bn.Dbn;
+import io.github.qualmdp.bn.DbnLearner;
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.mdp.Policy;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.Map;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class LearnerTest {
+    static Scenario scenario;
+    static World world;
+    static TransitionDataset data;
+    static LearnedModel qualitative;
+    static LearnedModel grid;
+
+    @BeforeAll
+    static void learn() {
+        scenario = Scenarios.load("one-goal");
+        world = new World(scenario);
+        data = Explorer.explore(world, 20_000, 40, 1, x -> { });
+        LearnOptions o = LearnOptions.defaults(scenario.discount());
+        qualitative = Learner.qualitative(data, o);
+        grid = Learner.grid(data, 0.5, o);
+    }
+
+    @Test
+    void qualitativeStatesDependOnThePreviousQStateUnderEveryAction() {
+        for (LearnedModel m : new LearnedModel[] {qualitative, grid}) {
+            for (DbnLearner.Learned l : m.dbns()) {
+                Dbn d = l.dbn();
+                int[] parents = d.parentsOf(0);
+                assertTrue(Arrays.stream(parents).anyMatch(p -> p == 0),
+                        m.kind() + " " + d.action() + ": Q_t1 parents " + Arrays.toString(parents));
+                for (int i = 0; i < d.sliceSize(); i++) {
+                    Cpt c = d.cptOf(i);
+                    for (int r = 0; r < c.rows(); r++) {
+                        double sum = Arrays.stream(c.distribution(r)).sum();
+                        assertEquals(1.0, sum, 1e-12, d.action() + " node " + c.node() + " row " + r);
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void theGridHasOneQStatePerCellAndIsLargerThanTheQualitativeModel() {
+        assertEquals(400, grid.qStates());
+        assertTrue(qualitative.qStates() < 40, "q-states: " + qualitative.qStates());
+        assertTrue(grid.states() > 5 * qualitative.states(), grid.states() + " vs " + qualitative.states());
+    }
+
+    @Test
+    void theLearnedPolicyHeadsForTheGoalFromTheFarSide() {
+        // far left of the goal ([7.3, 9.1] x [7.7, 9.4]), bound sensors none/none
+        int a = qualitative.act(new double[] {4.0, 8.5, 1, 1});
+        assertTrue(a == World.RIGHT || a == World.UP || a == World.DOWN, "action " + a);
+        assertEquals(World.RIGHT, grid.act(new double[] {4.2, 8.4, 1, 1}));
+    }
+
+    @Test
+    void aModelFileActsExactlyAsTheModel(@TempDir Path dir) {
+        for (LearnedModel m : new LearnedModel[] {qualitative, grid}) {
+            Path file = dir.resolve(m.kind().label() + ".json");
+            ModelJson.write(m, Map.of("seed", 1), file, false);
+            CompiledPolicy p = ModelJson.readPolicy(file);
+            SplittableRandom rng = new SplittableRandom(5);
+            double[] s = new double[4];
+            for (int i = 0; i < 10_000; i++) {
+                s[0] = rng.nextDouble() * 10;
+                s[1] = rng.nextDouble() * 10;
+                s[2] = world.boundX(s[0]);
+                s[3] = world.boundY(s[1]);
+                assertEquals(m.act(s), p.act(s), "state " + Arrays.toString(s));
+            }
+        }
+    }
+
+    @Test
+    void learningIsDeterministic() {
+        LearnedModel again = Learner.qualitative(data, qualitative.options());
+        String a = ModelJson.toString(ModelJson.toJson(qualitative, Map.of()));
+        String b = ModelJson.toString(ModelJson.toJson(again, Map.of()));
+        assertEquals(a, b);
+    }
+
+    @Test
+    void undefinedStatesFallBackToTheirQState() {
+        CompiledPolicy p = qualitative.policy();
+        int perQ = p.states() / qualitative.qStates();
+        for (int s = 0; s < p.states(); s++) {
+            if (p.solverAction(s) == Policy.NONE) {
+                int q = s / perQ;
+                int expected = -1;
+                for (int t = q * perQ; t < (q + 1) * perQ && expected < 0; t++) {
+                    if (p.solverAction(t) != Policy.NONE) {
+                        expected = p.solverAction(t);
+                    }
+                }
+                if (expected >= 0) {
+                    assertEquals(expected, p.actionOfState(s), "state " + s);
+                }
+            } else {
+                assertEquals(p.solverAction(s), p.actionOfState(s));
+            }
+        }
+    }
+}
