@@ -14,11 +14,15 @@ import java.util.Objects;
  * <li>{@link Support#ALL}: P(k | j) = (N_ijk + α) / (N_ij + α·r) over all r values (what Weka's
  * {@code SimpleEstimator} does, with its default α = 0.5).</li>
  * </ul>
- * An unseen configuration gets {@link Unseen#MARGINAL} (default): the node's marginal
- * distribution in the whole data set, smoothed the same way (uniform when the data set is empty);
- * or {@link Unseen#STAY}: all mass on the value of the node's own t copy when that copy is a parent
- * with the same values (the state persists), else the marginal. Never NaN. Defaults: α = 0.5,
- * SEEN, MARGINAL.
+ * An unseen configuration gets {@link Unseen#STAY} (default): all mass on the value of the
+ * node's own t copy when that copy is a parent with the same values (the state persists: no
+ * evidence of a move is no move), else the marginal; or {@link Unseen#MARGINAL}: the node's
+ * marginal distribution in the whole data set, smoothed the same way (uniform when the data set
+ * is empty). Never NaN. Defaults: α = 0.5, SEEN, STAY. Why STAY: on a 50 cm grid a cell's
+ * parent configurations that the data never shows (a cell with a bound-sensor value it cannot
+ * have) got the marginal over all 400 cells, a teleport that made every factored state reachable
+ * and took the grid policy's normalized score on one-goal from 0.97 to 0.78 (measured with
+ * {@code qualmdp run one-goal --cpt-prior seen:0.5:marginal} against the default).
  */
 public record CptPrior(double alpha, Support support, Unseen unseen) {
     /** The values that receive the pseudo-count. */
@@ -38,14 +42,14 @@ public record CptPrior(double alpha, Support support, Unseen unseen) {
         Objects.requireNonNull(unseen, "unseen");
     }
 
-    /** α = 0.5 over the seen values, unseen configurations get the marginal. */
+    /** α = 0.5 over the seen values, unseen configurations stay in their value. */
     public static CptPrior defaults() {
-        return new CptPrior(DEFAULT_ALPHA, Support.SEEN, Unseen.MARGINAL);
+        return new CptPrior(DEFAULT_ALPHA, Support.SEEN, Unseen.STAY);
     }
 
     /**
      * Reads {@code <support>:<alpha>[:<unseen>]}, e.g. {@code seen:0.5}, {@code all:1},
-     * {@code seen:0.5:stay}; case-insensitive.
+     * {@code seen:0.5:marginal}; case-insensitive; the unseen rule defaults to STAY.
      *
      * @throws IllegalArgumentException naming the text
      */
@@ -57,7 +61,7 @@ public record CptPrior(double alpha, Support support, Unseen unseen) {
         try {
             Support s = Support.valueOf(parts[0].trim().toUpperCase(Locale.ROOT));
             double a = Double.parseDouble(parts[1].trim());
-            Unseen u = parts.length == 3 ? Unseen.valueOf(parts[2].trim().toUpperCase(Locale.ROOT)) : Unseen.MARGINAL;
+            Unseen u = parts.length == 3 ? Unseen.valueOf(parts[2].trim().toUpperCase(Locale.ROOT)) : Unseen.STAY;
             return new CptPrior(a, s, u);
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("CPT prior '" + text + "': expected <seen|all>:<alpha>[:<marginal|stay>] ("

@@ -36,8 +36,8 @@ public final class ModelFlags {
     Double alpha;
 
     @Option(names = "--cpt-prior", paramLabel = "PRIOR",
-            description = {"CPT estimation: <seen|all>:<alpha>[:<marginal|stay>] (default: seen:0.5:marginal:",
-                "pseudo-counts only on values seen after a parent configuration; an unseen one gets the marginal)."})
+            description = {"CPT estimation: <seen|all>:<alpha>[:<stay|marginal>] (default: seen:0.5:stay:",
+                "pseudo-counts only on values seen after a parent configuration; an unseen one keeps its value)."})
     String cptPrior;
 
     @Option(names = "--epsilon", paramLabel = "EPS",
