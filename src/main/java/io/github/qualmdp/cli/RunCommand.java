@@ -107,6 +107,7 @@ public final class RunCommand implements Callable<Integer> {
         RunFiles.writeQualitative(dir, o.data(), o.qualitative(),
                 RunFiles.provenance(sha, o.data().size(), st.seed(), o.qualitative().options()));
         RunFiles.writeGrid(dir, o.grid(), RunFiles.provenance(sha, o.data().size(), st.seed(), o.grid().options()));
+        OutputFiles.writeString(dir.resolve("scenario.json"), true, Scenarios.text(scenario));
         OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o));
         OutputFiles.writeString(dir.resolve(RunFiles.MARKER), true, runJson(s, st, sha, o));
         print(w, o.result());

@@ -1,6 +1,7 @@
 package io.github.qualmdp.eval;
 
 import io.github.qualmdp.files.Hashes;
+import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.mdp.FlatMdp;
 import io.github.qualmdp.mdp.Solution;
@@ -29,7 +30,7 @@ import java.util.stream.IntStream;
  * world, options and seed; a solved oracle can be cached in a file keyed by all of them.
  */
 public final class Oracle implements Controller {
-    private static final int MAGIC = 0x514f5231; // "QOR1"
+    private static final int MAGIC = 0x514f5232; // "QOR2"
 
     private final double xMin;
     private final double yMin;
@@ -166,23 +167,9 @@ public final class Oracle implements Controller {
     public static Oracle cached(Scenario scenario, World world, double gamma, Options o, Path cache) {
         String key = key(scenario, gamma, o);
         if (Files.isRegularFile(cache)) {
-            try (InputStream raw = Files.newInputStream(cache);
-                 DataInputStream in = new DataInputStream(new java.io.BufferedInputStream(raw))) {
-                if (in.readInt() == MAGIC && in.readUTF().equals(key)) {
-                    int iterations = in.readInt();
-                    int n = in.readInt();
-                    int[] pol = new int[n];
-                    double[] val = new double[n];
-                    for (int i = 0; i < n; i++) {
-                        pol[i] = in.readInt();
-                    }
-                    for (int i = 0; i < n; i++) {
-                        val[i] = in.readDouble();
-                    }
-                    return new Oracle(scenario, o.cell(), pol, val, iterations);
-                }
-            } catch (IOException e) {
-                // an unreadable cache is rebuilt below
+            Oracle hit = read(scenario, cache, key);
+            if (hit != null) {
+                return hit;
             }
         }
         Oracle oracle = solve(scenario, world, gamma, o);
@@ -190,6 +177,7 @@ public final class Oracle implements Controller {
             DataOutputStream d = new DataOutputStream(out);
             d.writeInt(MAGIC);
             d.writeUTF(key);
+            d.writeDouble(oracle.cell);
             d.writeInt(oracle.iterations);
             d.writeInt(oracle.policy.length);
             for (int p : oracle.policy) {
@@ -201,6 +189,49 @@ public final class Oracle implements Controller {
             d.flush();
         });
         return oracle;
+    }
+
+    /**
+     * The oracle cached in {@code cache} for {@code scenario}, whatever settings it was solved with
+     * (for figures of a finished run).
+     *
+     * @throws InvalidInputException when the file is not an oracle cache
+     */
+    public static Oracle read(Scenario scenario, Path cache) {
+        Oracle o = read(scenario, cache, null);
+        if (o == null) {
+            throw InvalidInputException.at(cache, "not a qualmdp oracle cache");
+        }
+        return o;
+    }
+
+    /** The cached oracle, or null when the file is unreadable or (with a key) holds other settings. */
+    private static Oracle read(Scenario scenario, Path cache, String key) {
+        try (InputStream raw = Files.newInputStream(cache);
+             DataInputStream in = new DataInputStream(new java.io.BufferedInputStream(raw))) {
+            if (in.readInt() != MAGIC) {
+                return null;
+            }
+            String k = in.readUTF();
+            if (key != null && !k.equals(key)) {
+                return null;
+            }
+            double cell = in.readDouble();
+            int iterations = in.readInt();
+            int n = in.readInt();
+            int[] pol = new int[n];
+            double[] val = new double[n];
+            for (int i = 0; i < n; i++) {
+                pol[i] = in.readInt();
+            }
+            for (int i = 0; i < n; i++) {
+                val[i] = in.readDouble();
+            }
+            Oracle o = new Oracle(scenario, cell, pol, val, iterations);
+            return o.nx * o.ny == n ? o : null;
+        } catch (IOException e) {
+            return null;
+        }
     }
 
     private static String key(Scenario scenario, double gamma, Options o) {

@@ -2,9 +2,11 @@ package io.github.qualmdp.scenario;
 
 import io.github.qualmdp.files.InvalidInputException;
 
+import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
@@ -35,6 +37,27 @@ public final class Scenarios {
      *                               or a file that does not parse or validate
      */
     public static Scenario load(String nameOrPath) {
+        Source src = source(nameOrPath);
+        try (InputStream in = new ByteArrayInputStream(src.bytes())) {
+            return ScenarioReader.read(in, src.label(), src.base());
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot read " + src.label(), e);
+        }
+    }
+
+    /**
+     * The JSON text of {@code nameOrPath} as {@link #load} finds it, so that a run can keep a copy
+     * of the scenario it used.
+     */
+    public static String text(String nameOrPath) {
+        return new String(source(nameOrPath).bytes(), StandardCharsets.UTF_8);
+    }
+
+    /** A scenario's bytes, the label that names it in errors and its default name. */
+    private record Source(byte[] bytes, String label, String base) {
+    }
+
+    private static Source source(String nameOrPath) {
         Path file = null;
         try {
             file = Path.of(nameOrPath);
@@ -42,7 +65,15 @@ public final class Scenarios {
             // not a path: try it as a name
         }
         if (file != null && Files.isRegularFile(file)) {
-            return read(file);
+            String base = file.getFileName().toString();
+            if (base.toLowerCase(java.util.Locale.ROOT).endsWith(".json")) {
+                base = base.substring(0, base.length() - 5);
+            }
+            try {
+                return new Source(Files.readAllBytes(file), file.toString(), base);
+            } catch (IOException e) {
+                throw new InvalidInputException(file + ": cannot read: " + e.getMessage(), e);
+            }
         }
         if (BUNDLED.contains(nameOrPath)) {
             String res = "scenarios/" + nameOrPath + ".json";
@@ -50,7 +81,7 @@ public final class Scenarios {
                 if (in == null) {
                     throw new IllegalStateException("bundled scenario " + res + " is missing from the classpath");
                 }
-                return ScenarioReader.read(in, res + " (bundled)", nameOrPath);
+                return new Source(in.readAllBytes(), res + " (bundled)", nameOrPath);
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot read bundled " + res, e);
             }
