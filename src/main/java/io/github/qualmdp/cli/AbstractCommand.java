@@ -16,11 +16,11 @@ import io.github.qualmdp.qtree.WekaExports;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -33,8 +33,10 @@ import picocli.CommandLine.Model.CommandSpec;
  * needs {@code --force}.
  */
 @Command(name = "abstract", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = {"Learns the reward tree (J48) and the Q-tree from a transition log, discretizes the other",
-            "continuous variables and writes the qualified data sets (steps 1-6) for K2 and the Weka GUI."})
+        description = {"Steps 1-6: the reward tree, the Q-tree and the qualified data sets.",
+            "%nLearns the reward tree with J48 and the Q-tree from a transition log, discretizes the other "
+                + "continuous variables and writes reward.arff, qualified.arff, qualified-<action>.arff, qtree.txt "
+                + "and qtree.json for K2 and the Weka GUI.%n"})
 public final class AbstractCommand implements Callable<Integer> {
     /** The marker file of an output folder written by this command. */
     public static final String MARKER = "qtree.json";
@@ -45,42 +47,8 @@ public final class AbstractCommand implements Callable<Integer> {
     @Option(names = "--data", required = true, paramLabel = "LOG", description = "Transition log, ARFF or CSV.")
     Path data;
 
-    @Option(names = "--reward-vars", split = ",", paramLabel = "VAR",
-            description = "Numeric state variables the reward tree may split on (default: every numeric one).")
-    List<String> rewardVars = new ArrayList<>();
-
-    @Option(names = "--discretize", paramLabel = "VAR=CUTS",
-            description = {"Discretizer of a numeric variable outside the reward tree: VAR=c1,c2,… (cut points;",
-                "bins x<=c1, c1<x<=c2, …) or VAR=#N (N equal-width bins over the observed range). Repeatable;",
-                "default #" + Abstraction.DEFAULT_BINS + "."})
-    List<String> discretize = new ArrayList<>();
-
-    @Option(names = "--j48-min-leaf", paramLabel = "M", description = "J48 -M: minimum instances per leaf (default: ${DEFAULT-VALUE}).")
-    int minLeaf = J48Options.DEFAULTS.minLeaf();
-
-    @Option(names = "--j48-unpruned", negatable = true, defaultValue = "true", fallbackValue = "true",
-            description = "J48 -U: unpruned tree (default); --no-j48-unpruned prunes.")
-    boolean unpruned;
-
-    @Option(names = "--j48-pruned", description = "Same as --no-j48-unpruned.")
-    boolean pruned;
-
-    @Option(names = "--j48-confidence", paramLabel = "C", description = "J48 -C: pruning confidence (implies pruning; default 0.25).")
-    Double confidence;
-
-    @Option(names = "--j48-mdl", negatable = true, defaultValue = "false", fallbackValue = "true",
-            description = "J48's MDL correction of numeric splits (default off, i.e. -J).")
-    boolean mdl;
-
-    @Option(names = "--j48-no-mdl", description = "Same as --no-j48-mdl (the default).")
-    boolean noMdl;
-
-    @Option(names = "--j48-split-at-data-value", description = "Move split points to a data value as J48 does by default (default: midpoints).")
-    boolean splitAtDataValue;
-
-    @Option(names = "--reward-classes", paramLabel = "N",
-            description = "Most reward classes before binning distinct rewards by 1-D k-means (default: ${DEFAULT-VALUE}).")
-    int rewardClasses = RewardTree.DEFAULT_MAX_CLASSES;
+    @Mixin
+    AbstractionFlags flags = new AbstractionFlags();
 
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     Path out;
@@ -91,18 +59,10 @@ public final class AbstractCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
-        J48Options j48 = j48Options();
-        if (rewardClasses < 1) {
-            throw new InvalidInputException("--reward-classes must be at least 1, got " + rewardClasses);
-        }
-        List<Discretizer.Spec> specs = new ArrayList<>();
-        for (String d : discretize) {
-            try {
-                specs.add(Discretizer.parse(d));
-            } catch (IllegalArgumentException e) {
-                throw new InvalidInputException("--discretize: " + e.getMessage());
-            }
-        }
+        J48Options j48 = flags.j48();
+        int rewardClasses = flags.rewardClasses();
+        List<String> rewardVars = flags.rewardVars();
+        List<Discretizer.Spec> specs = flags.discretizers();
         TransitionDataset log = TransitionIO.read(data);
         RewardTree tree;
         Abstraction abs;
@@ -135,15 +95,5 @@ public final class AbstractCommand implements Callable<Integer> {
                 .toList(), out);
         w.flush();
         return 0;
-    }
-
-    private J48Options j48Options() {
-        boolean u = unpruned && !pruned && confidence == null;
-        boolean useMdl = mdl && !noMdl;
-        try {
-            return new J48Options(u, confidence == null ? 0.25 : confidence, minLeaf, useMdl, splitAtDataValue);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("J48 options: " + e.getMessage());
-        }
     }
 }

@@ -22,9 +22,9 @@ public final class AbstractionFlags {
     List<String> rewardVars = new ArrayList<>();
 
     @Option(names = "--discretize", paramLabel = "VAR=CUTS",
-            description = {"Discretizer of a numeric variable outside the reward tree: VAR=c1,c2,… (cut points;",
-                "bins x<=c1, c1<x<=c2, …) or VAR=#N (N equal-width bins over the observed range). Repeatable;",
-                "default #" + Abstraction.DEFAULT_BINS + "."})
+            description = "Discretizer of a numeric variable outside the reward tree: VAR=c1,c2,... (cut points; "
+                    + "bins x<=c1, c1<x<=c2, ...) or VAR=#N (N equal-width bins over the observed range). "
+                    + "Repeatable; default #" + Abstraction.DEFAULT_BINS + ".")
     List<String> discretize = new ArrayList<>();
 
     @Option(names = "--j48-min-leaf", paramLabel = "M",

@@ -34,8 +34,10 @@ import picocli.CommandLine.Model.CommandSpec;
  * state acts through the model's Q-tree, discretizers and policy, exactly as in evaluation.
  */
 @Command(name = "act", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = {"Answers the action of a learned policy for continuous states, read from a CSV file",
-            "(header x,y,boundX,boundY in any order) or given as --state x=1.2,y=3.4,boundX=none,boundY=none."})
+        description = {"Answers a learned policy's action for continuous states.",
+            "%nStates come from a CSV file whose header names the state variables (x,y,boundX,boundY, any order, "
+                + "extra columns kept) or from --state x=1.2,y=3.4,boundX=none,boundY=none. The output repeats "
+                + "each row with an action column added.%n"})
 public final class ActCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;

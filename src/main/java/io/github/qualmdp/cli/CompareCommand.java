@@ -31,8 +31,10 @@ import picocli.CommandLine.Model.CommandSpec;
  * oracle; writes {@code table.md} and {@code table.csv} (folder marked by {@code compare.json}).
  */
 @Command(name = "compare", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = {"Reproduces the paper's Table 1: qualitative MDP vs the 50 cm grid on each scenario,",
-            "over several exploration seeds; prints it as Markdown and writes table.md and table.csv."})
+        description = {"Reproduces the paper's Table 1: qualitative MDP against the 50 cm grid.",
+            "%nFor every scenario and exploration seed, learns both models from the same samples, times their "
+                + "solution (median of --repeat solves, flattening included) and scores them against the oracle; "
+                + "prints the table as Markdown and writes table.md and table.csv.%n"})
 public final class CompareCommand implements Callable<Integer> {
     /** The marker of a folder written by {@code compare}. */
     static final String MARKER = "compare.json";

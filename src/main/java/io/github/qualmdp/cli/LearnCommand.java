@@ -31,8 +31,10 @@ import picocli.CommandLine.Model.CommandSpec;
  * as {@code run} (and the grid baseline unless {@code --no-grid}), {@code run.json} last.
  */
 @Command(name = "learn", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = {"Learns the qualitative MDP (and the uniform-grid baseline) from a transition log, ARFF or CSV,",
-            "and solves it. Writes model.json, grid-model.json, dbn-<action>.xml, the Weka exports and run.json."})
+        description = {"Learns and solves the qualitative MDP from a transition log (no simulator).",
+            "%nReads an ARFF or CSV log of the exploration shape (name_t / name_t1 pairs, a nominal action, a "
+                + "numeric reward), learns the qualitative MDP and the uniform-grid baseline, solves them and writes "
+                + "model.json, grid-model.json, dbn-<action>.xml, the Weka exports and run.json.%n"})
 public final class LearnCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;

@@ -27,8 +27,8 @@ public final class ModelFlags {
     int maxParents = K2Options.DEFAULT_MAX_PARENTS;
 
     @Option(names = "--score", paramLabel = "SCORE",
-            description = {"K2's Bayesian-Dirichlet score: ch (Cooper-Herskovits, alpha = 1; default),",
-                "dirichlet (alpha per cell, see --alpha) or bdeu (equivalent sample size --alpha)."})
+            description = "K2's Bayesian-Dirichlet score: ch (Cooper-Herskovits, alpha = 1; default), "
+                    + "dirichlet (alpha per cell, see --alpha) or bdeu (equivalent sample size --alpha).")
     String score = "ch";
 
     @Option(names = "--alpha", paramLabel = "A",
@@ -36,8 +36,9 @@ public final class ModelFlags {
     Double alpha;
 
     @Option(names = "--cpt-prior", paramLabel = "PRIOR",
-            description = {"CPT estimation: <seen|all>:<alpha>[:<stay|marginal>] (default: seen:0.5:stay:",
-                "pseudo-counts only on values seen after a parent configuration; an unseen one keeps its value)."})
+            description = "CPT estimation: <seen|all>:<alpha>[:<stay|marginal>] (default: seen:0.5:stay: "
+                    + "pseudo-counts only on the values seen after a parent configuration; an unseen configuration "
+                    + "keeps the node's value).")
     String cptPrior;
 
     @Option(names = "--epsilon", paramLabel = "EPS",

@@ -39,10 +39,12 @@ import picocli.CommandLine.Model.CommandSpec;
  * {@code --force}.
  */
 @Command(name = "run", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = {"Runs every stage on a scenario: exploration, the qualitative MDP (J48 -> Q-tree -> K2 DBNs",
-            "-> value iteration), the 50 cm grid baseline, the oracle, and the evaluation of both policies.",
-            "Writes exploration.arff, the Weka exports, model.json, grid-model.json, dbn-<action>.xml,",
-            "report.md and run.json into the output folder."})
+        description = {"Runs the main job on a scenario: explore, learn, solve, evaluate.",
+            "%nExplores the scenario at random, learns the qualitative MDP (J48 reward tree -> Q-tree -> one K2 "
+                + "DBN per action -> value iteration) and the uniform-grid baseline from the same samples, solves "
+                + "both, scores them against the oracle, and writes exploration.arff, the Weka exports, model.json, "
+                + "grid-model.json, dbn-<action>.xml, report.md and run.json into the output folder. Running it "
+                + "again replaces its own earlier folder.%n"})
 public final class RunCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
