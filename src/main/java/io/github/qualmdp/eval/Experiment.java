@@ -91,8 +91,12 @@ public final class Experiment {
         return new Outcome(scenario, world, data, q, g, oracle, r, ms);
     }
 
-    /** The score row of a model: sizes, times (median of {@code repeats} solves), returns, score. */
+    /**
+     * The score row of a model: sizes, times (median of {@code repeats} solves after one untimed
+     * warm-up solve, so that the first model timed pays no JIT cost), returns, score.
+     */
     public static ModelScore score(LearnedModel m, Returns j, Returns oracle, Returns random, int repeats) {
+        Learner.timeSolve(m);
         long[] solves = new long[repeats];
         for (int i = 0; i < repeats; i++) {
             solves[i] = Learner.timeSolve(m);
