@@ -10,8 +10,6 @@ import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.qtree.QTreeJson;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -20,24 +18,14 @@ import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import picocli.CommandLine;
 
 class AbstractCommandTest {
     static final TransitionSchema SCHEMA = new TransitionSchema(List.of(StateVariable.numeric("x"),
             StateVariable.numeric("y"), StateVariable.numeric("z"),
             StateVariable.nominal("b", List.of("lo", "hi"))), List.of("right", "left"));
 
-    record Run(int code, String out, String err) {
-    }
-
-    static Run run(String... args) {
-        CommandLine cl = Cli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int code = cl.execute(args);
-        return new Run(code, out.toString(), err.toString());
+    static CliHarness.Result run(String... args) {
+        return CliHarness.run(args);
     }
 
     static TransitionDataset log(int n, boolean constantReward) {
@@ -59,9 +47,9 @@ class AbstractCommandTest {
         Path data = dir.resolve("log.arff");
         TransitionIO.writeArff(log(3000, false), "log", data, false);
         Path out = dir.resolve("out");
-        Run r = run("abstract", "--data", data.toString(), "--reward-vars", "x,y", "--discretize", "z=1,2",
+        CliHarness.Result r = run("abstract", "--data", data.toString(), "--reward-vars", "x,y", "--discretize", "z=1,2",
                 "--out", out.toString());
-        assertEquals(0, r.code(), r.err());
+        assertEquals(0, r.status(), r.err());
         for (String f : new String[] {"reward.arff", "qualified.arff", "qualified-right.arff", "qualified-left.arff",
             "qtree.txt", "qtree.json"}) {
             assertTrue(Files.isRegularFile(out.resolve(f)), f);
@@ -71,22 +59,22 @@ class AbstractCommandTest {
         assertTrue(q.size() >= 3, q.toString());
         assertTrue(r.out().contains("discretized z into 3 bins"), r.out());
         // the folder is ours now: a second run rewrites it without --force
-        assertEquals(0, run("abstract", "--data", data.toString(), "--out", out.toString(), "--j48-pruned").code());
+        assertEquals(0, run("abstract", "--data", data.toString(), "--out", out.toString(), "--j48-pruned").status());
         Path foreign = dir.resolve("foreign");
         Files.createDirectories(foreign);
         Files.writeString(foreign.resolve("notes.txt"), "mine");
-        Run refused = run("abstract", "--data", data.toString(), "--out", foreign.toString());
-        assertEquals(2, refused.code());
+        CliHarness.Result refused = run("abstract", "--data", data.toString(), "--out", foreign.toString());
+        assertEquals(2, refused.status());
         assertTrue(refused.err().contains("--force"), refused.err());
-        assertEquals(0, run("abstract", "--data", data.toString(), "--out", foreign.toString(), "--force").code());
+        assertEquals(0, run("abstract", "--data", data.toString(), "--out", foreign.toString(), "--force").status());
     }
 
     @Test
     void singleRewardValueGivesOneQState(@TempDir Path dir) {
         Path data = dir.resolve("flat.arff");
         TransitionIO.writeArff(log(200, true), "flat", data, false);
-        Run r = run("abstract", "--data", data.toString(), "--out", dir.resolve("o").toString());
-        assertEquals(0, r.code(), r.err());
+        CliHarness.Result r = run("abstract", "--data", data.toString(), "--out", dir.resolve("o").toString());
+        assertEquals(0, r.status(), r.err());
         assertEquals(1, QTreeJson.read(dir.resolve("o/qtree.json")).size());
     }
 
@@ -95,12 +83,12 @@ class AbstractCommandTest {
     void exploredWorldWithoutRegionsGivesOneQState(@TempDir Path dir) throws Exception {
         Path scenario = Path.of(AbstractCommandTest.class.getResource("/cli/no-regions.json").toURI());
         Path data = dir.resolve("exploration.arff");
-        Run explored = run("explore", scenario.toString(), "--out", data.toString());
-        assertEquals(0, explored.code(), explored.err());
+        CliHarness.Result explored = run("explore", scenario.toString(), "--out", data.toString());
+        assertEquals(0, explored.status(), explored.err());
         assertEquals(1, java.util.Arrays.stream(TransitionIO.read(data).rewards()).distinct().count(),
                 "the log should hold one reward value");
-        Run r = run("abstract", "--data", data.toString(), "--out", dir.resolve("o").toString());
-        assertEquals(0, r.code(), r.err());
+        CliHarness.Result r = run("abstract", "--data", data.toString(), "--out", dir.resolve("o").toString());
+        assertEquals(0, r.status(), r.err());
         QTree q = QTreeJson.read(dir.resolve("o/qtree.json"));
         assertEquals(1, q.size(), q.toString());
         assertEquals(-1, q.state(0).reward(), 0);
@@ -126,14 +114,14 @@ class AbstractCommandTest {
         assertBad(csv(dir, "empty.csv", header, "", out), "no data rows");
     }
 
-    static Run csv(Path dir, String name, String header, String row, String out) throws Exception {
+    static CliHarness.Result csv(Path dir, String name, String header, String row, String out) throws Exception {
         Path f = dir.resolve(name);
         Files.writeString(f, header + "\n" + row + "\n");
         return run("abstract", "--data", f.toString(), "--out", out);
     }
 
-    static void assertBad(Run r, String fragment) {
-        assertEquals(2, r.code(), r.err() + r.out());
+    static void assertBad(CliHarness.Result r, String fragment) {
+        assertEquals(2, r.status(), r.err() + r.out());
         assertTrue(r.err().contains(fragment), r.err());
         assertTrue(!r.err().contains("Exception"), r.err());
     }

@@ -9,22 +9,22 @@ import org.junit.jupiter.api.Test;
 class BenchQtreeCommandTest {
     @Test
     void smallBenchRunsOnTheSimulatorAndOnTheSyntheticLog() {
-        AbstractCommandTest.Run sim = AbstractCommandTest.run("bench", "qtree", "--transitions", "3000",
+        CliHarness.Result sim = CliHarness.run("bench", "qtree", "--transitions", "3000",
                 "--scenario", "one-goal");
-        assertEquals(0, sim.code(), sim.err());
+        assertEquals(0, sim.status(), sim.err());
         assertTrue(sim.out().contains("explored in one-goal, seed 1"), sim.out());
         assertTrue(sim.out().contains("explore (simulator)") && sim.out().contains("split by action"), sim.out());
-        AbstractCommandTest.Run syn = AbstractCommandTest.run("bench", "qtree", "--transitions", "3000", "--synthetic",
+        CliHarness.Result syn = CliHarness.run("bench", "qtree", "--transitions", "3000", "--synthetic",
                 "--seed", "5");
-        assertEquals(0, syn.code(), syn.err());
+        assertEquals(0, syn.status(), syn.err());
         assertTrue(syn.out().contains("synthetic transitions, seed 5"), syn.out());
         assertTrue(syn.out().contains("generate log"), syn.out());
     }
 
     @Test
     void unknownScenarioIsBadInput() {
-        AbstractCommandTest.Run r = AbstractCommandTest.run("bench", "qtree", "--scenario", "no-such-world");
-        assertEquals(Cli.BAD_INPUT, r.code(), r.out());
+        CliHarness.Result r = CliHarness.run("bench", "qtree", "--scenario", "no-such-world");
+        assertEquals(Cli.BAD_INPUT, r.status(), r.out());
         assertTrue(r.err().contains("no-such-world"), r.err());
     }
 }

@@ -9,8 +9,6 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.net.URISyntaxException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -22,21 +20,10 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 
-import picocli.CommandLine;
 
 class ExploreCommandTest {
-    /** Result of one CLI run: status, standard output and error. */
-    record Run(int status, String out, String err) {
-    }
-
-    static Run run(String... args) {
-        CommandLine cl = Cli.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out, true));
-        cl.setErr(new PrintWriter(err, true));
-        int status = cl.execute(args);
-        return new Run(status, out.toString(), err.toString());
+    static CliHarness.Result run(String... args) {
+        return CliHarness.run(args);
     }
 
     static Path bad(String name) {
@@ -81,7 +68,7 @@ class ExploreCommandTest {
     @MethodSource("badScenarios")
     void aBadScenarioIsBadInputNamingFileAndField(String file, String expected, @TempDir Path dir) {
         Path out = dir.resolve("e.arff");
-        Run r = run("explore", bad(file).toString(), "--out", out.toString());
+        CliHarness.Result r = run("explore", bad(file).toString(), "--out", out.toString());
         assertEquals(Cli.BAD_INPUT, r.status(), r.err());
         String line = r.err().strip();
         assertEquals(1, line.lines().count(), "one line: " + line);
@@ -92,26 +79,26 @@ class ExploreCommandTest {
 
     @Test
     void malformedJsonNamesLineAndColumn() {
-        Run r = run("explore", bad("malformed.json").toString());
+        CliHarness.Result r = run("explore", bad("malformed.json").toString());
         assertTrue(r.err().matches("(?s)qualmdp: .*malformed\\.json:\\d+:\\d+: malformed JSON.*"), r.err());
     }
 
     @Test
     void writesTheArffAndRefusesToOverwriteWithoutForce(@TempDir Path dir) throws IOException {
         Path out = dir.resolve("sub/exploration.arff");
-        Run r = run("explore", "one-goal", "--out", out.toString(), "--transitions", "500", "--seed", "3");
+        CliHarness.Result r = run("explore", "one-goal", "--out", out.toString(), "--transitions", "500", "--seed", "3");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("500") && r.out().contains(out.toString()), r.out());
         TransitionDataset d = TransitionIO.read(out);
         assertEquals(500, d.size());
         byte[] first = Files.readAllBytes(out);
 
-        Run again = run("explore", "one-goal", "--out", out.toString(), "--transitions", "600");
+        CliHarness.Result again = run("explore", "one-goal", "--out", out.toString(), "--transitions", "600");
         assertEquals(Cli.BAD_INPUT, again.status());
         assertTrue(again.err().contains("--force"), again.err());
         assertArrayEquals(first, Files.readAllBytes(out), "untouched without --force");
 
-        Run forced = run("explore", "one-goal", "--out", out.toString(), "--transitions", "600", "--force");
+        CliHarness.Result forced = run("explore", "one-goal", "--out", out.toString(), "--transitions", "600", "--force");
         assertEquals(0, forced.status(), forced.err());
         assertEquals(600, TransitionIO.read(out).size());
         try (Stream<Path> s = Files.list(out.getParent())) {
@@ -136,17 +123,17 @@ class ExploreCommandTest {
 
     @Test
     void badOptionsAndUnknownScenariosAreBadInput(@TempDir Path dir) {
-        Run r = run("explore", "atlantis", "--out", dir.resolve("x.arff").toString());
+        CliHarness.Result r = run("explore", "atlantis", "--out", dir.resolve("x.arff").toString());
         assertEquals(Cli.BAD_INPUT, r.status());
         assertTrue(r.err().contains("one-goal") && r.err().contains("mixed"), r.err());
-        Run n = run("explore", "one-goal", "--out", dir.resolve("y.arff").toString(), "--transitions", "0");
+        CliHarness.Result n = run("explore", "one-goal", "--out", dir.resolve("y.arff").toString(), "--transitions", "0");
         assertEquals(Cli.BAD_INPUT, n.status());
         assertTrue(n.err().contains("--transitions"), n.err());
     }
 
     @Test
     void helpDescribesTheCommand() {
-        Run r = run("explore", "--help");
+        CliHarness.Result r = run("explore", "--help");
         assertEquals(0, r.status());
         for (String s : new String[] {"SCENARIO", "--out", "--seed", "--transitions", "--episode-length", "--force"}) {
             assertTrue(r.out().contains(s), s);
