@@ -9,8 +9,9 @@ import java.util.logging.Logger;
 
 /**
  * Tames Weka's start-up side effects (DESIGN.md §4) before any Weka class runs: its package
- * manager's home ({@code WEKA_HOME}) goes to a private temporary folder instead of
- * {@code ~/wekafiles}, and the netlib ARPACK warnings are silenced. Idempotent and thread-safe;
+ * manager's home ({@code WEKA_HOME}) goes to one folder per user under the temporary folder
+ * ({@code qualmdp-wekahome-<user>}, reused by every run) instead of {@code ~/wekafiles}, and the
+ * netlib ARPACK warnings are silenced. Idempotent and thread-safe;
  * every class that calls Weka calls {@link #init()} first.
  */
 public final class WekaSupport {
@@ -32,8 +33,9 @@ public final class WekaSupport {
         String home = System.getenv("WEKA_HOME");
         if (home == null || home.isBlank()) {
             try {
-                Path dir = Files.createTempDirectory("qualmdp-wekahome-");
-                dir.toFile().deleteOnExit();
+                String user = System.getProperty("user.name", "user").replaceAll("[^A-Za-z0-9._-]", "_");
+                Path dir = Path.of(System.getProperty("java.io.tmpdir"), "qualmdp-wekahome-" + user);
+                Files.createDirectories(dir);
                 home = dir.toString();
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot create a WEKA_HOME folder", e);
