@@ -22,13 +22,14 @@ import java.util.concurrent.Callable;
 
 /**
  * {@code qualmdp bench k2}: our K2 against Weka's K2 (BayesNet + K2 -N -P u, class index 0,
- * SimpleEstimator) on synthetic qualified-like data of each size, in one run: checks the parent
+ * SimpleEstimator) on synthetic qualified-like data (or, with {@code --scenario}, the pipeline's qualified data of a
+ * scenario's exploration) of each size, in one run: checks the parent
  * sets are identical and prints both times and their ratio. Our time covers the search and the
  * CPTs of every node, as Weka's {@code buildClassifier} does; building the input tables is not
  * timed on either side. Exit code 1 when a structure differs.
  */
 @Command(name = "k2", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = "Time the in-house K2 against Weka's K2 on synthetic qualified data; check identical structures.")
+        description = "Time the in-house K2 against Weka's K2 on qualified data; check identical structures.")
 public final class BenchK2Command implements Callable<Integer> {
     @Option(names = "--rows", split = ",", description = "Data set sizes (default: ${DEFAULT-VALUE}).",
             defaultValue = "100000,1000000")
@@ -48,8 +49,27 @@ public final class BenchK2Command implements Callable<Integer> {
             defaultValue = "3")
     int repeats;
 
+    @Option(names = "--scenario", paramLabel = "SCENARIO",
+            description = "Use the qualified data (Q_t, bound sensors, Q_t1, …; all actions) of this scenario's "
+                    + "exploration instead of synthetic data.")
+    String scenario;
+
     @picocli.CommandLine.Spec
     picocli.CommandLine.Model.CommandSpec spec;
+
+    /** The data of one size: synthetic, or the pipeline's qualified data of a scenario. */
+    private DiscreteDataset data(int rows, SplittableRandom rng) {
+        if (scenario == null) {
+            return SyntheticQualifiedData.generate(rows, qStates, rng);
+        }
+        io.github.qualmdp.scenario.Scenario sc = io.github.qualmdp.scenario.Scenarios.load(scenario);
+        io.github.qualmdp.sim.World world = new io.github.qualmdp.sim.World(sc);
+        io.github.qualmdp.data.TransitionDataset log = io.github.qualmdp.sim.Explorer.explore(world, rows,
+                sc.exploration().episodeLength(), sc.exploration().seed(), null);
+        io.github.qualmdp.qtree.RewardTree rt = io.github.qualmdp.qtree.RewardTree.learn(log, List.of(),
+                io.github.qualmdp.qtree.RewardTree.DEFAULT_MAX_CLASSES, io.github.qualmdp.qtree.J48Options.DEFAULTS);
+        return io.github.qualmdp.qtree.Abstraction.build(log, rt.qtree(), List.of()).qualify(log).temporal();
+    }
 
     @Override
     public Integer call() throws Exception {
@@ -64,13 +84,14 @@ public final class BenchK2Command implements Callable<Integer> {
             ours(warm, options, prior);
         }
         weka(warm, maxParents);
-        out.printf("K2, u = %d, BAYES score alpha = 0.5, Q of %d values, 2 bound variables of 3, slices t and t+1%n",
-                maxParents, qStates);
+        out.printf("K2, u = %d, BAYES score alpha = 0.5, %s, slices t and t+1%n", maxParents,
+                scenario == null ? "synthetic: Q of " + qStates + " values, 2 bound variables of 3"
+                        : "qualified data of scenario " + scenario);
         out.printf("%10s %12s %12s %12s %8s  %s%n", "rows", "ours K2 ms", "ours+CPT ms", "Weka ms", "ratio", "structures");
         out.flush();
         boolean allSame = true;
         for (int rows : sizes) {
-            DiscreteDataset data = SyntheticQualifiedData.generate(rows, qStates, root.split());
+            DiscreteDataset data = data(rows, root.split());
             double bestSearch = Double.MAX_VALUE;
             double bestTotal = Double.MAX_VALUE;
             Structure s = null;
