@@ -32,7 +32,8 @@ import picocli.CommandLine.Model.CommandSpec;
  */
 @Command(name = "compare", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Reproduces the paper's Table 1: qualitative MDP vs the 50 cm grid on each scenario,",
-            "over several exploration seeds; prints it as Markdown and writes table.md and table.csv."})
+            "over several exploration seeds, with a third row for the refined q-states (--no-refine drops it);",
+            "prints it as Markdown and writes table.md and table.csv (and ablation.md with --ablation)."})
 public final class CompareCommand implements Callable<Integer> {
     /** The marker of a folder written by {@code compare}. */
     static final String MARKER = "compare.json";
@@ -40,7 +41,7 @@ public final class CompareCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = "Scenario files or bundled names (default: the four bundled ones).")
+    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = "Scenario files or bundled names (default: the paper's four; the bundled harder ones are u-trap, many-goals, walls-with-gaps).")
     List<String> scenarios = new ArrayList<>();
 
     @Option(names = "--seeds", split = ",", paramLabel = "N", description = "Exploration seeds (default: 1,2,3).")
@@ -67,16 +68,24 @@ public final class CompareCommand implements Callable<Integer> {
     @Mixin
     ModelFlags model = new ModelFlags();
 
+    @Mixin
+    RefineFlags refineFlags = new RefineFlags();
+
+    @Option(names = "--no-refine", description = "Leave out the refined row (refinement is on by default; --refine CRITERION picks the criteria).")
+    boolean noRefine;
+
     @Override
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
-        List<String> names = scenarios.isEmpty() ? Scenarios.bundledNames() : scenarios;
+        List<String> names = scenarios.isEmpty() ? Scenarios.paperNames() : scenarios;
         if (seeds.isEmpty()) {
             throw new InvalidInputException("--seeds: give at least one seed");
         }
         List<Scenario> loaded = names.stream().map(Scenarios::load).toList();
         OutputFiles.prepareFolder(out, MARKER, force);
         List<ScenarioResult> results = new ArrayList<>();
+        io.github.qualmdp.refine.RefineOptions refine = noRefine ? null : refineFlags.optionsOrDefault();
+        java.util.Map<String, List<List<io.github.qualmdp.eval.Ablation.Row>>> ablations = new java.util.LinkedHashMap<>();
         for (Scenario s : loaded) {
             for (long seed : seeds) {
                 Experiment.Settings st;
@@ -84,7 +93,7 @@ public final class CompareCommand implements Callable<Integer> {
                     st = new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
                             s.exploration().episodeLength(), seed, gridCell, Oracle.Options.defaults(s),
                             new Evaluator.Options(episodes, Evaluator.Options.defaults().seed()), repeat,
-                            model.options(s.discount()));
+                            model.options(s.discount())).withRefine(refine);
                 } catch (IllegalArgumentException e) {
                     throw new InvalidInputException("compare: " + e.getMessage());
                 }
@@ -92,16 +101,29 @@ public final class CompareCommand implements Callable<Integer> {
                 results.add(o.result());
                 w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
                 RunCommand.print(w, o.result());
+                List<io.github.qualmdp.eval.Ablation.Row> ab = refineFlags.ablation(o, st);
+                if (ab != null) {
+                    ablations.computeIfAbsent(s.name(), k -> new ArrayList<>()).add(ab);
+                    w.print(io.github.qualmdp.eval.Ablation.markdown(ab));
+                }
                 w.flush();
             }
         }
         ComparisonTable t = ComparisonTable.of(results);
         OutputFiles.writeString(out.resolve("table.md"), true, t.markdown());
         OutputFiles.writeString(out.resolve("table.csv"), true, t.csv());
+        if (!ablations.isEmpty()) {
+            OutputFiles.writeString(out.resolve("ablation.md"), true,
+                    io.github.qualmdp.eval.Ablation.summary(ablations));
+        }
         OutputFiles.writeString(out.resolve(MARKER), true, "{\"format\": \"qualmdp-compare/1\", \"scenarios\": "
                 + names.size() + ", \"seeds\": " + seeds.size() + "}\n");
         w.println();
         w.print(t.markdown());
+        if (!ablations.isEmpty()) {
+            w.println();
+            w.print(io.github.qualmdp.eval.Ablation.summary(ablations));
+        }
         w.printf("wrote %s%n", out);
         w.flush();
         return 0;

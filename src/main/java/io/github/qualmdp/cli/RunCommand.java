@@ -49,7 +49,7 @@ public final class RunCommand implements Callable<Integer> {
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
             description = "Scenario file or bundled name (default: " + Scenarios.DEFAULT + "; bundled: one-goal, "
-                    + "multi-goal, goals-and-pits, mixed).")
+                    + "multi-goal, goals-and-pits, mixed, u-trap, many-goals, walls-with-gaps).")
     String scenario = Scenarios.DEFAULT;
 
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/<scenario>).")
@@ -88,12 +88,15 @@ public final class RunCommand implements Callable<Integer> {
     @Mixin
     ModelFlags model = new ModelFlags();
 
+    @Mixin
+    RefineFlags refineFlags = new RefineFlags();
+
     @Override
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
         Scenario s = Scenarios.load(scenario);
         Path dir = out != null ? out : Path.of("output", s.name());
-        Experiment.Settings st = settings(s);
+        Experiment.Settings st = settings(s).withRefine(refineFlags.options());
         OutputFiles.prepareFolder(dir, RunFiles.MARKER, force);
         w.printf(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)…%n", s.name(), st.transitions(), st.seed());
         w.flush();
@@ -107,8 +110,12 @@ public final class RunCommand implements Callable<Integer> {
         RunFiles.writeQualitative(dir, o.data(), o.qualitative(),
                 RunFiles.provenance(sha, o.data().size(), st.seed(), o.qualitative().options()));
         RunFiles.writeGrid(dir, o.grid(), RunFiles.provenance(sha, o.data().size(), st.seed(), o.grid().options()));
+        if (o.refinement() != null) {
+            RunFiles.writeRefined(dir, o.refinement(),
+                    RunFiles.provenance(sha, o.data().size(), st.seed(), o.qualitative().options()));
+        }
         OutputFiles.writeString(dir.resolve("scenario.json"), true, Scenarios.text(scenario));
-        OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o));
+        OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o, refineFlags.ablation(o, st)));
         OutputFiles.writeString(dir.resolve(RunFiles.MARKER), true, runJson(s, st, sha, o));
         print(w, o.result());
         w.printf("wrote %s%n", dir);

@@ -71,6 +71,11 @@ final class RunFiles {
         ModelJson.write(m, provenance, dir.resolve("model.json"), true);
     }
 
+    /** Writes the refined model, its splits in {@code refinements}, as {@code refined-model.json}. */
+    static void writeRefined(Path dir, io.github.qualmdp.refine.Refinement r, Map<String, Object> provenance) {
+        ModelJson.write(r.model(), provenance, r.json(), dir.resolve("refined-model.json"), true);
+    }
+
     /** Writes the grid model's file into {@code dir}. */
     static void writeGrid(Path dir, LearnedModel m, Map<String, Object> provenance) {
         ModelJson.write(m, provenance, dir.resolve("grid-model.json"), true);

@@ -4,6 +4,10 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.refine.RefineOptions;
+import io.github.qualmdp.refine.Refinement;
+import io.github.qualmdp.refine.Refiner;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.sim.Explorer;
 import io.github.qualmdp.sim.World;
@@ -29,10 +33,22 @@ public final class Experiment {
     /**
      * Settings of a run: exploration size, episode length and seed; the grid baseline's cell;
      * the oracle and evaluation settings; how many times each model is solved to time it (the
-     * median is reported); the learning options (their discount is replaced by the scenario's).
+     * median is reported); the learning options (their discount is replaced by the scenario's);
+     * the refinement of the qualitative model (null: none, no "refined" model).
      */
     public record Settings(int transitions, int episodeLength, long seed, double gridCell, Oracle.Options oracle,
-                           Evaluator.Options evaluation, int solveRepeats, LearnOptions learn) {
+                           Evaluator.Options evaluation, int solveRepeats, LearnOptions learn, RefineOptions refine) {
+        /** Settings without refinement. */
+        public Settings(int transitions, int episodeLength, long seed, double gridCell, Oracle.Options oracle,
+                        Evaluator.Options evaluation, int solveRepeats, LearnOptions learn) {
+            this(transitions, episodeLength, seed, gridCell, oracle, evaluation, solveRepeats, learn, null);
+        }
+
+        /** These settings with refinement {@code r} (null: none). */
+        public Settings withRefine(RefineOptions r) {
+            return new Settings(transitions, episodeLength, seed, gridCell, oracle, evaluation, solveRepeats, learn, r);
+        }
+
         public Settings {
             if (transitions < 1) {
                 throw new IllegalArgumentException("transitions must be >= 1, got " + transitions);
@@ -56,9 +72,26 @@ public final class Experiment {
         }
     }
 
-    /** What a run produced: the data, both models, the oracle, the measurements and timings (ms). */
+    /** The label of the refined model's row. */
+    public static final String REFINED = ModelKind.REFINED.label();
+
+    /**
+     * What a run produced: the data, the models, the oracle, the measurements and timings (ms);
+     * {@code refinement} is null when the settings ask for none.
+     */
     public record Outcome(Scenario scenario, World world, TransitionDataset data, LearnedModel qualitative,
-                          LearnedModel grid, Oracle oracle, ScenarioResult result, Map<String, Long> timingsMillis) {
+                          LearnedModel grid, Oracle oracle, ScenarioResult result, Map<String, Long> timingsMillis,
+                          Refinement refinement) {
+        /** An outcome without refinement. */
+        public Outcome(Scenario scenario, World world, TransitionDataset data, LearnedModel qualitative,
+                       LearnedModel grid, Oracle oracle, ScenarioResult result, Map<String, Long> timingsMillis) {
+            this(scenario, world, data, qualitative, grid, oracle, result, timingsMillis, null);
+        }
+
+        /** The refined model, or null. */
+        public LearnedModel refined() {
+            return refinement == null ? null : refinement.model();
+        }
     }
 
     /** Runs every stage; the oracle comes from {@code oracleCache} when it holds it (null: no cache). */
@@ -74,6 +107,11 @@ public final class Experiment {
         ms.put("learnQualitative", q.learnNanos() / 1_000_000);
         LearnedModel g = Learner.grid(data, st.gridCell(), lo);
         ms.put("learnGrid", g.learnNanos() / 1_000_000);
+        Refinement rf = null;
+        if (st.refine() != null) {
+            rf = Refiner.refine(q, data, st.refine());
+            ms.put("refine", rf.nanos() / 1_000_000);
+        }
         t = System.nanoTime();
         Oracle oracle = oracleCache == null ? Oracle.solve(scenario, world, scenario.discount(), st.oracle())
                 : Oracle.cached(scenario, world, scenario.discount(), st.oracle(), oracleCache);
@@ -86,20 +124,30 @@ public final class Experiment {
         for (LearnedModel m : List.of(q, g)) {
             scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
         }
+        if (rf != null) {
+            LearnedModel m = rf.model();
+            scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+        }
         ms.put("evaluate", millis(t));
         ScenarioResult r = new ScenarioResult(scenario.name(), st.seed(), data.size(), oracle.states(), jo, jr, scores);
-        return new Outcome(scenario, world, data, q, g, oracle, r, ms);
+        return new Outcome(scenario, world, data, q, g, oracle, r, ms, rf);
     }
 
     /** The score row of a model: sizes, times (median of {@code repeats} solves), returns, score. */
     public static ModelScore score(LearnedModel m, Returns j, Returns oracle, Returns random, int repeats) {
+        return score(m.kind().label(), m, j, oracle, random, repeats);
+    }
+
+    /** {@link #score(LearnedModel, Returns, Returns, Returns, int)} under row label {@code label}. */
+    public static ModelScore score(String label, LearnedModel m, Returns j, Returns oracle, Returns random,
+                                   int repeats) {
         long[] solves = new long[repeats];
         for (int i = 0; i < repeats; i++) {
             solves[i] = Learner.timeSolve(m);
         }
         Arrays.sort(solves);
         double solve = solves[repeats / 2] / 1e9;
-        return new ModelScore(m.kind().label(), m.qStates(), m.states(), m.nonZeros(), m.learnNanos() / 1e9, solve, j,
+        return new ModelScore(label, m.qStates(), m.states(), m.nonZeros(), m.learnNanos() / 1e9, solve, j,
                 Returns.normalizedScore(j.mean(), random.mean(), oracle.mean()));
     }
 

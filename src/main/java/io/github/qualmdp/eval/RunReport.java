@@ -22,6 +22,14 @@ public final class RunReport {
 
     /** The Markdown text of the report. */
     public static String markdown(Experiment.Outcome o) {
+        return markdown(o, null);
+    }
+
+    /**
+     * The Markdown text of the report, with the refinement's splits and refined Q-tree when the
+     * run refined, and the ablation table when {@code ablation} is not null.
+     */
+    public static String markdown(Experiment.Outcome o, List<Ablation.Row> ablation) {
         ScenarioResult r = o.result();
         StringBuilder b = new StringBuilder();
         b.append("# qualmdp run: ").append(o.scenario().name()).append("\n\n");
@@ -44,10 +52,44 @@ public final class RunReport {
         b.append("Normalized score = (J − J_random) / (J_oracle − J_random).\n\n");
         b.append("## Q-tree (qualitative model)\n\n```\n").append(QTreeText.format(o.qualitative().abstraction().qtree()))
                 .append("```\n\n");
+        if (o.refinement() != null) {
+            b.append(refinement(o.refinement()));
+        }
+        if (ablation != null) {
+            b.append("## Refinement ablation\n\nEach criterion alone and the default combination, refined from the "
+                    + "same qualitative model with the same stopping rule, scored on the same episodes.\n\n")
+                    .append(Ablation.markdown(ablation)).append('\n');
+        }
         b.append("## Learned transition structures (qualitative model)\n\n");
         b.append(structures(o.qualitative()));
         b.append("\n## Learned transition structures (grid model)\n\n");
         b.append(structures(o.grid()));
+        return b.toString();
+    }
+
+    /** The refinement section: settings, stop reason, every split and why, the refined Q-tree. */
+    public static String refinement(io.github.qualmdp.refine.Refinement rf) {
+        StringBuilder b = new StringBuilder("## Refinement\n\n");
+        io.github.qualmdp.refine.RefineOptions ro = rf.options();
+        b.append("Criteria: ").append(io.github.qualmdp.refine.RefineOptions.label(ro.criteria()))
+                .append("; budget ").append(ro.maxQStates()).append(" q-states, at least ").append(ro.minSamples())
+                .append(" samples on each side, minimum gain ").append(ro.minGain()).append(", at most ")
+                .append(ro.maxRounds()).append(" rounds of ").append(ro.splitsPerRound()).append(" splits. ")
+                .append(rf.splits().size()).append(" splits in ").append(rf.rounds()).append(" rounds; stopped: ")
+                .append(rf.stopReason()).append(".\n\n");
+        if (!rf.splits().isEmpty()) {
+            b.append("| round | q-state | variable | threshold | criterion | gain |\n|---:|---|---|---:|---|---:|\n");
+            for (io.github.qualmdp.refine.Split s : rf.splits()) {
+                b.append("| ").append(s.round()).append(" | ").append(s.state()).append(" | ").append(s.variable())
+                        .append(" | ").append(String.format(Locale.ROOT, "%.4f", s.threshold())).append(" | ")
+                        .append(s.criterion().label()).append(" | ")
+                        .append(String.format(Locale.ROOT, "%.4g", s.gain())).append(" |\n");
+            }
+            b.append("\nGain: value and blocked, the fraction of the remaining squared error removed; reward-size "
+                    + "and size-cap, the length of the halved side (m).\n\n");
+            b.append("### Refined Q-tree\n\n```\n").append(QTreeText.format(rf.model().abstraction().qtree()))
+                    .append("```\n\n");
+        }
         return b.toString();
     }
 

@@ -50,6 +50,16 @@ public final class ModelJson {
 
     /** The JSON document of {@code m}; {@code provenance} entries are copied in as given. */
     public static ObjectNode toJson(LearnedModel m, Map<String, Object> provenance) {
+        return toJson(m, provenance, List.of());
+    }
+
+    /**
+     * The document of {@code m} with an optional {@code "refinements"} array (one object per split
+     * of a refined model, written as given, after {@code qtree}); omitted when empty. Readers
+     * ignore it: the Q-tree already holds every split.
+     */
+    public static ObjectNode toJson(LearnedModel m, Map<String, Object> provenance,
+                                    List<Map<String, Object>> refinements) {
         ObjectNode o = MAPPER.createObjectNode();
         o.put("format", FORMAT);
         o.put("kind", m.kind().label());
@@ -93,6 +103,9 @@ public final class ModelJson {
             sn.put("count", s.count());
         }
         o.set("qtree", QTreeJson.toJson(qt));
+        if (refinements != null && !refinements.isEmpty()) {
+            o.set("refinements", MAPPER.valueToTree(refinements));
+        }
         ArrayNode disc = o.putArray("discretizers");
         for (Discretizer d : ab.discretizers()) {
             ObjectNode dn = disc.addObject();
@@ -184,6 +197,12 @@ public final class ModelJson {
         } catch (JsonProcessingException e) {
             throw new IllegalStateException(e);
         }
+    }
+
+    /** Writes a model file with its {@code refinements} (see {@link #toJson(LearnedModel, Map, List)}). */
+    public static void write(LearnedModel m, Map<String, Object> provenance, List<Map<String, Object>> refinements,
+                             Path file, boolean force) {
+        OutputFiles.writeString(file, force, toString(toJson(m, provenance, refinements)));
     }
 
     /** Writes {@code model.json} atomically. */

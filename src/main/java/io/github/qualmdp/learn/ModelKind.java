@@ -5,7 +5,9 @@ public enum ModelKind {
     /** The paper's q-states: one per leaf of the J48 reward tree. */
     QUALITATIVE("qualitative"),
     /** The paper's baseline: a uniform grid over the reward variables. */
-    GRID("grid");
+    GRID("grid"),
+    /** The paper's q-states split further after a first solution ({@code io.github.qualmdp.refine}). */
+    REFINED("refined");
 
     private final String label;
 

@@ -20,14 +20,24 @@ public final class Scenarios {
     /** The scenario used when a command is given none. */
     public static final String DEFAULT = "goals-and-pits";
 
-    private static final List<String> BUNDLED = List.of("one-goal", "multi-goal", "goals-and-pits", "mixed");
+    private static final List<String> PAPER = List.of("one-goal", "multi-goal", "goals-and-pits", "mixed");
+    private static final List<String> BUNDLED = List.of("one-goal", "multi-goal", "goals-and-pits", "mixed",
+            "u-trap", "many-goals", "walls-with-gaps");
 
     private Scenarios() {
     }
 
-    /** The names of the bundled scenarios, in the order of the paper's configurations. */
+    /**
+     * The names of the bundled scenarios: the paper's four configurations in its order, then the
+     * harder ones (u-trap, many-goals, walls-with-gaps).
+     */
     public static List<String> bundledNames() {
         return BUNDLED;
+    }
+
+    /** The names of the paper's four configurations, in its order (the first four bundled ones). */
+    public static List<String> paperNames() {
+        return PAPER;
     }
 
     /**

@@ -1,0 +1,74 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.eval.Ablation;
+import io.github.qualmdp.eval.Experiment;
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.refine.RefineOptions;
+
+import java.util.List;
+
+import picocli.CommandLine.Option;
+
+/**
+ * The refinement flags: {@code --refine [CRITERION]} (the default combination when given without
+ * a value; a criterion label or a comma-separated list) and the stopping rule.
+ * {@link #options()} turns them into validated {@link RefineOptions} (null when not refining).
+ */
+public final class RefineFlags {
+    @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
+            description = {"Refine the q-states after the first solution: default, or value, blocked, reward-size,",
+                "size-cap, or a comma-separated list (default when given without a value)."})
+    String refine;
+
+    @Option(names = "--refine-budget", paramLabel = "N",
+            description = "Refinement: most q-states (default: " + 100 + ").")
+    Integer budget;
+
+    @Option(names = "--refine-min-samples", paramLabel = "N",
+            description = "Refinement: fewest samples on each side of a split (default: 30).")
+    Integer minSamples;
+
+    @Option(names = "--refine-min-gain", paramLabel = "G",
+            description = "Refinement: smallest gain of a data-driven split (default: 0.001).")
+    Double minGain;
+
+    @Option(names = "--refine-rounds", paramLabel = "N", description = "Refinement: most rounds (default: 40).")
+    Integer rounds;
+
+    @Option(names = "--ablation", description = "With refinement: also refine with each criterion alone and report the ablation table.")
+    boolean ablation;
+
+    /** Whether {@code --refine} was given. */
+    boolean given() {
+        return refine != null;
+    }
+
+    /** The refinement options, or null when {@code --refine} was not given. */
+    RefineOptions options() {
+        return refine == null ? null : build(refine);
+    }
+
+    /** The refinement options, with the default criteria when {@code --refine} was not given. */
+    RefineOptions optionsOrDefault() {
+        return build(refine == null ? "default" : refine);
+    }
+
+    private RefineOptions build(String spec) {
+        try {
+            RefineOptions d = RefineOptions.defaults();
+            return new RefineOptions(RefineOptions.parseCriteria(spec), budget != null ? budget : d.maxQStates(),
+                    minSamples != null ? minSamples : d.minSamples(), minGain != null ? minGain : d.minGain(),
+                    rounds != null ? rounds : d.maxRounds(), d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps());
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--refine: " + e.getMessage());
+        }
+    }
+
+    /** The ablation rows of {@code o} when {@code --ablation} and refinement were asked for, else null. */
+    List<Ablation.Row> ablation(Experiment.Outcome o, Experiment.Settings st) {
+        if (!ablation || st.refine() == null) {
+            return null;
+        }
+        return Ablation.run(o, st, st.refine());
+    }
+}

@@ -1,0 +1,99 @@
+package io.github.qualmdp.refine;
+
+import java.util.EnumSet;
+import java.util.Locale;
+import java.util.Objects;
+import java.util.Set;
+import java.util.stream.Collectors;
+
+/**
+ * Settings of a refinement, validated. {@code criteria}: which criteria propose splits (not
+ * empty). Stopping rule: no more than {@code maxQStates} q-states; no side of a split with fewer
+ * than {@code minSamples} samples (at t); a data-driven split must remove more than
+ * {@code minGain} of its criterion's remaining error; at most {@code maxRounds} rounds. Each data
+ * round applies the {@code splitsPerRound} best candidates (one per q-state). {@code capSteps}
+ * and {@code rewardSteps}: the largest side, in steps, that {@link Criterion#SIZE_CAP} and
+ * {@link Criterion#REWARD_SIZE} leave; {@code minSideSteps}: the narrowest side, in steps, that a
+ * data-driven split may leave (no slivers that one move jumps over). The step is estimated from
+ * the data: the median move.
+ */
+public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double minGain, int maxRounds,
+                            int splitsPerRound, double capSteps, double rewardSteps, double minSideSteps) {
+    /** The criteria of the default refinement. */
+    public static final Set<Criterion> DEFAULT_CRITERIA =
+            Set.copyOf(EnumSet.of(Criterion.VALUE, Criterion.BLOCKED, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));
+
+    public RefineOptions {
+        Objects.requireNonNull(criteria, "criteria");
+        if (criteria.isEmpty()) {
+            throw new IllegalArgumentException("criteria: give at least one refinement criterion");
+        }
+        criteria = Set.copyOf(EnumSet.copyOf(criteria));
+        if (maxQStates < 1) {
+            throw new IllegalArgumentException("maxQStates must be >= 1, got " + maxQStates);
+        }
+        if (minSamples < 1) {
+            throw new IllegalArgumentException("minSamples must be >= 1, got " + minSamples);
+        }
+        if (!(minGain >= 0) || !Double.isFinite(minGain)) {
+            throw new IllegalArgumentException("minGain must be finite and >= 0, got " + minGain);
+        }
+        if (maxRounds < 0) {
+            throw new IllegalArgumentException("maxRounds must be >= 0, got " + maxRounds);
+        }
+        if (splitsPerRound < 1) {
+            throw new IllegalArgumentException("splitsPerRound must be >= 1, got " + splitsPerRound);
+        }
+        if (!(capSteps >= 1) || !Double.isFinite(capSteps)) {
+            throw new IllegalArgumentException("capSteps must be finite and >= 1, got " + capSteps);
+        }
+        if (!(rewardSteps >= 1) || !Double.isFinite(rewardSteps)) {
+            throw new IllegalArgumentException("rewardSteps must be finite and >= 1, got " + rewardSteps);
+        }
+        if (!(minSideSteps >= 0) || !Double.isFinite(minSideSteps)) {
+            throw new IllegalArgumentException("minSideSteps must be finite and >= 0, got " + minSideSteps);
+        }
+    }
+
+    /** The default refinement. */
+    public static RefineOptions defaults() {
+        return new RefineOptions(DEFAULT_CRITERIA, 100, 30, 1e-3, 40, 8, 4, 2, 1);
+    }
+
+    /** These settings with other criteria. */
+    public RefineOptions withCriteria(Set<Criterion> c) {
+        return new RefineOptions(c, maxQStates, minSamples, minGain, maxRounds, splitsPerRound, capSteps, rewardSteps, minSideSteps);
+    }
+
+    public RefineOptions withMaxQStates(int n) {
+        return new RefineOptions(criteria, n, minSamples, minGain, maxRounds, splitsPerRound, capSteps, rewardSteps, minSideSteps);
+    }
+
+    public RefineOptions withMaxRounds(int n) {
+        return new RefineOptions(criteria, maxQStates, minSamples, minGain, n, splitsPerRound, capSteps, rewardSteps, minSideSteps);
+    }
+
+    /**
+     * The criteria named by {@code spec}: {@code default} (the default set) or a comma-separated
+     * list of criterion labels ({@code value,size-cap}).
+     */
+    public static Set<Criterion> parseCriteria(String spec) {
+        String s = spec == null ? "" : spec.trim().toLowerCase(Locale.ROOT);
+        if (s.isEmpty() || s.equals("default")) {
+            return DEFAULT_CRITERIA;
+        }
+        EnumSet<Criterion> c = EnumSet.noneOf(Criterion.class);
+        for (String part : s.split(",")) {
+            c.add(Criterion.parse(part));
+        }
+        return Set.copyOf(c);
+    }
+
+    /** The label of a criterion set: {@code default}, or the labels joined by {@code +}. */
+    public static String label(Set<Criterion> c) {
+        if (c.equals(DEFAULT_CRITERIA)) {
+            return "default";
+        }
+        return EnumSet.copyOf(c).stream().map(Criterion::label).collect(Collectors.joining("+"));
+    }
+}
