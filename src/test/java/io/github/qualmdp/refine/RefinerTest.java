@@ -1,0 +1,142 @@
+package io.github.qualmdp.refine;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.eval.Evaluator;
+import io.github.qualmdp.learn.CompiledPolicy;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.ModelJson;
+import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.qtree.QState;
+import io.github.qualmdp.qtree.QTree;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.SplittableRandom;
+
+import com.fasterxml.jackson.databind.JsonNode;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The refinement on one-goal with 20,000 transitions: tiling, zero budget, records, effect. */
+class RefinerTest {
+    static Scenario scenario;
+    static World world;
+    static TransitionDataset data;
+    static LearnedModel base;
+    static Refinement refined;
+
+    @BeforeAll
+    static void learn() {
+        scenario = Scenarios.load("one-goal");
+        world = new World(scenario);
+        data = Explorer.explore(world, 20_000, 40, 1L, x -> { });
+        LearnOptions o = LearnOptions.defaults(scenario.discount()).withDomain(
+                Box.domain(new double[] {0, 0}, new double[] {10, 10}));
+        base = Learner.qualitative(data, o);
+        refined = Refiner.refine(base, data, RefineOptions.defaults());
+    }
+
+    static String text(LearnedModel m, List<Map<String, Object>> refinements) {
+        return ModelJson.toString(ModelJson.toJson(m, Map.of("seed", 1), refinements));
+    }
+
+    @Test
+    void aBudgetOfZeroSplitsGivesExactlyTheUnrefinedModel() {
+        String unrefined = text(base, List.of());
+        for (RefineOptions o : List.of(RefineOptions.defaults().withMaxRounds(0),
+                RefineOptions.defaults().withMaxQStates(base.qStates()))) {
+            Refinement r = Refiner.refine(base, data, o);
+            assertTrue(r.splits().isEmpty(), r.stopReason());
+            assertSame(base, r.model());
+            assertEquals(unrefined, text(r.model(), r.json()));
+        }
+    }
+
+    @Test
+    void refinedBoxesStayInsideTheDomainAndDoNotOverlap() {
+        QTree t = refined.model().abstraction().qtree();
+        assertEquals(ModelKind.REFINED, refined.model().kind());
+        assertTrue(t.size() > base.qStates() && t.size() <= RefineOptions.defaults().maxQStates(), t.toString());
+        assertEquals(t.size() - base.qStates(), refined.splits().size());
+        Tiling.assertTiles(t, new SplittableRandom(3));
+    }
+
+    @Test
+    void everySideKeepsTheMinimumOfSamplesAndRewardedBoxesAreSmall() {
+        QTree t = refined.model().abstraction().qtree();
+        int min = RefineOptions.defaults().minSamples();
+        for (QState s : t.states()) {
+            assertTrue(s.count() >= min, s + " has " + s.count() + " samples");
+            if (s.reward() > 5) {
+                // the goal (reward 10) is halved until both sides are at most 2 steps (1 m)
+                for (int v = 0; v < 2; v++) {
+                    assertTrue(s.box().hi(v) - s.box().lo(v) <= 1.0 + 1e-6, s.toString());
+                }
+            }
+        }
+        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.REWARD_SIZE));
+        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.VALUE));
+    }
+
+    @Test
+    void refinementIsDeterministicAndRecordedInTheModelFile(@TempDir Path dir) {
+        Refinement again = Refiner.refine(base, data, RefineOptions.defaults());
+        assertEquals(refined.splits(), again.splits());
+        String a = text(refined.model(), refined.json());
+        assertEquals(a, text(again.model(), again.json()));
+        Path f = dir.resolve("refined-model.json");
+        ModelJson.write(refined.model(), Map.of("seed", 1), refined.json(), f, false);
+        JsonNode o = ModelJson.readTree(f);
+        assertEquals(ModelJson.FORMAT, o.get("format").asText());
+        assertEquals(refined.splits().size(), o.get("refinements").size());
+        JsonNode first = o.get("refinements").get(0);
+        for (String field : List.of("round", "state", "variable", "threshold", "criterion", "gain")) {
+            assertTrue(first.has(field), field);
+        }
+        // readers ignore the array and act as the in-memory policy does
+        CompiledPolicy p = ModelJson.readPolicy(f);
+        SplittableRandom rng = new SplittableRandom(5);
+        double[] obs = new double[data.schema().size()];
+        for (int i = 0; i < 2000; i++) {
+            world.observe(rng.nextDouble() * 10, rng.nextDouble() * 10, obs);
+            assertEquals(refined.model().act(obs), p.act(obs));
+        }
+    }
+
+    @Test
+    void refiningOneGoalImprovesTheReturnOfItsPolicy() {
+        Evaluator ev = new Evaluator(world, scenario.discount(), new Evaluator.Options(200, 11L));
+        double unrefined = ev.evaluate(base::act).mean();
+        double better = ev.evaluate(refined.model()::act).mean();
+        assertTrue(better > unrefined + 0.2 * Math.abs(unrefined), unrefined + " -> " + better);
+    }
+
+    @Test
+    void eachCriterionAloneSplitsOnlyForItsOwnReason() {
+        for (Criterion c : List.of(Criterion.REWARD_SIZE, Criterion.SIZE_CAP)) {
+            Refinement r = Refiner.refine(base, data, RefineOptions.defaults().withCriteria(Set.of(c)));
+            assertTrue(r.splits().stream().allMatch(s -> s.criterion() == c), c.toString());
+            assertNotEquals(0, r.splits().size(), c.toString());
+            Tiling.assertTiles(r.model().abstraction().qtree(), new SplittableRandom(7));
+        }
+        // one-goal has no obstacle: few blocked moves (corners only), never a blocked split in the open
+        Refinement b = Refiner.refine(base, data, RefineOptions.defaults().withCriteria(Set.of(Criterion.BLOCKED)));
+        assertTrue(b.splits().stream().allMatch(s -> s.criterion() == Criterion.BLOCKED));
+    }
+}
