@@ -98,6 +98,7 @@ public final class CompareCommand implements Callable<Integer> {
         ComparisonTable t = ComparisonTable.of(results);
         OutputFiles.writeString(out.resolve("table.md"), true, t.markdown());
         OutputFiles.writeString(out.resolve("table.csv"), true, t.csv());
+        io.github.qualmdp.chart.Figures.writeComparisonFigures(out.resolve("table.csv"), out);
         OutputFiles.writeString(out.resolve(MARKER), true, "{\"format\": \"qualmdp-compare/1\", \"scenarios\": "
                 + names.size() + ", \"seeds\": " + seeds.size() + "}\n");
         w.println();

@@ -109,6 +109,7 @@ public final class RunCommand implements Callable<Integer> {
         RunFiles.writeGrid(dir, o.grid(), RunFiles.provenance(sha, o.data().size(), st.seed(), o.grid().options()));
         OutputFiles.writeString(dir.resolve("scenario.json"), true, Scenarios.text(scenario));
         OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o));
+        io.github.qualmdp.chart.Figures.writeRunFigures(dir);
         OutputFiles.writeString(dir.resolve(RunFiles.MARKER), true, runJson(s, st, sha, o));
         print(w, o.result());
         w.printf("wrote %s%n", dir);

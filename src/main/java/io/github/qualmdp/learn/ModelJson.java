@@ -214,7 +214,31 @@ public final class ModelJson {
 
     /** The schema, abstraction and policy of a model file: all that {@code act} needs. */
     public static CompiledPolicy readPolicy(Path file) {
+        return compile(readTree(file), file);
+    }
+
+    /**
+     * A model file for reading (figures, viewer): its kind, the compiled policy and the value of
+     * every factored state in the policy's mixed-radix order.
+     *
+     * @throws InvalidInputException when the file is missing, not a model or inconsistent
+     */
+    public static ModelView readView(Path file) {
         JsonNode o = readTree(file);
+        CompiledPolicy p = compile(o, file);
+        JsonNode pol = o.get("policy");
+        double[] values = new double[pol.size()];
+        for (int s = 0; s < values.length; s++) {
+            JsonNode v = pol.get(s).get("value");
+            if (v == null || !v.isNumber()) {
+                throw InvalidInputException.at(file, "inconsistent model: policy entry " + s + " has no numeric value");
+            }
+            values[s] = v.asDouble();
+        }
+        return new ModelView(o.path("kind").asText("model"), p, values);
+    }
+
+    private static CompiledPolicy compile(JsonNode o, Path file) {
         try {
             TransitionSchema schema = schema(o.get("schema"));
             QTree qt = QTreeJson.fromJson(o.get("qtree"), file + " (qtree)");

@@ -1,0 +1,529 @@
+package io.github.qualmdp.chart;
+
+import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.learn.ModelView;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.qtree.QState;
+import io.github.qualmdp.qtree.QTree;
+import io.github.qualmdp.scenario.Area;
+import io.github.qualmdp.scenario.Circle;
+import io.github.qualmdp.scenario.Rect;
+import io.github.qualmdp.scenario.Region;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Shape;
+import io.github.qualmdp.sim.World;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.Graphics2D;
+import java.awt.Paint;
+import java.awt.RenderingHints;
+import java.awt.TexturePaint;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.image.BufferedImage;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.function.DoubleBinaryOperator;
+
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.LegendItem;
+import org.jfree.chart.LegendItemCollection;
+import org.jfree.chart.annotations.XYShapeAnnotation;
+import org.jfree.chart.annotations.XYTextAnnotation;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.block.BlockBorder;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.PaintScale;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.chart.title.LegendTitle;
+import org.jfree.chart.title.PaintScaleLegend;
+import org.jfree.chart.title.TextTitle;
+import org.jfree.chart.ui.RectangleEdge;
+import org.jfree.chart.ui.RectangleInsets;
+import org.jfree.chart.ui.TextAnchor;
+import org.jfree.data.xy.XYSeriesCollection;
+
+/**
+ * The figures drawn over the navigation area, as JFreeChart charts (XY plots in metres, built
+ * without any window): the area with its regions (paper fig. 4), the q-state partition
+ * (fig. 6 left), a policy as arrows (fig. 6 right) for a learned model or the oracle, and a value
+ * function as a heat map. Everything comes from a {@link RunData}: nothing is learned here.
+ */
+public final class AreaCharts {
+    /** Raster cells along the longer side of the area (heat maps, the area's reward picture). */
+    public static final int RASTER = 250;
+    /** Lattice spacing (m) of the oracle's arrows. */
+    public static final double ORACLE_SPACING = 0.5;
+    static final Font TITLE = new Font(Font.SANS_SERIF, Font.BOLD, 16);
+    static final Font SUBTITLE = new Font(Font.SANS_SERIF, Font.PLAIN, 11);
+    private static final BasicStroke THIN = new BasicStroke(0.8f);
+    private static final BasicStroke OUTLINE = new BasicStroke(1.2f);
+
+    private AreaCharts() {
+    }
+
+    /** Width over height of the scenario's area: the aspect a picture should keep. */
+    public static double aspect(Scenario s) {
+        return s.area().width() / s.area().height();
+    }
+
+    /** The reward colour scale of a scenario: its most negative and most positive reward (0 if none). */
+    public static double[] rewardRange(Scenario s) {
+        double lo = Math.min(0, s.defaultReward());
+        double hi = Math.max(0, s.defaultReward());
+        for (Region r : s.regions()) {
+            lo = Math.min(lo, r.reward());
+            hi = Math.max(hi, r.reward());
+        }
+        return new double[] {lo, hi};
+    }
+
+    static Color rewardColour(Scenario s, double reward) {
+        double[] r = rewardRange(s);
+        return Palette.reward(reward, r[1], r[0]);
+    }
+
+    /** Fig. 4: regions coloured by reward, obstacles hatched, the start marked. */
+    public static JFreeChart area(RunData run) {
+        Scenario s = run.scenario();
+        World w = run.world();
+        XYPlot p = basePlot(s.area());
+        p.addAnnotation(raster(s.area(), (x, y) -> w.isFree(x, y) ? Integer.MIN_VALUE : 0,
+                (x, y) -> rewardColour(s, w.reward(x, y)).getRGB()));
+        for (Region r : s.regions()) {
+            Color c = rewardColour(s, r.reward());
+            p.addAnnotation(new XYShapeAnnotation(shape(r.shape()), OUTLINE, c.darker(), null));
+        }
+        obstacles(p, s);
+        for (Region r : s.regions()) {
+            Color c = rewardColour(s, r.reward());
+            String label = (r.name() == null ? "" : r.name() + " ") + signed(r.reward());
+            double cx = (r.shape().minX() + r.shape().maxX()) / 2;
+            double cy = (r.shape().minY() + r.shape().maxY()) / 2;
+            p.addAnnotation(new BoxLabelAnnotation(label, r.shape().minX(), r.shape().maxX(), r.shape().minY(),
+                    r.shape().maxY(), Palette.textOn(c)));
+        }
+        start(p, s);
+        LegendItemCollection items = new LegendItemCollection();
+        Map<String, Color> seen = new LinkedHashMap<>();
+        List<Region> sorted = new ArrayList<>(s.regions());
+        sorted.sort((a, b) -> Double.compare(b.reward(), a.reward()));
+        for (Region r : sorted) {
+            seen.putIfAbsent("reward " + signed(r.reward()), rewardColour(s, r.reward()));
+        }
+        seen.putIfAbsent("reward " + signed(s.defaultReward()) + " (elsewhere)", rewardColour(s, s.defaultReward()));
+        seen.forEach((k, c) -> items.add(legendItem(k, c)));
+        if (!s.obstacles().isEmpty()) {
+            items.add(legendItem("obstacle", hatch()));
+        }
+        LegendItem st = new LegendItem("start", null, null, null, new Ellipse2D.Double(-5, -5, 10, 10), Palette.START);
+        items.add(st);
+        p.setFixedLegendItems(items);
+        JFreeChart c = chart("Navigation area: " + s.name(), p, true);
+        c.addSubtitle(subtitle("goals in blue, darker = higher reward; negative zones in yellow, darker = more "
+                + "negative" + (s.obstacles().isEmpty() ? "" : "; obstacles hatched")));
+        return c;
+    }
+
+    /** Fig. 6 left: every q-state's box outlined, filled by its reward, labelled with its name. */
+    public static JFreeChart partition(RunData run, ModelView m, String title) {
+        Scenario s = run.scenario();
+        XYPlot p = basePlot(s.area());
+        List<QState> qs = m.qstates();
+        for (QState q : qs) {
+            Color c = rewardColour(s, q.reward());
+            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, s.area())), THIN, Color.BLACK, c));
+        }
+        obstacles(p, s);
+        if (qs.size() <= 120) {
+            List<BoxLabelAnnotation.Label> labels = new ArrayList<>();
+            for (QState q : qs) {
+                labels.add(new BoxLabelAnnotation.Label(q.name(), xy(m, q, s.area()),
+                        Palette.textOn(rewardColour(s, q.reward()))));
+            }
+            p.addAnnotation(new BoxLabelAnnotation(labels));
+        }
+        start(p, s);
+        JFreeChart c = chart(title, p, false);
+        c.addSubtitle(subtitle(qs.size() + " q-states; fill = mean reward observed in the q-state"));
+        double[] r = rewardRange(s);
+        c.addSubtitle(colourBar(Palette.rewardScale(r[0], r[1]), "reward"));
+        return c;
+    }
+
+    /**
+     * Fig. 6 right: the policy of a model as arrows. One arrow per q-state at the centre of its
+     * largest sensor sub-area (where {@code boundX}/{@code boundY} are constant); a small arrow at
+     * the centre of every other sub-area whose action differs.
+     */
+    public static JFreeChart policy(RunData run, ModelView m, String title) {
+        Scenario s = run.scenario();
+        XYPlot p = basePlot(s.area());
+        Color grid = new Color(0x9A, 0x9A, 0x9A);
+        for (QState q : m.qstates()) {
+            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, s.area())), THIN, grid,
+                    Palette.pale(rewardColour(s, q.reward()), 0.45)));
+        }
+        obstacles(p, s);
+        int arrows = 0;
+        for (PolicyArrow a : arrows(run, m)) {
+            double[] u = World.unit(a.action());
+            p.addAnnotation(new ArrowAnnotation(a.x(), a.y(), u[0], u[1], a.length(), Palette.ARROW));
+            arrows++;
+        }
+        start(p, s);
+        JFreeChart c = chart(title, p, false);
+        c.addSubtitle(subtitle(m.qstates().size() + " q-states, " + arrows + " arrows; "
+                + (m.qstates().size() > 100 ? "one arrow per cell" : "large arrow: the q-state's action, "
+                + "small arrows: where a bound sensor changes it")));
+        return c;
+    }
+
+    /** An arrow of a policy figure: centre (m), action index, length (m), whether it is a q-state's main arrow. */
+    public record PolicyArrow(double x, double y, int action, double length, boolean main, int qstate) {
+    }
+
+    /** The arrows of {@link #policy}: per q-state its main arrow, then the differing sensor sub-areas. */
+    public static List<PolicyArrow> arrows(RunData run, ModelView m) {
+        Scenario s = run.scenario();
+        List<PolicyArrow> out = new ArrayList<>();
+        for (QState q : m.qstates()) {
+            List<double[]> cells = sensorCells(xy(m, q, s.area()), s);
+            if (cells.isEmpty()) {
+                continue;
+            }
+            double[] big = cells.get(0);
+            for (double[] c : cells) {
+                if (area(c) > area(big)) {
+                    big = c;
+                }
+            }
+            int main = action(run, m, big);
+            out.add(new PolicyArrow(cx(big), cy(big), main, length(big, main, 0.25, 0.9), true, q.id()));
+            for (double[] c : cells) {
+                if (c == big) {
+                    continue;
+                }
+                int a = action(run, m, c);
+                if (a != main) {
+                    out.add(new PolicyArrow(cx(c), cy(c), a, length(c, a, 0.12, 0.32), false, q.id()));
+                }
+            }
+        }
+        return out;
+    }
+
+    private static int action(RunData run, ModelView m, double[] cell) {
+        return m.policy().act(run.observe(cx(cell), cy(cell)));
+    }
+
+    private static double length(double[] cell, int action, double min, double max) {
+        double extent = action <= World.LEFT ? cell[1] - cell[0] : cell[3] - cell[2];
+        return Math.max(min, Math.min(max, 0.7 * extent));
+    }
+
+    private static double area(double[] c) {
+        return (c[1] - c[0]) * (c[3] - c[2]);
+    }
+
+    private static double cx(double[] c) {
+        return (c[0] + c[1]) / 2;
+    }
+
+    private static double cy(double[] c) {
+        return (c[2] + c[3]) / 2;
+    }
+
+    /**
+     * The parts of {@code box} ({@code {xLo, xHi, yLo, yHi}}) on which the bound sensors are
+     * constant: {@code low} below {@code min + step}, {@code high} above {@code max - step}.
+     */
+    static List<double[]> sensorCells(double[] box, Scenario s) {
+        Area a = s.area();
+        double[] xs = s.boundSensors() ? new double[] {a.xMin(), a.xMin() + s.step(), a.xMax() - s.step(), a.xMax()}
+                : new double[] {a.xMin(), a.xMax()};
+        double[] ys = s.boundSensors() ? new double[] {a.yMin(), a.yMin() + s.step(), a.yMax() - s.step(), a.yMax()}
+                : new double[] {a.yMin(), a.yMax()};
+        List<double[]> out = new ArrayList<>();
+        for (int i = 0; i + 1 < xs.length; i++) {
+            double x0 = Math.max(box[0], xs[i]);
+            double x1 = Math.min(box[1], xs[i + 1]);
+            if (!(x1 - x0 > 1e-9)) {
+                continue;
+            }
+            for (int j = 0; j + 1 < ys.length; j++) {
+                double y0 = Math.max(box[2], ys[j]);
+                double y1 = Math.min(box[3], ys[j + 1]);
+                if (y1 - y0 > 1e-9) {
+                    out.add(new double[] {x0, x1, y0, y1});
+                }
+            }
+        }
+        return out;
+    }
+
+    /** The oracle's policy: an arrow at every point of a lattice with {@code spacing} metres, in free space. */
+    public static JFreeChart oraclePolicy(RunData run, double spacing) {
+        Scenario s = run.scenario();
+        Oracle o = run.oracle();
+        World w = run.world();
+        Area ar = s.area();
+        XYPlot p = basePlot(ar);
+        p.addAnnotation(raster(ar, (x, y) -> w.isFree(x, y) ? Integer.MIN_VALUE : 0,
+                (x, y) -> Palette.pale(rewardColour(s, w.reward(x, y)), 0.45).getRGB()));
+        obstacles(p, s);
+        int n = 0;
+        for (double x = ar.xMin() + spacing / 2; x < ar.xMax(); x += spacing) {
+            for (double y = ar.yMin() + spacing / 2; y < ar.yMax(); y += spacing) {
+                if (!w.isFree(x, y)) {
+                    continue;
+                }
+                int a = o.act(run.observe(x, y));
+                double[] u = World.unit(a);
+                p.addAnnotation(new ArrowAnnotation(x, y, u[0], u[1], spacing * 0.7, Palette.ARROW));
+                n++;
+            }
+        }
+        start(p, s);
+        JFreeChart c = chart("Oracle policy: " + s.name(), p, false);
+        c.addSubtitle(subtitle(String.format(Locale.ROOT, "value iteration on a %.3g m grid (%d cells); "
+                + "%d arrows, one every %.2g m", o.cell(), o.states(), n, spacing)));
+        return c;
+    }
+
+    /** The value of {@code m} at every raster point (obstacles: NaN). */
+    public static double valueAt(RunData run, ModelView m, double x, double y) {
+        return run.world().isFree(x, y) ? m.value(run.observe(x, y)) : Double.NaN;
+    }
+
+    /** The lowest and highest value of the run's models and oracle over free points of a lattice. */
+    public static double[] valueRange(RunData run) {
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        Area a = run.scenario().area();
+        int n = 120;
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j < n; j++) {
+                double x = a.xMin() + (i + 0.5) * a.width() / n;
+                double y = a.yMin() + (j + 0.5) * a.height() / n;
+                if (!run.world().isFree(x, y)) {
+                    continue;
+                }
+                for (ModelView m : new ModelView[] {run.qualitative(), run.grid(), run.refined()}) {
+                    if (m != null) {
+                        double v = m.value(run.observe(x, y));
+                        lo = Math.min(lo, v);
+                        hi = Math.max(hi, v);
+                    }
+                }
+                if (run.oracle() != null) {
+                    double v = run.oracle().value(x, y);
+                    lo = Math.min(lo, v);
+                    hi = Math.max(hi, v);
+                }
+            }
+        }
+        return lo <= hi ? new double[] {lo, hi} : new double[] {0, 1};
+    }
+
+    /** A model's value function as a heat map over the area, on the colour scale {@code lo .. hi}. */
+    public static JFreeChart values(RunData run, ModelView m, double lo, double hi, String title) {
+        return heat(run, (x, y) -> m.value(run.observe(x, y)), lo, hi, title,
+                "value of the factored state at each position (discounted return), brighter = higher");
+    }
+
+    /** The oracle's value function as a heat map. */
+    public static JFreeChart oracleValues(RunData run, double lo, double hi) {
+        Oracle o = run.oracle();
+        return heat(run, o::value, lo, hi, "Oracle value function: " + run.scenario().name(),
+                "optimal value on the oracle's fine grid (discounted return), brighter = higher");
+    }
+
+    private static JFreeChart heat(RunData run, DoubleBinaryOperator value, double lo, double hi, String title,
+                                   String sub) {
+        Scenario s = run.scenario();
+        World w = run.world();
+        XYPlot p = basePlot(s.area());
+        p.addAnnotation(raster(s.area(), (x, y) -> w.isFree(x, y) ? Integer.MIN_VALUE : 0,
+                (x, y) -> Palette.value(value.applyAsDouble(x, y), lo, hi).getRGB()));
+        obstacles(p, s);
+        for (Region r : s.regions()) {
+            p.addAnnotation(new XYShapeAnnotation(shape(r.shape()), new BasicStroke(1f, BasicStroke.CAP_BUTT,
+                    BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), new Color(255, 255, 255, 150), null));
+        }
+        start(p, s);
+        JFreeChart c = chart(title, p, false);
+        c.addSubtitle(subtitle(sub + "; dashed: reward regions"));
+        c.addSubtitle(colourBar(Palette.valueScale(lo, hi), "value"));
+        return c;
+    }
+
+    // ---- building blocks
+
+    interface RasterColour {
+        int rgb(double x, double y);
+    }
+
+    /** A raster over the area: {@code mask} returns MIN_VALUE for a free point, else the obstacle colour is used. */
+    private static RasterAnnotation raster(Area a, DoubleBinaryOperator mask, RasterColour colour) {
+        int nx;
+        int ny;
+        if (a.width() >= a.height()) {
+            nx = RASTER;
+            ny = Math.max(1, (int) Math.round(RASTER * a.height() / a.width()));
+        } else {
+            ny = RASTER;
+            nx = Math.max(1, (int) Math.round(RASTER * a.width() / a.height()));
+        }
+        BufferedImage img = new BufferedImage(nx, ny, BufferedImage.TYPE_INT_RGB);
+        for (int i = 0; i < nx; i++) {
+            double x = a.xMin() + (i + 0.5) * a.width() / nx;
+            for (int j = 0; j < ny; j++) {
+                double y = a.yMax() - (j + 0.5) * a.height() / ny;
+                boolean free = mask.applyAsDouble(x, y) == Integer.MIN_VALUE;
+                img.setRGB(i, j, free ? colour.rgb(x, y) : Palette.OBSTACLE.getRGB());
+            }
+        }
+        return new RasterAnnotation(img, a.xMin(), a.xMax(), a.yMin(), a.yMax());
+    }
+
+    static XYPlot basePlot(Area a) {
+        NumberAxis x = new NumberAxis("x (m)");
+        x.setRange(a.xMin(), a.xMax());
+        x.setTickUnit(new org.jfree.chart.axis.NumberTickUnit(niceStep(Math.max(a.width(), a.height()) / 10)));
+        x.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+        NumberAxis y = new NumberAxis("y (m)");
+        y.setRange(a.yMin(), a.yMax());
+        y.setTickUnit(new org.jfree.chart.axis.NumberTickUnit(niceStep(Math.max(a.width(), a.height()) / 10)));
+        y.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+        XYPlot p = new XYPlot(new XYSeriesCollection(), x, y, new XYLineAndShapeRenderer(false, false));
+        p.setBackgroundPaint(Palette.NEUTRAL);
+        p.setDomainGridlinesVisible(false);
+        p.setRangeGridlinesVisible(false);
+        p.setAxisOffset(RectangleInsets.ZERO_INSETS);
+        p.setOutlinePaint(Color.BLACK);
+        p.setOutlineStroke(new BasicStroke(1f));
+        return p;
+    }
+
+    /** The 1, 2 or 5 times a power of ten nearest above {@code raw}. */
+    static double niceStep(double raw) {
+        double p = Math.pow(10, Math.floor(Math.log10(raw)));
+        double f = raw / p;
+        return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
+    }
+
+    static JFreeChart chart(String title, XYPlot p, boolean legend) {
+        JFreeChart c = new JFreeChart(title, TITLE, p, legend);
+        c.setBackgroundPaint(Color.WHITE);
+        c.setPadding(new RectangleInsets(6, 6, 6, 14));
+        if (legend) {
+            LegendTitle l = c.getLegend();
+            l.setPosition(RectangleEdge.BOTTOM);
+            l.setFrame(BlockBorder.NONE);
+            l.setItemFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
+        }
+        return c;
+    }
+
+    static TextTitle subtitle(String text) {
+        TextTitle t = new TextTitle(text, SUBTITLE);
+        t.setPaint(new Color(0x44, 0x44, 0x44));
+        t.setPadding(new RectangleInsets(0, 4, 6, 4));
+        return t;
+    }
+
+    private static PaintScaleLegend colourBar(PaintScale scale, String label) {
+        NumberAxis axis = new NumberAxis(label);
+        axis.setRange(scale.getLowerBound(), scale.getUpperBound());
+        axis.setTickUnit(new org.jfree.chart.axis.NumberTickUnit(
+                niceStep((scale.getUpperBound() - scale.getLowerBound()) / 8)));
+        axis.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
+        PaintScaleLegend l = new PaintScaleLegend(scale, axis);
+        l.setPosition(RectangleEdge.RIGHT);
+        l.setAxisLocation(org.jfree.chart.axis.AxisLocation.TOP_OR_RIGHT);
+        l.setStripWidth(14);
+        l.setSubdivisionCount(200);
+        l.setMargin(new RectangleInsets(40, 12, 40, 0));
+        l.setAxisOffset(4);
+        return l;
+    }
+
+    private static void obstacles(XYPlot p, Scenario s) {
+        for (Shape o : s.obstacles()) {
+            p.addAnnotation(new XYShapeAnnotation(shape(o), THIN, Color.BLACK, hatch()));
+        }
+    }
+
+    private static void start(XYPlot p, Scenario s) {
+        double r = 0.012 * Math.max(s.area().width(), s.area().height());
+        double x = s.start().x();
+        double y = s.start().y();
+        p.addAnnotation(new XYShapeAnnotation(new Ellipse2D.Double(x - r, y - r, 2 * r, 2 * r), new BasicStroke(1.5f),
+                Color.WHITE, Palette.START));
+        XYTextAnnotation t = new XYTextAnnotation("start", x + 1.8 * r, y);
+        t.setFont(new Font(Font.SANS_SERIF, Font.BOLD, 12));
+        t.setPaint(Palette.START);
+        t.setBackgroundPaint(new Color(255, 255, 255, 190));
+        t.setTextAnchor(TextAnchor.CENTER_LEFT);
+        p.addAnnotation(t);
+    }
+
+    static Paint hatch() {
+        BufferedImage img = new BufferedImage(8, 8, BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        g.setColor(Palette.OBSTACLE);
+        g.fillRect(0, 0, 8, 8);
+        g.setColor(new Color(0xB0, 0xB0, 0xB0));
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_OFF);
+        g.drawLine(0, 7, 7, 0);
+        g.dispose();
+        return new TexturePaint(img, new Rectangle2D.Double(0, 0, 8, 8));
+    }
+
+    private static LegendItem legendItem(String label, Paint fill) {
+        return new LegendItem(label, null, null, null, true, new Rectangle2D.Double(-6, -6, 12, 12), true, fill,
+                true, Color.DARK_GRAY, new BasicStroke(0.8f), false, new Rectangle2D.Double(0, 0, 1, 1),
+                new BasicStroke(1f), Color.BLACK);
+    }
+
+    static java.awt.Shape shape(Shape s) {
+        if (s instanceof Rect r) {
+            return new Rectangle2D.Double(r.xMin(), r.yMin(), r.xMax() - r.xMin(), r.yMax() - r.yMin());
+        }
+        Circle c = (Circle) s;
+        return new Ellipse2D.Double(c.cx() - c.r(), c.cy() - c.r(), 2 * c.r(), 2 * c.r());
+    }
+
+    static Rectangle2D rect(double[] b) {
+        return new Rectangle2D.Double(b[0], b[2], b[1] - b[0], b[3] - b[2]);
+    }
+
+    /**
+     * The box of q-state {@code q} as {@code {xLo, xHi, yLo, yHi}} in the area, whichever order
+     * the Q-tree keeps its variables in; a variable the Q-tree does not split spans the area.
+     */
+    public static double[] xy(ModelView m, QState q, Area a) {
+        QTree t = m.policy().abstraction().qtree();
+        Box b = q.box();
+        int ix = t.variables().indexOf(m.policy().abstraction().schema().variable(0).name());
+        int iy = t.variables().indexOf(m.policy().abstraction().schema().variable(1).name());
+        return new double[] {ix < 0 ? a.xMin() : Math.max(a.xMin(), b.lo(ix)), ix < 0 ? a.xMax() : Math.min(a.xMax(), b.hi(ix)),
+            iy < 0 ? a.yMin() : Math.max(a.yMin(), b.lo(iy)), iy < 0 ? a.yMax() : Math.min(a.yMax(), b.hi(iy))};
+    }
+
+    static String signed(double r) {
+        String t = String.format(Locale.ROOT, "%.2f", r).replaceAll("\\.?0+$", "");
+        return r > 0 ? "+" + t : t;
+    }
+
+    /** The name of the q-state of {@code m} at {@code (x, y)}. */
+    public static String qstateAt(RunData run, ModelView m, double x, double y) {
+        return m.qstates().get(m.policy().abstraction().qualify(run.observe(x, y))[0]).name();
+    }
+}

@@ -1,0 +1,47 @@
+package io.github.qualmdp.learn;
+
+import io.github.qualmdp.qtree.QState;
+
+import java.util.List;
+import java.util.Objects;
+
+/**
+ * A model file as read back for figures and the viewer ({@link ModelJson#readView}): its kind
+ * ({@code qualitative}, {@code grid}, …), the compiled policy and the value of every factored
+ * state (mixed-radix order, last factor fastest, as {@link CompiledPolicy#stateOf}).
+ *
+ * @param kind   the model's {@code kind} field
+ * @param policy the policy, ready to act on continuous states
+ * @param values one value per factored state
+ */
+public record ModelView(String kind, CompiledPolicy policy, double[] values) {
+    public ModelView {
+        Objects.requireNonNull(kind, "kind");
+        Objects.requireNonNull(policy, "policy");
+        if (values.length != policy.states()) {
+            throw new IllegalArgumentException("values has " + values.length + " entries for " + policy.states()
+                    + " factored states");
+        }
+        values = values.clone();
+    }
+
+    /** The q-states of the model's Q-tree, in id order. */
+    public List<QState> qstates() {
+        return policy.abstraction().qtree().states();
+    }
+
+    /** The value of the factored state of a continuous state given in schema order. */
+    public double value(double[] state) {
+        return values[policy.stateOf(state)];
+    }
+
+    /** The value of factored state {@code s}. */
+    public double valueOfState(int s) {
+        return values[s];
+    }
+
+    /** The action name for a continuous state given in schema order. */
+    public String actionName(double[] state) {
+        return policy.actionNames().get(policy.act(state));
+    }
+}
