@@ -517,6 +517,11 @@ public final class AreaCharts {
             iy < 0 ? a.yMin() : Math.max(a.yMin(), b.lo(iy)), iy < 0 ? a.yMax() : Math.min(a.yMax(), b.hi(iy))};
     }
 
+    /** A reward as the figures write it: signed, at most two decimals. */
+    public static String rewardLabel(double r) {
+        return signed(r);
+    }
+
     static String signed(double r) {
         String t = String.format(Locale.ROOT, "%.2f", r).replaceAll("\\.?0+$", "");
         return r > 0 ? "+" + t : t;

@@ -132,7 +132,12 @@ public final class ComparisonCharts {
         double hi = Math.pow(10, Math.ceil(Math.log10(max * 1.5)));
         LogAxis axis = new LogAxis(axisLabel);
         axis.setRange(lo, hi);
-        axis.setNumberFormatOverride(new DecimalFormat(fmt));
+        axis.setTickUnit(new org.jfree.chart.axis.NumberTickUnit(1));
+        axis.setMinorTickCount(9);
+        axis.setMinorTickMarksVisible(true);
+        axis.setTickLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
+        axis.setNumberFormatOverride(fmt.equals("0") ? new DecimalFormat("#,##0")
+                : new DecimalFormat("0.######"));
         axis.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
         BarRenderer br = new BarRenderer();
         br.setBase(lo);
@@ -175,6 +180,7 @@ public final class ComparisonCharts {
         }
         CategoryAxis cat = new CategoryAxis("scenario");
         cat.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+        cat.setTickLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
         CategoryPlot p = new CategoryPlot(d, cat, axis, br);
         p.setBackgroundPaint(Color.WHITE);
         p.setRangeGridlinePaint(new Color(0xC8, 0xC8, 0xC8));

@@ -7,10 +7,8 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
@@ -34,49 +32,60 @@ public final class Figures {
     private Figures() {
     }
 
-    /** The figures of a run, by file name, in a fixed order (for the viewer's tabs and the files). */
-    public static Map<String, Supplier<Rendered>> runFigures(RunData run) {
-        Map<String, Supplier<Rendered>> f = new LinkedHashMap<>();
+    /** The figures of a run, in a fixed order (the viewer's tabs, the files). */
+    public static List<Figure> runFigures(RunData run) {
+        List<Figure> f = new ArrayList<>();
         String name = run.scenario().name();
         double aspect = AreaCharts.aspect(run.scenario());
         double[] range = AreaCharts.valueRange(run);
-        f.put("area.png", () -> Rendered.of(AreaCharts.area(run), SIZE, SIZE, aspect));
-        f.put("reward-tree.png", () -> new Rendered(RewardTreeFigure.render(run.qualitative(), run.scenario(),
-                "Reward tree (Q-tree): " + name, SIZE, SIZE), null, null));
-        f.put("partition.png", () -> Rendered.of(AreaCharts.partition(run, run.qualitative(),
-                "Q-state partition: " + name), SIZE, SIZE, aspect));
-        f.put("policy.png", () -> Rendered.of(AreaCharts.policy(run, run.qualitative(),
-                "Qualitative MDP policy: " + name), SIZE, SIZE, aspect));
-        if (run.grid() != null) {
-            f.put("policy-grid.png", () -> Rendered.of(AreaCharts.policy(run, run.grid(),
-                    "Grid MDP policy: " + name), SIZE, SIZE, aspect));
-        }
-        if (run.oracle() != null) {
-            f.put("policy-oracle.png", () -> Rendered.of(AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING),
-                    SIZE, SIZE, aspect));
-        }
-        f.put("values.png", () -> Rendered.of(AreaCharts.values(run, run.qualitative(), range[0], range[1],
-                "Qualitative MDP value function: " + name), SIZE, SIZE, aspect));
-        if (run.grid() != null) {
-            f.put("values-grid.png", () -> Rendered.of(AreaCharts.values(run, run.grid(), range[0], range[1],
-                    "Grid MDP value function: " + name), SIZE, SIZE, aspect));
-        }
-        if (run.oracle() != null) {
-            f.put("values-oracle.png", () -> Rendered.of(AreaCharts.oracleValues(run, range[0], range[1]),
-                    SIZE, SIZE, aspect));
-        }
-        if (run.grid() != null) {
-            f.put("partition-grid.png", () -> Rendered.of(AreaCharts.partition(run, run.grid(),
-                    "Grid partition: " + name), SIZE, SIZE, aspect));
-        }
+        ModelView q = run.qualitative();
+        ModelView g = run.grid();
         ModelView r = run.refined();
+        f.add(new Figure("area.png", "Area", AreaCharts.area(run), null, aspect, q));
+        f.add(new Figure("reward-tree.png", "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
+                "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
+        f.add(new Figure("partition.png", "Partition", AreaCharts.partition(run, q, "Q-state partition: " + name),
+                null, aspect, q));
+        f.add(new Figure("policy.png", "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
+                null, aspect, q));
+        if (g != null) {
+            f.add(new Figure("policy-grid.png", "Grid policy", AreaCharts.policy(run, g, "Grid MDP policy: " + name),
+                    null, aspect, g));
+        }
+        if (run.oracle() != null) {
+            f.add(new Figure("policy-oracle.png", "Oracle policy",
+                    AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING), null, aspect, q));
+        }
+        f.add(new Figure("values.png", "Values", AreaCharts.values(run, q, range[0], range[1],
+                "Qualitative MDP value function: " + name), null, aspect, q));
+        if (g != null) {
+            f.add(new Figure("values-grid.png", "Grid values", AreaCharts.values(run, g, range[0], range[1],
+                    "Grid MDP value function: " + name), null, aspect, g));
+        }
+        if (run.oracle() != null) {
+            f.add(new Figure("values-oracle.png", "Oracle values", AreaCharts.oracleValues(run, range[0], range[1]),
+                    null, aspect, q));
+        }
+        if (g != null) {
+            f.add(new Figure("partition-grid.png", "Grid partition", AreaCharts.partition(run, g,
+                    "Grid partition: " + name), null, aspect, g));
+        }
         if (r != null) {
-            f.put("partition-refined.png", () -> Rendered.of(AreaCharts.partition(run, r,
-                    "Refined q-state partition: " + name), SIZE, SIZE, aspect));
-            f.put("policy-refined.png", () -> Rendered.of(AreaCharts.policy(run, r,
-                    "Refined qualitative MDP policy: " + name), SIZE, SIZE, aspect));
-            f.put("values-refined.png", () -> Rendered.of(AreaCharts.values(run, r, range[0], range[1],
-                    "Refined qualitative MDP value function: " + name), SIZE, SIZE, aspect));
+            f.add(new Figure("partition-refined.png", "Refined partition", AreaCharts.partition(run, r,
+                    "Refined q-state partition: " + name), null, aspect, r));
+            f.add(new Figure("policy-refined.png", "Refined policy", AreaCharts.policy(run, r,
+                    "Refined qualitative MDP policy: " + name), null, aspect, r));
+            f.add(new Figure("values-refined.png", "Refined values", AreaCharts.values(run, r, range[0], range[1],
+                    "Refined qualitative MDP value function: " + name), null, aspect, r));
+        }
+        return f;
+    }
+
+    /** The comparison charts of a table, as figures. */
+    public static List<Figure> comparisonFigures(Path tableCsv) {
+        List<Figure> f = new ArrayList<>();
+        for (Map.Entry<String, JFreeChart> e : ComparisonCharts.charts(ComparisonCharts.read(tableCsv)).entrySet()) {
+            f.add(new Figure(e.getKey(), e.getValue().getTitle().getText(), e.getValue(), null, Double.NaN, null));
         }
         return f;
     }
@@ -90,9 +99,9 @@ public final class Figures {
     public static List<Path> writeRunFigures(Path runDir) {
         RunData run = RunData.load(runDir);
         List<Path> out = new ArrayList<>();
-        for (Map.Entry<String, Supplier<Rendered>> e : runFigures(run).entrySet()) {
-            Path p = runDir.resolve(e.getKey());
-            writePng(e.getValue().get().image(), p);
+        for (Figure f : runFigures(run)) {
+            Path p = runDir.resolve(f.file());
+            writePng(f.render(SIZE).image(), p);
             out.add(p);
         }
         return out;
@@ -106,11 +115,10 @@ public final class Figures {
      * @throws io.github.qualmdp.files.InvalidInputException when the table cannot be read
      */
     public static List<Path> writeComparisonFigures(Path tableCsv, Path dir) {
-        ComparisonCharts.Table t = ComparisonCharts.read(tableCsv);
         List<Path> out = new ArrayList<>();
-        for (Map.Entry<String, JFreeChart> e : ComparisonCharts.charts(t).entrySet()) {
-            Path p = dir.resolve(e.getKey());
-            writePng(Rendered.of(e.getValue(), SIZE, 600, Double.NaN).image(), p);
+        for (Figure f : comparisonFigures(tableCsv)) {
+            Path p = dir.resolve(f.file());
+            writePng(Rendered.of(f.chart(), SIZE, 600, Double.NaN).image(), p);
             out.add(p);
         }
         return out;

@@ -1,0 +1,46 @@
+package io.github.qualmdp.viewer;
+
+import io.github.qualmdp.chart.AreaCharts;
+import io.github.qualmdp.chart.RunData;
+import io.github.qualmdp.learn.ModelView;
+import io.github.qualmdp.sim.World;
+
+import java.util.Locale;
+
+/**
+ * What the viewer says about a point of the area under the cursor: the position, the bound
+ * sensors' values, and for a model its q-state, action and value (and the oracle's action and
+ * value). Read from the run's files; nothing is recomputed.
+ */
+public final class HoverInfo {
+    private HoverInfo() {
+    }
+
+    /** One line about {@code (x, y)} for {@code model} of {@code run} (null: the qualitative model); "" outside the area. */
+    public static String describe(RunData run, ModelView model, double x, double y) {
+        var a = run.scenario().area();
+        if (!(x >= a.xMin() && x <= a.xMax() && y >= a.yMin() && y <= a.yMax())) {
+            return "";
+        }
+        ModelView m = model == null ? run.qualitative() : model;
+        World w = run.world();
+        StringBuilder b = new StringBuilder(String.format(Locale.ROOT, "x %.2f m, y %.2f m", x, y));
+        if (!w.isFree(x, y)) {
+            return b.append("  |  obstacle").toString();
+        }
+        b.append(String.format(Locale.ROOT, "  |  reward %s", AreaCharts.rewardLabel(w.reward(x, y))));
+        if (w.hasBoundSensors()) {
+            b.append("  |  boundX ").append(World.BOUND_VALUES.get(w.boundX(x)))
+                    .append(", boundY ").append(World.BOUND_VALUES.get(w.boundY(y)));
+        }
+        double[] s = run.observe(x, y);
+        b.append("  |  ").append(m.kind()).append(": ").append(AreaCharts.qstateAt(run, m, x, y))
+                .append(", action ").append(m.actionName(s))
+                .append(String.format(Locale.ROOT, ", value %.3f", m.value(s)));
+        if (run.oracle() != null) {
+            b.append("  |  oracle: action ").append(World.ACTIONS.get(run.oracle().act(s)))
+                    .append(String.format(Locale.ROOT, ", value %.3f", run.oracle().value(x, y)));
+        }
+        return b.toString();
+    }
+}
