@@ -17,6 +17,7 @@ import picocli.CommandLine.Command;
             ActCommand.class,
             EvaluateCommand.class,
             CompareCommand.class,
+            ViewCommand.class,
             BenchCommand.class,
         })
 public final class QualmdpCommand implements Runnable {

@@ -1,0 +1,460 @@
+package io.github.qualmdp.viewer;
+
+import io.github.qualmdp.chart.Figure;
+import io.github.qualmdp.chart.Figures;
+import io.github.qualmdp.chart.RunData;
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.learn.ModelView;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+
+import java.awt.BorderLayout;
+import java.awt.Dimension;
+import java.awt.Font;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import java.awt.event.MouseEvent;
+import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+
+import javax.swing.BorderFactory;
+import javax.swing.ImageIcon;
+import javax.swing.JButton;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JProgressBar;
+import javax.swing.JScrollPane;
+import javax.swing.JSpinner;
+import javax.swing.JTabbedPane;
+import javax.swing.SpinnerNumberModel;
+import javax.swing.SwingConstants;
+import javax.swing.SwingWorker;
+
+import org.jfree.chart.ChartMouseEvent;
+import org.jfree.chart.ChartMouseListener;
+import org.jfree.chart.ChartPanel;
+import org.jfree.chart.plot.XYPlot;
+
+/**
+ * The viewer's content: a scenario picker and folder chooser, the figures of a run folder as
+ * tabs (charts as {@link ChartPanel}s, the reward tree as a scrollable image), a status line that
+ * describes the point under the cursor ({@link HoverInfo}), a PNG export of the shown figure, and
+ * a run panel that runs {@code qualmdp run} off the event thread ({@link PipelineRun}) with a
+ * progress bar and a cancel button. Problems (no run in a folder, a corrupt model file, a failed
+ * run) go to the {@link ErrorSink} as a plain message; the panel stays usable. Can be built
+ * headless (no frame); {@link #openNow} loads on the calling thread.
+ */
+public final class ViewerPanel extends JPanel {
+    private static final long serialVersionUID = 1L;
+    private final transient ErrorSink errors;
+    private final JTabbedPane tabs = new JTabbedPane();
+    private final JLabel status = new JLabel(" ");
+    private final JComboBox<String> scenarios = new JComboBox<>();
+    private final SpinnerNumberModel seed = new SpinnerNumberModel(1L, 0L, Long.MAX_VALUE, 1L);
+    private final SpinnerNumberModel transitions = new SpinnerNumberModel(20000, 1, 10_000_000, 1000);
+    private final SpinnerNumberModel minLeaf = new SpinnerNumberModel(2, 1, 100_000, 1);
+    private final SpinnerNumberModel maxParents = new SpinnerNumberModel(3, 0, 10, 1);
+    private final JComboBox<String> score = new JComboBox<>(new String[] {"ch", "dirichlet", "bdeu"});
+    private final JButton run = new JButton("Run");
+    private final JButton cancel = new JButton("Cancel");
+    private final JProgressBar progress = new JProgressBar();
+    private final JLabel runStatus = new JLabel(" ");
+    private final transient List<Figure> figures = new ArrayList<>();
+    private transient RunData current;
+    private transient PipelineRun running;
+    private transient SwingWorker<Integer, String> worker;
+    private boolean updatingPicker;
+
+    /** A panel that reports problems to {@code errors}. */
+    public ViewerPanel(ErrorSink errors) {
+        super(new BorderLayout());
+        this.errors = errors;
+        for (String n : Scenarios.bundledNames()) {
+            scenarios.addItem(n);
+        }
+        scenarios.addActionListener(e -> {
+            if (!updatingPicker) {
+                pick((String) scenarios.getSelectedItem());
+            }
+        });
+        JButton openButton = new JButton("Open run folder…");
+        openButton.addActionListener(e -> chooseFolder());
+        JButton export = new JButton("Export PNG…");
+        export.addActionListener(e -> exportCurrent());
+        JPanel top = new JPanel();
+        top.add(new JLabel("Scenario:"));
+        top.add(scenarios);
+        top.add(openButton);
+        top.add(export);
+        add(top, BorderLayout.NORTH);
+        add(tabs, BorderLayout.CENTER);
+        status.setFont(status.getFont().deriveFont(Font.PLAIN, 12f));
+        status.setBorder(BorderFactory.createEmptyBorder(3, 6, 3, 6));
+        add(status, BorderLayout.SOUTH);
+        add(runPanel(), BorderLayout.EAST);
+        showMessage("Pick a scenario or open a run folder.");
+    }
+
+    private JComponent runPanel() {
+        JPanel p = new JPanel(new GridBagLayout());
+        p.setBorder(BorderFactory.createTitledBorder("Run the pipeline"));
+        GridBagConstraints c = new GridBagConstraints();
+        c.insets = new Insets(3, 4, 3, 4);
+        c.anchor = GridBagConstraints.WEST;
+        c.fill = GridBagConstraints.HORIZONTAL;
+        Object[][] rows = {{"Seed", new JSpinner(seed)}, {"Transitions", new JSpinner(transitions)},
+            {"J48 min leaf", new JSpinner(minLeaf)}, {"K2 max parents", new JSpinner(maxParents)},
+            {"K2 score", score}};
+        int y = 0;
+        for (Object[] r : rows) {
+            c.gridx = 0;
+            c.gridy = y;
+            p.add(new JLabel((String) r[0]), c);
+            c.gridx = 1;
+            p.add((JComponent) r[1], c);
+            y++;
+        }
+        run.addActionListener(e -> startRun());
+        cancel.addActionListener(e -> cancelRun());
+        cancel.setEnabled(false);
+        c.gridx = 0;
+        c.gridy = y++;
+        p.add(run, c);
+        c.gridx = 1;
+        p.add(cancel, c);
+        c.gridx = 0;
+        c.gridy = y++;
+        c.gridwidth = 2;
+        progress.setStringPainted(true);
+        progress.setString("idle");
+        p.add(progress, c);
+        c.gridy = y++;
+        runStatus.setPreferredSize(new Dimension(220, 40));
+        runStatus.setVerticalAlignment(SwingConstants.TOP);
+        p.add(runStatus, c);
+        c.gridy = y;
+        c.weighty = 1;
+        p.add(new JPanel(), c);
+        return p;
+    }
+
+    /** The figures shown, in tab order. */
+    public List<Figure> figures() {
+        return List.copyOf(figures);
+    }
+
+    /** The run shown, or null. */
+    public RunData current() {
+        return current;
+    }
+
+    /** The tabs. */
+    public JTabbedPane tabs() {
+        return tabs;
+    }
+
+    /** The status line. */
+    public String statusText() {
+        return status.getText();
+    }
+
+    /** The figures of {@code dir}: a run folder's, or a compare folder's ({@code table.csv}); reads files only. */
+    public static Loaded load(Path dir) {
+        if (Files.isRegularFile(dir.resolve("table.csv")) && !Files.isRegularFile(dir.resolve(RunData.MODEL))) {
+            return new Loaded(dir, null, Figures.comparisonFigures(dir.resolve("table.csv")));
+        }
+        RunData r = RunData.load(dir);
+        return new Loaded(dir, r, Figures.runFigures(r));
+    }
+
+    /** What {@link #load} read: the folder, its run (null for a comparison) and its figures. */
+    public record Loaded(Path dir, RunData run, List<Figure> figures) {
+    }
+
+    /** Loads and shows {@code dir} on the calling thread; on a problem reports it and returns false. */
+    public boolean openNow(Path dir) {
+        try {
+            show(load(dir));
+            return true;
+        } catch (RuntimeException e) {
+            report(dir, e);
+            return false;
+        }
+    }
+
+    /** Loads {@code dir} off the event thread, then shows it (or reports the problem). */
+    public void open(Path dir) {
+        showMessage("Loading " + dir + " …");
+        new SwingWorker<Loaded, Void>() {
+            @Override
+            protected Loaded doInBackground() {
+                return load(dir);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    show(get());
+                } catch (ExecutionException e) {
+                    report(dir, e.getCause());
+                    showMessage("Nothing to show for " + dir + ".");
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    private void report(Path dir, Throwable t) {
+        String msg = t instanceof InvalidInputException ? t.getMessage()
+                : "Cannot read " + dir + ": " + t;
+        errors.show("Cannot open " + dir.getFileName(), msg);
+    }
+
+    /** Shows loaded figures as tabs. */
+    public void show(Loaded l) {
+        tabs.removeAll();
+        figures.clear();
+        figures.addAll(l.figures());
+        current = l.run();
+        if (current != null) {
+            updatingPicker = true;
+            String name = current.scenario().name();
+            boolean found = false;
+            for (int i = 0; i < scenarios.getItemCount(); i++) {
+                found |= scenarios.getItemAt(i).equals(name);
+            }
+            if (!found) {
+                scenarios.addItem(name);
+            }
+            scenarios.setSelectedItem(name);
+            updatingPicker = false;
+            seed.setValue(current.scenario().exploration().seed());
+            transitions.setValue(current.scenario().exploration().transitions());
+        }
+        for (Figure f : l.figures()) {
+            tabs.addTab(f.label(), component(f));
+        }
+        status.setText(l.dir() + (current == null ? "" : "  —  hover over a figure for the point's q-state, "
+                + "sensors, action and value"));
+    }
+
+    private JComponent component(Figure f) {
+        if (f.chart() == null) {
+            JScrollPane sp = new JScrollPane(new JLabel(new ImageIcon(f.image())));
+            sp.getVerticalScrollBar().setUnitIncrement(16);
+            sp.getHorizontalScrollBar().setUnitIncrement(16);
+            return sp;
+        }
+        ChartPanel cp = new ChartPanel(f.chart(), 800, 800, 200, 200, 4000, 4000, true, true, true, true, true, true);
+        if (current != null && f.chart().getPlot() instanceof XYPlot) {
+            cp.addChartMouseListener(new ChartMouseListener() {
+                @Override
+                public void chartMouseClicked(ChartMouseEvent e) {
+                }
+
+                @Override
+                public void chartMouseMoved(ChartMouseEvent e) {
+                    status.setText(describe(cp, f.model(), e.getTrigger()));
+                }
+            });
+        }
+        return cp;
+    }
+
+    private String describe(ChartPanel cp, ModelView m, MouseEvent e) {
+        XYPlot p = (XYPlot) cp.getChart().getPlot();
+        Rectangle2D area = cp.getScreenDataArea();
+        Point2D pt = e.getPoint();
+        if (area == null || !area.contains(pt)) {
+            return " ";
+        }
+        double x = p.getDomainAxis().java2DToValue(pt.getX(), area, p.getDomainAxisEdge());
+        double y = p.getRangeAxis().java2DToValue(pt.getY(), area, p.getRangeAxisEdge());
+        return HoverInfo.describe(current, m, x, y);
+    }
+
+    private void showMessage(String text) {
+        tabs.removeAll();
+        figures.clear();
+        current = null;
+        JLabel l = new JLabel(text, SwingConstants.CENTER);
+        l.setFont(l.getFont().deriveFont(15f));
+        tabs.addTab("Viewer", l);
+    }
+
+    /** The default output folder of a scenario, as {@code qualmdp run} uses it. */
+    static Path defaultOut(String scenarioName) {
+        return Path.of("output", scenarioName);
+    }
+
+    /** Selects scenario {@code name}: opens its run in {@code output/<name>/} if there is one. */
+    public void pick(String name) {
+        if (name == null) {
+            return;
+        }
+        Scenario s;
+        try {
+            s = Scenarios.load(name);
+        } catch (RuntimeException e) {
+            errors.show("Cannot load scenario", e.getMessage());
+            return;
+        }
+        seed.setValue(s.exploration().seed());
+        transitions.setValue(s.exploration().transitions());
+        Path dir = defaultOut(s.name());
+        if (Files.isRegularFile(dir.resolve("run.json"))) {
+            open(dir);
+        } else {
+            showMessage("No run of " + s.name() + " yet (looked in " + dir + "): press Run.");
+        }
+    }
+
+    private void chooseFolder() {
+        JFileChooser fc = new JFileChooser(Path.of("output").toFile());
+        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+        if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            open(fc.getSelectedFile().toPath());
+        }
+    }
+
+    private void exportCurrent() {
+        int i = tabs.getSelectedIndex();
+        if (i < 0 || i >= figures.size()) {
+            errors.show("Export PNG", "No figure is shown.");
+            return;
+        }
+        Figure f = figures.get(i);
+        JFileChooser fc = new JFileChooser();
+        fc.setSelectedFile(new java.io.File(f.file()));
+        if (fc.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
+            export(f, fc.getSelectedFile().toPath());
+        }
+    }
+
+    /** Writes figure {@code f} as PNG to {@code file}; reports a failure. */
+    public void export(Figure f, Path file) {
+        try {
+            Figures.writePng(f.render(Figures.SIZE).image(), file);
+            status.setText("wrote " + file);
+        } catch (RuntimeException e) {
+            errors.show("Export PNG", "Cannot write " + file + ": " + e.getMessage());
+        }
+    }
+
+    /** The request the run panel's fields describe, for the picked scenario. */
+    public RunRequest request() {
+        String name = (String) scenarios.getSelectedItem();
+        String scenario = name;
+        if (current != null && current.scenario().name().equals(name)
+                && !Scenarios.bundledNames().contains(name)) {
+            scenario = current.dir().resolve(RunData.SCENARIO).toString();
+        }
+        Path out = current != null && current.scenario().name().equals(name) ? current.dir() : defaultOut(name);
+        boolean force = false;
+        if (Files.isDirectory(out) && !Files.isRegularFile(out.resolve("run.json"))) {
+            try (var s = Files.list(out)) {
+                if (s.findAny().isPresent()) {
+                    try {
+                        out = Files.createTempDirectory("qualmdp-" + name + "-");
+                    } catch (IOException e) {
+                        force = true;
+                    }
+                }
+            } catch (IOException e) {
+                force = true;
+            }
+        }
+        return new RunRequest(scenario, out, ((Number) seed.getValue()).longValue(),
+                ((Number) transitions.getValue()).intValue(), ((Number) minLeaf.getValue()).intValue(),
+                ((Number) maxParents.getValue()).intValue(), (String) score.getSelectedItem(), force);
+    }
+
+    private void startRun() {
+        RunRequest r;
+        try {
+            r = request();
+        } catch (RuntimeException e) {
+            errors.show("Run", e.getMessage());
+            return;
+        }
+        run.setEnabled(false);
+        cancel.setEnabled(true);
+        progress.setIndeterminate(true);
+        progress.setString("running " + r.scenario() + " …");
+        runStatus.setText("<html>qualmdp " + String.join(" ", r.args()) + "</html>");
+        long t0 = System.nanoTime();
+        worker = new SwingWorker<>() {
+            @Override
+            protected Integer doInBackground() throws Exception {
+                running = PipelineRun.start(r);
+                return running.await(this::publish);
+            }
+
+            @Override
+            protected void process(List<String> lines) {
+                String last = lines.get(lines.size() - 1).replace("\r", "").trim();
+                if (!last.isEmpty()) {
+                    runStatus.setText("<html>" + escape(last) + "</html>");
+                }
+                progress.setString(String.format(java.util.Locale.ROOT, "running %s … %.0f s", r.scenario(),
+                        (System.nanoTime() - t0) / 1e9));
+            }
+
+            @Override
+            protected void done() {
+                run.setEnabled(true);
+                cancel.setEnabled(false);
+                progress.setIndeterminate(false);
+                if (isCancelled()) {
+                    progress.setString("cancelled");
+                    runStatus.setText("cancelled");
+                    return;
+                }
+                try {
+                    int code = get();
+                    if (code == 0) {
+                        progress.setValue(progress.getMaximum());
+                        progress.setString("done");
+                        open(r.out());
+                    } else {
+                        progress.setString("failed (exit " + code + ")");
+                        List<String> out = running.output();
+                        errors.show("Run failed", String.join("\n",
+                                out.subList(Math.max(0, out.size() - 8), out.size())));
+                    }
+                } catch (ExecutionException e) {
+                    progress.setString("failed");
+                    errors.show("Run failed", String.valueOf(e.getCause().getMessage()));
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+        worker.execute();
+    }
+
+    private void cancelRun() {
+        PipelineRun p = running;
+        if (worker != null) {
+            worker.cancel(true);
+        }
+        if (p != null) {
+            new Thread(p::cancel, "qualmdp-cancel").start();
+        }
+    }
+
+    private static String escape(String s) {
+        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
+    }
+}
