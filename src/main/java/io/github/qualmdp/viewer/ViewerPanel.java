@@ -117,6 +117,9 @@ public final class ViewerPanel extends JPanel {
             {"K2 score", score}};
         int y = 0;
         for (Object[] r : rows) {
+            if (r[1] instanceof JSpinner sp && sp.getEditor() instanceof JSpinner.DefaultEditor ed) {
+                ed.getTextField().setColumns(8);
+            }
             c.gridx = 0;
             c.gridy = y;
             p.add(new JLabel((String) r[0]), c);
