@@ -118,6 +118,7 @@ public final class CompareCommand implements Callable<Integer> {
             OutputFiles.writeString(out.resolve("ablation.md"), true,
                     io.github.qualmdp.eval.Ablation.summary(ablations));
         }
+        io.github.qualmdp.chart.Figures.writeComparisonFigures(out.resolve("table.csv"), out);
         OutputFiles.writeString(out.resolve(MARKER), true, "{\"format\": \"qualmdp-compare/1\", \"scenarios\": "
                 + names.size() + ", \"seeds\": " + seeds.size() + "}\n");
         w.println();

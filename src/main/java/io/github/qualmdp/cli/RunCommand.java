@@ -118,6 +118,7 @@ public final class RunCommand implements Callable<Integer> {
         }
         OutputFiles.writeString(dir.resolve("scenario.json"), true, Scenarios.text(scenario));
         OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o, refineFlags.ablation(o, st)));
+        io.github.qualmdp.chart.Figures.writeRunFigures(dir);
         OutputFiles.writeString(dir.resolve(RunFiles.MARKER), true, runJson(s, st, sha, o));
         print(w, o.result());
         w.printf("wrote %s%n", dir);

@@ -1,0 +1,135 @@
+package io.github.qualmdp.chart;
+
+import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.learn.ModelView;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+import javax.imageio.ImageIO;
+
+import org.jfree.chart.JFreeChart;
+
+/**
+ * Entry points that write the figures as PNG files (headless, atomically). A run folder gets
+ * {@code area.png} (fig. 4), {@code reward-tree.png} (fig. 5), {@code partition.png} (fig. 6
+ * left), {@code policy.png} (fig. 6 right, the qualitative policy), {@code policy-grid.png},
+ * {@code policy-oracle.png}, {@code values.png} (qualitative), {@code values-grid.png},
+ * {@code values-oracle.png} (one colour scale for all three), {@code partition-grid.png}; and,
+ * when the folder holds {@code refined-model.json}, {@code partition-refined.png},
+ * {@code policy-refined.png} and {@code values-refined.png}. A comparison folder gets
+ * {@code comparison-states.png}, {@code comparison-solve-time.png} and
+ * {@code comparison-score.png} from {@code table.csv}.
+ */
+public final class Figures {
+    /** Height (and nominal width) of a figure in pixels. */
+    public static final int SIZE = 800;
+
+    private Figures() {
+    }
+
+    /** The figures of a run, in a fixed order (the viewer's tabs, the files). */
+    public static List<Figure> runFigures(RunData run) {
+        List<Figure> f = new ArrayList<>();
+        String name = run.scenario().name();
+        double aspect = AreaCharts.aspect(run.scenario());
+        double[] range = AreaCharts.valueRange(run);
+        ModelView q = run.qualitative();
+        ModelView g = run.grid();
+        ModelView r = run.refined();
+        f.add(new Figure("area.png", "Area", AreaCharts.area(run), null, aspect, q));
+        f.add(new Figure("reward-tree.png", "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
+                "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
+        f.add(new Figure("partition.png", "Partition", AreaCharts.partition(run, q, "Q-state partition: " + name),
+                null, aspect, q));
+        f.add(new Figure("policy.png", "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
+                null, aspect, q));
+        if (g != null) {
+            f.add(new Figure("policy-grid.png", "Grid policy", AreaCharts.policy(run, g, "Grid MDP policy: " + name),
+                    null, aspect, g));
+        }
+        if (run.oracle() != null) {
+            f.add(new Figure("policy-oracle.png", "Oracle policy",
+                    AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING), null, aspect, q));
+        }
+        f.add(new Figure("values.png", "Values", AreaCharts.values(run, q, range[0], range[1],
+                "Qualitative MDP value function: " + name), null, aspect, q));
+        if (g != null) {
+            f.add(new Figure("values-grid.png", "Grid values", AreaCharts.values(run, g, range[0], range[1],
+                    "Grid MDP value function: " + name), null, aspect, g));
+        }
+        if (run.oracle() != null) {
+            f.add(new Figure("values-oracle.png", "Oracle values", AreaCharts.oracleValues(run, range[0], range[1]),
+                    null, aspect, q));
+        }
+        if (g != null) {
+            f.add(new Figure("partition-grid.png", "Grid partition", AreaCharts.partition(run, g,
+                    "Grid partition: " + name), null, aspect, g));
+        }
+        if (r != null) {
+            f.add(new Figure("partition-refined.png", "Refined partition", AreaCharts.partition(run, r,
+                    "Refined q-state partition: " + name), null, aspect, r));
+            f.add(new Figure("policy-refined.png", "Refined policy", AreaCharts.policy(run, r,
+                    "Refined qualitative MDP policy: " + name), null, aspect, r));
+            f.add(new Figure("values-refined.png", "Refined values", AreaCharts.values(run, r, range[0], range[1],
+                    "Refined qualitative MDP value function: " + name), null, aspect, r));
+        }
+        return f;
+    }
+
+    /** The comparison charts of a table, as figures. */
+    public static List<Figure> comparisonFigures(Path tableCsv) {
+        List<Figure> f = new ArrayList<>();
+        for (Map.Entry<String, JFreeChart> e : ComparisonCharts.charts(ComparisonCharts.read(tableCsv)).entrySet()) {
+            f.add(new Figure(e.getKey(), e.getValue().getTitle().getText(), e.getValue(), null, Double.NaN, null));
+        }
+        return f;
+    }
+
+    /**
+     * Writes the figures of the run folder {@code runDir} into it (replacing earlier ones).
+     *
+     * @return the files written, in order
+     * @throws io.github.qualmdp.files.InvalidInputException when the folder holds no readable run
+     */
+    public static List<Path> writeRunFigures(Path runDir) {
+        RunData run = RunData.load(runDir);
+        List<Path> out = new ArrayList<>();
+        for (Figure f : runFigures(run)) {
+            Path p = runDir.resolve(f.file());
+            writePng(f.render(SIZE).image(), p);
+            out.add(p);
+        }
+        return out;
+    }
+
+    /**
+     * Writes the comparison charts of {@code tableCsv} (the CSV of
+     * {@link io.github.qualmdp.eval.ComparisonTable}) into {@code dir}.
+     *
+     * @return the files written, in order
+     * @throws io.github.qualmdp.files.InvalidInputException when the table cannot be read
+     */
+    public static List<Path> writeComparisonFigures(Path tableCsv, Path dir) {
+        List<Path> out = new ArrayList<>();
+        for (Figure f : comparisonFigures(tableCsv)) {
+            Path p = dir.resolve(f.file());
+            writePng(Rendered.of(f.chart(), SIZE, 600, Double.NaN).image(), p);
+            out.add(p);
+        }
+        return out;
+    }
+
+    /** Writes {@code image} as PNG to {@code file} atomically, replacing it. */
+    public static void writePng(BufferedImage image, Path file) {
+        OutputFiles.write(file, true, out -> {
+            if (!ImageIO.write(image, "png", out)) {
+                throw new IOException("no PNG writer");
+            }
+        });
+    }
+}
