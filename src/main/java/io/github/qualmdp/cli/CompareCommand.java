@@ -1,9 +1,7 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.eval.ComparisonTable;
-import io.github.qualmdp.eval.Evaluator;
 import io.github.qualmdp.eval.Experiment;
-import io.github.qualmdp.eval.Oracle;
 import io.github.qualmdp.eval.ScenarioResult;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
@@ -58,9 +56,6 @@ public final class CompareCommand implements Callable<Integer> {
     @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline (default: ${DEFAULT-VALUE}).")
     double gridCell = 0.5;
 
-    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
-    int episodes = Evaluator.Options.defaults().episodes();
-
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/compare).")
     Path out = Path.of("output", "compare");
 
@@ -69,6 +64,9 @@ public final class CompareCommand implements Callable<Integer> {
 
     @Mixin
     ModelFlags model = new ModelFlags();
+
+    @Mixin
+    EvaluationFlags evaluation = new EvaluationFlags();
 
     @Mixin
     RefineFlags refineFlags = new RefineFlags();
@@ -93,8 +91,8 @@ public final class CompareCommand implements Callable<Integer> {
                 Experiment.Settings st;
                 try {
                     st = new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
-                            s.exploration().episodeLength(), seed, gridCell, Oracle.Options.defaults(s),
-                            new Evaluator.Options(episodes, Evaluator.Options.defaults().seed()), repeat,
+                            s.exploration().episodeLength(), seed, gridCell, evaluation.oracle(s),
+                            evaluation.evaluation(), repeat,
                             model.options(s.discount())).withRefine(refine);
                 } catch (IllegalArgumentException e) {
                     throw new InvalidInputException("compare: " + e.getMessage());

@@ -17,6 +17,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -38,17 +39,8 @@ public final class EvaluateCommand implements Callable<Integer> {
     @Option(names = "--scenario", paramLabel = "SCENARIO", description = "Scenario file or bundled name (default: " + Scenarios.DEFAULT + ").")
     String scenario = Scenarios.DEFAULT;
 
-    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
-    int episodes = Evaluator.Options.defaults().episodes();
-
-    @Option(names = "--eval-seed", paramLabel = "N", description = "Seed of the starts and streams (default: ${DEFAULT-VALUE}).")
-    long evalSeed = Evaluator.Options.defaults().seed();
-
-    @Option(names = "--oracle-cell", paramLabel = "M", description = "Cell size of the oracle's grid (default: step / 10).")
-    Double oracleCell;
-
-    @Option(names = "--oracle-samples", paramLabel = "N", description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
-    int oracleSamples = 64;
+    @Mixin
+    EvaluationFlags evaluation = new EvaluationFlags();
 
     @Override
     public Integer call() {
@@ -60,14 +52,8 @@ public final class EvaluateCommand implements Callable<Integer> {
             throw new InvalidInputException(model + ": the model's state variables and actions do not match scenario "
                     + s.name());
         }
-        Oracle.Options oo;
-        Evaluator ev;
-        try {
-            oo = new Oracle.Options(oracleCell != null ? oracleCell : s.step() / 10, oracleSamples, 7L);
-            ev = new Evaluator(world, s.discount(), new Evaluator.Options(episodes, evalSeed));
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("evaluate: " + e.getMessage());
-        }
+        Oracle.Options oo = evaluation.oracle(s);
+        Evaluator ev = new Evaluator(world, s.discount(), evaluation.evaluation());
         Path dir = model.toAbsolutePath().getParent();
         Oracle oracle = Files.isRegularFile(dir.resolve(RunFiles.MARKER))
                 ? Oracle.cached(s, world, s.discount(), oo, dir.resolve("oracle.bin"))

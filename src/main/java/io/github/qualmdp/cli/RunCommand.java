@@ -69,18 +69,6 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline in metres (default: ${DEFAULT-VALUE}).")
     double gridCell = 0.5;
 
-    @Option(names = "--oracle-cell", paramLabel = "M", description = "Cell size of the oracle's grid (default: step / 10).")
-    Double oracleCell;
-
-    @Option(names = "--oracle-samples", paramLabel = "N", description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
-    int oracleSamples = 64;
-
-    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
-    int episodes = Evaluator.Options.defaults().episodes();
-
-    @Option(names = "--eval-seed", paramLabel = "N", description = "Seed of the evaluation's starts and streams (default: ${DEFAULT-VALUE}).")
-    long evalSeed = Evaluator.Options.defaults().seed();
-
     @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time (median reported; default: ${DEFAULT-VALUE}).")
     int repeat = 5;
 
@@ -89,6 +77,9 @@ public final class RunCommand implements Callable<Integer> {
 
     @Mixin
     ModelFlags model = new ModelFlags();
+
+    @Mixin
+    EvaluationFlags evaluation = new EvaluationFlags();
 
     @Mixin
     RefineFlags refineFlags = new RefineFlags();
@@ -128,11 +119,9 @@ public final class RunCommand implements Callable<Integer> {
 
     private Experiment.Settings settings(Scenario s) {
         LearnOptions lo = model.options(s.discount());
-        Oracle.Options oo;
-        Evaluator.Options eo;
+        Oracle.Options oo = evaluation.oracle(s);
+        Evaluator.Options eo = evaluation.evaluation();
         try {
-            oo = new Oracle.Options(oracleCell != null ? oracleCell : s.step() / 10, oracleSamples, 7L);
-            eo = new Evaluator.Options(episodes, evalSeed);
             return new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
                     episodeLength != null ? episodeLength : s.exploration().episodeLength(),
                     seed != null ? seed : s.exploration().seed(), gridCell, oo, eo, repeat, lo);
