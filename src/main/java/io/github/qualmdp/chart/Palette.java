@@ -87,8 +87,17 @@ public final class Palette {
 
     /** The reward scale as a JFreeChart paint scale (for a colour-bar legend). */
     public static PaintScale rewardScale(double minNegative, double maxPositive) {
-        double lo = Math.min(minNegative, -1e-9);
-        double hi = Math.max(maxPositive, 1e-9);
+        return scale(Math.min(minNegative, -1e-9), Math.max(maxPositive, 1e-9),
+                v -> reward(v, maxPositive, minNegative));
+    }
+
+    /** The value scale as a JFreeChart paint scale. */
+    public static PaintScale valueScale(double lo, double hi) {
+        double h = hi > lo ? hi : lo + 1;
+        return scale(lo, h, v -> value(v, lo, h));
+    }
+
+    private static PaintScale scale(double lo, double hi, java.util.function.DoubleFunction<Paint> paint) {
         return new PaintScale() {
             @Override
             public double getLowerBound() {
@@ -102,28 +111,7 @@ public final class Palette {
 
             @Override
             public Paint getPaint(double v) {
-                return reward(v, maxPositive, minNegative);
-            }
-        };
-    }
-
-    /** The value scale as a JFreeChart paint scale. */
-    public static PaintScale valueScale(double lo, double hi) {
-        double h = hi > lo ? hi : lo + 1;
-        return new PaintScale() {
-            @Override
-            public double getLowerBound() {
-                return lo;
-            }
-
-            @Override
-            public double getUpperBound() {
-                return h;
-            }
-
-            @Override
-            public Paint getPaint(double v) {
-                return value(v, lo, h);
+                return paint.apply(v);
             }
         };
     }
