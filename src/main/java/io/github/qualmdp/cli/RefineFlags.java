@@ -16,12 +16,12 @@ import picocli.CommandLine.Option;
  */
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
-            description = {"Refine the q-states after the first solution: default, or value, blocked, reward-size,",
-                "size-cap, or a comma-separated list (default when given without a value)."})
+            description = {"Refine the q-states after the first solution: default, or value, policy, blocked, wall,",
+                "reward-size, size-cap, or a comma-separated list (default when given without a value)."})
     String refine;
 
     @Option(names = "--refine-budget", paramLabel = "N",
-            description = "Refinement: most q-states (default: " + 100 + ").")
+            description = "Refinement: most q-states (default: " + RefineOptions.DEFAULT_MAX_Q_STATES + ").")
     Integer budget;
 
     @Option(names = "--refine-min-samples", paramLabel = "N",

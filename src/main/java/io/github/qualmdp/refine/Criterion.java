@@ -3,9 +3,9 @@ package io.github.qualmdp.refine;
 import java.util.Locale;
 
 /**
- * Why a q-state is split. Two criteria search thresholds among the samples and rank the
- * candidates by gain ({@link #VALUE}, {@link #BLOCKED}); two are geometric and halve boxes
- * ({@link #REWARD_SIZE}, {@link #SIZE_CAP}).
+ * Why a q-state is split. Three criteria search thresholds among the samples and rank the
+ * candidates by gain ({@link #VALUE}, {@link #POLICY}, {@link #BLOCKED}); {@link #WALL} places thresholds on obstacle faces before
+ * any solution; two are geometric and halve boxes ({@link #REWARD_SIZE}, {@link #SIZE_CAP}).
  */
 public enum Criterion {
     /**
@@ -16,11 +16,30 @@ public enum Criterion {
      */
     VALUE("value"),
     /**
+     * Policy disagreement: on the same one-step targets {@code y = r + γ V(s')}, the threshold
+     * where the two sides would prefer different actions. Each side's action means are shrunk
+     * towards the q-state's (a few pseudo-samples) so that a handful of samples cannot flip an
+     * action; the gain {@code Σ_side n_side max_a mean_side(a) − max_a Σ_side n_side mean_side(a)} is zero unless
+     * the sides' greedy actions differ and weighs a q-state by its samples (its visit mass).
+     * Gain: that sum over all samples, divided by the number of samples and the targets' range.
+     */
+    POLICY("policy"),
+    /**
      * Blocked-move boundaries: the same split search on the indicator "the position did not
      * change" (obstacle faces), per action; the squared error of an indicator is its Gini
      * impurity. Gain: the fraction of the remaining impurity removed.
      */
     BLOCKED("blocked"),
+    /**
+     * Walls: a threshold where moves towards it are blocked rather than cross it. For every
+     * action whose moves (estimated from the data: the mean displacement of the moves that
+     * changed the position) go along a variable, the samples within one step of a candidate
+     * threshold that move towards it either cross it ({@code C}) or stay put ({@code B}); the
+     * threshold with the largest {@code B²/(B+C)} is a wall face, or the middle of a thin wall
+     * (the sample-free gap). Needs no solution, so it runs with the geometric criteria. Gain:
+     * {@code B²/(B+C)} over the number of samples.
+     */
+    WALL("wall"),
     /**
      * Rewarded q-states (reward different from the background's, the reward of the q-state with
      * most samples) are halved along their longer side until both sides are at most
@@ -45,9 +64,9 @@ public enum Criterion {
         return label;
     }
 
-    /** Whether the criterion halves boxes rather than searching thresholds in the data. */
+    /** Whether the criterion needs no solution (it halves boxes or finds walls), so it runs first. */
     public boolean geometric() {
-        return this == REWARD_SIZE || this == SIZE_CAP;
+        return this == REWARD_SIZE || this == SIZE_CAP || this == WALL;
     }
 
     /** The criterion of {@code label} (case-insensitive; {@code _} accepted for {@code -}). */
@@ -59,6 +78,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "value, blocked, reward-size, size-cap");
+                + "value, policy, blocked, wall, reward-size, size-cap");
     }
 }

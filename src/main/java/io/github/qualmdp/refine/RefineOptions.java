@@ -19,9 +19,25 @@ import java.util.stream.Collectors;
  */
 public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double minGain, int maxRounds,
                             int splitsPerRound, double capSteps, double rewardSteps, double minSideSteps) {
-    /** The criteria of the default refinement. */
+    /**
+     * The criteria of the default refinement: walls, reward size and the size cap first, then
+     * value splits. Measured on the 7 bundled scenarios x seeds 1,2,3 with a 72 q-state budget
+     * (mean normalized score): this set 0.925; with blocked-move splits in place of walls (the
+     * former default, at 100 q-states) 0.906; without the size cap, at 64, seed 1 only, 0.81
+     * (value splits alone leave the large background boxes flat). {@link Criterion#POLICY} and
+     * {@link Criterion#BLOCKED} are left out: within a box the one-step targets share V, so the
+     * policy criterion finds almost nothing to split, and blocked-move splits did not help once
+     * walls are placed.
+     */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.VALUE, Criterion.BLOCKED, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));
+            Set.copyOf(EnumSet.of(Criterion.VALUE, Criterion.WALL, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));
+
+    /**
+     * The default budget: 72 q-states (648 factored states with the 9 bound-sensor combinations,
+     * under a fifth of the 50 cm grid's 3,600), which solve 7–11x faster than the grid; 80 gave the
+     * same mean score (0.925) and 100 spends time for nothing.
+     */
+    public static final int DEFAULT_MAX_Q_STATES = 72;
 
     public RefineOptions {
         Objects.requireNonNull(criteria, "criteria");
@@ -57,7 +73,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
 
     /** The default refinement. */
     public static RefineOptions defaults() {
-        return new RefineOptions(DEFAULT_CRITERIA, 100, 30, 1e-3, 40, 8, 4, 2, 1);
+        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 30, 1e-3, 40, 8, 4, 2, 1);
     }
 
     /** These settings with other criteria. */

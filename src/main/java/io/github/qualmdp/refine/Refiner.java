@@ -20,9 +20,10 @@ import java.util.Set;
 /**
  * Refines the q-states of a learned model on its exploration data (no oracle, no simulator).
  *
- * <p>First the geometric criteria ({@link Criterion#REWARD_SIZE}, {@link Criterion#SIZE_CAP}), if
- * chosen, halve boxes round after round until none is too large (they need no solution). Then,
- * if {@link Criterion#VALUE} or {@link Criterion#BLOCKED} is chosen, each round solves the current
+ * <p>First the criteria that need no solution ({@link Criterion#WALL}, {@link Criterion#REWARD_SIZE},
+ * {@link Criterion#SIZE_CAP}), if chosen, split boxes round after round, one split per box and
+ * round (a wall face or end when the box has one, else a halving), until none applies. Then, if
+ * {@link Criterion#VALUE}, {@link Criterion#POLICY} or {@link Criterion#BLOCKED} is chosen, each round solves the current
  * model, finds the best threshold of every q-state under each chosen criterion (midpoints between
  * the sorted coordinates of its samples, on every Q-tree variable), applies the
  * {@link RefineOptions#splitsPerRound()} best candidates (one per q-state) and re-learns the DBNs
@@ -63,7 +64,8 @@ public final class Refiner {
         int round = 0;
         String stop = "no criterion proposed a split";
         boolean geometric = o.criteria().stream().anyMatch(Criterion::geometric);
-        boolean dataDriven = o.criteria().contains(Criterion.VALUE) || o.criteria().contains(Criterion.BLOCKED);
+        boolean dataDriven = o.criteria().contains(Criterion.VALUE) || o.criteria().contains(Criterion.POLICY)
+                || o.criteria().contains(Criterion.BLOCKED);
         if (o.maxRounds() == 0) {
             stop = "max rounds (0)";
         }
@@ -175,6 +177,14 @@ public final class Refiner {
                 limit = o.rewardSteps() * step;
                 why = Criterion.REWARD_SIZE;
             }
+            if (o.criteria().contains(Criterion.WALL)) {
+                Candidate wall = wallSplit(s.id(), b, rows(state, s.id()), smp, o.minSamples(),
+                        o.minSideSteps() * step);
+                if (wall != null) {
+                    out.add(wall);
+                    continue;
+                }
+            }
             if (why == null) {
                 continue;
             }
@@ -214,6 +224,201 @@ public final class Refiner {
         return out;
     }
 
+    /** The rows whose q-state at t is {@code id}. */
+    static int[] rows(int[] state, int id) {
+        int k = 0;
+        for (int x : state) {
+            if (x == id) {
+                k++;
+            }
+        }
+        int[] out = new int[k];
+        k = 0;
+        for (int r = 0; r < state.length; r++) {
+            if (state[r] == id) {
+                out[k++] = r;
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The wall threshold of q-state {@code s} ({@link Criterion#WALL}): the candidate threshold
+     * (midpoint between consecutive distinct coordinates of its samples) with the largest
+     * {@code B²/(B+C)}, where among the samples within one step of it that move towards it
+     * {@code B} stayed put and {@code C} crossed it; null unless {@code B >= minSamples / 3},
+     * {@code B > C} and each side keeps {@code minSamples} samples and {@code minSide} of width.
+     */
+    static Candidate wallSplit(int s, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
+        int n = rows.length;
+        if (n < 2 * minSamples) {
+            return null;
+        }
+        double step = smp.step();
+        int[][] dir = smp.directions();
+        double best = 0;
+        int bestVar = -1;
+        double bestThr = Double.NaN;
+        Integer[] order = new Integer[n];
+        for (int v = 0; v < smp.t.length; v++) {
+            double[] col = smp.t[v];
+            double[] col1 = smp.t1[v];
+            for (int i = 0; i < n; i++) {
+                order[i] = rows[i];
+            }
+            Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
+            double[] xs = new double[n];
+            for (int i = 0; i < n; i++) {
+                xs[i] = col[order[i]];
+            }
+            for (int i = minSamples - 1; i < n - minSamples; i++) {
+                if (!(xs[i + 1] > xs[i])) {
+                    continue;
+                }
+                double thr = xs[i] + (xs[i + 1] - xs[i]) / 2;
+                if (!(thr > xs[i] && thr < xs[i + 1]) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
+                    continue;
+                }
+                int bl = 0;
+                int cr = 0;
+                int from = lowerBound(xs, thr - step);
+                int to = lowerBound(xs, thr + step);
+                for (int j = from; j < to; j++) {
+                    int r = order[j];
+                    int d = dir[v][smp.action[r]];
+                    boolean below = col[r] <= thr;
+                    if (d == 0 || (d > 0) != below) {
+                        continue;
+                    }
+                    if (smp.walled[r]) {
+                        bl++;
+                    } else if ((col1[r] <= thr) != below) {
+                        cr++;
+                    }
+                }
+                if (bl * 3 < minSamples || bl * WALL_RATIO < cr) {
+                    continue;
+                }
+                double score = (double) bl * bl / (bl + cr);
+                if (score > best) {
+                    best = score;
+                    bestVar = v;
+                    bestThr = thr;
+                }
+            }
+        }
+        if (bestVar < 0) {
+            return wallEnd(s, box, rows, smp, minSamples, minSide);
+        }
+        return new Candidate(s, bestVar, bestThr, Criterion.WALL, best / smp.action.length);
+    }
+
+    /**
+     * The end of a wall in q-state {@code s} (a gap, a corner): the threshold along a variable
+     * where the moves across it (actions that do not go along it) stop being blocked, the largest
+     * Gini reduction of "blocked" among those moves, provided the more blocked side holds
+     * {@code minSamples / 3} blocked moves and at least twice the other side's blocked fraction. It
+     * may also cut the band within a step of a face where moves that slipped into the wall stay put.
+     */
+    static Candidate wallEnd(int s, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
+        int n = rows.length;
+        int[][] dir = smp.directions();
+        double best = 0;
+        int bestVar = -1;
+        double bestThr = Double.NaN;
+        Integer[] order = new Integer[n];
+        for (int v = 0; v < smp.t.length; v++) {
+            double[] col = smp.t[v];
+            int nAll = 0;
+            int bAll = 0;
+            for (int r : rows) {
+                if (dir[v][smp.action[r]] == 0) {
+                    nAll++;
+                    bAll += smp.walled[r] ? 1 : 0;
+                }
+            }
+            if (bAll * 3 < minSamples) {
+                continue;
+            }
+            double parent = gini(bAll, nAll);
+            for (int i = 0; i < n; i++) {
+                order[i] = rows[i];
+            }
+            Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
+            int nl = 0;
+            int bl = 0;
+            for (int i = 0; i < n - 1; i++) {
+                int r = order[i];
+                if (dir[v][smp.action[r]] == 0) {
+                    nl++;
+                    bl += smp.walled[r] ? 1 : 0;
+                }
+                int left = i + 1;
+                if (left < minSamples || n - left < minSamples) {
+                    continue;
+                }
+                double x0 = col[r];
+                double x1 = col[order[i + 1]];
+                if (!(x1 > x0)) {
+                    continue;
+                }
+                double thr = x0 + (x1 - x0) / 2;
+                if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
+                    continue;
+                }
+                int nr = nAll - nl;
+                int br = bAll - bl;
+                if (nl == 0 || nr == 0) {
+                    continue;
+                }
+                double fl = (double) bl / nl;
+                double fr = (double) br / nr;
+                int hiB = fl >= fr ? bl : br;
+                double lo = Math.min(fl, fr);
+                double hi = Math.max(fl, fr);
+                // requiring hi >= 2 x the slip rate (estimated from the data, so that moves that slipped
+                // into a face are not taken for its end) was measured worse: 0.919 vs 0.925 mean score
+                if (hiB * 3 < minSamples || hi < 2 * lo) {
+                    continue;
+                }
+                double gain = parent - gini(bl, nl) - gini(br, nr);
+                if (gain > best) {
+                    best = gain;
+                    bestVar = v;
+                    bestThr = thr;
+                }
+            }
+        }
+        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, Criterion.WALL, best / smp.action.length);
+    }
+
+    /** {@code n} times the Gini impurity of {@code b} positives among {@code n}. */
+    private static double gini(int b, int n) {
+        return n == 0 ? 0 : b * (1 - (double) b / n);
+    }
+
+    /**
+     * A wall face needs {@code B * WALL_RATIO >= C}: the wall covers at least about half of the
+     * box's side (measured on the 7 scenarios, seed 1: 1 gave 0.910 mean score, 4 gave 0.904,
+     * no limit 0.908).
+     */
+    static final double WALL_RATIO = 1;
+
+    /** The first index of sorted {@code xs} with a value >= {@code x}. */
+    private static int lowerBound(double[] xs, double x) {
+        int lo = 0;
+        int hi = xs.length;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (xs[mid] < x) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
+    }
+
     /** The best data-driven split of every q-state under the chosen criteria (one per q-state). */
     static List<Candidate> dataCandidates(LearnedModel m, Samples smp, RefineOptions o) {
         QTree qt = m.abstraction().qtree();
@@ -222,15 +427,18 @@ public final class Refiner {
         int actions = smp.actionCount;
         List<double[]> targets = new ArrayList<>();
         List<Criterion> which = new ArrayList<>();
-        if (o.criteria().contains(Criterion.VALUE)) {
+        double[] lookahead = null;
+        if (o.criteria().contains(Criterion.VALUE) || o.criteria().contains(Criterion.POLICY)) {
             double gamma = m.options().solver().gamma();
-            double[] y = new double[n];
+            lookahead = new double[n];
             double[] next = new double[smp.schemaSize];
             for (int r = 0; r < n; r++) {
                 smp.stateT1(r, next);
-                y[r] = smp.reward[r] + gamma * m.solution().value(m.policy().stateOf(next));
+                lookahead[r] = smp.reward[r] + gamma * m.solution().value(m.policy().stateOf(next));
             }
-            targets.add(y);
+        }
+        if (o.criteria().contains(Criterion.VALUE)) {
+            targets.add(lookahead);
             which.add(Criterion.VALUE);
         }
         if (o.criteria().contains(Criterion.BLOCKED)) {
@@ -256,6 +464,24 @@ public final class Refiner {
             rows[state[r]][fill[state[r]]++] = r;
         }
         Candidate[] best = new Candidate[q];
+        if (o.criteria().contains(Criterion.POLICY)) {
+            double lo = Double.POSITIVE_INFINITY;
+            double hi = Double.NEGATIVE_INFINITY;
+            for (double v : lookahead) {
+                lo = Math.min(lo, v);
+                hi = Math.max(hi, v);
+            }
+            double norm = n * (hi - lo);
+            if (norm > 1e-12) {
+                for (int s = 0; s < q; s++) {
+                    Candidate cand = bestPolicySplit(s, qt.state(s).box(), o.minSideSteps() * smp.step(), rows[s],
+                            lookahead, smp, o.minSamples(), actions, norm);
+                    if (cand != null && cand.gain() > o.minGain()) {
+                        best[s] = cand;
+                    }
+                }
+            }
+        }
         for (int c = 0; c < targets.size(); c++) {
             double[] y = targets.get(c);
             // centre each (q-state, action) group on its mean; total remaining squared error
@@ -369,6 +595,90 @@ public final class Refiner {
         return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, criterion, bestGain);
     }
 
+    /** Pseudo-samples that shrink a side's action mean towards the q-state's ({@link Criterion#POLICY}). */
+    static final double POLICY_PRIOR = 10;
+
+    /**
+     * The threshold of q-state {@code s} where the two sides' greedy actions on the targets
+     * {@code y} disagree most ({@link Criterion#POLICY}): the largest
+     * {@code Σ_side n_side max_a m_side(a) − max_a Σ_side n_side m_side(a)} (zero unless the sides'
+     * greedy actions differ), each side's action mean {@code m_side(a)} shrunk towards the
+     * q-state's by {@link #POLICY_PRIOR} pseudo-samples, divided by {@code norm}; null when no
+     * threshold leaves {@code minSamples} rows and {@code minSide} of width on each side or none
+     * gains.
+     */
+    static Candidate bestPolicySplit(int s, Box box, double minSide, int[] rows, double[] y, Samples smp,
+                                     int minSamples, int actions, double norm) {
+        int n = rows.length;
+        if (n < 2 * minSamples) {
+            return null;
+        }
+        double[] sumAll = new double[actions];
+        int[] nAll = new int[actions];
+        for (int r : rows) {
+            sumAll[smp.action[r]] += y[r];
+            nAll[smp.action[r]]++;
+        }
+        double[] mean = new double[actions];
+        for (int a = 0; a < actions; a++) {
+            mean[a] = nAll[a] == 0 ? 0 : sumAll[a] / nAll[a];
+        }
+        double bestGain = 0;
+        int bestVar = -1;
+        double bestThr = Double.NaN;
+        Integer[] order = new Integer[n];
+        double[] sum = new double[actions];
+        int[] na = new int[actions];
+        for (int v = 0; v < smp.t.length; v++) {
+            double[] col = smp.t[v];
+            for (int i = 0; i < n; i++) {
+                order[i] = rows[i];
+            }
+            Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
+            Arrays.fill(sum, 0);
+            Arrays.fill(na, 0);
+            for (int i = 0; i < n - 1; i++) {
+                int r = order[i];
+                sum[smp.action[r]] += y[r];
+                na[smp.action[r]]++;
+                int left = i + 1;
+                if (left < minSamples || n - left < minSamples) {
+                    continue;
+                }
+                double x0 = col[r];
+                double x1 = col[order[i + 1]];
+                if (!(x1 > x0)) {
+                    continue;
+                }
+                double thr = x0 + (x1 - x0) / 2;
+                if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
+                    continue;
+                }
+                double bl = Double.NEGATIVE_INFINITY;
+                double br = Double.NEGATIVE_INFINITY;
+                double one = Double.NEGATIVE_INFINITY;
+                for (int a = 0; a < actions; a++) {
+                    if (nAll[a] == 0) {
+                        continue;
+                    }
+                    double ml = (sum[a] + POLICY_PRIOR * mean[a]) / (na[a] + POLICY_PRIOR);
+                    double mr = (sumAll[a] - sum[a] + POLICY_PRIOR * mean[a]) / (nAll[a] - na[a] + POLICY_PRIOR);
+                    bl = Math.max(bl, ml);
+                    br = Math.max(br, mr);
+                    one = Math.max(one, left * ml + (n - left) * mr);
+                }
+                // against the best single action on the same estimates: zero unless the sides disagree
+                double gain = (left * bl + (n - left) * br - one) / norm;
+                if (gain > bestGain) {
+                    bestGain = gain;
+                    bestVar = v;
+                    bestThr = thr;
+                }
+            }
+        }
+        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, Criterion.POLICY, bestGain);
+    }
+
     private static double sse(double sq, double sum, int n) {
         return n == 0 ? 0 : Math.max(0, sq - sum * sum / n);
     }
@@ -380,6 +690,8 @@ public final class Refiner {
         final int[] action;
         final double[] reward;
         final boolean[] blocked;
+        /** Blocked away from the domain's edge (where a clipped move stays put): an obstacle. */
+        final boolean[] walled;
         final int actionCount;
         final int schemaSize;
         private final TransitionDataset data;
@@ -400,16 +712,52 @@ public final class Refiner {
             schemaSize = schema.size();
             int n = data.size();
             blocked = new boolean[n];
+            walled = new boolean[n];
+            Box dom = qt.domain();
             for (int r = 0; r < n; r++) {
                 boolean same = true;
                 for (int v = 0; v < t.length && same; v++) {
                     same = t[v][r] == t1[v][r];
                 }
                 blocked[r] = same;
+                boolean edge = false;
+                for (int v = 0; v < t.length; v++) {
+                    edge |= t[v][r] <= dom.lo(v) || t[v][r] >= dom.hi(v);
+                }
+                walled[r] = same && !edge;
             }
         }
 
         private double step = Double.NaN;
+        private int[][] directions;
+
+        /**
+         * {@code [variable][action]}: +1 or −1 when the action's moves that changed the position go
+         * that way along the variable on average by more than half a step, else 0.
+         */
+        int[][] directions() {
+            if (directions == null) {
+                double[][] sum = new double[t.length][actionCount];
+                int[] cnt = new int[actionCount];
+                for (int r = 0; r < blocked.length; r++) {
+                    if (!blocked[r]) {
+                        cnt[action[r]]++;
+                        for (int v = 0; v < t.length; v++) {
+                            sum[v][action[r]] += t1[v][r] - t[v][r];
+                        }
+                    }
+                }
+                int[][] d = new int[t.length][actionCount];
+                for (int v = 0; v < t.length; v++) {
+                    for (int a = 0; a < actionCount; a++) {
+                        double m = cnt[a] == 0 ? 0 : sum[v][a] / cnt[a];
+                        d[v][a] = m > step() / 2 ? 1 : m < -step() / 2 ? -1 : 0;
+                    }
+                }
+                directions = d;
+            }
+            return directions;
+        }
 
         /** The median move length (largest coordinate change) of the rows that moved; 1 if none. */
         double step() {

@@ -1,0 +1,78 @@
+package io.github.qualmdp.refine;
+
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.scenario.Rect;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.scenario.Shape;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.util.List;
+import java.util.Set;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * The wall criterion against the scenario's own geometry: on u-trap and walls-with-gaps every
+ * wall split lies on an obstacle (inside the obstacle's extent on that variable, or within one
+ * step of it: the band where moves that slip into a face stay put), the refinement finds at least one face per obstacle orientation, and
+ * one-goal (no obstacle) gets no wall split.
+ */
+class WallSplitTest {
+    static Refinement walls(String name) {
+        Scenario s = Scenarios.load(name);
+        World w = new World(s);
+        TransitionDataset d = Explorer.explore(w, 20_000, 40, 1L, x -> { });
+        LearnOptions o = LearnOptions.defaults(s.discount()).withDomain(
+                Box.domain(new double[] {0, 0}, new double[] {10, 10}));
+        LearnedModel base = Learner.qualitative(d, o);
+        return Refiner.refine(base, d, RefineOptions.defaults().withCriteria(Set.of(Criterion.WALL)));
+    }
+
+    /** Whether {@code t} on variable {@code v} (0: x, 1: y) is within {@code tol} of an obstacle's extent. */
+    static boolean onObstacle(List<Shape> obstacles, int v, double t, double tol) {
+        for (Shape sh : obstacles) {
+            Rect r = (Rect) sh;
+            double lo = v == 0 ? r.xMin() : r.yMin();
+            double hi = v == 0 ? r.xMax() : r.yMax();
+            if (t >= lo - tol && t <= hi + tol) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    @Test
+    void wallSplitsLieOnObstacleFacesOrEnds() {
+        for (String name : List.of("u-trap", "walls-with-gaps")) {
+            Scenario s = Scenarios.load(name);
+            Refinement r = walls(name);
+            assertFalse(r.splits().isEmpty(), name);
+            boolean sawX = false;
+            boolean sawY = false;
+            for (Split sp : r.splits()) {
+                assertTrue(sp.criterion() == Criterion.WALL, sp.toString());
+                int v = sp.variable().startsWith("x") ? 0 : 1;
+                sawX |= v == 0;
+                sawY |= v == 1;
+                assertTrue(onObstacle(s.obstacles(), v, sp.threshold(), s.step() * (1 + 1e-9)), name + ": " + sp);
+            }
+            assertTrue(sawX && sawY, name + ": " + r.splits());
+            Tiling.assertTiles(r.model().abstraction().qtree(), new SplittableRandom(11));
+        }
+    }
+
+    @Test
+    void noObstacleNoWallSplit() {
+        assertTrue(walls("one-goal").splits().isEmpty());
+    }
+}
