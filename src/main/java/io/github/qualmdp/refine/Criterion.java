@@ -51,7 +51,15 @@ public enum Criterion {
      * A cap on a q-state's size: a box wider than {@link RefineOptions#capSteps()} steps on a
      * variable is halved there (longest side first). Gain: the length of the halved side (m).
      */
-    SIZE_CAP("size-cap");
+    SIZE_CAP("size-cap"),
+    /**
+     * Value gradient (an adaptive quadtree on V): each q-state's value is the mean of the current
+     * solution's V over its samples at t; a q-state whose value differs most from its geometric
+     * neighbours' (boxes sharing a face of positive length), times its longer side, is halved at
+     * the midpoint of that side. Spends resolution where V changes. Gain: that largest value
+     * difference times the side's length (value x m).
+     */
+    GRADIENT("gradient");
 
     private final String label;
 
@@ -78,6 +86,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "value, policy, blocked, wall, reward-size, size-cap");
+                + "value, policy, blocked, wall, reward-size, size-cap, gradient");
     }
 }

@@ -27,7 +27,11 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * (value splits alone leave the large background boxes flat). {@link Criterion#POLICY} and
      * {@link Criterion#BLOCKED} are left out: within a box the one-step targets share V, so the
      * policy criterion finds almost nothing to split, and blocked-move splits did not help once
-     * walls are placed.
+     * walls are placed. {@link Criterion#GRADIENT} (halve where V differs from the neighbours'),
+     * interleaved with the value splits, did not help on seed 1 at 72 q-states (mean 0.932 for this
+     * set): in place of the size cap 0.913, with a coarser cap of 8 steps 0.910, added to this set
+     * 0.926; with neighbours taken as the q-states the samples move into 0.927, weighting by sample
+     * mass 0.926. It helps mixed (0.952 vs 0.935) but costs u-trap (0.65–0.83 vs 0.857) and one-goal.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
             Set.copyOf(EnumSet.of(Criterion.VALUE, Criterion.WALL, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));

@@ -65,7 +65,7 @@ public final class Refiner {
         String stop = "no criterion proposed a split";
         boolean geometric = o.criteria().stream().anyMatch(Criterion::geometric);
         boolean dataDriven = o.criteria().contains(Criterion.VALUE) || o.criteria().contains(Criterion.POLICY)
-                || o.criteria().contains(Criterion.BLOCKED);
+                || o.criteria().contains(Criterion.BLOCKED) || o.criteria().contains(Criterion.GRADIENT);
         if (o.maxRounds() == 0) {
             stop = "max rounds (0)";
         }
@@ -95,23 +95,18 @@ public final class Refiner {
                     break;
                 }
                 List<Candidate> cs = dataCandidates(cur, smp, o);
-                if (cs.isEmpty()) {
+                List<Candidate> gs = o.criteria().contains(Criterion.GRADIENT)
+                        ? gradientCandidates(cur, smp, o) : List.of();
+                if (cs.isEmpty() && gs.isEmpty()) {
                     stop = "no split gains more than " + o.minGain() + " with " + o.minSamples()
                             + " samples on each side";
                     break;
                 }
                 cs.sort(RANK);
-                List<Candidate> chosen = new ArrayList<>();
-                Set<Integer> used = new HashSet<>();
+                gs = new ArrayList<>(gs);
+                gs.sort(RANK);
                 int room = Math.min(o.splitsPerRound(), o.maxQStates() - qt.size());
-                for (Candidate c : cs) {
-                    if (chosen.size() >= room) {
-                        break;
-                    }
-                    if (used.add(c.state())) {
-                        chosen.add(c);
-                    }
-                }
+                List<Candidate> chosen = interleave(cs, gs, room);
                 round++;
                 qt = apply(qt, chosen, round, splits).withStatistics(data);
                 cur = Learner.fromQTree(ModelKind.REFINED, data, qt, base.rewardTree(), base.options(), t0);
@@ -146,6 +141,106 @@ public final class Refiner {
                     c.gain(), round));
         }
         return t;
+    }
+
+    /**
+     * Up to {@code room} candidates, one per q-state, taken alternately from the ranked lists
+     * {@code a} and {@code b} (first from {@code a}); when one list runs out the other fills the room.
+     */
+    static List<Candidate> interleave(List<Candidate> a, List<Candidate> b, int room) {
+        List<Candidate> chosen = new ArrayList<>();
+        Set<Integer> used = new HashSet<>();
+        int i = 0;
+        int j = 0;
+        boolean fromA = true;
+        while (chosen.size() < room && (i < a.size() || j < b.size())) {
+            boolean takeA = i < a.size() && (fromA || j >= b.size());
+            Candidate c = takeA ? a.get(i++) : b.get(j++);
+            if (used.add(c.state())) {
+                chosen.add(c);
+                fromA = !takeA;
+            }
+        }
+        return chosen;
+    }
+
+    /**
+     * The {@link Criterion#GRADIENT} candidates: every q-state with samples whose mean value differs
+     * from a face-sharing neighbour's, halved at the midpoint of its longer side when both halves
+     * keep {@code minSamples} samples and {@code minSideSteps} steps of width; gain = the largest
+     * difference times that side's length.
+     */
+    static List<Candidate> gradientCandidates(LearnedModel m, Samples smp, RefineOptions o) {
+        QTree qt = m.abstraction().qtree();
+        int[] state = smp.statesAtT(qt);
+        int q = qt.size();
+        double[] sum = new double[q];
+        int[] cnt = new int[q];
+        double[] p = new double[smp.schemaSize];
+        for (int r = 0; r < state.length; r++) {
+            smp.stateT(r, p);
+            sum[state[r]] += m.solution().value(m.policy().stateOf(p));
+            cnt[state[r]]++;
+        }
+        double[] mean = new double[q];
+        for (int s = 0; s < q; s++) {
+            mean[s] = cnt[s] == 0 ? Double.NaN : sum[s] / cnt[s];
+        }
+        double minSide = o.minSideSteps() * smp.step();
+        List<Candidate> out = new ArrayList<>();
+        for (int s = 0; s < q; s++) {
+            if (cnt[s] < 2 * o.minSamples()) {
+                continue;
+            }
+            Box b = qt.state(s).box();
+            double spread = 0;
+            for (int t = 0; t < q; t++) {
+                if (t != s && !Double.isNaN(mean[t]) && adjacent(b, qt.state(t).box())) {
+                    spread = Math.max(spread, Math.abs(mean[s] - mean[t]));
+                }
+            }
+            if (!(spread > 0)) {
+                continue;
+            }
+            int v = -1;
+            double w = 0;
+            for (int d = 0; d < b.dimensions(); d++) {
+                double wd = b.hi(d) - b.lo(d);
+                if (wd > w) {
+                    w = wd;
+                    v = d;
+                }
+            }
+            double mid = b.lo(v) + w / 2;
+            if (w / 2 < minSide || !(mid > b.lo(v) && mid < b.hi(v))) {
+                continue;
+            }
+            int le = 0;
+            for (int r : rows(state, s)) {
+                if (smp.t[v][r] <= mid) {
+                    le++;
+                }
+            }
+            if (le < o.minSamples() || cnt[s] - le < o.minSamples()) {
+                continue;
+            }
+            double gain = spread * w;
+            out.add(new Candidate(s, v, mid, Criterion.GRADIENT, gain));
+        }
+        return out;
+    }
+
+    /** Whether boxes {@code a} and {@code b} share a face of positive size (touch on one variable, overlap on the others). */
+    static boolean adjacent(Box a, Box b) {
+        int touch = 0;
+        for (int d = 0; d < a.dimensions(); d++) {
+            if (a.hi(d) == b.lo(d) || b.hi(d) == a.lo(d)) {
+                touch++;
+            } else if (!(Math.min(a.hi(d), b.hi(d)) > Math.max(a.lo(d), b.lo(d)))) {
+                return false;
+            }
+        }
+        return touch == 1;
     }
 
     /** The reward of the q-state with most samples (the background), NaN-safe. */
@@ -800,6 +895,13 @@ public final class Refiner {
                 out[r] = qt.lookup(p);
             }
             return out;
+        }
+
+        /** Row {@code r}'s state at t in schema order. */
+        void stateT(int r, double[] out) {
+            for (int v = 0; v < out.length; v++) {
+                out[v] = data.valueT(v, r);
+            }
         }
 
         /** Row {@code r}'s state at t+1 in schema order. */

@@ -186,4 +186,47 @@ class RefinerPropertyTest {
             assertEquals(0, s.count());
         }
     }
+
+    /** Adjacency of integer boxes against brute force: some unit cell of each shares a face. */
+    @Test
+    void adjacentBoxesShareAFaceLikeTheirUnitCells() {
+        SplittableRandom rng = new SplittableRandom(5);
+        for (int k = 0; k < 500; k++) {
+            int[][] a = randomBox(rng);
+            int[][] b = randomBox(rng);
+            boolean overlap = false;
+            boolean face = false;
+            for (int ax = a[0][0]; ax < a[1][0]; ax++) {
+                for (int ay = a[0][1]; ay < a[1][1]; ay++) {
+                    for (int bx = b[0][0]; bx < b[1][0]; bx++) {
+                        for (int by = b[0][1]; by < b[1][1]; by++) {
+                            overlap |= ax == bx && ay == by;
+                            face |= Math.abs(ax - bx) + Math.abs(ay - by) == 1;
+                        }
+                    }
+                }
+            }
+            boolean expected = face && !overlap;
+            Box ba = new Box(new double[] {a[0][0], a[0][1]}, new double[] {a[1][0], a[1][1]});
+            Box bb = new Box(new double[] {b[0][0], b[0][1]}, new double[] {b[1][0], b[1][1]});
+            assertEquals(expected, Refiner.adjacent(ba, bb), ba + " " + bb);
+        }
+    }
+
+    private static int[][] randomBox(SplittableRandom rng) {
+        int x0 = rng.nextInt(5);
+        int y0 = rng.nextInt(5);
+        return new int[][] {{x0, y0}, {x0 + 1 + rng.nextInt(5 - x0), y0 + 1 + rng.nextInt(5 - y0)}};
+    }
+
+    @Test
+    void interleaveTakesOnePerStateAlternatelyWithinTheRoom() {
+        List<Refiner.Candidate> a = List.of(new Refiner.Candidate(0, 0, 1, Criterion.VALUE, 3),
+                new Refiner.Candidate(1, 0, 1, Criterion.VALUE, 2), new Refiner.Candidate(2, 0, 1, Criterion.VALUE, 1));
+        List<Refiner.Candidate> b = List.of(new Refiner.Candidate(1, 1, 2, Criterion.GRADIENT, 9),
+                new Refiner.Candidate(3, 1, 2, Criterion.GRADIENT, 8));
+        List<Refiner.Candidate> c = Refiner.interleave(a, b, 3);
+        assertEquals(List.of(a.get(0), b.get(0), a.get(2)), c); // a.get(1) is state 1, already taken
+        assertEquals(List.of(a.get(0), b.get(0), a.get(2), b.get(1)), Refiner.interleave(a, b, 10));
+    }
 }

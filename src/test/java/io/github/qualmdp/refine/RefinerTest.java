@@ -129,7 +129,7 @@ class RefinerTest {
 
     @Test
     void eachCriterionAloneSplitsOnlyForItsOwnReason() {
-        for (Criterion c : List.of(Criterion.REWARD_SIZE, Criterion.SIZE_CAP)) {
+        for (Criterion c : List.of(Criterion.REWARD_SIZE, Criterion.SIZE_CAP, Criterion.GRADIENT)) {
             Refinement r = Refiner.refine(base, data, RefineOptions.defaults().withCriteria(Set.of(c)));
             assertTrue(r.splits().stream().allMatch(s -> s.criterion() == c), c.toString());
             assertNotEquals(0, r.splits().size(), c.toString());
