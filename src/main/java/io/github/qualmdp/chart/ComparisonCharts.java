@@ -105,14 +105,15 @@ public final class ComparisonCharts {
     public static Map<String, JFreeChart> charts(Table t) {
         Map<String, JFreeChart> m = new LinkedHashMap<>();
         m.put("comparison-states.png", logBars(t, "States per scenario and model", "states (log scale)",
-                Row::states, "0"));
+                Row::states, "#,##0"));
         m.put("comparison-solve-time.png", logBars(t, "Solve time per scenario and model",
-                "solve time, s (log scale)", Row::solveSeconds, "0.###E0"));
+                "solve time, ms (log scale)", r -> r.solveSeconds() * 1000, "#,##0.##"));
         m.put("comparison-score.png", score(t));
         return m;
     }
 
-    private static JFreeChart logBars(Table t, String title, String axisLabel, ToDoubleFunction<Row> f, String fmt) {
+    private static JFreeChart logBars(Table t, String title, String axisLabel, ToDoubleFunction<Row> f,
+                                       String fmt /* item labels */) {
         DefaultCategoryDataset d = new DefaultCategoryDataset();
         double min = Double.POSITIVE_INFINITY;
         double max = 0;
@@ -136,14 +137,12 @@ public final class ComparisonCharts {
         axis.setMinorTickCount(9);
         axis.setMinorTickMarksVisible(true);
         axis.setTickLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 12));
-        axis.setNumberFormatOverride(fmt.equals("0") ? new DecimalFormat("#,##0")
-                : new DecimalFormat("0.######"));
+        axis.setNumberFormatOverride(new DecimalFormat("#,##0.######"));
         axis.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
         BarRenderer br = new BarRenderer();
         br.setBase(lo);
         br.setIncludeBaseInRange(false);
-        br.setDefaultItemLabelGenerator(new StandardCategoryItemLabelGenerator("{2}",
-                new DecimalFormat(fmt.equals("0") ? "#,##0" : "0.00E0")));
+        br.setDefaultItemLabelGenerator(new StandardCategoryItemLabelGenerator("{2}", new DecimalFormat(fmt)));
         br.setDefaultItemLabelsVisible(true);
         br.setDefaultItemLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
         return categoryChart(title, d, axis, br);
@@ -181,6 +180,9 @@ public final class ComparisonCharts {
         CategoryAxis cat = new CategoryAxis("scenario");
         cat.setLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
         cat.setTickLabelFont(new Font(Font.SANS_SERIF, Font.PLAIN, 13));
+        // scenario names like walls-with-gaps do not fit under seven groups of bars: slant them
+        cat.setCategoryLabelPositions(org.jfree.chart.axis.CategoryLabelPositions.UP_45);
+        cat.setMaximumCategoryLabelWidthRatio(3f);
         CategoryPlot p = new CategoryPlot(d, cat, axis, br);
         p.setBackgroundPaint(Color.WHITE);
         p.setRangeGridlinePaint(new Color(0xC8, 0xC8, 0xC8));
