@@ -83,24 +83,6 @@ public final class Evaluator {
         return Returns.of(r);
     }
 
-    /** Positions visited by {@code controller} in episode {@code i} (for figures and tests). */
-    public double[][] trajectory(int i, Controller controller) {
-        double[][] out = new double[horizon + 1][];
-        SplittableRandom dyn = new SplittableRandom(episodeSeeds[i]);
-        double[] pos = starts[i].clone();
-        double[] next = new double[2];
-        double[] obs = new double[world.schema().size()];
-        out[0] = pos.clone();
-        for (int t = 0; t < horizon; t++) {
-            world.observe(pos[0], pos[1], obs);
-            world.move(pos[0], pos[1], controller.act(obs), dyn, next);
-            pos[0] = next[0];
-            pos[1] = next[1];
-            out[t + 1] = pos.clone();
-        }
-        return out;
-    }
-
     private double episode(int i, Controller controller) {
         SplittableRandom dyn = new SplittableRandom(episodeSeeds[i]);
         double x = starts[i][0];
