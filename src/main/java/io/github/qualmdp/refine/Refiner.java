@@ -422,14 +422,17 @@ public final class Refiner {
         int bestVar = -1;
         double bestThr = Double.NaN;
         Integer[] order = new Integer[n];
+        int actions = smp.actionCount;
+        boolean bestBelow = true;
         for (int v = 0; v < smp.t.length; v++) {
             double[] col = smp.t[v];
+            boolean[] across = acrossBand(v, rows, smp, actions);
             int nAll = 0;
             int bAll = 0;
-            for (int r : rows) {
-                if (dir[v][smp.action[r]] == 0) {
+            for (int k = 0; k < rows.length; k++) {
+                if (across[k]) {
                     nAll++;
-                    bAll += smp.walled[r] ? 1 : 0;
+                    bAll += smp.walled[rows[k]] ? 1 : 0;
                 }
             }
             if (bAll * 3 < minSamples) {
@@ -440,11 +443,17 @@ public final class Refiner {
                 order[i] = rows[i];
             }
             Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
+            java.util.Set<Integer> inBand = new HashSet<>();
+            for (int k = 0; k < rows.length; k++) {
+                if (across[k]) {
+                    inBand.add(rows[k]);
+                }
+            }
             int nl = 0;
             int bl = 0;
             for (int i = 0; i < n - 1; i++) {
                 int r = order[i];
-                if (dir[v][smp.action[r]] == 0) {
+                if (inBand.contains(r)) {
                     nl++;
                     bl += smp.walled[r] ? 1 : 0;
                 }
@@ -481,10 +490,95 @@ public final class Refiner {
                     best = gain;
                     bestVar = v;
                     bestThr = thr;
+                    bestBelow = fl >= fr;
                 }
             }
         }
-        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, Criterion.WALL, best / smp.action.length);
+        if (bestVar < 0) {
+            return null;
+        }
+        double thr = WALL_END_SNAP ? snapToEnd(bestVar, bestThr, bestBelow, box, rows, smp, minSamples, minSide)
+                : bestThr;
+        return new Candidate(s, bestVar, thr, Criterion.WALL, best / smp.action.length);
+    }
+
+    /** Whether a wall end's threshold moves to the blocked move nearest the free side ({@link #snapToEnd}). */
+    static boolean WALL_END_SNAP = !Boolean.getBoolean("qualmdp.refine.noSnap");
+
+    /**
+     * A wall end's threshold {@code thr} on variable {@code v} moved into the blocked side
+     * ({@code below}: the blocked side is {@code <= thr}) by {@link #END_MARGIN} times the move noise
+     * ({@link Samples#noise()}): moves from just beyond the end that the noise carries into the wall
+     * make the end look earlier than it is, and a free sliver left on the blocked side lets the
+     * model pass the wall there, while a blocked sliver on the free side only slows it a little.
+     * {@code thr} itself when that would leave fewer than {@code minSamples} samples or
+     * {@code minSide} of width on a side.
+     */
+    static double snapToEnd(int v, double thr, boolean below, Box box, int[] rows, Samples smp, int minSamples,
+                            double minSide) {
+        double[] col = smp.t[v];
+        double t = below ? thr - END_MARGIN * smp.noise() : thr + END_MARGIN * smp.noise();
+        if (!(t > box.lo(v) && t < box.hi(v)) || t - box.lo(v) < minSide || box.hi(v) - t < minSide) {
+            return thr;
+        }
+        int le = 0;
+        for (int r : rows) {
+            if (col[r] <= t) {
+                le++;
+            }
+        }
+        return le < minSamples || rows.length - le < minSamples ? thr : t;
+    }
+
+    /** How far, in units of the move noise, a wall end's threshold moves into the blocked side. */
+    static double END_MARGIN = Double.parseDouble(System.getProperty("qualmdp.refine.endMargin", "2"));
+
+    /** Whether to count moves across a wall only in the band its blocked moves span ({@link #acrossBand}). */
+    static boolean WALL_END_BAND = !Boolean.getBoolean("qualmdp.refine.noBand");
+
+    /**
+     * For each of {@code rows}: whether it is a move across variable {@code v} (its action does not
+     * go along {@code v}) that starts, along the action's own axis, within the range that the
+     * action's blocked moves in these rows span (the band in front of the wall, where its end shows
+     * as a sharp change of the blocked fraction; moves far from the wall would only dilute it).
+     */
+    static boolean[] acrossBand(int v, int[] rows, Samples smp, int actions) {
+        int[][] dir = smp.directions();
+        int vars = smp.t.length;
+        double[][] lo = new double[vars][actions];
+        double[][] hi = new double[vars][actions];
+        for (double[] a : lo) {
+            Arrays.fill(a, Double.POSITIVE_INFINITY);
+        }
+        for (double[] a : hi) {
+            Arrays.fill(a, Double.NEGATIVE_INFINITY);
+        }
+        for (int r : rows) {
+            if (smp.walled[r]) {
+                for (int u = 0; u < vars; u++) {
+                    lo[u][smp.action[r]] = Math.min(lo[u][smp.action[r]], smp.t[u][r]);
+                    hi[u][smp.action[r]] = Math.max(hi[u][smp.action[r]], smp.t[u][r]);
+                }
+            }
+        }
+        boolean[] out = new boolean[rows.length];
+        for (int k = 0; k < rows.length; k++) {
+            int r = rows[k];
+            int a = smp.action[r];
+            if (dir[v][a] != 0) {
+                continue;
+            }
+            boolean in = true;
+            if (WALL_END_BAND) {
+                for (int u = 0; u < vars && in; u++) {
+                    if (u != v && dir[u][a] != 0) {
+                        in = smp.t[u][r] >= lo[u][a] && smp.t[u][r] <= hi[u][a];
+                    }
+                }
+            }
+            out[k] = in;
+        }
+        return out;
     }
 
     /** {@code n} times the Gini impurity of {@code b} positives among {@code n}. */
@@ -852,6 +946,49 @@ public final class Refiner {
                 directions = d;
             }
             return directions;
+        }
+
+        private double noise = Double.NaN;
+
+        /**
+         * The move noise (a standard deviation, m) estimated from the data: of the moves that
+         * changed the position, the displacement across the largest one (the smaller coordinate
+         * change), kept when under half a step (not a slip), median absolute value x 1.4826; 0 with
+         * one variable or no such move.
+         */
+        double noise() {
+            if (Double.isNaN(noise)) {
+                int n = blocked.length;
+                double[] d = new double[n];
+                int k = 0;
+                for (int r = 0; r < n && t.length > 1; r++) {
+                    if (blocked[r]) {
+                        continue;
+                    }
+                    double big = 0;
+                    double small = Double.POSITIVE_INFINITY;
+                    for (int v = 0; v < t.length; v++) {
+                        double m = Math.abs(t1[v][r] - t[v][r]);
+                        if (m > big) {
+                            small = Math.min(small, big == 0 ? Double.POSITIVE_INFINITY : big);
+                            big = m;
+                        } else {
+                            small = Math.min(small, m);
+                        }
+                    }
+                    if (small < step() / 2) {
+                        d[k++] = small;
+                    }
+                }
+                if (k == 0) {
+                    noise = 0;
+                } else {
+                    double[] s = Arrays.copyOf(d, k);
+                    Arrays.sort(s);
+                    noise = 1.4826 * s[k / 2];
+                }
+            }
+            return noise;
         }
 
         /** The median move length (largest coordinate change) of the rows that moved; 1 if none. */
