@@ -32,6 +32,8 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * set): in place of the size cap 0.913, with a coarser cap of 8 steps 0.910, added to this set
      * 0.926; with neighbours taken as the q-states the samples move into 0.927, weighting by sample
      * mass 0.926. It helps mixed (0.952 vs 0.935) but costs u-trap (0.65–0.83 vs 0.857) and one-goal.
+     * With wall ends moved two noise-sigmas into the blocked side (see {@code Refiner.snapToEnd}),
+     * 3 seeds: 0.935 (grid 0.951); u-trap 0.884 (was 0.814), walls-with-gaps 0.931, mixed 0.920.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
             Set.copyOf(EnumSet.of(Criterion.VALUE, Criterion.WALL, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));

@@ -71,6 +71,20 @@ class WallSplitTest {
         }
     }
 
+    /** The noise estimate that places wall ends, against the scenario's declared sigma. */
+    @Test
+    void noiseEstimateMatchesTheScenariosSigma() {
+        for (String name : List.of("u-trap", "one-goal")) {
+            Scenario s = Scenarios.load(name);
+            TransitionDataset d = Explorer.explore(new World(s), 20_000, 40, 1L, x -> { });
+            LearnedModel base = Learner.qualitative(d, LearnOptions.defaults(s.discount()).withDomain(
+                    Box.domain(new double[] {0, 0}, new double[] {10, 10})));
+            double sigma = new Refiner.Samples(d, base.abstraction().qtree()).noise();
+            double want = s.noise().sigma();
+            assertTrue(Math.abs(sigma - want) < 0.15 * want, name + ": estimated " + sigma + ", declared " + want);
+        }
+    }
+
     @Test
     void noObstacleNoWallSplit() {
         assertTrue(walls("one-goal").splits().isEmpty());
