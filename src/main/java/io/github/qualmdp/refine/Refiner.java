@@ -414,6 +414,9 @@ public final class Refiner {
      * Gini reduction of "blocked" among those moves, provided the more blocked side holds
      * {@code minSamples / 3} blocked moves and at least twice the other side's blocked fraction. It
      * may also cut the band within a step of a face where moves that slipped into the wall stay put.
+     * The threshold is then moved into the blocked side ({@link #snapToEnd}). Counting only the
+     * moves in the band that the blocked moves span (in front of the wall) was measured worse on
+     * seed 1 with that margin: 0.937 vs 0.944 mean score.
      */
     static Candidate wallEnd(int s, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
         int n = rows.length;
@@ -422,6 +425,7 @@ public final class Refiner {
         int bestVar = -1;
         double bestThr = Double.NaN;
         Integer[] order = new Integer[n];
+        boolean bestBelow = true;
         for (int v = 0; v < smp.t.length; v++) {
             double[] col = smp.t[v];
             int nAll = 0;
@@ -481,11 +485,44 @@ public final class Refiner {
                     best = gain;
                     bestVar = v;
                     bestThr = thr;
+                    bestBelow = fl >= fr;
                 }
             }
         }
-        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, Criterion.WALL, best / smp.action.length);
+        if (bestVar < 0) {
+            return null;
+        }
+        double thr = snapToEnd(bestVar, bestThr, bestBelow, box, rows, smp, minSamples, minSide);
+        return new Candidate(s, bestVar, thr, Criterion.WALL, best / smp.action.length);
     }
+
+    /**
+     * A wall end's threshold {@code thr} on variable {@code v} moved into the blocked side
+     * ({@code below}: the blocked side is {@code <= thr}) by {@link #END_MARGIN} times the move noise
+     * ({@link Samples#noise()}): moves from just beyond the end that the noise carries into the wall
+     * make the end look earlier than it is, and a free sliver left on the blocked side lets the
+     * model pass the wall there, while a blocked sliver on the free side only slows it a little.
+     * {@code thr} itself when that would leave fewer than {@code minSamples} samples or
+     * {@code minSide} of width on a side.
+     */
+    static double snapToEnd(int v, double thr, boolean below, Box box, int[] rows, Samples smp, int minSamples,
+                            double minSide) {
+        double[] col = smp.t[v];
+        double t = below ? thr - END_MARGIN * smp.noise() : thr + END_MARGIN * smp.noise();
+        if (!(t > box.lo(v) && t < box.hi(v)) || t - box.lo(v) < minSide || box.hi(v) - t < minSide) {
+            return thr;
+        }
+        int le = 0;
+        for (int r : rows) {
+            if (col[r] <= t) {
+                le++;
+            }
+        }
+        return le < minSamples || rows.length - le < minSamples ? thr : t;
+    }
+
+    /** How far, in units of the move noise, a wall end's threshold moves into the blocked side. */
+    static final double END_MARGIN = 2;
 
     /** {@code n} times the Gini impurity of {@code b} positives among {@code n}. */
     private static double gini(int b, int n) {
@@ -852,6 +889,49 @@ public final class Refiner {
                 directions = d;
             }
             return directions;
+        }
+
+        private double noise = Double.NaN;
+
+        /**
+         * The move noise (a standard deviation, m) estimated from the data: of the moves that
+         * changed the position, the displacement across the largest one (the smaller coordinate
+         * change), kept when under half a step (not a slip), median absolute value x 1.4826; 0 with
+         * one variable or no such move.
+         */
+        double noise() {
+            if (Double.isNaN(noise)) {
+                int n = blocked.length;
+                double[] d = new double[n];
+                int k = 0;
+                for (int r = 0; r < n && t.length > 1; r++) {
+                    if (blocked[r]) {
+                        continue;
+                    }
+                    double big = 0;
+                    double small = Double.POSITIVE_INFINITY;
+                    for (int v = 0; v < t.length; v++) {
+                        double m = Math.abs(t1[v][r] - t[v][r]);
+                        if (m > big) {
+                            small = Math.min(small, big == 0 ? Double.POSITIVE_INFINITY : big);
+                            big = m;
+                        } else {
+                            small = Math.min(small, m);
+                        }
+                    }
+                    if (small < step() / 2) {
+                        d[k++] = small;
+                    }
+                }
+                if (k == 0) {
+                    noise = 0;
+                } else {
+                    double[] s = Arrays.copyOf(d, k);
+                    Arrays.sort(s);
+                    noise = 1.4826 * s[k / 2];
+                }
+            }
+            return noise;
         }
 
         /** The median move length (largest coordinate change) of the rows that moved; 1 if none. */
