@@ -17,7 +17,7 @@ import picocli.CommandLine.Option;
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
             description = {"Refine the q-states after the first solution: default, or value, policy, blocked, wall,",
-                "reward-size, size-cap, or a comma-separated list (default when given without a value)."})
+                "reward-size, size-cap, gradient, or a comma-separated list (default when given without a value)."})
     String refine;
 
     @Option(names = "--refine-budget", paramLabel = "N",

@@ -54,9 +54,10 @@ public enum Criterion {
     SIZE_CAP("size-cap"),
     /**
      * Value gradient (an adaptive quadtree on V): each q-state's value is the mean of the current
-     * solution's V over its samples at t; a q-state whose value differs most from its geometric
-     * neighbours' (boxes sharing a face of positive length), times its longer side, is halved at
-     * the midpoint of that side. Spends resolution where V changes. Gain: that largest value
+     * solution's V over its samples at t; a q-state whose value differs most from its neighbours'
+     * (boxes sharing a face of positive length that at least a third of
+     * {@link RefineOptions#minSamples()} samples move between, so not across a wall), times its
+     * longer side, is halved at the midpoint of that side. Spends resolution where V changes. Gain: that largest value
      * difference times the side's length (value x m).
      */
     GRADIENT("gradient");

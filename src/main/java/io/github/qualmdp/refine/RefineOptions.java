@@ -21,22 +21,33 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
                             int splitsPerRound, double capSteps, double rewardSteps, double minSideSteps) {
     /**
      * The criteria of the default refinement: walls, reward size and the size cap first, then
-     * value splits. Measured on the 7 bundled scenarios x seeds 1,2,3 with a 72 q-state budget
-     * (mean normalized score): this set 0.925; with blocked-move splits in place of walls (the
+     * value-gradient halvings ({@link Criterion#GRADIENT}). Round 5 (3 seeds x 7 scenarios, 72 q-states; grid 0.951): this set
+     * 0.937 (0.9373); the former default, value splits in place of the gradient, 0.935 (u-trap
+     * 0.884 -> 0.895, one-goal 0.962 -> 0.961, multi-goal 0.953 -> 0.957, goals-and-pits 0.944 ->
+     * 0.948; mixed, many-goals and walls-with-gaps unchanged: their geometric splits fill the
+     * budget). The gradient's neighbours are boxes that samples move between (at least
+     * {@code minSamples / 3} moves; 5 moves gave 0.9371, 3 gave 0.932 and 1 0.928, V jumps across a
+     * wall); value and gradient together 0.936. Measured worse: geometric wall candidates also in
+     * the data rounds (no change: no new wall appears), walls ranked before halvings when the
+     * budget runs out in the geometric rounds 0.931, 8 q-states kept back for the data rounds 0.929,
+     * a size cap of 5 steps 0.930 (with the gradient 0.932), of 6 steps with the gradient 0.937
+     * (mixed 0.934 but walls-with-gaps 0.924), a budget of 80 0.931.
+     * Earlier rounds, with value splits in place of the gradient, 7 scenarios x seeds 1,2,3, 72
+     * q-states (mean normalized score): that set 0.925; with blocked-move splits in place of walls (the
      * former default, at 100 q-states) 0.906; without the size cap, at 64, seed 1 only, 0.81
      * (value splits alone leave the large background boxes flat). {@link Criterion#POLICY} and
      * {@link Criterion#BLOCKED} are left out: within a box the one-step targets share V, so the
      * policy criterion finds almost nothing to split, and blocked-move splits did not help once
-     * walls are placed. {@link Criterion#GRADIENT} (halve where V differs from the neighbours'),
-     * interleaved with the value splits, did not help on seed 1 at 72 q-states (mean 0.932 for this
-     * set): in place of the size cap 0.913, with a coarser cap of 8 steps 0.910, added to this set
+     * walls are placed. {@link Criterion#GRADIENT} with every face-sharing box a neighbour,
+     * interleaved with the value splits, did not help on seed 1 at 72 q-states (mean 0.932 for that
+     * set): in place of the size cap 0.913, with a coarser cap of 8 steps 0.910, added to that set
      * 0.926; with neighbours taken as the q-states the samples move into 0.927, weighting by sample
      * mass 0.926. It helps mixed (0.952 vs 0.935) but costs u-trap (0.65–0.83 vs 0.857) and one-goal.
      * With wall ends moved two noise-sigmas into the blocked side (see {@code Refiner.snapToEnd}),
      * 3 seeds: 0.935 (grid 0.951); u-trap 0.884 (was 0.814), walls-with-gaps 0.931, mixed 0.920.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.VALUE, Criterion.WALL, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));
+            Set.copyOf(EnumSet.of(Criterion.GRADIENT, Criterion.WALL, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));
 
     /**
      * The default budget: 72 q-states (648 factored states with the 9 bound-sensor combinations,

@@ -23,9 +23,10 @@ import java.util.Set;
  * <p>First the criteria that need no solution ({@link Criterion#WALL}, {@link Criterion#REWARD_SIZE},
  * {@link Criterion#SIZE_CAP}), if chosen, split boxes round after round, one split per box and
  * round (a wall face or end when the box has one, else a halving), until none applies. Then, if
- * {@link Criterion#VALUE}, {@link Criterion#POLICY} or {@link Criterion#BLOCKED} is chosen, each round solves the current
- * model, finds the best threshold of every q-state under each chosen criterion (midpoints between
- * the sorted coordinates of its samples, on every Q-tree variable), applies the
+ * {@link Criterion#VALUE}, {@link Criterion#POLICY}, {@link Criterion#BLOCKED} or
+ * {@link Criterion#GRADIENT} is chosen, each round solves the current model, finds the best split
+ * of every q-state under each chosen criterion (midpoints between the sorted coordinates of its
+ * samples, on every Q-tree variable; a halving for the gradient), applies the
  * {@link RefineOptions#splitsPerRound()} best candidates (one per q-state) and re-learns the DBNs
  * and the policy with {@link Learner#fromQTree} ({@link ModelKind#REFINED}). It stops when the
  * q-state budget is spent, no candidate gains more than {@link RefineOptions#minGain()}, no split
@@ -166,7 +167,8 @@ public final class Refiner {
 
     /**
      * The {@link Criterion#GRADIENT} candidates: every q-state with samples whose mean value differs
-     * from a face-sharing neighbour's, halved at the midpoint of its longer side when both halves
+     * from a neighbour's (a face-sharing box with at least a third of {@code minSamples} samples
+     * moving between the two, see {@link #moves}: V jumps across a wall, which no halving fixes), halved at the midpoint of its longer side when both halves
      * keep {@code minSamples} samples and {@code minSideSteps} steps of width; gain = the largest
      * difference times that side's length.
      */
@@ -187,6 +189,8 @@ public final class Refiner {
             mean[s] = cnt[s] == 0 ? Double.NaN : sum[s] / cnt[s];
         }
         double minSide = o.minSideSteps() * smp.step();
+        int[][] moves = moves(qt, smp, state);
+        int minMoves = Math.max(1, (int) Math.ceil(o.minSamples() / 3.0));
         List<Candidate> out = new ArrayList<>();
         for (int s = 0; s < q; s++) {
             if (cnt[s] < 2 * o.minSamples()) {
@@ -195,7 +199,7 @@ public final class Refiner {
             Box b = qt.state(s).box();
             double spread = 0;
             for (int t = 0; t < q; t++) {
-                if (t != s && !Double.isNaN(mean[t]) && adjacent(b, qt.state(t).box())) {
+                if (t != s && moves[s][t] >= minMoves && !Double.isNaN(mean[t]) && adjacent(b, qt.state(t).box())) {
                     spread = Math.max(spread, Math.abs(mean[s] - mean[t]));
                 }
             }
@@ -228,6 +232,31 @@ public final class Refiner {
             out.add(new Candidate(s, v, mid, Criterion.GRADIENT, gain));
         }
         return out;
+    }
+
+    /**
+     * {@code [s][t]}: the samples that moved between q-states {@code s} and {@code t} of {@code qt}
+     * (either way; {@code state}: each row's q-state at t). A blocked move stays in its q-state, so
+     * boxes on the two sides of a wall count only the moves round its end.
+     */
+    static int[][] moves(QTree qt, Samples smp, int[] state) {
+        int q = qt.size();
+        int[][] moves = new int[q][q];
+        double[] x = new double[smp.t.length];
+        for (int r = 0; r < state.length; r++) {
+            if (smp.blocked[r]) {
+                continue;
+            }
+            for (int v = 0; v < x.length; v++) {
+                x[v] = smp.t1[v][r];
+            }
+            int to = qt.lookup(x);
+            if (to != state[r]) {
+                moves[state[r]][to]++;
+                moves[to][state[r]]++;
+            }
+        }
+        return moves;
     }
 
     /** Whether boxes {@code a} and {@code b} share a face of positive size (touch on one variable, overlap on the others). */

@@ -91,7 +91,7 @@ class RefinerTest {
             }
         }
         assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.REWARD_SIZE));
-        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.VALUE));
+        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.GRADIENT));
     }
 
     @Test

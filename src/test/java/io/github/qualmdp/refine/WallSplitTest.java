@@ -1,5 +1,7 @@
 package io.github.qualmdp.refine;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -8,6 +10,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.scenario.Rect;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
@@ -83,6 +86,43 @@ class WallSplitTest {
             double want = s.noise().sigma();
             assertTrue(Math.abs(sigma - want) < 0.15 * want, name + ": estimated " + sigma + ", declared " + want);
         }
+    }
+
+    /**
+     * The moves the gradient criterion counts between q-states, against a count through the
+     * Q-tree's own dataset lookup: symmetric, none within a q-state, none for a blocked move.
+     */
+    @Test
+    void movesBetweenQStatesMatchABruteForceCount() {
+        Scenario s = Scenarios.load("u-trap");
+        TransitionDataset d = Explorer.explore(new World(s), 20_000, 40, 1L, x -> { });
+        QTree qt = walls("u-trap").model().abstraction().qtree();
+        Refiner.Samples smp = new Refiner.Samples(d, qt);
+        int[][] m = Refiner.moves(qt, smp, smp.statesAtT(qt));
+        int q = qt.size();
+        int[][] want = new int[q][q];
+        for (int r = 0; r < d.size(); r++) {
+            boolean same = true;
+            for (int v = 0; v < d.schema().size(); v++) {
+                same &= d.valueT(v, r) == d.valueT1(v, r);
+            }
+            int a = qt.lookup(d, r, false);
+            int b = qt.lookup(d, r, true);
+            if (!same && a != b) {
+                want[a][b]++;
+                want[b][a]++;
+            }
+        }
+        int total = 0;
+        for (int a = 0; a < q; a++) {
+            assertArrayEquals(want[a], m[a], "row " + a);
+            assertEquals(0, m[a][a]);
+            for (int b = 0; b < q; b++) {
+                assertEquals(m[a][b], m[b][a]);
+                total += m[a][b];
+            }
+        }
+        assertTrue(total > 0);
     }
 
     @Test
