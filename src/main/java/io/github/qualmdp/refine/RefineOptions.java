@@ -31,7 +31,11 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * the data rounds (no change: no new wall appears), walls ranked before halvings when the
      * budget runs out in the geometric rounds 0.931, 8 q-states kept back for the data rounds 0.929,
      * a size cap of 5 steps 0.930 (with the gradient 0.932), of 6 steps with the gradient 0.937
-     * (mixed 0.934 but walls-with-gaps 0.924), a budget of 80 0.931.
+     * (mixed 0.934 but walls-with-gaps 0.924), a budget of 80 0.931. With {@code splitsPerRound}
+     * (8) q-states kept back from the geometric rounds for the gradient (so that mixed, many-goals
+     * and walls-with-gaps get a data round at all): 0.939, mixed 0.920 -> 0.932, u-trap 0.901,
+     * many-goals 0.943; 12 kept back 0.938, 16 0.936, geometric rounds stopped before one that
+     * the budget would cut 0.938.
      * Earlier rounds, with value splits in place of the gradient, 7 scenarios x seeds 1,2,3, 72
      * q-states (mean normalized score): that set 0.925; with blocked-move splits in place of walls (the
      * former default, at 100 q-states) 0.906; without the size cap, at 64, seed 1 only, 0.81

@@ -22,7 +22,9 @@ import java.util.Set;
  *
  * <p>First the criteria that need no solution ({@link Criterion#WALL}, {@link Criterion#REWARD_SIZE},
  * {@link Criterion#SIZE_CAP}), if chosen, split boxes round after round, one split per box and
- * round (a wall face or end when the box has one, else a halving), until none applies. Then, if
+ * round (a wall face or end when the box has one, else a halving), until none applies or, when a
+ * data-driven criterion is chosen, they reach the budget less {@link RefineOptions#splitsPerRound()}
+ * q-states (room for at least one data round). Then, if
  * {@link Criterion#VALUE}, {@link Criterion#POLICY}, {@link Criterion#BLOCKED} or
  * {@link Criterion#GRADIENT} is chosen, each round solves the current model, finds the best split
  * of every q-state under each chosen criterion (midpoints between the sorted coordinates of its
@@ -70,9 +72,11 @@ public final class Refiner {
         if (o.maxRounds() == 0) {
             stop = "max rounds (0)";
         }
+        // with a data-driven criterion the geometric rounds leave room for one data round
+        int geoBudget = dataDriven ? Math.max(1, o.maxQStates() - o.splitsPerRound()) : o.maxQStates();
         while (geometric && round < o.maxRounds()) {
-            if (qt.size() >= o.maxQStates()) {
-                stop = "q-state budget (" + o.maxQStates() + ")";
+            if (qt.size() >= geoBudget) {
+                stop = "q-state budget (" + geoBudget + ")";
                 break;
             }
             List<Candidate> cs = geometricCandidates(qt, smp, o, step, background);
@@ -80,7 +84,7 @@ public final class Refiner {
                 break;
             }
             cs.sort(RANK);
-            List<Candidate> chosen = cs.subList(0, Math.min(cs.size(), o.maxQStates() - qt.size()));
+            List<Candidate> chosen = cs.subList(0, Math.min(cs.size(), geoBudget - qt.size()));
             round++;
             qt = apply(qt, chosen, round, splits).withStatistics(data);
         }

@@ -92,6 +92,10 @@ class RefinerTest {
         }
         assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.REWARD_SIZE));
         assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.GRADIENT));
+        // the geometric rounds leave room for a data round
+        RefineOptions d = RefineOptions.defaults();
+        long geometric = refined.splits().stream().filter(s -> s.criterion().geometric()).count();
+        assertTrue(base.qStates() + geometric <= d.maxQStates() - d.splitsPerRound(), geometric + " geometric splits");
     }
 
     @Test
