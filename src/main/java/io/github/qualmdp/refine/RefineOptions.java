@@ -56,7 +56,8 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     /**
      * The default budget: 72 q-states (648 factored states with the 9 bound-sensor combinations,
      * under a fifth of the 50 cm grid's 3,600), which solve 7–11x faster than the grid; 80 gave the
-     * same mean score (0.925) and 100 spends time for nothing.
+     * same mean score (0.925) and 100 spends time for nothing. Round 5, gradient default with 8
+     * q-states kept for the data round (3 seeds x 7 scenarios): 72 0.939, 76 0.938, 80 0.938.
      */
     public static final int DEFAULT_MAX_Q_STATES = 72;
 
