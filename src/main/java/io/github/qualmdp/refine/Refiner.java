@@ -693,8 +693,7 @@ public final class Refiner {
      */
     static Candidate bestSplit(int s, Box box, double minSide, int[] rows, double[] y, Samples smp, int minSamples,
                                int actions, Criterion criterion, double total) {
-        int n = rows.length;
-        if (n < 2 * minSamples) {
+        if (rows.length < 2 * minSamples) {
             return null;
         }
         double[] sumAll = new double[actions];
@@ -706,32 +705,76 @@ public final class Refiner {
             sqAll[a] += y[r] * y[r];
             nAll[a]++;
         }
-        double parent = 0;
+        double parentSse = 0;
         for (int a = 0; a < actions; a++) {
-            parent += sse(sqAll[a], sumAll[a], nAll[a]);
+            parentSse += sse(sqAll[a], sumAll[a], nAll[a]);
         }
+        double parent = parentSse;
+        double[] sum = new double[actions];
+        double[] sq = new double[actions];
+        int[] na = new int[actions];
+        return sweep(s, box, minSide, rows, smp, minSamples, criterion, new SideScore() {
+            @Override
+            public void reset() {
+                Arrays.fill(sum, 0);
+                Arrays.fill(sq, 0);
+                Arrays.fill(na, 0);
+            }
+
+            @Override
+            public void add(int r) {
+                int a = smp.action[r];
+                sum[a] += y[r];
+                sq[a] += y[r] * y[r];
+                na[a]++;
+            }
+
+            @Override
+            public double gain(int left) {
+                double child = 0;
+                for (int b = 0; b < actions; b++) {
+                    child += sse(sq[b], sum[b], na[b]) + sse(sqAll[b] - sq[b], sumAll[b] - sum[b], nAll[b] - na[b]);
+                }
+                return (parent - child) / total;
+            }
+        });
+    }
+
+    /** The running statistics of the rows below a candidate threshold, and the gain they give. */
+    private interface SideScore {
+        /** Starts a new variable's sweep: no row below the threshold. */
+        void reset();
+
+        /** Row {@code r} moves below the threshold. */
+        void add(int r);
+
+        /** The gain of the threshold with {@code left} rows below it. */
+        double gain(int left);
+    }
+
+    /**
+     * The best threshold over every variable of q-state {@code s}'s rows by {@code score}: the
+     * midpoints between consecutive distinct sorted values (ties by row index) that leave
+     * {@code minSamples} rows and {@code minSide} of width on each side; the first strictly best
+     * wins (variables in order, then thresholds ascending). Null when none gains.
+     */
+    private static Candidate sweep(int s, Box box, double minSide, int[] rows, Samples smp, int minSamples,
+                                   Criterion criterion, SideScore score) {
+        int n = rows.length;
         double bestGain = 0;
         int bestVar = -1;
         double bestThr = Double.NaN;
         Integer[] order = new Integer[n];
-        double[] sum = new double[actions];
-        double[] sq = new double[actions];
-        int[] na = new int[actions];
         for (int v = 0; v < smp.t.length; v++) {
             double[] col = smp.t[v];
             for (int i = 0; i < n; i++) {
                 order[i] = rows[i];
             }
             Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
-            Arrays.fill(sum, 0);
-            Arrays.fill(sq, 0);
-            Arrays.fill(na, 0);
+            score.reset();
             for (int i = 0; i < n - 1; i++) {
                 int r = order[i];
-                int a = smp.action[r];
-                sum[a] += y[r];
-                sq[a] += y[r] * y[r];
-                na[a]++;
+                score.add(r);
                 int left = i + 1;
                 if (left < minSamples || n - left < minSamples) {
                     continue;
@@ -745,11 +788,7 @@ public final class Refiner {
                 if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
                     continue;
                 }
-                double child = 0;
-                for (int b = 0; b < actions; b++) {
-                    child += sse(sq[b], sum[b], na[b]) + sse(sqAll[b] - sq[b], sumAll[b] - sum[b], nAll[b] - na[b]);
-                }
-                double gain = (parent - child) / total;
+                double gain = score.gain(left);
                 if (gain > bestGain) {
                     bestGain = gain;
                     bestVar = v;
@@ -788,37 +827,23 @@ public final class Refiner {
         for (int a = 0; a < actions; a++) {
             mean[a] = nAll[a] == 0 ? 0 : sumAll[a] / nAll[a];
         }
-        double bestGain = 0;
-        int bestVar = -1;
-        double bestThr = Double.NaN;
-        Integer[] order = new Integer[n];
         double[] sum = new double[actions];
         int[] na = new int[actions];
-        for (int v = 0; v < smp.t.length; v++) {
-            double[] col = smp.t[v];
-            for (int i = 0; i < n; i++) {
-                order[i] = rows[i];
+        return sweep(s, box, minSide, rows, smp, minSamples, Criterion.POLICY, new SideScore() {
+            @Override
+            public void reset() {
+                Arrays.fill(sum, 0);
+                Arrays.fill(na, 0);
             }
-            Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
-            Arrays.fill(sum, 0);
-            Arrays.fill(na, 0);
-            for (int i = 0; i < n - 1; i++) {
-                int r = order[i];
+
+            @Override
+            public void add(int r) {
                 sum[smp.action[r]] += y[r];
                 na[smp.action[r]]++;
-                int left = i + 1;
-                if (left < minSamples || n - left < minSamples) {
-                    continue;
-                }
-                double x0 = col[r];
-                double x1 = col[order[i + 1]];
-                if (!(x1 > x0)) {
-                    continue;
-                }
-                double thr = x0 + (x1 - x0) / 2;
-                if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
-                    continue;
-                }
+            }
+
+            @Override
+            public double gain(int left) {
                 double bl = Double.NEGATIVE_INFINITY;
                 double br = Double.NEGATIVE_INFINITY;
                 double one = Double.NEGATIVE_INFINITY;
@@ -833,15 +858,9 @@ public final class Refiner {
                     one = Math.max(one, left * ml + (n - left) * mr);
                 }
                 // against the best single action on the same estimates: zero unless the sides disagree
-                double gain = (left * bl + (n - left) * br - one) / norm;
-                if (gain > bestGain) {
-                    bestGain = gain;
-                    bestVar = v;
-                    bestThr = thr;
-                }
+                return (left * bl + (n - left) * br - one) / norm;
             }
-        }
-        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, Criterion.POLICY, bestGain);
+        });
     }
 
     private static double sse(double sq, double sum, int n) {
