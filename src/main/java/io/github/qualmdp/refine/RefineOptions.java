@@ -36,6 +36,17 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * and walls-with-gaps get a data round at all): 0.939, mixed 0.920 -> 0.932, u-trap 0.901,
      * many-goals 0.943; 12 kept back 0.938, 16 0.936, geometric rounds stopped before one that
      * the budget would cut 0.938.
+     * Round 6, an adaptive size cap. Tried: the geometric rounds halve only to 6 steps, then at
+     * the first solution the boxes still wider than 4 steps whose gradient spread is at least a
+     * fraction f of the largest are halved together, before the gradient's 8. 3 seeds x 7
+     * scenarios: f = 0.5 0.938 (0.9381; this default 0.9390): mixed 0.932 -> 0.944, many-goals
+     * 0.942, u-trap 0.901 -> 0.893, walls-with-gaps 0.931 -> 0.927; on seeds 4,5,6 instead 0.941
+     * vs 0.939 (within the seed noise, so not taken). f = 0.7 (seed 1 only) 0.937, 0.3 0.936, 0.2
+     * 0.935, 0.05 0.933; the threshold as the median spread of the wide boxes 0.938; the same
+     * with wall rounds repeated after the halvings, or walled boxes always halved, 0.938 (no new
+     * wall appears); 4 gradient splits a round 0.938 (this default with 4 a round: 0.934, u-trap
+     * 0.859). Keeping the last halving level only for boxes that hold walled or rewarded samples
+     * or touch one that does (before any solution), the freed budget to the gradient: 0.936.
      * Earlier rounds, with value splits in place of the gradient, 7 scenarios x seeds 1,2,3, 72
      * q-states (mean normalized score): that set 0.925; with blocked-move splits in place of walls (the
      * former default, at 100 q-states) 0.906; without the size cap, at 64, seed 1 only, 0.81
