@@ -6,16 +6,7 @@ package io.github.qualmdp.scenario;
  */
 public record Area(double xMin, double xMax, double yMin, double yMax) {
     public Area {
-        Checks.finite("xMin", xMin);
-        Checks.finite("xMax", xMax);
-        Checks.finite("yMin", yMin);
-        Checks.finite("yMax", yMax);
-        if (!(xMin < xMax)) {
-            throw new IllegalArgumentException("xMin = " + xMin + " must be < xMax = " + xMax);
-        }
-        if (!(yMin < yMax)) {
-            throw new IllegalArgumentException("yMin = " + yMin + " must be < yMax = " + yMax);
-        }
+        Checks.box(xMin, xMax, yMin, yMax);
     }
 
     /** True when {@code (x, y)} lies in the closed area. */
