@@ -452,81 +452,82 @@ public final class Refiner {
      * seed 1 with that margin: 0.937 vs 0.944 mean score.
      */
     static Candidate wallEnd(int s, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
-        int n = rows.length;
         int[][] dir = smp.directions();
-        double best = 0;
-        int bestVar = -1;
-        double bestThr = Double.NaN;
-        Integer[] order = new Integer[n];
-        boolean bestBelow = true;
-        for (int v = 0; v < smp.t.length; v++) {
-            double[] col = smp.t[v];
-            int nAll = 0;
-            int bAll = 0;
-            for (int r : rows) {
-                if (dir[v][smp.action[r]] == 0) {
-                    nAll++;
-                    bAll += smp.walled[r] ? 1 : 0;
+        Candidate c = sweep(s, box, minSide, rows, smp, minSamples, Criterion.WALL, new SideScore() {
+            private int v;
+            private int nAll;
+            private int bAll;
+            private double parent;
+            private int nl;
+            private int bl;
+
+            @Override
+            public boolean reset(int var) {
+                v = var;
+                nAll = 0;
+                bAll = 0;
+                for (int r : rows) {
+                    if (dir[v][smp.action[r]] == 0) {
+                        nAll++;
+                        bAll += smp.walled[r] ? 1 : 0;
+                    }
                 }
+                parent = gini(bAll, nAll);
+                nl = 0;
+                bl = 0;
+                return bAll * 3 >= minSamples;
             }
-            if (bAll * 3 < minSamples) {
-                continue;
-            }
-            double parent = gini(bAll, nAll);
-            for (int i = 0; i < n; i++) {
-                order[i] = rows[i];
-            }
-            Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
-            int nl = 0;
-            int bl = 0;
-            for (int i = 0; i < n - 1; i++) {
-                int r = order[i];
+
+            @Override
+            public void add(int r) {
                 if (dir[v][smp.action[r]] == 0) {
                     nl++;
                     bl += smp.walled[r] ? 1 : 0;
                 }
-                int left = i + 1;
-                if (left < minSamples || n - left < minSamples) {
-                    continue;
-                }
-                double x0 = col[r];
-                double x1 = col[order[i + 1]];
-                if (!(x1 > x0)) {
-                    continue;
-                }
-                double thr = x0 + (x1 - x0) / 2;
-                if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
-                    continue;
-                }
+            }
+
+            @Override
+            public double gain(int left) {
                 int nr = nAll - nl;
                 int br = bAll - bl;
                 if (nl == 0 || nr == 0) {
-                    continue;
+                    return 0;
                 }
                 double fl = (double) bl / nl;
                 double fr = (double) br / nr;
                 int hiB = fl >= fr ? bl : br;
-                double lo = Math.min(fl, fr);
-                double hi = Math.max(fl, fr);
-                // requiring hi >= 2 x the slip rate (estimated from the data, so that moves that slipped
-                // into a face are not taken for its end) was measured worse: 0.919 vs 0.925 mean score
-                if (hiB * 3 < minSamples || hi < 2 * lo) {
-                    continue;
+                // requiring the higher fraction >= 2 x the slip rate (estimated from the data, so that
+                // moves that slipped into a face are not taken for its end) was measured worse: 0.919 vs
+                // 0.925 mean score
+                if (hiB * 3 < minSamples || Math.max(fl, fr) < 2 * Math.min(fl, fr)) {
+                    return 0;
                 }
-                double gain = parent - gini(bl, nl) - gini(br, nr);
-                if (gain > best) {
-                    best = gain;
-                    bestVar = v;
-                    bestThr = thr;
-                    bestBelow = fl >= fr;
+                return parent - gini(bl, nl) - gini(br, nr);
+            }
+        });
+        if (c == null) {
+            return null;
+        }
+        int v = c.var();
+        double[] col = smp.t[v];
+        int nl = 0;
+        int bl = 0;
+        int nr = 0;
+        int br = 0;
+        for (int r : rows) {
+            if (dir[v][smp.action[r]] == 0) {
+                if (col[r] <= c.threshold()) {
+                    nl++;
+                    bl += smp.walled[r] ? 1 : 0;
+                } else {
+                    nr++;
+                    br += smp.walled[r] ? 1 : 0;
                 }
             }
         }
-        if (bestVar < 0) {
-            return null;
-        }
-        double thr = snapToEnd(bestVar, bestThr, bestBelow, box, rows, smp, minSamples, minSide);
-        return new Candidate(s, bestVar, thr, Criterion.WALL, best / smp.action.length);
+        boolean below = (double) bl / nl >= (double) br / nr;
+        double thr = snapToEnd(v, c.threshold(), below, box, rows, smp, minSamples, minSide);
+        return new Candidate(s, v, thr, Criterion.WALL, c.gain() / smp.action.length);
     }
 
     /**
@@ -715,10 +716,11 @@ public final class Refiner {
         int[] na = new int[actions];
         return sweep(s, box, minSide, rows, smp, minSamples, criterion, new SideScore() {
             @Override
-            public void reset() {
+            public boolean reset(int v) {
                 Arrays.fill(sum, 0);
                 Arrays.fill(sq, 0);
                 Arrays.fill(na, 0);
+                return true;
             }
 
             @Override
@@ -742,8 +744,8 @@ public final class Refiner {
 
     /** The running statistics of the rows below a candidate threshold, and the gain they give. */
     private interface SideScore {
-        /** Starts a new variable's sweep: no row below the threshold. */
-        void reset();
+        /** Starts the sweep of variable {@code v} (no row below the threshold); false skips {@code v}. */
+        boolean reset(int v);
 
         /** Row {@code r} moves below the threshold. */
         void add(int r);
@@ -767,11 +769,13 @@ public final class Refiner {
         Integer[] order = new Integer[n];
         for (int v = 0; v < smp.t.length; v++) {
             double[] col = smp.t[v];
+            if (!score.reset(v)) {
+                continue;
+            }
             for (int i = 0; i < n; i++) {
                 order[i] = rows[i];
             }
             Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
-            score.reset();
             for (int i = 0; i < n - 1; i++) {
                 int r = order[i];
                 score.add(r);
@@ -831,9 +835,10 @@ public final class Refiner {
         int[] na = new int[actions];
         return sweep(s, box, minSide, rows, smp, minSamples, Criterion.POLICY, new SideScore() {
             @Override
-            public void reset() {
+            public boolean reset(int v) {
                 Arrays.fill(sum, 0);
                 Arrays.fill(na, 0);
+                return true;
             }
 
             @Override
