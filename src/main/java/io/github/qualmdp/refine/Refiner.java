@@ -294,7 +294,7 @@ public final class Refiner {
         for (QState s : qt.states()) {
             Box b = s.box();
             boolean rewarded = o.criteria().contains(Criterion.REWARD_SIZE) && !Double.isNaN(s.reward())
-                    && Math.abs(s.reward() - background) > 1e-9 * Math.max(1, Math.abs(background));
+                    && s.reward() - background > 1e-9 * Math.max(1, Math.abs(background));
             double limit = Double.POSITIVE_INFINITY;
             Criterion why = null;
             if (o.criteria().contains(Criterion.SIZE_CAP)) {
@@ -438,7 +438,8 @@ public final class Refiner {
         if (bestVar < 0) {
             return wallEnd(s, box, rows, smp, minSamples, minSide);
         }
-        return new Candidate(s, bestVar, bestThr, Criterion.WALL, best / smp.action.length);
+        double thr = snapToFace(bestVar, bestThr, box, rows, smp, minSamples, minSide);
+        return new Candidate(s, bestVar, thr, Criterion.WALL, best / smp.action.length);
     }
 
     /**
@@ -554,6 +555,106 @@ public final class Refiner {
         }
         return le < minSamples || rows.length - le < minSamples ? thr : t;
     }
+
+    /**
+     * A wall face's threshold {@code thr} on variable {@code v} moved to the middle of the obstacle:
+     * of the samples within a step of {@code thr} and inside the band that the blocked moves
+     * towards it span along the other variables (their 5th to 95th percentiles), the widest empty
+     * interval of {@code v} that overlaps that step, when it is at least {@link #FACE_GAP} times
+     * their mean spacing and {@link #FACE_OUTLIER} times the next widest (the robot is never inside an obstacle, so a wall leaves a gap in the
+     * positions; where none shows, the wall is not in this band and {@code thr} stays). A face
+     * chosen by the blocked-move score alone can sit a centimetre inside the free space and leave
+     * a sliver of the far side in the box: its moves then pass the wall in the model.
+     * {@code thr} itself when the move would leave fewer than {@code minSamples} samples or
+     * {@code minSide} of width on a side.
+     */
+    static double snapToFace(int v, double thr, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
+        double step = smp.step();
+        int[][] dir = smp.directions();
+        double[] col = smp.t[v];
+        int dims = smp.t.length;
+        double[][] other = new double[dims][];
+        int nb = 0;
+        int[] blockedRows = new int[rows.length];
+        for (int r : rows) {
+            int d = dir[v][smp.action[r]];
+            if (smp.walled[r] && d != 0 && Math.abs(col[r] - thr) <= step && (d > 0) == (col[r] <= thr)) {
+                blockedRows[nb++] = r;
+            }
+        }
+        if (nb < 2) {
+            return thr;
+        }
+        double[] lo = new double[dims];
+        double[] hi = new double[dims];
+        for (int d = 0; d < dims; d++) {
+            if (d == v) {
+                continue;
+            }
+            other[d] = new double[nb];
+            for (int i = 0; i < nb; i++) {
+                other[d][i] = smp.t[d][blockedRows[i]];
+            }
+            Arrays.sort(other[d]);
+            lo[d] = other[d][(int) Math.floor(0.05 * (nb - 1))];
+            hi[d] = other[d][(int) Math.ceil(0.95 * (nb - 1))];
+        }
+        double[] xs = new double[rows.length];
+        int k = 0;
+        for (int r : rows) {
+            if (Math.abs(col[r] - thr) > step) {
+                continue;
+            }
+            boolean in = true;
+            for (int d = 0; d < dims && in; d++) {
+                in = d == v || (smp.t[d][r] >= lo[d] && smp.t[d][r] <= hi[d]);
+            }
+            if (in) {
+                xs[k++] = col[r];
+            }
+        }
+        if (k < minSamples) {
+            return thr;
+        }
+        double[] sorted = Arrays.copyOf(xs, k);
+        Arrays.sort(sorted);
+        double gap = 0;
+        double second = 0;
+        double mid = thr;
+        for (int i = 0; i + 1 < k; i++) {
+            double g = sorted[i + 1] - sorted[i];
+            if (g > gap) {
+                second = gap;
+                gap = g;
+                mid = sorted[i] + g / 2;
+            } else if (g > second) {
+                second = g;
+            }
+        }
+        double spacing = (sorted[k - 1] - sorted[0]) / (k - 1);
+        if (!(gap >= FACE_GAP * spacing) || !(gap >= FACE_OUTLIER * second) || !(mid > box.lo(v) && mid < box.hi(v)) || mid - box.lo(v) < minSide
+                || box.hi(v) - mid < minSide) {
+            return thr;
+        }
+        int le = 0;
+        for (int r : rows) {
+            if (col[r] <= mid) {
+                le++;
+            }
+        }
+        return le < minSamples || rows.length - le < minSamples ? thr : mid;
+    }
+
+    /**
+     * How much wider than the mean spacing of the positions a gap must be to be an obstacle, and
+     * than the next widest gap ({@link #FACE_OUTLIER}): measured on u-trap and walls-with-gaps,
+     * seed 1, obstacle gaps are 24–63 times the spacing and 5–12 times the next gap; where a door
+     * in the band fills the obstacle's gap, the widest gap is 1.1–1.6 times the next.
+     */
+    static final double FACE_GAP = 10;
+
+    /** See {@link #FACE_GAP}. */
+    static final double FACE_OUTLIER = 3;
 
     /** How far, in units of the move noise, a wall end's threshold moves into the blocked side. */
     static final double END_MARGIN = 2;

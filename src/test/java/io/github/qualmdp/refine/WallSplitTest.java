@@ -125,6 +125,34 @@ class WallSplitTest {
         assertTrue(total > 0);
     }
 
+    /**
+     * A face split goes through the obstacle, not a centimetre in front of it: no q-state of the
+     * wall refinement holds free positions on both sides of an obstacle along a band of it at
+     * least two steps long (such a sliver lets the model's moves pass the wall).
+     */
+    @Test
+    void noQStateStraddlesAnObstacleFace() {
+        for (String name : List.of("u-trap", "walls-with-gaps")) {
+            Scenario s = Scenarios.load(name);
+            QTree qt = walls(name).model().abstraction().qtree();
+            for (var q : qt.states()) {
+                Box b = q.box();
+                for (Shape sh : s.obstacles()) {
+                    Rect r = (Rect) sh;
+                    double[] lo = {r.xMin(), r.yMin()};
+                    double[] hi = {r.xMax(), r.yMax()};
+                    for (int v = 0; v < 2; v++) {
+                        int o = 1 - v;
+                        double band = Math.min(b.hi(o), hi[o]) - Math.max(b.lo(o), lo[o]);
+                        boolean bothSides = b.lo(v) < lo[v] && b.hi(v) > hi[v];
+                        assertFalse(bothSides && band >= 2 * s.step(),
+                                name + ": " + q.name() + " " + b + " straddles obstacle " + r);
+                    }
+                }
+            }
+        }
+    }
+
     @Test
     void noObstacleNoWallSplit() {
         assertTrue(walls("one-goal").splits().isEmpty());
