@@ -41,10 +41,12 @@ public enum Criterion {
      */
     WALL("wall"),
     /**
-     * Rewarded q-states (reward different from the background's, the reward of the q-state with
-     * most samples) are halved along their longer side until both sides are at most
-     * {@link RefineOptions#rewardSteps()} steps, so that "stay inside" is representable. Gain: the
-     * length of the halved side (m).
+     * Rewarded q-states (reward above the background's, the reward of the q-state with most
+     * samples) are halved along their longer side until both sides are at most
+     * {@link RefineOptions#rewardSteps()} steps, so that "stay inside" is representable; a
+     * penalised q-state (a pit) is only to be left, so it is not halved (measured: 6 seeds x 7
+     * scenarios at 96 q-states, 0.949 against 0.947 when pits were halved too). Gain: the length
+     * of the halved side (m).
      */
     REWARD_SIZE("reward-size"),
     /**

@@ -1,6 +1,7 @@
 package io.github.qualmdp.refine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -142,5 +143,31 @@ class RefinerTest {
         // one-goal has no obstacle: few blocked moves (corners only), never a blocked split in the open
         Refinement b = Refiner.refine(base, data, RefineOptions.defaults().withCriteria(Set.of(Criterion.BLOCKED)));
         assertTrue(b.splits().stream().allMatch(s -> s.criterion() == Criterion.BLOCKED));
+    }
+    /**
+     * Reward-size halves goals, never pits: on goals-and-pits every goal box ends at most
+     * {@code rewardSteps} steps wide while a pit stays wider.
+     */
+    @Test
+    void rewardSizeHalvesGoalsButNotPits() {
+        Scenario s = Scenarios.load("goals-and-pits");
+        TransitionDataset d = Explorer.explore(new World(s), 20_000, 40, 1L, x -> { });
+        LearnedModel b = Learner.qualitative(d, LearnOptions.defaults(s.discount()).withDomain(
+                Box.domain(new double[] {0, 0}, new double[] {10, 10})));
+        RefineOptions o = RefineOptions.defaults().withCriteria(Set.of(Criterion.REWARD_SIZE));
+        Refinement r = Refiner.refine(b, d, o);
+        assertFalse(r.splits().isEmpty());
+        double widest = 0;
+        double widestPit = 0;
+        for (var q : r.model().abstraction().qtree().states()) {
+            double w = Math.max(q.box().hi(0) - q.box().lo(0), q.box().hi(1) - q.box().lo(1));
+            if (q.reward() > 0) {
+                widest = Math.max(widest, w);
+            } else if (q.reward() < 0) {
+                widestPit = Math.max(widestPit, w);
+            }
+        }
+        assertTrue(widest <= o.rewardSteps() * s.step() * (1 + 1e-9), "widest goal box " + widest);
+        assertTrue(widestPit > o.rewardSteps() * s.step(), "widest pit box " + widestPit);
     }
 }
