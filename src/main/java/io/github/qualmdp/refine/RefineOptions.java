@@ -65,12 +65,14 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
             Set.copyOf(EnumSet.of(Criterion.GRADIENT, Criterion.WALL, Criterion.REWARD_SIZE, Criterion.SIZE_CAP));
 
     /**
-     * The default budget: 72 q-states (648 factored states with the 9 bound-sensor combinations,
+     * The default budget: 96 q-states (864 factored states, under a quarter of the grid's 3,600;
+     * round 7, see {@link #defaults()}: 100 solves under 5x faster than the grid on some
+     * scenarios, 90 scored 0.946). Before round 7: 72 q-states (648 factored states with the 9 bound-sensor combinations,
      * under a fifth of the 50 cm grid's 3,600), which solve 7–11x faster than the grid; 80 gave the
      * same mean score (0.925) and 100 spends time for nothing. Round 5, gradient default with 8
      * q-states kept for the data round (3 seeds x 7 scenarios): 72 0.939, 76 0.938, 80 0.938.
      */
-    public static final int DEFAULT_MAX_Q_STATES = 72;
+    public static final int DEFAULT_MAX_Q_STATES = 96;
 
     public RefineOptions {
         Objects.requireNonNull(criteria, "criteria");
@@ -104,9 +106,19 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         }
     }
 
-    /** The default refinement. */
+    /**
+     * The default refinement: 96 q-states, 30 samples a side, 4 gradient splits a round, a size
+     * cap of 3 steps, goals halved to 1.5 steps, no side under a step. Round 7 (after wall faces
+     * were moved into the obstacle, {@code Refiner.snapToFace}, and pits were no longer halved),
+     * mean normalized score over 7 scenarios x exploration seeds 1–6 (grid 0.952): the round-6
+     * default (72 q-states, cap 4, goals to 2 steps, 8 a round) 0.941; goals to 1 step at 80
+     * q-states 0.946 (seeds 1–3); cap 3 and goals to 1.5 steps at 90 q-states 0.946, at 96 0.949,
+     * at 100 0.950; at 96 with 4 splits a round (this default) 0.951, with the policy criterion
+     * added 0.949, goals to 1.25 steps 0.949. Halving pits as well as goals: 0.947. A budget of
+     * 120–133 with cap 2–4 scored lower (0.938–0.948) and solves under 5x faster than the grid.
+     */
     public static RefineOptions defaults() {
-        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 30, 1e-3, 40, 8, 4, 2, 1);
+        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 30, 1e-3, 40, 4, 3, 1.5, 1);
     }
 
     /** These settings with other criteria. */
