@@ -210,26 +210,10 @@ public final class Refiner {
             if (!(spread > 0)) {
                 continue;
             }
-            int v = -1;
-            double w = 0;
-            for (int d = 0; d < b.dimensions(); d++) {
-                double wd = b.hi(d) - b.lo(d);
-                if (wd > w) {
-                    w = wd;
-                    v = d;
-                }
-            }
+            int v = longestSide(b);
+            double w = b.hi(v) - b.lo(v);
             double mid = b.lo(v) + w / 2;
-            if (w / 2 < minSide || !(mid > b.lo(v) && mid < b.hi(v))) {
-                continue;
-            }
-            int le = 0;
-            for (int r : rows(state, s)) {
-                if (smp.t[v][r] <= mid) {
-                    le++;
-                }
-            }
-            if (le < o.minSamples() || cnt[s] - le < o.minSamples()) {
+            if (!admissible(v, mid, b, rows(state, s), smp, o.minSamples(), minSide)) {
                 continue;
             }
             double gain = spread * w;
@@ -316,36 +300,11 @@ public final class Refiner {
             if (why == null) {
                 continue;
             }
-            // the longest side (lowest variable on ties), if too long and both halves keep samples
-            int v = -1;
-            double w = 0;
-            for (int d = 0; d < b.dimensions(); d++) {
-                double wd = b.hi(d) - b.lo(d);
-                if (wd > w) {
-                    w = wd;
-                    v = d;
-                }
-            }
-            if (v < 0 || !(w > limit * (1 + 1e-9))) {
-                continue;
-            }
+            // the longest side, if too long and both halves keep samples
+            int v = longestSide(b);
+            double w = b.hi(v) - b.lo(v);
             double mid = b.lo(v) + w / 2;
-            if (!(mid > b.lo(v) && mid < b.hi(v))) {
-                continue;
-            }
-            int le = 0;
-            int gt = 0;
-            double[] col = smp.t[v];
-            for (int r = 0; r < state.length; r++) {
-                if (state[r] == s.id()) {
-                    if (col[r] <= mid) {
-                        le++;
-                    } else {
-                        gt++;
-                    }
-                }
-            }
-            if (le >= o.minSamples() && gt >= o.minSamples()) {
+            if (w > limit * (1 + 1e-9) && admissible(v, mid, b, rows(state, s.id()), smp, o.minSamples(), 0)) {
                 out.add(new Candidate(s.id(), v, mid, why, w));
             }
         }
@@ -542,18 +501,37 @@ public final class Refiner {
      */
     static double snapToEnd(int v, double thr, boolean below, Box box, int[] rows, Samples smp, int minSamples,
                             double minSide) {
-        double[] col = smp.t[v];
         double t = below ? thr - END_MARGIN * smp.noise() : thr + END_MARGIN * smp.noise();
+        return admissible(v, t, box, rows, smp, minSamples, minSide) ? t : thr;
+    }
+
+    /**
+     * Whether splitting {@code box} at {@code t} on variable {@code v} leaves at least
+     * {@code minSide} of width and {@code minSamples} of {@code rows} (its samples) on each side.
+     */
+    static boolean admissible(int v, double t, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
         if (!(t > box.lo(v) && t < box.hi(v)) || t - box.lo(v) < minSide || box.hi(v) - t < minSide) {
-            return thr;
+            return false;
         }
+        double[] col = smp.t[v];
         int le = 0;
         for (int r : rows) {
             if (col[r] <= t) {
                 le++;
             }
         }
-        return le < minSamples || rows.length - le < minSamples ? thr : t;
+        return le >= minSamples && rows.length - le >= minSamples;
+    }
+
+    /** The variable of {@code box}'s longest side (the lowest on ties). */
+    static int longestSide(Box box) {
+        int v = 0;
+        for (int d = 1; d < box.dimensions(); d++) {
+            if (box.hi(d) - box.lo(d) > box.hi(v) - box.lo(v)) {
+                v = d;
+            }
+        }
+        return v;
     }
 
     /**
@@ -573,7 +551,6 @@ public final class Refiner {
         int[][] dir = smp.directions();
         double[] col = smp.t[v];
         int dims = smp.t.length;
-        double[][] other = new double[dims][];
         int nb = 0;
         int[] blockedRows = new int[rows.length];
         for (int r : rows) {
@@ -591,13 +568,13 @@ public final class Refiner {
             if (d == v) {
                 continue;
             }
-            other[d] = new double[nb];
+            double[] along = new double[nb];
             for (int i = 0; i < nb; i++) {
-                other[d][i] = smp.t[d][blockedRows[i]];
+                along[i] = smp.t[d][blockedRows[i]];
             }
-            Arrays.sort(other[d]);
-            lo[d] = other[d][(int) Math.floor(0.05 * (nb - 1))];
-            hi[d] = other[d][(int) Math.ceil(0.95 * (nb - 1))];
+            Arrays.sort(along);
+            lo[d] = along[(int) Math.floor(0.05 * (nb - 1))];
+            hi[d] = along[(int) Math.ceil(0.95 * (nb - 1))];
         }
         double[] xs = new double[rows.length];
         int k = 0;
@@ -632,17 +609,8 @@ public final class Refiner {
             }
         }
         double spacing = (sorted[k - 1] - sorted[0]) / (k - 1);
-        if (!(gap >= FACE_GAP * spacing) || !(gap >= FACE_OUTLIER * second) || !(mid > box.lo(v) && mid < box.hi(v)) || mid - box.lo(v) < minSide
-                || box.hi(v) - mid < minSide) {
-            return thr;
-        }
-        int le = 0;
-        for (int r : rows) {
-            if (col[r] <= mid) {
-                le++;
-            }
-        }
-        return le < minSamples || rows.length - le < minSamples ? thr : mid;
+        boolean obstacle = gap >= FACE_GAP * spacing && gap >= FACE_OUTLIER * second;
+        return obstacle && admissible(v, mid, box, rows, smp, minSamples, minSide) ? mid : thr;
     }
 
     /**
