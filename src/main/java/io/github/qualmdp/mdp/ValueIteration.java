@@ -48,10 +48,20 @@ public final class ValueIteration {
         double[] v = new double[s];
         double residual = Double.POSITIVE_INFINITY;
         int it = 0;
-        if (o.sweep() == Sweep.GAUSS_SEIDEL) {
+        boolean gaussSeidel = o.sweep() == Sweep.GAUSS_SEIDEL;
+        long nnz = mdp.nonZeros();
+        int threads = gaussSeidel ? 1
+                : (int) Math.max(1, Math.min(o.threads(), Math.min(s, nnz / Math.max(1, minNonZerosPerThread))));
+        // Gauss–Seidel updates v in place; a Jacobi sweep writes next, then the two swap
+        double[] next = gaussSeidel ? v : new double[s];
+        if (threads == 1) {
             while (it < o.maxIterations()) {
                 long t0 = System.nanoTime();
-                residual = sweep(0, s, mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob, mdp.reward, gamma, v, v);
+                residual = sweep(0, s, mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob, mdp.reward, gamma, v,
+                        next);
+                double[] t = v;
+                v = next;
+                next = t;
                 it++;
                 if (listener != null) {
                     listener.afterSweep(it, residual, System.nanoTime() - t0);
@@ -61,17 +71,33 @@ public final class ValueIteration {
                 }
             }
         } else {
-            long nnz = mdp.nonZeros();
-            int threads = (int) Math.max(1, Math.min(o.threads(), Math.min(s, nnz / Math.max(1, minNonZerosPerThread))));
-            double[] next = new double[s];
-            if (threads == 1) {
+            int[] bounds = chunks(mdp, threads);
+            ExecutorService pool = Executors.newFixedThreadPool(threads - 1, r -> {
+                Thread t = new Thread(r, "value-iteration");
+                t.setDaemon(true);
+                return t;
+            });
+            try {
+                List<Future<Double>> futures = new ArrayList<>(threads - 1);
                 while (it < o.maxIterations()) {
                     long t0 = System.nanoTime();
-                    residual = sweep(0, s, mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob, mdp.reward, gamma, v,
-                            next);
-                    double[] t = v;
-                    v = next;
-                    next = t;
+                    final double[] in = v;
+                    final double[] out = next;
+                    futures.clear();
+                    for (int c = 1; c < threads; c++) {
+                        final int lo = bounds[c];
+                        final int hi = bounds[c + 1];
+                        futures.add(pool.submit(() -> sweep(lo, hi, mdp.actionCount, mdp.rowPtr, mdp.colIdx,
+                                mdp.prob, mdp.reward, gamma, in, out)));
+                    }
+                    double res = sweep(bounds[0], bounds[1], mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob,
+                            mdp.reward, gamma, in, out);
+                    for (Future<Double> f : futures) {
+                        res = Math.max(res, f.get());
+                    }
+                    residual = res;
+                    v = out;
+                    next = in;
                     it++;
                     if (listener != null) {
                         listener.afterSweep(it, residual, System.nanoTime() - t0);
@@ -80,50 +106,13 @@ public final class ValueIteration {
                         break;
                     }
                 }
-            } else {
-                int[] bounds = chunks(mdp, threads);
-                ExecutorService pool = Executors.newFixedThreadPool(threads - 1, r -> {
-                    Thread t = new Thread(r, "value-iteration");
-                    t.setDaemon(true);
-                    return t;
-                });
-                try {
-                    List<Future<Double>> futures = new ArrayList<>(threads - 1);
-                    while (it < o.maxIterations()) {
-                        long t0 = System.nanoTime();
-                        final double[] in = v;
-                        final double[] out = next;
-                        futures.clear();
-                        for (int c = 1; c < threads; c++) {
-                            final int lo = bounds[c];
-                            final int hi = bounds[c + 1];
-                            futures.add(pool.submit(() -> sweep(lo, hi, mdp.actionCount, mdp.rowPtr, mdp.colIdx,
-                                    mdp.prob, mdp.reward, gamma, in, out)));
-                        }
-                        double res = sweep(bounds[0], bounds[1], mdp.actionCount, mdp.rowPtr, mdp.colIdx, mdp.prob,
-                                mdp.reward, gamma, in, out);
-                        for (Future<Double> f : futures) {
-                            res = Math.max(res, f.get());
-                        }
-                        residual = res;
-                        v = out;
-                        next = in;
-                        it++;
-                        if (listener != null) {
-                            listener.afterSweep(it, residual, System.nanoTime() - t0);
-                        }
-                        if (residual < threshold) {
-                            break;
-                        }
-                    }
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                    throw new IllegalStateException("value iteration interrupted", e);
-                } catch (ExecutionException e) {
-                    throw new IllegalStateException("value iteration worker failed", e.getCause());
-                } finally {
-                    pool.shutdownNow();
-                }
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("value iteration interrupted", e);
+            } catch (ExecutionException e) {
+                throw new IllegalStateException("value iteration worker failed", e.getCause());
+            } finally {
+                pool.shutdownNow();
             }
         }
         int[] policy = greedy(mdp, v, gamma);
