@@ -487,6 +487,8 @@ public final class Refiner {
         }
         boolean below = (double) bl / nl >= (double) br / nr;
         double thr = snapToEnd(v, c.threshold(), below, box, rows, smp, minSamples, minSide);
+        // an end that meets a wall across it (the foot of the U's arms on its base) goes into that wall
+        thr = snapToFace(v, thr, box, rows, smp, minSamples, minSide);
         return new Candidate(s, v, thr, Criterion.WALL, c.gain() / smp.action.length);
     }
 
@@ -537,7 +539,8 @@ public final class Refiner {
     /**
      * A wall face's threshold {@code thr} on variable {@code v} moved to the middle of the obstacle:
      * of the samples within a step of {@code thr} and inside the band that the blocked moves
-     * towards it span along the other variables (their 5th to 95th percentiles), the widest empty
+     * towards it span along the other variables (their quartiles: moves that slipped into the
+     * side of another wall widen the full span past the obstacle's end), the widest empty
      * interval of {@code v} that overlaps that step, when it is at least {@link #FACE_GAP} times
      * their mean spacing and {@link #FACE_OUTLIER} times the next widest (the robot is never inside an obstacle, so a wall leaves a gap in the
      * positions; where none shows, the wall is not in this band and {@code thr} stays). A face
@@ -573,8 +576,8 @@ public final class Refiner {
                 along[i] = smp.t[d][blockedRows[i]];
             }
             Arrays.sort(along);
-            lo[d] = along[(int) Math.floor(0.05 * (nb - 1))];
-            hi[d] = along[(int) Math.ceil(0.95 * (nb - 1))];
+            lo[d] = along[(int) Math.floor(0.25 * (nb - 1))];
+            hi[d] = along[(int) Math.ceil(0.75 * (nb - 1))];
         }
         double[] xs = new double[rows.length];
         int k = 0;
@@ -615,14 +618,15 @@ public final class Refiner {
 
     /**
      * How much wider than the mean spacing of the positions a gap must be to be an obstacle, and
-     * than the next widest gap ({@link #FACE_OUTLIER}): measured on u-trap and walls-with-gaps,
-     * seed 1, obstacle gaps are 24–63 times the spacing and 5–12 times the next gap; where a door
-     * in the band fills the obstacle's gap, the widest gap is 1.1–1.6 times the next.
+     * than the next widest gap ({@link #FACE_OUTLIER}): measured on u-trap (seeds 1, 7, 8) and
+     * walls-with-gaps (seed 1), obstacle gaps are 18–63 times the spacing and 2.0–12 times the
+     * next gap (the low end in narrow bands of under 100 positions); where a door in the band
+     * fills the obstacle's gap, or there is no obstacle, the widest gap is 1.0–1.6 times the next.
      */
     static final double FACE_GAP = 10;
 
     /** See {@link #FACE_GAP}. */
-    static final double FACE_OUTLIER = 3;
+    static final double FACE_OUTLIER = 2;
 
     /** How far, in units of the move noise, a wall end's threshold moves into the blocked side. */
     static final double END_MARGIN = 2;
