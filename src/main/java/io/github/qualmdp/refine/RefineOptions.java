@@ -107,7 +107,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     }
 
     /**
-     * The default refinement: 96 q-states, 30 samples a side, 4 gradient splits a round, a size
+     * The default refinement: 96 q-states, 40 samples a side, 4 gradient splits a round, a size
      * cap of 3 steps, goals halved to 1.5 steps, no side under a step. Round 7 (after wall faces
      * were moved into the obstacle, {@code Refiner.snapToFace}, and pits were no longer halved),
      * mean normalized score over 7 scenarios x exploration seeds 1–6 (grid 0.952): the round-6
@@ -116,9 +116,13 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * at 100 0.950; at 96 with 4 splits a round (this default) 0.951, with the policy criterion
      * added 0.949, goals to 1.25 steps 0.949. Halving pits as well as goals: 0.947. A budget of
      * 120–133 with cap 2–4 scored lower (0.938–0.948) and solves under 5x faster than the grid.
+     * Round 8, samples a side at 96 q-states, seeds 1–6: 20 0.936, 30 0.951, 40 0.955, 50 0.954,
+     * 60 0.951; on seeds 7–9, held out until then (grid 0.959): 30 0.928, 40 0.938. With wall ends
+     * that meet a wall across them also moved into it and the face test at 2x the next gap (was
+     * 3x), 40 a side: seeds 1–6 0.955 (grid 0.952), seeds 7–9 0.947 (u-trap 0.841 -> 0.903).
      */
     public static RefineOptions defaults() {
-        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 30, 1e-3, 40, 4, 3, 1.5, 1);
+        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 40, 1e-3, 40, 4, 3, 1.5, 1);
     }
 
     /** These settings with other criteria. */

@@ -154,7 +154,10 @@ class RefinerTest {
         TransitionDataset d = Explorer.explore(new World(s), 20_000, 40, 1L, x -> { });
         LearnedModel b = Learner.qualitative(d, LearnOptions.defaults(s.discount()).withDomain(
                 Box.domain(new double[] {0, 0}, new double[] {10, 10})));
-        RefineOptions o = RefineOptions.defaults().withCriteria(Set.of(Criterion.REWARD_SIZE));
+        RefineOptions def = RefineOptions.defaults();
+        // 30 samples a side: enough to halve every goal of goals-and-pits to rewardSteps
+        RefineOptions o = new RefineOptions(Set.of(Criterion.REWARD_SIZE), def.maxQStates(), 30, def.minGain(),
+                def.maxRounds(), def.splitsPerRound(), def.capSteps(), def.rewardSteps(), def.minSideSteps());
         Refinement r = Refiner.refine(b, d, o);
         assertFalse(r.splits().isEmpty());
         double widest = 0;
