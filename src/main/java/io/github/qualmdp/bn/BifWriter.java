@@ -10,7 +10,6 @@ import java.nio.file.Path;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import java.util.regex.Pattern;
 
 /**
  * Writes a {@link Dbn} as XML BIF 0.3 ({@code dbn-<action>.xml}), the format Weka's Bayes net
@@ -23,17 +22,12 @@ import java.util.regex.Pattern;
  * (Weka trims some of them), else {@link IllegalArgumentException}.
  */
 public final class BifWriter {
-    private static final Pattern ACTION = Pattern.compile("[A-Za-z0-9._-]+");
-
     private BifWriter() {
     }
 
     /** The file name of an action's DBN: {@code dbn-<action>.xml}. */
     public static String fileName(String action) {
-        if (action == null || !ACTION.matcher(action).matches()) {
-            throw new IllegalArgumentException("action '" + action + "' cannot name a file: use letters, digits, . _ -");
-        }
-        return "dbn-" + action + ".xml";
+        return io.github.qualmdp.files.RunFolder.dbn(action);
     }
 
     /** Writes {@code dbn} to {@code folder/dbn-<action>.xml} atomically; returns the path. */

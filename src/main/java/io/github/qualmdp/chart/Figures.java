@@ -1,6 +1,7 @@
 package io.github.qualmdp.chart;
 
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.ModelView;
 
 import java.awt.image.BufferedImage;
@@ -41,41 +42,41 @@ public final class Figures {
         ModelView q = run.qualitative();
         ModelView g = run.grid();
         ModelView r = run.refined();
-        f.add(new Figure("area.png", "Area", AreaCharts.area(run), null, aspect, q));
-        f.add(new Figure("reward-tree.png", "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
+        f.add(new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
+        f.add(new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
                 "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
-        f.add(new Figure("partition.png", "Partition", AreaCharts.partition(run, q, "Q-state partition: " + name),
+        f.add(new Figure(RunFolder.PARTITION_PNG, "Partition", AreaCharts.partition(run, q, "Q-state partition: " + name),
                 null, aspect, q));
-        f.add(new Figure("policy.png", "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
+        f.add(new Figure(RunFolder.POLICY_PNG, "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
                 null, aspect, q));
         if (g != null) {
-            f.add(new Figure("policy-grid.png", "Grid policy", AreaCharts.policy(run, g, "Grid MDP policy: " + name),
+            f.add(new Figure(RunFolder.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g, "Grid MDP policy: " + name),
                     null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(new Figure("policy-oracle.png", "Oracle policy",
+            f.add(new Figure(RunFolder.POLICY_ORACLE_PNG, "Oracle policy",
                     AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING), null, aspect, q));
         }
-        f.add(new Figure("values.png", "Values", AreaCharts.values(run, q, range[0], range[1],
+        f.add(new Figure(RunFolder.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
                 "Qualitative MDP value function: " + name), null, aspect, q));
         if (g != null) {
-            f.add(new Figure("values-grid.png", "Grid values", AreaCharts.values(run, g, range[0], range[1],
+            f.add(new Figure(RunFolder.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0], range[1],
                     "Grid MDP value function: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(new Figure("values-oracle.png", "Oracle values", AreaCharts.oracleValues(run, range[0], range[1]),
+            f.add(new Figure(RunFolder.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run, range[0], range[1]),
                     null, aspect, q));
         }
         if (g != null) {
-            f.add(new Figure("partition-grid.png", "Grid partition", AreaCharts.partition(run, g,
+            f.add(new Figure(RunFolder.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
                     "Grid partition: " + name), null, aspect, g));
         }
         if (r != null) {
-            f.add(new Figure("partition-refined.png", "Refined partition", AreaCharts.partition(run, r,
+            f.add(new Figure(RunFolder.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
                     "Refined q-state partition: " + name), null, aspect, r));
-            f.add(new Figure("policy-refined.png", "Refined policy", AreaCharts.policy(run, r,
+            f.add(new Figure(RunFolder.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
                     "Refined qualitative MDP policy: " + name), null, aspect, r));
-            f.add(new Figure("values-refined.png", "Refined values", AreaCharts.values(run, r, range[0], range[1],
+            f.add(new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0], range[1],
                     "Refined qualitative MDP value function: " + name), null, aspect, r));
         }
         return f;

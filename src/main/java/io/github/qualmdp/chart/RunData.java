@@ -1,7 +1,9 @@
 package io.github.qualmdp.chart;
 
 import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.OracleCache;
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.scenario.Scenario;
@@ -13,7 +15,7 @@ import java.nio.file.Path;
 import java.util.Objects;
 
 /**
- * What a run folder holds, read back for figures: the scenario ({@code scenario.json}), its
+ * What a run folder ({@link RunFolder}) holds, read back for figures: the scenario ({@code scenario.json}), its
  * world, the qualitative model ({@code model.json}), the grid baseline ({@code grid-model.json}),
  * optionally a refined model ({@code refined-model.json}) and the oracle ({@code oracle.bin}).
  * Nothing is recomputed: every figure is drawn from these files.
@@ -28,13 +30,6 @@ import java.util.Objects;
  */
 public record RunData(Path dir, Scenario scenario, World world, ModelView qualitative, ModelView grid,
                       ModelView refined, Oracle oracle) {
-    /** File names inside a run folder. */
-    public static final String SCENARIO = "scenario.json";
-    public static final String MODEL = "model.json";
-    public static final String GRID_MODEL = "grid-model.json";
-    public static final String REFINED_MODEL = "refined-model.json";
-    public static final String ORACLE = "oracle.bin";
-
     public RunData {
         Objects.requireNonNull(dir, "dir");
         Objects.requireNonNull(scenario, "scenario");
@@ -53,19 +48,19 @@ public record RunData(Path dir, Scenario scenario, World world, ModelView qualit
         if (!Files.isDirectory(dir)) {
             throw new InvalidInputException(dir + ": not a folder");
         }
-        Path sc = dir.resolve(SCENARIO);
-        Path model = dir.resolve(MODEL);
+        Path sc = dir.resolve(RunFolder.SCENARIO);
+        Path model = dir.resolve(RunFolder.MODEL);
         if (!Files.isRegularFile(sc) || !Files.isRegularFile(model)) {
-            throw new InvalidInputException(dir + ": holds no run (expected " + SCENARIO + " and " + MODEL
-                    + "; run 'qualmdp run SCENARIO --out " + dir + "' first)");
+            throw new InvalidInputException(dir + ": holds no run (expected " + RunFolder.SCENARIO + " and "
+                    + RunFolder.MODEL + "; run 'qualmdp run SCENARIO --out " + dir + "' first)");
         }
         Scenario s = Scenarios.read(sc);
         World w = new World(s);
         ModelView q = ModelJson.readView(model);
-        ModelView g = optional(dir.resolve(GRID_MODEL));
-        ModelView r = optional(dir.resolve(REFINED_MODEL));
-        Path ob = dir.resolve(ORACLE);
-        Oracle o = Files.isRegularFile(ob) ? Oracle.read(s, ob) : null;
+        ModelView g = optional(dir.resolve(RunFolder.GRID_MODEL));
+        ModelView r = optional(dir.resolve(RunFolder.REFINED_MODEL));
+        Path ob = dir.resolve(RunFolder.ORACLE);
+        Oracle o = Files.isRegularFile(ob) ? OracleCache.read(s, w, ob) : null;
         for (ModelView m : new ModelView[] {q, g, r}) {
             if (m != null && !m.policy().abstraction().schema().variables().equals(w.schema().variables())) {
                 throw new InvalidInputException(dir + ": the " + m.kind() + " model's state variables "

@@ -2,8 +2,11 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.eval.RunRecords;
+import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.J48Options;
@@ -16,6 +19,7 @@ import io.github.qualmdp.qtree.WekaExports;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 
@@ -28,9 +32,9 @@ import picocli.CommandLine.Model.CommandSpec;
 /**
  * {@code qualmdp abstract}: steps 1 to 6 on a log. Writes into the output folder
  * {@code reward.arff}, {@code qualified.arff}, {@code qualified-<action>.arff}, {@code qtree.txt}
- * and last {@code qtree.json}, which marks the folder as this command's: a folder that is empty,
- * missing or holds {@code qtree.json} is (re)written file by file; any other non-empty folder
- * needs {@code --force}.
+ * and {@code qtree.json}, and last its record {@code run.json} with the manifest of these files
+ * (a {@link RunFolder}: an earlier qualmdp folder is replaced, any other non-empty folder needs
+ * {@code --force}).
  */
 @Command(name = "abstract", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Steps 1-6: the reward tree, the Q-tree and the qualified data sets.",
@@ -38,9 +42,6 @@ import picocli.CommandLine.Model.CommandSpec;
                 + "continuous variables and writes reward.arff, qualified.arff, qualified-<action>.arff, qtree.txt "
                 + "and qtree.json for K2 and the Weka GUI.%n"})
 public final class AbstractCommand implements Callable<Integer> {
-    /** The marker file of an output folder written by this command. */
-    public static final String MARKER = "qtree.json";
-
     @Spec
     CommandSpec spec;
 
@@ -53,7 +54,8 @@ public final class AbstractCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     Path out;
 
-    @Option(names = "--force", description = "Write into a non-empty folder that holds no " + MARKER + ".")
+    @Option(names = "--force", description = "Write into a folder that qualmdp did not write (its files are never "
+            + "deleted; those of the same names are overwritten).")
     boolean force;
 
     @Override
@@ -63,6 +65,7 @@ public final class AbstractCommand implements Callable<Integer> {
         int rewardClasses = flags.rewardClasses();
         List<String> rewardVars = flags.rewardVars();
         List<Discretizer.Spec> specs = flags.discretizers();
+        OutputFiles.checkFolder(out);
         TransitionDataset log = TransitionIO.read(data);
         RewardTree tree;
         Abstraction abs;
@@ -79,12 +82,18 @@ public final class AbstractCommand implements Callable<Integer> {
             throw new InvalidInputException(data + ": --discretize: " + e.getMessage());
         }
         QualifiedDataset qd = abs.qualify(log);
-        OutputFiles.prepareFolder(out, MARKER, force);
-        WekaExports.writeReward(tree, out.resolve("reward.arff"), true);
-        WekaExports.writeQualified(qd, out.resolve("qualified.arff"), true);
-        WekaExports.writePerAction(qd, out, true);
-        OutputFiles.writeString(out.resolve("qtree.txt"), true, QTreeText.format(q));
-        QTreeJson.write(q, out.resolve(MARKER), true);
+        List<String> files = new ArrayList<>(List.of(RunFolder.REWARD_ARFF, RunFolder.QUALIFIED_ARFF));
+        qd.actions().forEach(a -> files.add(RunFolder.qualified(a)));
+        files.addAll(List.of(RunFolder.QTREE_TXT, RunFolder.QTREE_JSON));
+        try (RunFolder.Session folder = RunFolder.open(out, "abstract", RunFolder.RECORD, files, force)) {
+            WekaExports.writeReward(tree, folder.file(RunFolder.REWARD_ARFF), true);
+            WekaExports.writeQualified(qd, folder.file(RunFolder.QUALIFIED_ARFF), true);
+            qd.actions().forEach(a -> folder.file(RunFolder.qualified(a)));
+            WekaExports.writePerAction(qd, out, true);
+            OutputFiles.writeString(folder.file(RunFolder.QTREE_TXT), true, QTreeText.format(q));
+            QTreeJson.write(q, folder.file(RunFolder.QTREE_JSON), true);
+            folder.commit(RunRecords.abstraction(data.toString(), Hashes.sha256(data), log.size()));
+        }
         w.printf("%d transitions, reward variables %s, %d reward classes, J48 %s%n", log.size(), tree.variables(),
                 tree.classes().size(), j48.wekaOptions());
         w.printf("Q-tree: %d q-states, depth %d%n", q.size(), q.depth());

@@ -1,18 +1,27 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.chart.Figures;
+import io.github.qualmdp.eval.Ablation;
 import io.github.qualmdp.eval.ComparisonTable;
 import io.github.qualmdp.eval.Experiment;
+import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.eval.ScenarioResult;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.World;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
@@ -26,7 +35,8 @@ import picocli.CommandLine.Model.CommandSpec;
  * {@code qualmdp compare}: the paper's Table 1, measured. For every scenario and exploration
  * seed, learns the qualitative MDP and the grid baseline from the same samples, times their
  * solution (median of {@code --repeat} solves, flattening included) and scores them against the
- * oracle; writes {@code table.md} and {@code table.csv} (folder marked by {@code compare.json}).
+ * oracle; writes {@code table.md}, {@code table.csv} and the charts into a {@link RunFolder}, its
+ * record {@code compare.json} (with the manifest) last.
  */
 @Command(name = "compare", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Reproduces the paper's Table 1: qualitative MDP against the 50 cm grid (and refined q-states).",
@@ -35,9 +45,6 @@ import picocli.CommandLine.Model.CommandSpec;
                 + "a third row holds the refined q-states (--no-refine drops it). Prints the table as Markdown "
                 + "and writes table.md and table.csv (and ablation.md with --ablation).%n"})
 public final class CompareCommand implements Callable<Integer> {
-    /** The marker of a folder written by {@code compare}. */
-    static final String MARKER = "compare.json";
-
     @Spec
     CommandSpec spec;
 
@@ -59,7 +66,8 @@ public final class CompareCommand implements Callable<Integer> {
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/compare).")
     Path out = Path.of("output", "compare");
 
-    @Option(names = "--force", description = "Write into a non-empty folder that holds no " + MARKER + ".")
+    @Option(names = "--force", description = "Write into a folder that qualmdp did not write (its files are never "
+            + "deleted; those of the same names are overwritten).")
     boolean force;
 
     @Mixin
@@ -82,48 +90,58 @@ public final class CompareCommand implements Callable<Integer> {
             throw new InvalidInputException("--seeds: give at least one seed");
         }
         List<Scenario> loaded = names.stream().map(Scenarios::load).toList();
-        OutputFiles.prepareFolder(out, MARKER, force);
-        List<ScenarioResult> results = new ArrayList<>();
         io.github.qualmdp.refine.RefineOptions refine = noRefine ? null : refineFlags.optionsOrDefault();
-        java.util.Map<String, List<List<io.github.qualmdp.eval.Ablation.Row>>> ablations = new java.util.LinkedHashMap<>();
+        List<String> files = new ArrayList<>(List.of(RunFolder.TABLE_MD, RunFolder.TABLE_CSV, RunFolder.ABLATION_MD));
+        files.addAll(RunFolder.comparisonFigures());
         for (Scenario s : loaded) {
-            for (long seed : seeds) {
-                Experiment.Settings st;
-                try {
-                    st = new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
-                            s.exploration().episodeLength(), seed, gridCell, evaluation.oracle(s),
-                            evaluation.evaluation(), repeat,
-                            model.options(s.discount())).withRefine(refine);
-                } catch (IllegalArgumentException e) {
-                    throw new InvalidInputException("compare: " + e.getMessage());
+            files.add(RunFolder.compareOracle(s.name()));
+            Oracle.requireFeasible(s, evaluation.oracle(s));
+            Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
+                    new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
+        }
+        List<ScenarioResult> results = new ArrayList<>();
+        Map<String, List<List<Ablation.Row>>> ablations = new LinkedHashMap<>();
+        ComparisonTable t;
+        try (RunFolder.Session folder = RunFolder.open(out, "compare", RunFolder.COMPARE_RECORD, files, force)) {
+            for (Scenario s : loaded) {
+                for (long seed : seeds) {
+                    Experiment.Settings st;
+                    try {
+                        st = new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
+                                s.exploration().episodeLength(), seed, gridCell, evaluation.oracle(s),
+                                evaluation.evaluation(), repeat,
+                                model.options(s.discount())).withRefine(refine);
+                    } catch (IllegalArgumentException e) {
+                        throw new InvalidInputException("compare: " + e.getMessage());
+                    }
+                    Experiment.Outcome o = Experiment.run(s, st, folder.file(RunFolder.compareOracle(s.name())),
+                            x -> { });
+                    results.add(o.result());
+                    w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
+                    RunCommand.print(w, o.result());
+                    List<Ablation.Row> ab = refineFlags.ablation(o, st);
+                    if (ab != null) {
+                        ablations.computeIfAbsent(s.name(), k -> new ArrayList<>()).add(ab);
+                        w.print(Ablation.markdown(ab));
+                    }
+                    w.flush();
                 }
-                Experiment.Outcome o = Experiment.run(s, st, out.resolve("oracle-" + s.name() + ".bin"), x -> { });
-                results.add(o.result());
-                w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
-                RunCommand.print(w, o.result());
-                List<io.github.qualmdp.eval.Ablation.Row> ab = refineFlags.ablation(o, st);
-                if (ab != null) {
-                    ablations.computeIfAbsent(s.name(), k -> new ArrayList<>()).add(ab);
-                    w.print(io.github.qualmdp.eval.Ablation.markdown(ab));
-                }
-                w.flush();
             }
+            t = ComparisonTable.of(results);
+            OutputFiles.writeString(folder.file(RunFolder.TABLE_MD), true, t.markdown());
+            OutputFiles.writeString(folder.file(RunFolder.TABLE_CSV), true, t.csv());
+            if (!ablations.isEmpty()) {
+                OutputFiles.writeString(folder.file(RunFolder.ABLATION_MD), true, Ablation.summary(ablations));
+            }
+            folder.wrote(Figures.writeComparisonFigures(folder.file(RunFolder.TABLE_CSV), out));
+            folder.commit(RunRecords.compare(loaded, seeds, transitions, gridCell, repeat,
+                    refine == null ? null : refine.toString()));
         }
-        ComparisonTable t = ComparisonTable.of(results);
-        OutputFiles.writeString(out.resolve("table.md"), true, t.markdown());
-        OutputFiles.writeString(out.resolve("table.csv"), true, t.csv());
-        if (!ablations.isEmpty()) {
-            OutputFiles.writeString(out.resolve("ablation.md"), true,
-                    io.github.qualmdp.eval.Ablation.summary(ablations));
-        }
-        io.github.qualmdp.chart.Figures.writeComparisonFigures(out.resolve("table.csv"), out);
-        OutputFiles.writeString(out.resolve(MARKER), true, "{\"format\": \"qualmdp-compare/1\", \"scenarios\": "
-                + names.size() + ", \"seeds\": " + seeds.size() + "}\n");
         w.println();
         w.print(t.markdown());
         if (!ablations.isEmpty()) {
             w.println();
-            w.print(io.github.qualmdp.eval.Ablation.summary(ablations));
+            w.print(Ablation.summary(ablations));
         }
         w.printf("wrote %s%n", out);
         w.flush();

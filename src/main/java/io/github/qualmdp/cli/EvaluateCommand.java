@@ -2,8 +2,10 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.eval.Evaluator;
 import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.OracleCache;
 import io.github.qualmdp.eval.Returns;
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.CompiledPolicy;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.scenario.Scenario;
@@ -11,7 +13,6 @@ import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.sim.World;
 
 import java.io.PrintWriter;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -24,8 +25,10 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /**
  * {@code qualmdp evaluate}: scores a model file's policy in a scenario's simulator against the
- * oracle and a random walk, with common random numbers. The oracle is cached as
- * {@code oracle.bin} beside the model when that folder is a run folder.
+ * oracle and a random walk, with common random numbers. The oracle comes from the
+ * {@code oracle.bin} beside the model when that cache holds this scenario's oracle for these
+ * settings (checked by its digests), else it is solved here; the cache is never written, so
+ * another run's folder is left as it was.
  */
 @Command(name = "evaluate", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Scores a learned policy in the simulator: J, normalized score, oracle and random returns.")
@@ -54,10 +57,12 @@ public final class EvaluateCommand implements Callable<Integer> {
         }
         Oracle.Options oo = evaluation.oracle(s);
         Evaluator ev = new Evaluator(world, s.discount(), evaluation.evaluation());
-        Path dir = model.toAbsolutePath().getParent();
-        Oracle oracle = Files.isRegularFile(dir.resolve(RunFiles.MARKER))
-                ? Oracle.cached(s, world, s.discount(), oo, dir.resolve("oracle.bin"))
-                : Oracle.solve(s, world, s.discount(), oo);
+        Oracle oracle = OracleCache.lookup(s, world, s.discount(), oo,
+                model.toAbsolutePath().getParent().resolve(RunFolder.ORACLE));
+        if (oracle == null) {
+            Oracle.requireFeasible(s, oo);
+            oracle = Oracle.solve(s, world, s.discount(), oo);
+        }
         Returns jo = ev.evaluate(oracle);
         Returns jr = ev.evaluateRandom();
         Returns j = ev.evaluate(policy::act);

@@ -2,13 +2,19 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.files.FolderLock;
+import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.sim.Explorer;
 import io.github.qualmdp.sim.World;
 
+import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
@@ -72,12 +78,32 @@ public final class ExploreCommand implements Callable<Integer> {
         }
         Path file = out != null ? out : defaultOut(s);
         OutputFiles.checkWritable(file, force);
-        World w = new World(s);
-        TransitionDataset data;
-        try (Progress p = Progress.start("explore " + s.name(), n)) {
-            data = Explorer.explore(w, n, len, sd, p.step());
+        Path dir = file.toAbsolutePath().getParent();
+        boolean created = !Files.isDirectory(dir);
+        try {
+            Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw new InvalidInputException(file + ": cannot create its folder " + dir + ": " + e.getMessage(), e);
         }
-        TransitionIO.writeArff(data, s.name(), file, force);
+        TransitionDataset data;
+        boolean done = false;
+        try (FolderLock lock = FolderLock.acquire(dir, "explore")) {
+            OutputFiles.removeTemporaries(dir, List.of(file.getFileName().toString()));
+            World w = new World(s);
+            try (Progress p = Progress.start("explore " + s.name(), n)) {
+                data = Explorer.explore(w, n, len, sd, p.step());
+            }
+            TransitionIO.writeArff(data, s.name(), file, force);
+            done = true;
+        } finally {
+            if (created && !done) {
+                try {
+                    Files.deleteIfExists(dir);
+                } catch (IOException e) {
+                    // not empty: leave it
+                }
+            }
+        }
         spec.commandLine().getOut().println("explored " + s.name() + ": " + data.size()
                 + " transitions (episodes of " + len + ", seed " + sd + ") -> " + file);
         spec.commandLine().getOut().flush();
@@ -86,10 +112,6 @@ public final class ExploreCommand implements Callable<Integer> {
 
     /** {@code output/<scenario name>/exploration.arff}, the name reduced to letters, digits, '.', '_' and '-'. */
     static Path defaultOut(Scenario s) {
-        String safe = s.name().replaceAll("[^A-Za-z0-9._-]", "_");
-        if (safe.equals(".") || safe.equals("..")) {
-            safe = "_";
-        }
-        return Path.of("output", safe, "exploration.arff");
+        return RunFolder.defaultFolder(s.name()).resolve(RunFolder.EXPLORATION);
     }
 }

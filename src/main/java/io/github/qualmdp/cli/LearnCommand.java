@@ -4,20 +4,20 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.Provenances;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.LinkedHashMap;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.concurrent.Callable;
-
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -70,45 +70,41 @@ public final class LearnCommand implements Callable<Integer> {
         if (!(discount > 0 && discount < 1)) {
             throw new InvalidInputException("--discount must be in (0, 1), got " + discount);
         }
-        if (!(gridCell > 0)) {
-            throw new InvalidInputException("--grid-cell must be > 0, got " + gridCell);
+        if (!(gridCell > 0) || !Double.isFinite(gridCell)) {
+            throw new InvalidInputException("--grid-cell must be a finite number > 0, got " + gridCell);
         }
         LearnOptions lo = model.options(discount);
+        OutputFiles.checkFolder(out);
         TransitionDataset log = TransitionIO.read(data);
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --reward-vars: " + e.getMessage());
         }
-        OutputFiles.prepareFolder(out, RunFiles.MARKER, force);
-        String sha = Hashes.sha256(data);
-        LearnedModel q = Learner.qualitative(log, lo);
-        RunFiles.writeQualitative(out, log, q, RunFiles.provenance(sha, log.size(), seed, lo));
-        Map<String, Object> timings = new LinkedHashMap<>();
-        timings.put("learnQualitative", q.learnNanos() / 1_000_000);
-        timings.put("solveQualitative", q.solveNanos() / 1_000_000);
-        report(w, q);
         if (grid) {
-            LearnedModel g = Learner.grid(log, gridCell, lo);
-            RunFiles.writeGrid(out, g, RunFiles.provenance(sha, log.size(), seed, lo));
-            timings.put("learnGrid", g.learnNanos() / 1_000_000);
-            timings.put("solveGrid", g.solveNanos() / 1_000_000);
-            report(w, g);
+            Learner.requireGridFeasible(Learner.gridCells(log, gridCell, lo), log.schema().actions().size(), gridCell);
         }
-        Map<String, Object> j = new LinkedHashMap<>();
-        j.put("format", "qualmdp-run/1");
-        j.put("command", "learn");
-        j.put("data", data.toString());
-        j.put("dataSha256", sha);
-        j.put("seed", seed);
-        j.put("discount", discount);
-        j.put("versions", RunFiles.versions());
-        j.put("timingsMillis", timings);
+        String sha = Hashes.sha256(data);
+        List<String> files;
         try {
-            OutputFiles.writeString(out.resolve(RunFiles.MARKER), true,
-                    new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(j) + "\n");
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IllegalStateException(e);
+            files = RunFolder.modelFiles(log.schema().actions(), grid, false);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException(data + ": " + e.getMessage());
+        }
+        try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force)) {
+            List<LearnedModel> models = new ArrayList<>();
+            LearnedModel q = Learner.qualitative(log, lo);
+            models.add(q);
+            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, lo));
+            report(w, q);
+            if (grid) {
+                LearnedModel g = Learner.grid(log, gridCell, lo);
+                models.add(g);
+                RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, lo));
+                report(w, g);
+            }
+            folder.commit(RunRecords.learn(data.toString(), sha, log.size(), seed, discount, grid ? gridCell : null,
+                    lo, models));
         }
         w.printf("wrote %s%n", out);
         w.flush();

@@ -5,24 +5,26 @@ import io.github.qualmdp.eval.Evaluator;
 import io.github.qualmdp.eval.Experiment;
 import io.github.qualmdp.eval.ModelScore;
 import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.eval.RunReport;
 import io.github.qualmdp.eval.ScenarioResult;
 import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.Provenances;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.World;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.LinkedHashMap;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.concurrent.Callable;
-
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -88,30 +90,42 @@ public final class RunCommand implements Callable<Integer> {
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
         Scenario s = Scenarios.load(scenario);
-        Path dir = out != null ? out : Path.of("output", s.name());
+        Path dir = out != null ? out : RunFolder.defaultFolder(s.name());
         Experiment.Settings st = settings(s).withRefine(refineFlags.options());
-        OutputFiles.prepareFolder(dir, RunFiles.MARKER, force);
-        w.printf(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)…%n", s.name(), st.transitions(), st.seed());
-        w.flush();
-        Experiment.Outcome o;
-        try (Progress p = Progress.start("explore", st.transitions())) {
-            o = Experiment.run(s, st, dir.resolve("oracle.bin"), p.step());
+        Oracle.requireFeasible(s, st.oracle());
+        Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
+                new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
+        boolean refined = st.refine() != null;
+        List<String> files = new ArrayList<>(List.of(RunFolder.EXPLORATION, RunFolder.SCENARIO, RunFolder.ORACLE,
+                RunFolder.REPORT));
+        files.addAll(RunFolder.modelFiles(World.ACTIONS, true, refined));
+        files.addAll(RunFolder.runFigures(true, true, refined));
+        try (RunFolder.Session folder = RunFolder.open(dir, "run", RunFolder.RECORD, files, force)) {
+            w.printf(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)…%n", s.name(), st.transitions(),
+                    st.seed());
+            w.flush();
+            Experiment.Outcome o;
+            try (Progress p = Progress.start("explore", st.transitions())) {
+                o = Experiment.run(s, st, folder.file(RunFolder.ORACLE), p.step());
+            }
+            Path arff = folder.file(RunFolder.EXPLORATION);
+            TransitionIO.writeArff(o.data(), s.name(), arff, true);
+            String sha = Hashes.sha256(arff);
+            int rows = o.data().size();
+            RunFiles.writeQualitative(folder, o.data(), o.qualitative(),
+                    Provenances.of(sha, rows, st.seed(), o.qualitative().options()));
+            RunFiles.writeGrid(folder, o.grid(), Provenances.of(sha, rows, st.seed(), o.grid().options()));
+            if (o.refinement() != null) {
+                RunFiles.writeRefined(folder, o.refinement(),
+                        Provenances.of(sha, rows, st.seed(), o.qualitative().options()));
+            }
+            OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, Scenarios.text(scenario));
+            OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
+                    RunReport.markdown(o, refineFlags.ablation(o, st)));
+            folder.wrote(io.github.qualmdp.chart.Figures.writeRunFigures(dir));
+            folder.commit(RunRecords.run(o, st, sha));
+            print(w, o.result());
         }
-        Path arff = dir.resolve("exploration.arff");
-        TransitionIO.writeArff(o.data(), s.name(), arff, true);
-        String sha = Hashes.sha256(arff);
-        RunFiles.writeQualitative(dir, o.data(), o.qualitative(),
-                RunFiles.provenance(sha, o.data().size(), st.seed(), o.qualitative().options()));
-        RunFiles.writeGrid(dir, o.grid(), RunFiles.provenance(sha, o.data().size(), st.seed(), o.grid().options()));
-        if (o.refinement() != null) {
-            RunFiles.writeRefined(dir, o.refinement(),
-                    RunFiles.provenance(sha, o.data().size(), st.seed(), o.qualitative().options()));
-        }
-        OutputFiles.writeString(dir.resolve("scenario.json"), true, Scenarios.text(scenario));
-        OutputFiles.writeString(dir.resolve("report.md"), true, RunReport.markdown(o, refineFlags.ablation(o, st)));
-        io.github.qualmdp.chart.Figures.writeRunFigures(dir);
-        OutputFiles.writeString(dir.resolve(RunFiles.MARKER), true, runJson(s, st, sha, o));
-        print(w, o.result());
         w.printf("wrote %s%n", dir);
         w.flush();
         return 0;
@@ -135,44 +149,6 @@ public final class RunCommand implements Callable<Integer> {
         for (ModelScore m : r.models()) {
             w.printf(Locale.ROOT, "%-12s %5d q-states %6d states %8d transitions  solve %.2e s  J = %.3f  score = %.3f%n",
                     m.model(), m.qStates(), m.states(), m.nonZeros(), m.solveSeconds(), m.returns().mean(), m.score());
-        }
-    }
-
-    private String runJson(Scenario s, Experiment.Settings st, String sha, Experiment.Outcome o) {
-        Map<String, Object> j = new LinkedHashMap<>();
-        j.put("format", "qualmdp-run/1");
-        j.put("command", "run");
-        j.put("scenario", s.name());
-        j.put("scenarioSha256", Hashes.sha256(s.toString()));
-        j.put("seed", st.seed());
-        j.put("transitions", st.transitions());
-        j.put("episodeLength", st.episodeLength());
-        j.put("gridCell", st.gridCell());
-        j.put("oracle", st.oracle().toString());
-        j.put("evaluation", st.evaluation().toString());
-        j.put("explorationSha256", sha);
-        j.put("versions", RunFiles.versions());
-        j.put("timingsMillis", o.timingsMillis());
-        Map<String, Object> res = new LinkedHashMap<>();
-        ScenarioResult r = o.result();
-        res.put("oracleJ", r.oracle().mean());
-        res.put("randomJ", r.random().mean());
-        for (ModelScore m : r.models()) {
-            Map<String, Object> mm = new LinkedHashMap<>();
-            mm.put("qStates", m.qStates());
-            mm.put("states", m.states());
-            mm.put("nonZeros", m.nonZeros());
-            mm.put("learnSeconds", m.learnSeconds());
-            mm.put("solveSeconds", m.solveSeconds());
-            mm.put("J", m.returns().mean());
-            mm.put("score", m.score());
-            res.put(m.model(), mm);
-        }
-        j.put("results", res);
-        try {
-            return new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT).writeValueAsString(j) + "\n";
-        } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-            throw new IllegalStateException(e);
         }
     }
 }

@@ -6,8 +6,7 @@ import picocli.CommandLine.IVersionProvider;
 public final class VersionProvider implements IVersionProvider {
     /** The project version from the jar manifest, or {@code dev} when run from classes. */
     public static String version() {
-        String v = VersionProvider.class.getPackage().getImplementationVersion();
-        return v == null ? "dev" : v;
+        return io.github.qualmdp.learn.Provenances.qualmdpVersion();
     }
 
     @Override

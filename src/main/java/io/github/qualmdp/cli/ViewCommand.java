@@ -1,5 +1,6 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.viewer.ViewerApp;
@@ -47,8 +48,8 @@ public final class ViewCommand implements Callable<Integer> {
             } else {
                 Scenario s = Scenarios.load(target);
                 scenario = target;
-                if (Files.isRegularFile(Path.of("output", s.name(), "run.json"))) {
-                    dir = Path.of("output", s.name());
+                if (RunFolder.status(RunFolder.defaultFolder(s.name())).ours()) {
+                    dir = RunFolder.defaultFolder(s.name());
                 }
             }
         }

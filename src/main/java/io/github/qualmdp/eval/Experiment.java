@@ -56,8 +56,8 @@ public final class Experiment {
             if (episodeLength < 1) {
                 throw new IllegalArgumentException("episode length must be >= 1, got " + episodeLength);
             }
-            if (!(gridCell > 0)) {
-                throw new IllegalArgumentException("grid cell must be > 0, got " + gridCell);
+            if (!(gridCell > 0) || !Double.isFinite(gridCell)) {
+                throw new IllegalArgumentException("grid cell must be a finite number > 0, got " + gridCell);
             }
             if (solveRepeats < 1) {
                 throw new IllegalArgumentException("solve repeats must be >= 1, got " + solveRepeats);
@@ -113,8 +113,13 @@ public final class Experiment {
             ms.put("refine", rf.nanos() / 1_000_000);
         }
         t = System.nanoTime();
-        Oracle oracle = oracleCache == null ? Oracle.solve(scenario, world, scenario.discount(), st.oracle())
-                : Oracle.cached(scenario, world, scenario.discount(), st.oracle(), oracleCache);
+        Oracle oracle;
+        if (oracleCache == null) {
+            Oracle.requireFeasible(scenario, st.oracle());
+            oracle = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
+        } else {
+            oracle = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
+        }
         ms.put("oracle", millis(t));
         t = System.nanoTime();
         Evaluator ev = new Evaluator(world, scenario.discount(), st.evaluation());

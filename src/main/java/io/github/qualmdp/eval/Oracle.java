@@ -1,8 +1,5 @@
 package io.github.qualmdp.eval;
 
-import io.github.qualmdp.files.Hashes;
-import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.mdp.FlatMdp;
 import io.github.qualmdp.mdp.Solution;
 import io.github.qualmdp.mdp.Sweep;
@@ -11,12 +8,6 @@ import io.github.qualmdp.mdp.ValueIterationOptions;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.sim.World;
 
-import java.io.DataInputStream;
-import java.io.DataOutputStream;
-import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.Arrays;
 import java.util.SplittableRandom;
 import java.util.stream.IntStream;
@@ -27,11 +18,9 @@ import java.util.stream.IntStream;
  * dynamics: for each cell and action, {@code samples} moves from start points drawn uniformly in
  * the cell's free part, counted by the cell where they end. A cell's reward is the reward at its
  * centre. The oracle acts by the cell that contains the position. Deterministic for a given
- * world, options and seed; a solved oracle can be cached in a file keyed by all of them.
+ * world, options and seed; {@link OracleCache} keeps a solved one in a file.
  */
 public final class Oracle implements Controller {
-    private static final int MAGIC = 0x514f5232; // "QOR2"
-
     private final double xMin;
     private final double yMin;
     private final double cell;
@@ -160,84 +149,6 @@ public final class Oracle implements Controller {
         return out;
     }
 
-    /**
-     * The oracle for these settings from {@code cache} when it holds them, else solved and
-     * written there (atomically).
-     */
-    public static Oracle cached(Scenario scenario, World world, double gamma, Options o, Path cache) {
-        String key = key(scenario, gamma, o);
-        if (Files.isRegularFile(cache)) {
-            Oracle hit = read(scenario, cache, key);
-            if (hit != null) {
-                return hit;
-            }
-        }
-        Oracle oracle = solve(scenario, world, gamma, o);
-        OutputFiles.write(cache, true, out -> {
-            DataOutputStream d = new DataOutputStream(out);
-            d.writeInt(MAGIC);
-            d.writeUTF(key);
-            d.writeDouble(oracle.cell);
-            d.writeInt(oracle.iterations);
-            d.writeInt(oracle.policy.length);
-            for (int p : oracle.policy) {
-                d.writeInt(p);
-            }
-            for (double v : oracle.values) {
-                d.writeDouble(v);
-            }
-            d.flush();
-        });
-        return oracle;
-    }
-
-    /**
-     * The oracle cached in {@code cache} for {@code scenario}, whatever settings it was solved with
-     * (for figures of a finished run).
-     *
-     * @throws InvalidInputException when the file is not an oracle cache
-     */
-    public static Oracle read(Scenario scenario, Path cache) {
-        Oracle o = read(scenario, cache, null);
-        if (o == null) {
-            throw InvalidInputException.at(cache, "not a qualmdp oracle cache");
-        }
-        return o;
-    }
-
-    /** The cached oracle, or null when the file is unreadable or (with a key) holds other settings. */
-    private static Oracle read(Scenario scenario, Path cache, String key) {
-        try (InputStream raw = Files.newInputStream(cache);
-             DataInputStream in = new DataInputStream(new java.io.BufferedInputStream(raw))) {
-            if (in.readInt() != MAGIC) {
-                return null;
-            }
-            String k = in.readUTF();
-            if (key != null && !k.equals(key)) {
-                return null;
-            }
-            double cell = in.readDouble();
-            int iterations = in.readInt();
-            int n = in.readInt();
-            int[] pol = new int[n];
-            double[] val = new double[n];
-            for (int i = 0; i < n; i++) {
-                pol[i] = in.readInt();
-            }
-            for (int i = 0; i < n; i++) {
-                val[i] = in.readDouble();
-            }
-            Oracle o = new Oracle(scenario, cell, pol, val, iterations);
-            return o.nx * o.ny == n ? o : null;
-        } catch (IOException e) {
-            return null;
-        }
-    }
-
-    private static String key(Scenario scenario, double gamma, Options o) {
-        return Hashes.sha256(scenario + "|" + gamma + "|" + o);
-    }
-
     private static long mix(long seed, long c) {
         long z = seed * 0x9E3779B97F4A7C15L + c * 0xBF58476D1CE4E5B9L;
         z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
@@ -284,5 +195,50 @@ public final class Oracle implements Controller {
     /** Value-iteration sweeps the oracle took. */
     public int iterations() {
         return iterations;
+    }
+
+    /** An oracle restored from its arrays (for {@link OracleCache}); null when they do not fit the grid. */
+    static Oracle restore(Scenario scenario, double cell, int[] policy, double[] values, int iterations) {
+        Oracle o = new Oracle(scenario, cell, policy, values, iterations);
+        return (long) o.nx * o.ny == policy.length && values.length == policy.length ? o : null;
+    }
+
+    /** The policy, one action per cell (not a copy: for {@link OracleCache}). */
+    int[] policyArray() {
+        return policy;
+    }
+
+    /** The values, one per cell (not a copy: for {@link OracleCache}). */
+    double[] valuesArray() {
+        return values;
+    }
+
+    /** Cells of the oracle's grid over {@code s}'s area with options {@code o}, computed without overflow. */
+    public static long cellCount(Scenario s, Options o) {
+        double nx = Math.max(1, Math.ceil((s.area().xMax() - s.area().xMin()) / o.cell() - 1e-9));
+        double ny = Math.max(1, Math.ceil((s.area().yMax() - s.area().yMin()) / o.cell() - 1e-9));
+        double n = nx * ny;
+        return n >= Long.MAX_VALUE ? Long.MAX_VALUE : (long) n;
+    }
+
+    /** Bytes the oracle needs per cell while it is built and solved (successor lists, CSR rows, values). */
+    public static final long BYTES_PER_CELL = 512;
+
+    /**
+     * Refuses an oracle that cannot be built: more cells than an array holds (bad input), or more
+     * than the heap that is left can hold (about {@value #BYTES_PER_CELL} bytes a cell).
+     *
+     * @throws io.github.qualmdp.files.InvalidInputException naming the cell count and the remedy
+     * @throws io.github.qualmdp.mdp.ModelTooLargeException when it would not fit in the heap
+     */
+    public static void requireFeasible(Scenario s, Options o) {
+        long n = cellCount(s, o);
+        if (n > Integer.MAX_VALUE - 8) {
+            throw new io.github.qualmdp.files.InvalidInputException(String.format(java.util.Locale.ROOT,
+                    "oracle: a grid of %.3g cells of %s m over the area %s x %s m is beyond any memory; use a coarser "
+                            + "--oracle-cell", (double) n, o.cell(), s.area().width(), s.area().height()));
+        }
+        io.github.qualmdp.mdp.ModelTooLargeException.requireFits("oracle grid of " + n + " cells of " + o.cell()
+                + " m (use a coarser --oracle-cell)", n * BYTES_PER_CELL);
     }
 }

@@ -5,19 +5,35 @@ import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ThreadLocalRandom;
 
 /**
- * Atomic file output: every file is written to a temporary sibling and then moved into place, so a
- * crash never leaves half a file; an existing file is replaced only when the caller says so
- * ({@code --force}). Output folders that a command owns are recognised by a marker file that the
- * command writes last ({@code run.json} for {@code run}).
+ * Atomic file output: every file is written to a hidden temporary sibling
+ * ({@link #temporaryPrefix(String)} + a random number + {@code .tmp}) and then moved into place, so a
+ * crash never leaves half a file under its final name. An existing file, or a symbolic link even
+ * when it dangles, is replaced only when the caller says so ({@code --force}); a link is replaced,
+ * never followed. New files get the default mode of the process (its umask), as other tools'
+ * files do. Folders of several files are {@link RunFolder}s.
  */
 public final class OutputFiles {
+    /** The longest file name, in bytes, that common file systems accept. */
+    public static final int MAX_NAME_BYTES = 255;
+    /** Longest part of a final name kept in its temporary's name, in bytes. */
+    private static final int TEMP_NAME_BYTES = 200;
+
     private OutputFiles() {
     }
 
@@ -34,17 +50,117 @@ public final class OutputFiles {
     }
 
     /**
-     * Refuses to go on when {@code target} exists and {@code force} is false.
+     * Refuses to go on when {@code target} cannot be written: it exists (a dangling symbolic link
+     * included) and {@code force} is false, it is a folder, its name is too long, or a parent on its
+     * path is a file or a folder that cannot be written.
      *
-     * @throws InvalidInputException naming the file and the {@code --force} flag
+     * @throws InvalidInputException naming the file and the reason (and {@code --force} where it helps)
      */
     public static void checkWritable(Path target, boolean force) {
-        if (Files.exists(target) && !force) {
-            throw new InvalidInputException(target + ": exists; pass --force to overwrite it");
+        Path abs = target.toAbsolutePath();
+        if (abs.getFileName() == null) {
+            throw new InvalidInputException(target + ": is a folder, expected a file name");
+        }
+        if (abs.getFileName().toString().getBytes(StandardCharsets.UTF_8).length > MAX_NAME_BYTES) {
+            throw new InvalidInputException(target + ": the file name is longer than " + MAX_NAME_BYTES + " bytes");
         }
         if (Files.isDirectory(target)) {
             throw new InvalidInputException(target + ": is a folder, expected a file name");
         }
+        if (Files.exists(target, LinkOption.NOFOLLOW_LINKS) && !force) {
+            throw new InvalidInputException(target + (Files.isSymbolicLink(target) ? ": exists (a symbolic link)"
+                    : ": exists") + "; pass --force to overwrite it");
+        }
+        checkFolder(abs.getParent(), target);
+    }
+
+    /**
+     * Refuses a folder that cannot be created or written: some part of its path is a file, or the
+     * nearest existing folder on it is not writable.
+     *
+     * @throws InvalidInputException naming the folder and the reason
+     */
+    public static void checkFolder(Path dir) {
+        checkFolder(dir.toAbsolutePath(), dir);
+    }
+
+    private static void checkFolder(Path abs, Path label) {
+        for (Path p = abs; p != null; p = p.getParent()) {
+            if (Files.exists(p)) {
+                if (!Files.isDirectory(p)) {
+                    throw new InvalidInputException(label + ": cannot write there: " + p + " is a file, not a folder");
+                }
+                if (!Files.isWritable(p)) {
+                    throw new InvalidInputException(label + ": cannot write there: the folder " + p
+                            + " is not writable");
+                }
+                return;
+            }
+        }
+    }
+
+    /**
+     * The start of the temporary names of {@code fileName}'s writes: {@code .name.}, or for a name
+     * too long to fit with the random part, its first {@value #TEMP_NAME_BYTES} bytes, {@code ~} and
+     * a digest of the whole name, so that every temporary name stays within
+     * {@value #MAX_NAME_BYTES} bytes and belongs to one final name.
+     */
+    public static String temporaryPrefix(String fileName) {
+        byte[] b = fileName.getBytes(StandardCharsets.UTF_8);
+        if (b.length <= TEMP_NAME_BYTES) {
+            return "." + fileName + ".";
+        }
+        StringBuilder kept = new StringBuilder();
+        int bytes = 0;
+        for (int i = 0; i < fileName.length(); ) {
+            int cp = fileName.codePointAt(i);
+            int n = new String(Character.toChars(cp)).getBytes(StandardCharsets.UTF_8).length;
+            if (bytes + n > TEMP_NAME_BYTES) {
+                break;
+            }
+            kept.appendCodePoint(cp);
+            bytes += n;
+            i += Character.charCount(cp);
+        }
+        return "." + kept + "~" + Hashes.sha256(fileName).substring(0, 12) + ".";
+    }
+
+    /** True when {@code name} is a temporary of {@link #write} for the final name {@code fileName}. */
+    public static boolean isTemporaryOf(String name, String fileName) {
+        String p = temporaryPrefix(fileName);
+        if (!name.startsWith(p) || !name.endsWith(".tmp") || name.length() <= p.length() + 4) {
+            return false;
+        }
+        String mid = name.substring(p.length(), name.length() - 4);
+        return mid.chars().allMatch(Character::isDigit);
+    }
+
+    /**
+     * Deletes the temporaries that interrupted writes of {@code fileNames} left in {@code dir}
+     * (nothing else).
+     *
+     * @return the names deleted
+     */
+    public static List<String> removeTemporaries(Path dir, java.util.Collection<String> fileNames) {
+        List<String> gone = new ArrayList<>();
+        if (!Files.isDirectory(dir)) {
+            return gone;
+        }
+        try (DirectoryStream<Path> s = Files.newDirectoryStream(dir, ".*.tmp")) {
+            for (Path p : s) {
+                String n = p.getFileName().toString();
+                for (String f : fileNames) {
+                    if (isTemporaryOf(n, f)) {
+                        Files.deleteIfExists(p);
+                        gone.add(n);
+                        break;
+                    }
+                }
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot clear temporary files in " + dir + ": " + e.getMessage(), e);
+        }
+        return gone;
     }
 
     /** Writes {@code body} to {@code target} atomically; refuses an existing file unless {@code force}. */
@@ -54,9 +170,10 @@ public final class OutputFiles {
         Path dir = abs.getParent();
         try {
             Files.createDirectories(dir);
-            Path tmp = Files.createTempFile(dir, "." + abs.getFileName() + ".", ".tmp");
+            Path tmp = createTemporary(dir, temporaryPrefix(abs.getFileName().toString()));
             try {
-                try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
+                try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp,
+                        StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING), 1 << 16)) {
                     body.writeTo(out);
                 }
                 try {
@@ -68,8 +185,37 @@ public final class OutputFiles {
                 Files.deleteIfExists(tmp);
             }
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + target + ": " + e.getMessage(), e);
+            throw new UncheckedIOException("cannot write " + target + ": " + reason(e), e);
         }
+    }
+
+    /** A new empty file {@code prefix<random>.tmp} in {@code dir}, created with the process's default mode. */
+    private static Path createTemporary(Path dir, String prefix) throws IOException {
+        for (int attempt = 0; ; attempt++) {
+            Path tmp = dir.resolve(prefix + Long.toUnsignedString(ThreadLocalRandom.current().nextLong()) + ".tmp");
+            try {
+                Files.newByteChannel(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE).close();
+                return tmp;
+            } catch (FileAlreadyExistsException e) {
+                if (attempt > 100) {
+                    throw e;
+                }
+            }
+        }
+    }
+
+    /** A short reason for an I/O failure: "no space left on device", "permission denied", … */
+    static String reason(IOException e) {
+        if (e instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        if (e instanceof NoSuchFileException n) {
+            return "no such file or folder: " + n.getFile();
+        }
+        if (e instanceof FileSystemException f && f.getReason() != null) {
+            return f.getReason();
+        }
+        return String.valueOf(e.getMessage());
     }
 
     /** Writes UTF-8 text atomically. */
@@ -84,39 +230,5 @@ public final class OutputFiles {
     /** Writes a UTF-8 string atomically. */
     public static void writeString(Path target, boolean force, String text) {
         write(target, force, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
-    }
-
-    /**
-     * Prepares a folder that a command owns and will fill: creates it when missing; accepts it when
-     * empty or when it holds {@code marker} (an earlier output of the same command, which will be
-     * replaced file by file); refuses any other non-empty folder unless {@code force}.
-     *
-     * @return true when the folder held an earlier output (or {@code force} allowed a foreign one)
-     * @throws InvalidInputException naming the folder, the missing marker and {@code --force}
-     */
-    public static boolean prepareFolder(Path dir, String marker, boolean force) {
-        try {
-            if (Files.exists(dir) && !Files.isDirectory(dir)) {
-                throw new InvalidInputException(dir + ": is a file, expected a folder");
-            }
-            if (!Files.exists(dir)) {
-                Files.createDirectories(dir);
-                return false;
-            }
-            boolean empty;
-            try (DirectoryStream<Path> s = Files.newDirectoryStream(dir)) {
-                empty = !s.iterator().hasNext();
-            }
-            if (empty) {
-                return false;
-            }
-            if (Files.isRegularFile(dir.resolve(marker)) || force) {
-                return true;
-            }
-            throw new InvalidInputException(dir + ": folder is not empty and holds no " + marker
-                    + " (not written by qualmdp); pass --force to write into it anyway");
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot prepare folder " + dir + ": " + e.getMessage(), e);
-        }
     }
 }

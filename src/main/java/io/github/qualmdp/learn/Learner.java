@@ -43,8 +43,48 @@ public final class Learner {
         List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
         Box dom = o.domain() != null ? o.domain()
                 : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
+        requireGridFeasible(gridCells(dom.lo(), dom.hi(), cell), data.schema().actions().size(), cell);
         QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cell).withStatistics(data);
         return fromQTree(ModelKind.GRID, data, g, null, o, t0);
+    }
+
+    /**
+     * Cells of a uniform grid of {@code cell} over the box {@code lo..hi} (at least one a side),
+     * computed without overflow ({@link Long#MAX_VALUE} when beyond).
+     */
+    public static long gridCells(double[] lo, double[] hi, double cell) {
+        double n = 1;
+        for (int v = 0; v < lo.length; v++) {
+            n *= Math.max(1, Math.ceil((hi[v] - lo[v]) / cell));
+        }
+        return n >= Long.MAX_VALUE || Double.isNaN(n) ? Long.MAX_VALUE : (long) n;
+    }
+
+    /** The cells of the grid baseline of {@code cell} over {@code data} with options {@code o}. */
+    public static long gridCells(TransitionDataset data, double cell, LearnOptions o) {
+        List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
+        Box dom = o.domain() != null ? o.domain()
+                : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
+        return gridCells(dom.lo(), dom.hi(), cell);
+    }
+
+    /**
+     * Refuses a grid baseline that cannot be learned: its cell variable's transition table (cells x
+     * cells per action, a count and a probability each) would pass Java's array limit (bad input:
+     * exit 2), or would not fit in the heap that is left.
+     *
+     * @throws io.github.qualmdp.files.InvalidInputException naming the cells and the remedy
+     * @throws io.github.qualmdp.mdp.ModelTooLargeException when the tables would not fit in the heap
+     */
+    public static void requireGridFeasible(long cells, int actions, double cell) {
+        double entries = (double) cells * cells;
+        if (entries > Integer.MAX_VALUE - 8) {
+            throw new io.github.qualmdp.files.InvalidInputException(String.format(java.util.Locale.ROOT,
+                    "grid baseline: --grid-cell %s gives %.3g cells, whose transition table (cells x cells) is "
+                            + "beyond any memory; use a coarser --grid-cell", cell, (double) cells));
+        }
+        io.github.qualmdp.mdp.ModelTooLargeException.requireFits("grid baseline of " + cells + " cells of " + cell
+                + " m (use a coarser --grid-cell)", (long) (12 * entries * Math.max(1, actions)));
     }
 
     /** Steps 3–7 and the solution on a given partition; {@code t0} is when learning started. */

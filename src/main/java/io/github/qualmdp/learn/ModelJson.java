@@ -8,6 +8,7 @@ import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.Provenance;
 import io.github.qualmdp.mdp.Policy;
 import io.github.qualmdp.mdp.Solution;
 import io.github.qualmdp.mdp.ValueIterationOptions;
@@ -60,6 +61,21 @@ public final class ModelJson {
      */
     public static ObjectNode toJson(LearnedModel m, Map<String, Object> provenance,
                                     List<Map<String, Object>> refinements) {
+        return document(m, provenance, refinements);
+    }
+
+    /** The document of {@code m} with its typed provenance and refinements (see {@link #toJson(LearnedModel, Map, List)}). */
+    public static ObjectNode toJson(LearnedModel m, Provenance provenance, List<Map<String, Object>> refinements) {
+        return document(m, provenance, refinements);
+    }
+
+    /** Writes a model file with its typed provenance and {@code refinements} (none: an empty list), atomically. */
+    public static void write(LearnedModel m, Provenance provenance, List<Map<String, Object>> refinements,
+                             Path file, boolean force) {
+        OutputFiles.writeString(file, force, toString(document(m, provenance, refinements)));
+    }
+
+    private static ObjectNode document(LearnedModel m, Object provenance, List<Map<String, Object>> refinements) {
         ObjectNode o = MAPPER.createObjectNode();
         o.put("format", FORMAT);
         o.put("kind", m.kind().label());

@@ -21,13 +21,13 @@ public class ModelTooLargeException extends IllegalArgumentException {
     }
 
     /** Heap still available: maxMemory minus the memory in use now. */
-    static long available() {
+    public static long available() {
         Runtime rt = Runtime.getRuntime();
         return rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
     }
 
     /** Throws unless {@code bytes} fit in the available heap. */
-    static void requireFits(String what, long bytes) {
+    public static void requireFits(String what, long bytes) {
         if (bytes < 0 || bytes > available()) {
             throw new ModelTooLargeException(what, bytes < 0 ? Long.MAX_VALUE : bytes);
         }

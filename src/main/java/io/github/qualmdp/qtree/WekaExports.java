@@ -62,6 +62,6 @@ public final class WekaExports {
 
     /** {@code qualified-<action>.arff}, with characters unsafe in file names replaced by {@code _}. */
     public static String perActionFileName(String action) {
-        return "qualified-" + action.replaceAll("[^A-Za-z0-9._-]", "_") + ".arff";
+        return io.github.qualmdp.files.RunFolder.qualified(action);
     }
 }

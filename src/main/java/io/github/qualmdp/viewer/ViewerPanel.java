@@ -4,6 +4,7 @@ import io.github.qualmdp.chart.Figure;
 import io.github.qualmdp.chart.Figures;
 import io.github.qualmdp.chart.RunData;
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
@@ -173,8 +174,12 @@ public final class ViewerPanel extends JPanel {
 
     /** The figures of {@code dir}: a run folder's, or a compare folder's ({@code table.csv}); reads files only. */
     public static Loaded load(Path dir) {
-        if (Files.isRegularFile(dir.resolve("table.csv")) && !Files.isRegularFile(dir.resolve(RunData.MODEL))) {
-            return new Loaded(dir, null, Figures.comparisonFigures(dir.resolve("table.csv")));
+        RunFolder.Status st = RunFolder.status(dir);
+        if (st.state() == RunFolder.State.INCOMPLETE) {
+            throw new InvalidInputException(st.detail());
+        }
+        if (Files.isRegularFile(dir.resolve(RunFolder.TABLE_CSV)) && !Files.isRegularFile(dir.resolve(RunFolder.MODEL))) {
+            return new Loaded(dir, null, Figures.comparisonFigures(dir.resolve(RunFolder.TABLE_CSV)));
         }
         RunData r = RunData.load(dir);
         return new Loaded(dir, r, Figures.runFigures(r));
@@ -298,7 +303,7 @@ public final class ViewerPanel extends JPanel {
 
     /** The default output folder of a scenario, as {@code qualmdp run} uses it. */
     static Path defaultOut(String scenarioName) {
-        return Path.of("output", scenarioName);
+        return RunFolder.defaultFolder(scenarioName);
     }
 
     /** Selects scenario {@code name}: opens its run in {@code output/<name>/} if there is one. */
@@ -316,7 +321,7 @@ public final class ViewerPanel extends JPanel {
         seed.setValue(s.exploration().seed());
         transitions.setValue(s.exploration().transitions());
         Path dir = defaultOut(s.name());
-        if (Files.isRegularFile(dir.resolve("run.json"))) {
+        if (RunFolder.status(dir).ours()) {
             open(dir);
         } else {
             showMessage("No run of " + s.name() + " yet (looked in " + dir + "): press Run.");
@@ -361,11 +366,11 @@ public final class ViewerPanel extends JPanel {
         String scenario = name;
         if (current != null && current.scenario().name().equals(name)
                 && !Scenarios.bundledNames().contains(name)) {
-            scenario = current.dir().resolve(RunData.SCENARIO).toString();
+            scenario = current.dir().resolve(RunFolder.SCENARIO).toString();
         }
         Path out = current != null && current.scenario().name().equals(name) ? current.dir() : defaultOut(name);
         boolean force = false;
-        if (Files.isDirectory(out) && !Files.isRegularFile(out.resolve("run.json"))) {
+        if (Files.isDirectory(out) && !RunFolder.status(out).ours()) {
             try (var s = Files.list(out)) {
                 if (s.findAny().isPresent()) {
                     try {

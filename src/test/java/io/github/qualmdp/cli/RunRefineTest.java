@@ -36,7 +36,7 @@ class RunRefineTest {
         assertTrue(report.contains("## Refinement") && report.contains("| refined |")
                 && report.contains("## Refinement ablation") && report.contains("| size-cap |"), report);
         JsonNode run = new ObjectMapper().readTree(dir.resolve("run.json").toFile());
-        assertTrue(run.get("results").has("refined"));
+        assertTrue(run.get("results").get("models").has("refined"));
         // the refined model answers act queries like any other model
         Path states = tmp.resolve("states.csv");
         Files.writeString(states, "x,y,boundX,boundY\n8.2,8.5,none,none\n0.1,0.1,low,low\n");

@@ -56,9 +56,9 @@ class OracleTest {
     @Test
     void aCachedOracleIsTheSameOracle(@TempDir Path dir) {
         Path cache = dir.resolve("oracle.bin");
-        Oracle first = Oracle.cached(scenario, world, scenario.discount(), options, cache);
+        Oracle first = OracleCache.solve(scenario, world, scenario.discount(), options, cache, true);
         assertTrue(Files.isRegularFile(cache));
-        Oracle second = Oracle.cached(scenario, world, scenario.discount(), options, cache);
+        Oracle second = OracleCache.solve(scenario, world, scenario.discount(), options, cache, true);
         for (double x = 0.05; x < 10; x += 0.37) {
             for (double y = 0.05; y < 10; y += 0.41) {
                 double[] s = {x, y, 1, 1};
@@ -67,7 +67,7 @@ class OracleTest {
                 assertEquals(first.value(x, y), second.value(x, y), 0.0);
             }
         }
-        Oracle other = Oracle.cached(scenario, world, scenario.discount(), new Oracle.Options(0.2, 8, 7L), cache);
+        Oracle other = OracleCache.solve(scenario, world, scenario.discount(), new Oracle.Options(0.2, 8, 7L), cache, true);
         assertEquals(50 * 50, other.states(), "a cache for other settings is not reused");
     }
 }

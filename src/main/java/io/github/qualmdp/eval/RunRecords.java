@@ -1,0 +1,92 @@
+package io.github.qualmdp.eval;
+
+import io.github.qualmdp.files.RunRecord;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.Provenances;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.files.Hashes;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * The {@link RunRecord} of each command, built in one place: {@code run} and {@code learn} share
+ * their model rows, settings and versions; {@code run} adds the scores.
+ */
+public final class RunRecords {
+    private RunRecords() {
+    }
+
+    /** The record input of a scenario: its name and the digest of its canonical text. */
+    public static RunRecord.Input scenario(Scenario s) {
+        return new RunRecord.Input("scenario", s.name(), Hashes.sha256(s.toString()), null);
+    }
+
+    /** The record input of a data file (a log or the written exploration). */
+    public static RunRecord.Input data(String name, String sha256, int rows) {
+        return new RunRecord.Input("data", name, sha256, rows);
+    }
+
+    /** The record of {@code run}: scenario and exploration, settings, scores of every model, timings. */
+    public static RunRecord run(Experiment.Outcome o, Experiment.Settings st, String explorationSha256) {
+        List<LearnedModel> models = new ArrayList<>(List.of(o.qualitative(), o.grid()));
+        if (o.refined() != null) {
+            models.add(o.refined());
+        }
+        ScenarioResult r = o.result();
+        Map<String, RunRecord.ModelResult> rows = new LinkedHashMap<>();
+        for (int i = 0; i < models.size(); i++) {
+            ModelScore m = r.models().get(i);
+            rows.put(m.model(), new RunRecord.ModelResult(m.qStates(), m.states(), m.nonZeros(),
+                    models.get(i).solution().iterations(), m.learnSeconds(), m.solveSeconds(), m.returns().mean(),
+                    m.score()));
+        }
+        RunRecord.Settings settings = new RunRecord.Settings(st.transitions(), st.episodeLength(), null,
+                o.scenario().discount(), st.gridCell(), st.oracle().toString(), st.evaluation().toString(),
+                st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
+                Provenances.options(o.qualitative().options()));
+        return RunRecord.of("run", List.of(scenario(o.scenario()), data("exploration.arff", explorationSha256,
+                o.data().size())), st.seed(), settings, Provenances.versions(), o.timingsMillis(),
+                new RunRecord.Results(r.oracle().mean(), r.random().mean(), rows));
+    }
+
+    /**
+     * The record of {@code learn}: the log, settings, the models' sizes and times (no scores: no
+     * simulator), timings.
+     */
+    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
+                                  LearnOptions options, List<LearnedModel> models) {
+        Map<String, RunRecord.ModelResult> out = new LinkedHashMap<>();
+        Map<String, Long> timings = new LinkedHashMap<>();
+        for (LearnedModel m : models) {
+            String label = m.kind().label();
+            out.put(label, new RunRecord.ModelResult(m.qStates(), m.states(), m.nonZeros(),
+                    m.solution().iterations(), m.learnNanos() / 1e9, m.solveNanos() / 1e9, null, null));
+            String cap = Character.toUpperCase(label.charAt(0)) + label.substring(1);
+            timings.put("learn" + cap, m.learnNanos() / 1_000_000);
+            timings.put("solve" + cap, m.solveNanos() / 1_000_000);
+        }
+        RunRecord.Settings settings = new RunRecord.Settings(null, null, null, discount, gridCell, null, null, null,
+                null, Provenances.options(options));
+        return RunRecord.of("learn", List.of(data(log, logSha256, rows)), seed, settings, Provenances.versions(),
+                timings, new RunRecord.Results(null, null, out));
+    }
+
+    /** The record of {@code abstract}: the log it read. */
+    public static RunRecord abstraction(String log, String logSha256, int rows) {
+        return RunRecord.of("abstract", List.of(data(log, logSha256, rows)), null, null, Provenances.versions(),
+                null, null);
+    }
+
+    /** The record of {@code compare}: the scenarios and seeds, and the settings common to all. */
+    public static RunRecord compare(List<Scenario> scenarios, List<Long> seeds, Integer transitions, double gridCell,
+                                    int solveRepeats, String refine) {
+        RunRecord.Settings settings = new RunRecord.Settings(transitions, null, List.copyOf(seeds), null, gridCell,
+                null, null, solveRepeats, refine, null);
+        return RunRecord.of("compare", scenarios.stream().map(RunRecords::scenario).toList(), null, settings,
+                Provenances.versions(), null, null);
+    }
+}

@@ -1,0 +1,714 @@
+package io.github.qualmdp.files;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Objects;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.regex.Pattern;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.json.JsonMapper;
+
+/**
+ * The output folder of a command that writes several files ({@code run}, {@code learn},
+ * {@code abstract}, {@code compare}): the name of every file in it, for writers and readers alike,
+ * and the rules that keep a user's files safe.
+ *
+ * <ul>
+ * <li>A run {@linkplain #open opens} the folder: takes its {@linkplain FolderLock lock}, writes the
+ * in-progress marker {@value #IN_PROGRESS} (run id, pid, start time and every file the run may
+ * leave), then deletes the files of the earlier run (those its record's manifest lists with a
+ * matching digest, or its marker names), their hidden temporaries included, and nothing else.
+ * Verified caches ({@value #ORACLE}) are kept for the run to check and reuse.</li>
+ * <li>It {@linkplain Session#commit commits} last: deletes what the earlier run left that this one
+ * did not write, writes its {@link RunRecord} with the manifest of its files, removes the marker.
+ * A killed run leaves the marker: the folder says it is incomplete, and the next run clears it.</li>
+ * <li>A folder is qualmdp's when it holds a record that parses as a {@link RunRecord} (or a marker
+ * of one). Any other non-empty folder needs {@code force}; so does a file the run would overwrite
+ * that no record or marker names, or that changed since its record was written. {@code force}
+ * never deletes such a file.</li>
+ * </ul>
+ */
+public final class RunFolder {
+    /** The record of {@code run}, {@code learn} and {@code abstract}, written last. */
+    public static final String RECORD = "run.json";
+    /** The record of {@code compare}, written last. */
+    public static final String COMPARE_RECORD = "compare.json";
+    /** The in-progress marker of a run that has not finished. */
+    public static final String IN_PROGRESS = ".qualmdp-in-progress.json";
+    /** The lock file of the writer of a folder. */
+    public static final String LOCK = ".qualmdp.lock";
+
+    /** The scenario that a run used, as given. */
+    public static final String SCENARIO = "scenario.json";
+    /** The exploration log. */
+    public static final String EXPLORATION = "exploration.arff";
+    /** The qualitative model. */
+    public static final String MODEL = "model.json";
+    /** The grid baseline. */
+    public static final String GRID_MODEL = "grid-model.json";
+    /** The refined model. */
+    public static final String REFINED_MODEL = "refined-model.json";
+    /** The oracle's cache. */
+    public static final String ORACLE = "oracle.bin";
+    /** The run's report. */
+    public static final String REPORT = "report.md";
+    /** Step 1's input for the Weka GUI. */
+    public static final String REWARD_ARFF = "reward.arff";
+    /** Step 4's qualified data. */
+    public static final String QUALIFIED_ARFF = "qualified.arff";
+    /** The Q-tree as text. */
+    public static final String QTREE_TXT = "qtree.txt";
+    /** The Q-tree as JSON. */
+    public static final String QTREE_JSON = "qtree.json";
+    /** The comparison table, Markdown. */
+    public static final String TABLE_MD = "table.md";
+    /** The comparison table, CSV. */
+    public static final String TABLE_CSV = "table.csv";
+    /** The refinement ablation's summary. */
+    public static final String ABLATION_MD = "ablation.md";
+
+    /** Fig. 4: the area. */
+    public static final String AREA_PNG = "area.png";
+    /** Fig. 5: the reward tree. */
+    public static final String REWARD_TREE_PNG = "reward-tree.png";
+    /** Fig. 6 left: the q-state partition. */
+    public static final String PARTITION_PNG = "partition.png";
+    /** Fig. 6 right: the qualitative policy. */
+    public static final String POLICY_PNG = "policy.png";
+    /** The grid baseline's policy. */
+    public static final String POLICY_GRID_PNG = "policy-grid.png";
+    /** The oracle's policy. */
+    public static final String POLICY_ORACLE_PNG = "policy-oracle.png";
+    /** The qualitative value function. */
+    public static final String VALUES_PNG = "values.png";
+    /** The grid baseline's value function. */
+    public static final String VALUES_GRID_PNG = "values-grid.png";
+    /** The oracle's value function. */
+    public static final String VALUES_ORACLE_PNG = "values-oracle.png";
+    /** The grid's partition. */
+    public static final String PARTITION_GRID_PNG = "partition-grid.png";
+    /** The refined partition. */
+    public static final String PARTITION_REFINED_PNG = "partition-refined.png";
+    /** The refined policy. */
+    public static final String POLICY_REFINED_PNG = "policy-refined.png";
+    /** The refined value function. */
+    public static final String VALUES_REFINED_PNG = "values-refined.png";
+    /** Comparison: states per scenario and model. */
+    public static final String COMPARISON_STATES_PNG = "comparison-states.png";
+    /** Comparison: solve time per scenario and model. */
+    public static final String COMPARISON_SOLVE_TIME_PNG = "comparison-solve-time.png";
+    /** Comparison: normalized score per scenario and model. */
+    public static final String COMPARISON_SCORE_PNG = "comparison-score.png";
+
+    private static final List<String> RECORDS = List.of(RECORD, COMPARE_RECORD);
+    private static final Pattern ACTION = Pattern.compile("[A-Za-z0-9._-]+");
+    private static final Pattern SHA256 = Pattern.compile("[0-9a-f]{64}");
+    private static final long MAX_RECORD_BYTES = 64L << 20;
+    private static final AtomicLong RUNS = new AtomicLong();
+    private static final ObjectMapper MAPPER = JsonMapper.builder()
+            .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
+            .enable(SerializationFeature.INDENT_OUTPUT)
+            .build();
+
+    private RunFolder() {
+    }
+
+    // ----------------------------------------------------------------------------------- names
+
+    /** {@code qualified-<action>.arff}, with characters unsafe in file names replaced by {@code _}. */
+    public static String qualified(String action) {
+        return "qualified-" + action.replaceAll("[^A-Za-z0-9._-]", "_") + ".arff";
+    }
+
+    /**
+     * The file of an action's DBN, {@code dbn-<action>.xml}.
+     *
+     * @throws IllegalArgumentException when the action's name is not letters, digits, {@code . _ -}
+     */
+    public static String dbn(String action) {
+        if (action == null || !ACTION.matcher(action).matches()) {
+            throw new IllegalArgumentException("action '" + action + "' cannot name a file: use letters, digits, . _ -");
+        }
+        return "dbn-" + action + ".xml";
+    }
+
+    /** The oracle cache of one scenario in a comparison folder, {@code oracle-<scenario>.bin}. */
+    public static String compareOracle(String scenario) {
+        return "oracle-" + clean(scenario) + ".bin";
+    }
+
+    /**
+     * {@code name} reduced to letters, digits, {@code .}, {@code _} and {@code -} (anything else
+     * becomes {@code _}; {@code .} and {@code ..} become {@code _}): a name safe as one folder level.
+     */
+    public static String clean(String name) {
+        String safe = name.replaceAll("[^A-Za-z0-9._-]", "_");
+        if (safe.isEmpty() || safe.equals(".") || safe.equals("..")) {
+            return "_";
+        }
+        return safe;
+    }
+
+    /** A scenario's default folder, {@code output/<name>} with the name {@linkplain #clean cleaned}. */
+    public static Path defaultFolder(String scenarioName) {
+        return Path.of("output", clean(scenarioName));
+    }
+
+    /**
+     * True when {@code name} is a plain file name: not empty, not {@code .} or {@code ..}, no path
+     * separator, NUL or other control character, at most {@value OutputFiles#MAX_NAME_BYTES} bytes.
+     */
+    public static boolean isPlainName(String name) {
+        if (name == null || name.isEmpty() || name.equals(".") || name.equals("..")
+                || name.getBytes(StandardCharsets.UTF_8).length > OutputFiles.MAX_NAME_BYTES) {
+            return false;
+        }
+        return name.codePoints().noneMatch(c -> c == '/' || c == '\\' || Character.isISOControl(c)
+                || c == 0x2028 || c == 0x2029);
+    }
+
+    /** True for a cache: a file the run checks before it uses it, kept when a run starts. */
+    public static boolean isCache(String name) {
+        return name.equals(ORACLE) || (name.startsWith("oracle-") && name.endsWith(".bin"));
+    }
+
+    /**
+     * The figures of a run folder, in the viewer's order: with the grid baseline's, the oracle's and
+     * the refined model's when the folder holds them.
+     */
+    public static List<String> runFigures(boolean grid, boolean oracle, boolean refined) {
+        List<String> f = new ArrayList<>(List.of(AREA_PNG, REWARD_TREE_PNG, PARTITION_PNG, POLICY_PNG));
+        if (grid) {
+            f.add(POLICY_GRID_PNG);
+        }
+        if (oracle) {
+            f.add(POLICY_ORACLE_PNG);
+        }
+        f.add(VALUES_PNG);
+        if (grid) {
+            f.add(VALUES_GRID_PNG);
+        }
+        if (oracle) {
+            f.add(VALUES_ORACLE_PNG);
+        }
+        if (grid) {
+            f.add(PARTITION_GRID_PNG);
+        }
+        if (refined) {
+            f.addAll(List.of(PARTITION_REFINED_PNG, POLICY_REFINED_PNG, VALUES_REFINED_PNG));
+        }
+        return f;
+    }
+
+    /** The charts of a comparison folder. */
+    public static List<String> comparisonFigures() {
+        return List.of(COMPARISON_STATES_PNG, COMPARISON_SOLVE_TIME_PNG, COMPARISON_SCORE_PNG);
+    }
+
+    /**
+     * The files of a learned model's folder: the Weka exports, the Q-tree, one DBN per action, the
+     * qualitative model, and the grid and refined models when asked for.
+     */
+    public static List<String> modelFiles(List<String> actions, boolean grid, boolean refined) {
+        List<String> f = new ArrayList<>(List.of(REWARD_ARFF, QUALIFIED_ARFF));
+        actions.forEach(a -> f.add(qualified(a)));
+        f.addAll(List.of(QTREE_TXT, QTREE_JSON));
+        actions.forEach(a -> f.add(dbn(a)));
+        f.add(MODEL);
+        if (grid) {
+            f.add(GRID_MODEL);
+        }
+        if (refined) {
+            f.add(REFINED_MODEL);
+        }
+        return f;
+    }
+
+    // ---------------------------------------------------------------------------------- status
+
+    /** What a folder is, as qualmdp sees it. */
+    public enum State {
+        /** No such folder. */
+        ABSENT,
+        /** An empty folder. */
+        EMPTY,
+        /** A finished run whose files all match its record's manifest. */
+        COMPLETE,
+        /** A run that did not finish (its in-progress marker is there). */
+        INCOMPLETE,
+        /** A finished run's record, but a file it lists is missing or changed. */
+        MODIFIED,
+        /** Not qualmdp's: no record or marker that parses as qualmdp's. */
+        FOREIGN
+    }
+
+    /**
+     * The state of a folder with its record and marker (each null when absent or not qualmdp's) and
+     * a sentence saying why.
+     */
+    public record Status(State state, RunRecord record, InProgress marker, String detail) {
+        /** True when qualmdp wrote the folder (finished, unfinished or since modified). */
+        public boolean ours() {
+            return state == State.COMPLETE || state == State.INCOMPLETE || state == State.MODIFIED;
+        }
+    }
+
+    /**
+     * The state of {@code dir}, digests of every listed file checked.
+     */
+    public static Status status(Path dir) {
+        if (!Files.isDirectory(dir)) {
+            return new Status(State.ABSENT, null, null, dir + ": no such folder");
+        }
+        InProgress marker = readMarker(dir.resolve(IN_PROGRESS));
+        RunRecord record = null;
+        String recordName = null;
+        for (String n : RECORDS) {
+            RunRecord r = Files.exists(dir.resolve(n)) ? readRecord(dir.resolve(n)) : null;
+            if (r != null) {
+                record = r;
+                recordName = n;
+                break;
+            }
+        }
+        if (marker != null) {
+            return new Status(State.INCOMPLETE, record, marker, dir + ": the " + marker.command() + " started "
+                    + marker.started() + " (pid " + marker.pid() + ") did not finish; run it again to replace it");
+        }
+        if (record != null) {
+            for (RunRecord.FileEntry f : record.files()) {
+                String why = mismatch(dir.resolve(f.name()), f);
+                if (why != null) {
+                    return new Status(State.MODIFIED, record, null, dir.resolve(f.name()) + ": " + why
+                            + " (" + recordName + " lists it)");
+                }
+            }
+            return new Status(State.COMPLETE, record, null, dir + ": a finished " + record.command());
+        }
+        List<String> names = list(dir);
+        names.remove(LOCK);
+        if (names.isEmpty()) {
+            return new Status(State.EMPTY, null, null, dir + ": empty");
+        }
+        return new Status(State.FOREIGN, null, null, dir + ": holds no qualmdp record (" + RECORD + ")");
+    }
+
+    /** Why {@code file} does not match its manifest entry, or null when it does. */
+    private static String mismatch(Path file, RunRecord.FileEntry f) {
+        if (!Files.exists(file, LinkOption.NOFOLLOW_LINKS)) {
+            return "missing";
+        }
+        if (!Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)) {
+            return "not a regular file";
+        }
+        try {
+            if (Files.size(file) != f.bytes()) {
+                return "changed since qualmdp wrote it (" + Files.size(file) + " bytes, recorded " + f.bytes() + ")";
+            }
+        } catch (IOException e) {
+            return "unreadable: " + OutputFiles.reason(e);
+        }
+        try {
+            if (!Hashes.sha256(file).equals(f.sha256())) {
+                return "changed since qualmdp wrote it (its SHA-256 differs from the recorded one)";
+            }
+        } catch (UncheckedIOException e) {
+            return "unreadable";
+        }
+        return null;
+    }
+
+    /**
+     * The run record in {@code file}, or null when it is not one: not JSON, another format tag, a
+     * manifest that names a file outside the folder (not a {@linkplain #isPlainName plain name}), a
+     * reserved name twice, or a malformed digest.
+     */
+    public static RunRecord readRecord(Path file) {
+        try {
+            if (!Files.isRegularFile(file) || Files.size(file) > MAX_RECORD_BYTES) {
+                return null;
+            }
+            RunRecord r = MAPPER.readValue(file.toFile(), RunRecord.class);
+            if (r == null || !RunRecord.FORMAT.equals(r.format()) || r.command() == null) {
+                return null;
+            }
+            Set<String> seen = new TreeSet<>();
+            for (RunRecord.FileEntry f : r.files()) {
+                if (f == null || !isPlainName(f.name()) || reserved(f.name()) || !seen.add(f.name())
+                        || f.sha256() == null || !SHA256.matcher(f.sha256()).matches() || f.bytes() < 0) {
+                    return null;
+                }
+            }
+            return r;
+        } catch (IOException | RuntimeException e) {
+            return null;
+        }
+    }
+
+    /** The in-progress marker in {@code file}, or null when it is not one. */
+    public static InProgress readMarker(Path file) {
+        try {
+            if (!Files.isRegularFile(file) || Files.size(file) > MAX_RECORD_BYTES) {
+                return null;
+            }
+            InProgress m = MAPPER.readValue(file.toFile(), InProgress.class);
+            if (m == null || !InProgress.FORMAT.equals(m.format())) {
+                return null;
+            }
+            for (String f : m.files()) {
+                if (!isPlainName(f) || f.equals(LOCK)) {
+                    return null;
+                }
+            }
+            return m;
+        } catch (IOException | RuntimeException e) {
+            return null;
+        }
+    }
+
+    private static boolean reserved(String name) {
+        return name.equals(LOCK) || name.equals(IN_PROGRESS) || RECORDS.contains(name);
+    }
+
+    private static List<String> list(Path dir) {
+        List<String> out = new ArrayList<>();
+        try (DirectoryStream<Path> s = Files.newDirectoryStream(dir)) {
+            for (Path p : s) {
+                out.add(p.getFileName().toString());
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot list " + dir + ": " + OutputFiles.reason(e), e);
+        }
+        return out;
+    }
+
+    /**
+     * The in-progress marker: the run's id, command, process id and start time, and every file it
+     * may leave in the folder (what the next run clears when this one does not finish).
+     */
+    public record InProgress(String format, String command, String runId, long pid, String started,
+                             List<String> files) {
+        /** The format tag of the marker. */
+        public static final String FORMAT = "qualmdp-in-progress/1";
+
+        public InProgress {
+            files = files == null ? List.of() : List.copyOf(files);
+        }
+    }
+
+    // --------------------------------------------------------------------------------- writing
+
+    /**
+     * Opens {@code dir} for {@code command}, which will write the files {@code planned} (a superset
+     * of what it writes is fine) and last its record {@code recordName} ({@link #RECORD} or
+     * {@link #COMPARE_RECORD}); creates the folder when missing. Checks everything before any work:
+     * the folder can be written, no other run holds it, and no file of the user's would be
+     * overwritten (unless {@code force}); then marks it in progress and clears the earlier run.
+     *
+     * @throws InvalidInputException naming the folder or file and what to do
+     */
+    public static Session open(Path dir, String command, String recordName, Collection<String> planned,
+                               boolean force) {
+        if (!RECORDS.contains(recordName)) {
+            throw new IllegalArgumentException("not a record name: " + recordName);
+        }
+        Set<String> plan = new LinkedHashSet<>();
+        for (String p : planned) {
+            if (!isPlainName(p) || reserved(p)) {
+                throw new IllegalArgumentException("not a file of a run: " + p);
+            }
+            plan.add(p);
+        }
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new InvalidInputException(dir + ": is a file, expected a folder");
+        }
+        OutputFiles.checkFolder(dir);
+        boolean created = false;
+        if (!Files.isDirectory(dir)) {
+            try {
+                Files.createDirectories(dir);
+                created = true;
+            } catch (IOException e) {
+                throw new InvalidInputException(dir + ": cannot create the folder: " + OutputFiles.reason(e), e);
+            }
+        }
+        FolderLock lock;
+        try {
+            lock = FolderLock.acquire(dir, command);
+        } catch (RuntimeException e) {
+            removeIfEmpty(dir, created);
+            throw e;
+        }
+        try {
+            return new Session(dir, command, recordName, plan, force, created, lock);
+        } catch (RuntimeException | Error e) {
+            lock.close();
+            removeIfEmpty(dir, created);
+            throw e;
+        }
+    }
+
+    private static void removeIfEmpty(Path dir, boolean created) {
+        if (created) {
+            try {
+                Files.deleteIfExists(dir);
+            } catch (IOException e) {
+                // not empty or not ours to remove: leave it
+            }
+        }
+    }
+
+    /** One run writing into its folder: see {@link RunFolder}. Not thread-safe. */
+    public static final class Session implements AutoCloseable {
+        private final Path dir;
+        private final String command;
+        private final String recordName;
+        private final Set<String> planned;
+        private final Set<String> old;
+        private final Set<String> claimed = new LinkedHashSet<>();
+        private final boolean created;
+        private final FolderLock lock;
+        private final InProgress marker;
+        private boolean committed;
+        private boolean closed;
+
+        private Session(Path dir, String command, String recordName, Set<String> planned, boolean force,
+                        boolean created, FolderLock lock) {
+            this.dir = dir;
+            this.command = command;
+            this.recordName = recordName;
+            this.planned = planned;
+            this.created = created;
+            this.lock = lock;
+            List<String> entries = list(dir);
+            entries.remove(LOCK);
+            InProgress earlier = readMarker(dir.resolve(IN_PROGRESS));
+            Set<String> ours = new TreeSet<>();
+            boolean qualmdps = earlier != null;
+            if (earlier != null) {
+                ours.addAll(earlier.files());
+            }
+            Map<String, String> changed = new LinkedHashMap<>();
+            String foreignRecord = null;
+            for (String n : RECORDS) {
+                Path p = dir.resolve(n);
+                if (!Files.exists(p, LinkOption.NOFOLLOW_LINKS)) {
+                    continue;
+                }
+                RunRecord r = readRecord(p);
+                if (r == null) {
+                    if (!ours.contains(n)) {
+                        foreignRecord = n;
+                    }
+                    continue;
+                }
+                qualmdps = true;
+                ours.add(n);
+                for (RunRecord.FileEntry f : r.files()) {
+                    String why = Files.exists(dir.resolve(f.name()), LinkOption.NOFOLLOW_LINKS)
+                            ? mismatch(dir.resolve(f.name()), f) : null;
+                    if (why == null) {
+                        ours.add(f.name());
+                    } else {
+                        changed.put(f.name(), why + " (" + n + " lists it)");
+                    }
+                }
+            }
+            ours.retainAll(entries);
+            changed.keySet().removeAll(ours);
+            Set<String> names = new TreeSet<>(ours);
+            names.addAll(planned);
+            names.add(IN_PROGRESS);
+            names.addAll(RECORDS);
+            List<String> others = new ArrayList<>();
+            for (String e : entries) {
+                if (!ours.contains(e) && !e.equals(IN_PROGRESS) && names.stream().noneMatch(f -> OutputFiles.isTemporaryOf(e, f))) {
+                    others.add(e);
+                }
+            }
+            if (!qualmdps && !others.isEmpty() && !force) {
+                throw new InvalidInputException(dir + ": folder is not empty and holds no qualmdp record ("
+                        + (foreignRecord == null ? "no " + RECORD : foreignRecord + " is not one")
+                        + "); pass --force to write into it anyway (files qualmdp did not write are never deleted)");
+            }
+            Set<String> conflicts = new TreeSet<>(planned);
+            conflicts.add(recordName);
+            conflicts.retainAll(others);
+            if (!conflicts.isEmpty() && !force) {
+                String f = conflicts.iterator().next();
+                String why = changed.getOrDefault(f, "not written by qualmdp (no record or marker here names it)");
+                throw new InvalidInputException(dir.resolve(f) + ": " + why + "; pass --force to overwrite it");
+            }
+            Set<String> leaves = new TreeSet<>(planned);
+            leaves.removeAll(conflicts);
+            leaves.addAll(ours);
+            leaves.remove(IN_PROGRESS);
+            this.old = ours;
+            this.marker = new InProgress(InProgress.FORMAT, command, runId(), ProcessHandle.current().pid(),
+                    Instant.now().toString(), List.copyOf(leaves));
+            writeJson(dir.resolve(IN_PROGRESS), marker);
+            try {
+                for (String n : RECORDS) {
+                    if (ours.contains(n)) {
+                        Files.deleteIfExists(dir.resolve(n));
+                    }
+                }
+                for (String n : ours) {
+                    if (!isCache(n) && !n.equals(IN_PROGRESS)) {
+                        Files.deleteIfExists(dir.resolve(n));
+                    }
+                }
+                Set<String> temps = new TreeSet<>(leaves);
+                temps.add(IN_PROGRESS);
+                temps.addAll(RECORDS);
+                OutputFiles.removeTemporaries(dir, temps);
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot clear the earlier run in " + dir + ": "
+                        + OutputFiles.reason(e), e);
+            }
+        }
+
+        private static String runId() {
+            return ProcessHandle.current().pid() + "-" + System.currentTimeMillis() + "-" + RUNS.incrementAndGet();
+        }
+
+        /** The folder. */
+        public Path dir() {
+            return dir;
+        }
+
+        /** This run's marker. */
+        public InProgress marker() {
+            return marker;
+        }
+
+        /**
+         * The path of the run's file {@code name}, which becomes part of the run (listed in the
+         * manifest if it exists at commit).
+         *
+         * @throws IllegalStateException when {@code name} was not planned at {@link #open}
+         */
+        public Path file(String name) {
+            if (!planned.contains(name)) {
+                throw new IllegalStateException(name + " is not a planned file of this " + command);
+            }
+            claimed.add(name);
+            return dir.resolve(name);
+        }
+
+        /** Claims files written into the folder by a writer that names them itself (see {@link #file}). */
+        public void wrote(Collection<Path> files) {
+            for (Path p : files) {
+                if (!Objects.equals(p.toAbsolutePath().getParent(), dir.toAbsolutePath())) {
+                    throw new IllegalStateException(p + " is not in " + dir);
+                }
+                file(p.getFileName().toString());
+            }
+        }
+
+        /**
+         * Finishes the run: deletes the earlier run's leftovers that this one did not write, writes
+         * {@code record} completed with this run's id, times and manifest as the folder's record,
+         * and removes the in-progress marker.
+         *
+         * @return the record written
+         */
+        public RunRecord commit(RunRecord record) {
+            List<RunRecord.FileEntry> manifest = new ArrayList<>();
+            for (String n : new TreeSet<>(claimed)) {
+                Path p = dir.resolve(n);
+                if (Files.isRegularFile(p, LinkOption.NOFOLLOW_LINKS)) {
+                    try {
+                        manifest.add(new RunRecord.FileEntry(n, Files.size(p), Hashes.sha256(p)));
+                    } catch (IOException e) {
+                        throw new UncheckedIOException("cannot read " + p + ": " + OutputFiles.reason(e), e);
+                    }
+                }
+            }
+            try {
+                for (String n : old) {
+                    if (!claimed.contains(n) && !n.equals(IN_PROGRESS)) {
+                        Files.deleteIfExists(dir.resolve(n));
+                    }
+                }
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot clear the earlier run in " + dir + ": "
+                        + OutputFiles.reason(e), e);
+            }
+            RunRecord done = record.completed(marker.runId(), marker.started(), Instant.now().toString(), manifest);
+            writeJson(dir.resolve(recordName), done);
+            try {
+                Files.deleteIfExists(dir.resolve(IN_PROGRESS));
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot remove " + dir.resolve(IN_PROGRESS) + ": "
+                        + OutputFiles.reason(e), e);
+            }
+            committed = true;
+            return done;
+        }
+
+        /**
+         * Ends the session. A run that did not commit leaves its marker (the folder is incomplete)
+         * unless none of its files is there: then the marker goes, and the folder too when the
+         * session created it and it is empty.
+         */
+        @Override
+        public void close() {
+            if (closed) {
+                return;
+            }
+            closed = true;
+            try {
+                if (!committed) {
+                    boolean any = marker.files().stream().anyMatch(n -> Files.exists(dir.resolve(n),
+                            LinkOption.NOFOLLOW_LINKS));
+                    if (!any) {
+                        Files.deleteIfExists(dir.resolve(IN_PROGRESS));
+                    }
+                }
+            } catch (IOException e) {
+                // the marker stays: the folder says it is incomplete
+            } finally {
+                lock.close();
+                if (!committed) {
+                    removeIfEmpty(dir, created);
+                }
+            }
+        }
+    }
+
+    private static void writeJson(Path file, Object value) {
+        try {
+            OutputFiles.writeString(file, true, MAPPER.writeValueAsString(value) + "\n");
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    /** {@code value} as the indented JSON that records are written in. */
+    public static String json(Object value) {
+        try {
+            return MAPPER.writeValueAsString(value) + "\n";
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+}
