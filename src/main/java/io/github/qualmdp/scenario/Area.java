@@ -2,11 +2,15 @@ package io.github.qualmdp.scenario;
 
 /**
  * The closed navigation area {@code [xMin, xMax] x [yMin, yMax]} in metres; requires finite
- * bounds with {@code xMin < xMax} and {@code yMin < yMax}.
+ * bounds with {@code xMin < xMax} and {@code yMin < yMax} and finite sides.
  */
 public record Area(double xMin, double xMax, double yMin, double yMax) {
     public Area {
         Checks.box(xMin, xMax, yMin, yMax);
+        if (!Double.isFinite(xMax - xMin) || !Double.isFinite(yMax - yMin)) {
+            throw new IllegalArgumentException("the area's sides " + (xMax - xMin) + " x " + (yMax - yMin)
+                    + " m must be finite numbers");
+        }
     }
 
     /** True when {@code (x, y)} lies in the closed area. */

@@ -1,5 +1,7 @@
 package io.github.qualmdp.scenario;
 
+import io.github.qualmdp.files.RunFolder;
+
 import java.util.List;
 import java.util.Objects;
 
@@ -13,7 +15,8 @@ import java.util.Objects;
  * {@code obstacles} none, {@code boundSensors} true, {@code discount} {@value #DEFAULT_DISCOUNT},
  * {@code exploration} {@link Exploration#defaults()}; a missing {@code name} is the file's base name.
  *
- * <p>Constraints: {@code step > 0}; {@code discount} in (0, 1); every region and obstacle lies
+ * <p>Constraints: {@code name} a plain file name (it names the default output folder);
+ * {@code 0 < step <} the area's shorter side; {@code noise.sigma <= step}; {@code discount} in (0, 1); every region and obstacle lies
  * inside the closed area; some point of the area is free of obstacles (checked on a
  * {@value #FREE_GRID} x {@value #FREE_GRID} sample grid); {@code start} is inside the area and
  * outside every obstacle.
@@ -33,6 +36,11 @@ public record Scenario(String name, String description, Area area, double step, 
         if (name.isBlank()) {
             throw new IllegalArgumentException("name is blank");
         }
+        if (!RunFolder.isPlainName(name)) {
+            throw new IllegalArgumentException("name '" + printable(name) + "' must be a plain file name (it names "
+                    + "the output folder): no / or \\, no control characters, not . or .., at most "
+                    + io.github.qualmdp.files.OutputFiles.MAX_NAME_BYTES + " bytes");
+        }
         Objects.requireNonNull(description, "description");
         Objects.requireNonNull(area, "area");
         Objects.requireNonNull(noise, "noise");
@@ -42,6 +50,14 @@ public record Scenario(String name, String description, Area area, double step, 
         obstacles = List.copyOf(obstacles);
         if (!(step > 0) || !Double.isFinite(step)) {
             throw new IllegalArgumentException("step = " + step + " must be a finite number > 0");
+        }
+        if (!(step < Math.min(area.width(), area.height()))) {
+            throw new IllegalArgumentException("step = " + step + " must be smaller than the area's sides ("
+                    + area.width() + " x " + area.height() + " m)");
+        }
+        if (!(noise.sigma() <= step)) {
+            throw new IllegalArgumentException("noise.sigma = " + noise.sigma() + " must be at most the step ("
+                    + step + " m): noise larger than a move drowns the actions");
         }
         Checks.finite("defaultReward", defaultReward);
         if (!(discount > 0 && discount < 1)) {
@@ -74,6 +90,19 @@ public record Scenario(String name, String description, Area area, double step, 
                         + ") is inside obstacles[" + i + "]");
             }
         }
+    }
+
+    /** {@code s} with control characters shown as {@code \\uXXXX}, for messages. */
+    static String printable(String s) {
+        StringBuilder b = new StringBuilder();
+        s.codePoints().limit(300).forEach(c -> {
+            if (Character.isISOControl(c) || c == 0x2028 || c == 0x2029) {
+                b.append(String.format("\\u%04x", c));
+            } else {
+                b.appendCodePoint(c);
+            }
+        });
+        return b.toString();
     }
 
     /** The default start: the centre of the lower-left step cell. */

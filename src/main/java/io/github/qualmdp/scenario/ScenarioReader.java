@@ -12,6 +12,8 @@ import java.util.function.Supplier;
 import java.util.stream.Collectors;
 
 import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonToken;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.exc.StreamReadException;
@@ -19,9 +21,12 @@ import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.MapperFeature;
 import com.fasterxml.jackson.databind.ObjectReader;
+import com.fasterxml.jackson.databind.cfg.CoercionAction;
+import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.json.JsonMapper;
+import com.fasterxml.jackson.databind.type.LogicalType;
 
 /**
  * Reads a scenario file with Jackson into plain JSON records (unknown fields, duplicate keys,
@@ -30,15 +35,28 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
  * ({@code regions[1].reward}); JSON errors also name the line and column.
  */
 final class ScenarioReader {
-    private static final ObjectReader READER = JsonMapper.builder()
-            .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
-            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
-            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-            .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
-            .disable(MapperFeature.ALLOW_COERCION_OF_SCALARS)
-            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
-            .build()
-            .readerFor(ScenarioJson.class);
+    private static final ObjectReader READER = mapper().readerFor(ScenarioJson.class);
+
+    /** Jackson set to refuse what a hand-edited file gets wrong rather than guess. */
+    private static JsonMapper mapper() {
+        JsonMapper m = JsonMapper.builder()
+                .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
+                .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+                .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
+                .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
+                .disable(MapperFeature.ALLOW_COERCION_OF_SCALARS)
+                .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
+                .build();
+        // "name": 42 is not a name: no number or boolean becomes a string
+        m.coercionConfigFor(LogicalType.Textual)
+                .setCoercion(CoercionInputShape.Integer, CoercionAction.Fail)
+                .setCoercion(CoercionInputShape.Float, CoercionAction.Fail)
+                .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail);
+        return m;
+    }
+
+    /** The largest scenario file read, in bytes. */
+    static final int MAX_BYTES = 16 << 20;
 
     private final String source;
 
@@ -50,7 +68,13 @@ final class ScenarioReader {
     static Scenario read(InputStream in, String source, String baseName) {
         ScenarioJson json;
         try {
-            json = READER.readValue(in);
+            byte[] bytes = in.readNBytes(MAX_BYTES + 1);
+            if (bytes.length > MAX_BYTES) {
+                throw new InvalidInputException(source + ": larger than " + (MAX_BYTES >> 20)
+                        + " MiB: not a scenario file");
+            }
+            refuseNulls(bytes, source);
+            json = READER.readValue(bytes);
         } catch (JsonProcessingException e) {
             throw jsonError(source, e);
         } catch (IOException e) {
@@ -60,6 +84,23 @@ final class ScenarioReader {
             throw new InvalidInputException(source + ": expected a JSON object, found null");
         }
         return new ScenarioReader(source).build(json, baseName);
+    }
+
+    /**
+     * Refuses {@code "field": null}: a field left out takes its default, a null one is a mistake
+     * (Jackson binds both to null, so this pass looks at the tokens).
+     */
+    private static void refuseNulls(byte[] bytes, String source) throws IOException {
+        try (JsonParser p = READER.createParser(bytes)) {
+            for (JsonToken t; (t = p.nextToken()) != null; ) {
+                if (t == JsonToken.VALUE_NULL && p.getParsingContext().inObject()) {
+                    JsonLocation at = p.currentTokenLocation();
+                    String field = p.getParsingContext().pathAsPointer().toString().substring(1).replace('/', '.');
+                    throw new InvalidInputException(source + ":" + at.getLineNr() + ":" + at.getColumnNr()
+                            + ": field '" + field + "' is null; give a value or leave the field out for its default");
+                }
+            }
+        }
     }
 
     private Scenario build(ScenarioJson j, String baseName) {
@@ -200,10 +241,36 @@ final class ScenarioReader {
             JsonLocation at = r.getLocation();
             String w = at == null || at.getLineNr() < 0 ? where : source + ":" + at.getLineNr() + ":" + at.getColumnNr();
             return new InvalidInputException(w + ": malformed JSON" + (field.isEmpty() ? "" : " in field '" + field + "'")
-                    + ": " + r.getOriginalMessage().replace('\n', ' '), e);
+                    + ": " + plain(r.getOriginalMessage()), e);
         }
         return new InvalidInputException(where + (field.isEmpty() ? "" : ": field '" + field + "'") + ": "
-                + e.getOriginalMessage().replace('\n', ' '), e);
+                + plain(e.getOriginalMessage()), e);
+    }
+
+    /**
+     * Jackson's message in words for people who write JSON by hand: no advice to enable parser
+     * features, NaN and Infinity named as what they are, one line of bounded length.
+     */
+    static String plain(String msg) {
+        if (msg == null) {
+            return "unreadable JSON";
+        }
+        String m = msg.replace('\r', ' ').replace('\n', ' ');
+        java.util.regex.Matcher nonNumeric = java.util.regex.Pattern.compile("Non-standard token '([^']*)'").matcher(m);
+        if (nonNumeric.find()) {
+            return "'" + nonNumeric.group(1) + "' is not a number JSON allows; give a finite number";
+        }
+        if (m.contains("ALLOW_COMMENTS")) {
+            return "a comment: JSON allows none";
+        }
+        m = m.replaceAll("\\([^()]*Feature[^()]*\\)", "");
+        m = m.replaceAll(":?\\s*(?:\\(?(?:enable|set)\\s+`?(?:JsonReadFeature|JsonParser\\.Feature|StreamReadFeature)[^)]*\\)?)", "");
+        m = m.replaceAll(";?\\s*\\(?(?:enable|set) [A-Za-z.`_]*Feature[^)]*\\)?", "");
+        m = m.replaceAll("\\s+", " ").strip();
+        if (m.length() > 300) {
+            m = m.substring(0, 300) + "…";
+        }
+        return Scenario.printable(m);
     }
 
     private static String path(JsonMappingException e) {
