@@ -1,16 +1,20 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.mdp.ModelTooLargeException;
 
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.util.List;
 
 import picocli.CommandLine;
 
 /**
  * Builds the picocli command line with its exit-code rules: 0 on success, 2 on bad input (a usage
  * error or an {@link InvalidInputException}: one line naming the file and what is wrong, no stack
- * trace), 1 on an internal error (message, and the stack trace when {@code QUALMDP_DEBUG} is set).
+ * trace), 1 on an internal error (message, and the stack trace when {@code QUALMDP_DEBUG} is set) and
+ * on a request too large for the heap (an out-of-memory error or a {@link ModelTooLargeException}:
+ * one line naming the request and the remedy).
  */
 public final class Cli {
     /** Exit status for bad input. */
@@ -32,12 +36,28 @@ public final class Cli {
             err.println("Try '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help'.");
             return BAD_INPUT;
         });
+        // picocli passes Errors through: an out-of-memory becomes one line here
+        cl.setExecutionStrategy(pr -> {
+            try {
+                return new CommandLine.RunLast().execute(pr);
+            } catch (OutOfMemoryError e) {
+                List<CommandLine> cls = pr.asCommandLineList();
+                return outOfMemory(cls.get(cls.size() - 1));
+            }
+        });
         cl.setExecutionExceptionHandler((ex, c, parsed) -> {
             PrintWriter err = c.getErr();
             Throwable t = unwrap(ex);
             if (t instanceof InvalidInputException) {
                 err.println("qualmdp: " + t.getMessage());
                 return BAD_INPUT;
+            }
+            if (outOfMemory(ex) != null) {
+                return outOfMemory(c);
+            }
+            if (t instanceof ModelTooLargeException) {
+                err.println("qualmdp: " + t.getMessage());
+                return INTERNAL_ERROR;
             }
             if (t instanceof UncheckedIOException && t.getMessage() != null) {
                 err.println("qualmdp: " + t.getMessage());
@@ -52,6 +72,59 @@ public final class Cli {
             return INTERNAL_ERROR;
         });
         return cl;
+    }
+
+    private static int outOfMemory(CommandLine c) {
+        try {
+            io.github.qualmdp.files.RunFolder.retryUnclosed();
+        } catch (RuntimeException | OutOfMemoryError e) {
+            // the folder stays marked in progress; the next run clears it
+        }
+        c.getErr().println("qualmdp: out of memory: " + what(c) + " needs more than the Java heap of "
+                + (Runtime.getRuntime().maxMemory() >> 20) + " MiB; give Java more (java -Xmx8g -jar "
+                + "qualmdp.jar ...) or ask for less (a coarser --grid-cell or --oracle-cell, fewer "
+                + "--transitions, a smaller log)");
+        c.getErr().flush();
+        return INTERNAL_ERROR;
+    }
+
+    /** The out-of-memory error among {@code t} and its causes, or null. */
+    static OutOfMemoryError outOfMemory(Throwable t) {
+        for (int depth = 0; t != null && depth < 20; t = t.getCause(), depth++) {
+            if (t instanceof OutOfMemoryError e) {
+                return e;
+            }
+        }
+        return null;
+    }
+
+    /** What the failed command was asked to do: its name and the options given, for the out-of-memory line. */
+    private static String what(CommandLine c) {
+        StringBuilder b = new StringBuilder("'" + c.getCommandSpec().qualifiedName());
+        CommandLine.ParseResult pr = c.getParseResult();
+        if (pr != null) {
+            for (CommandLine.Model.PositionalParamSpec p : pr.matchedPositionals()) {
+                b.append(' ').append(String.valueOf(p.getValue()));
+            }
+            for (CommandLine.Model.OptionSpec o : pr.matchedOptions()) {
+                Object v = o.getValue();
+                if (v instanceof Boolean on) {
+                    if (on || o.negatable()) {
+                        b.append(' ').append(on ? o.longestName() : "--no-" + o.longestName().replaceFirst("^--", ""));
+                    }
+                    continue;
+                }
+                b.append(' ').append(o.longestName()).append(' ').append(v);
+                if (v instanceof java.nio.file.Path f && java.nio.file.Files.isRegularFile(f)) {
+                    try {
+                        b.append(" (").append(java.nio.file.Files.size(f) >> 20).append(" MiB)");
+                    } catch (java.io.IOException e) {
+                        // size unknown
+                    }
+                }
+            }
+        }
+        return b.append('\'').toString();
     }
 
     private static Throwable unwrap(Throwable t) {

@@ -675,7 +675,17 @@ public final class RunFolder {
             if (closed) {
                 return;
             }
-            closed = true;
+            try {
+                end();
+                closed = true;
+            } catch (OutOfMemoryError e) {
+                // the failed command still holds its memory: finish once it has let go (retryUnclosed)
+                UNCLOSED.add(this);
+                throw e;
+            }
+        }
+
+        private void end() {
             try {
                 if (!committed) {
                     boolean any = marker.files().stream().anyMatch(n -> Files.exists(dir.resolve(n),
@@ -692,6 +702,18 @@ public final class RunFolder {
                     removeIfEmpty(dir, created);
                 }
             }
+        }
+    }
+
+    private static final java.util.Queue<Session> UNCLOSED = new java.util.concurrent.ConcurrentLinkedQueue<>();
+
+    /**
+     * Ends the sessions whose {@link Session#close} ran out of memory (while the failed command
+     * still held its data); to be called once the command has returned.
+     */
+    public static void retryUnclosed() {
+        for (Session s; (s = UNCLOSED.poll()) != null; ) {
+            s.close();
         }
     }
 
