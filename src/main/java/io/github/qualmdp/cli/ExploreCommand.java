@@ -2,7 +2,6 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
-import io.github.qualmdp.files.FolderLock;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
@@ -87,7 +86,7 @@ public final class ExploreCommand implements Callable<Integer> {
         }
         TransitionDataset data;
         boolean done = false;
-        try (FolderLock lock = FolderLock.acquire(dir, "explore")) {
+        try {
             OutputFiles.removeTemporaries(dir, List.of(file.getFileName().toString()));
             World w = new World(s);
             try (Progress p = Progress.start("explore " + s.name(), n)) {

@@ -28,7 +28,8 @@ import picocli.CommandLine.Model.CommandSpec;
 /**
  * {@code qualmdp learn}: the seven steps and the solution on a transition log alone (a real
  * robot's, or one written by {@code explore}), no simulator needed. Writes the same model files
- * as {@code run} (and the grid baseline unless {@code --no-grid}), {@code run.json} last.
+ * as {@code run} (and the grid baseline unless {@code --no-grid}) into a {@link RunFolder}, its
+ * record {@code run.json} last.
  */
 @Command(name = "learn", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Learns and solves the qualitative MDP from a transition log (no simulator).",
@@ -58,7 +59,8 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--seed", paramLabel = "N", description = "The exploration seed, recorded as provenance only.")
     Long seed;
 
-    @Option(names = "--force", description = "Write into a non-empty folder that holds no run.json.")
+    @Option(names = "--force", description = "Write into a folder that qualmdp did not write (its files are never "
+            + "deleted; those of the same names are overwritten).")
     boolean force;
 
     @Mixin

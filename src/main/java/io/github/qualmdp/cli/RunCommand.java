@@ -36,9 +36,9 @@ import picocli.CommandLine.Model.CommandSpec;
 /**
  * {@code qualmdp run}: the main job. Explores a scenario, learns the qualitative MDP and the grid
  * baseline from the same samples, solves both, scores them against the oracle and writes every
- * file of DESIGN.md §3 into {@code output/<scenario>/}, {@code run.json} last. A folder that holds
- * a {@code run.json} is an earlier run and is replaced; any other non-empty folder needs
- * {@code --force}.
+ * file of DESIGN.md §3 into a {@link RunFolder} ({@code output/<scenario>/} by default), its record
+ * {@code run.json} with the manifest last: an earlier qualmdp run there is replaced, any other
+ * non-empty folder needs {@code --force}.
  */
 @Command(name = "run", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Runs the main job on a scenario: explore, learn, solve, evaluate.",
@@ -74,7 +74,8 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time (median reported; default: ${DEFAULT-VALUE}).")
     int repeat = 5;
 
-    @Option(names = "--force", description = "Write into a non-empty folder that holds no run.json.")
+    @Option(names = "--force", description = "Write into a folder that qualmdp did not write (its files are never "
+            + "deleted; those of the same names are overwritten).")
     boolean force;
 
     @Mixin

@@ -7,91 +7,90 @@ import java.nio.channels.FileChannel;
 import java.nio.channels.FileLock;
 import java.nio.channels.OverlappingFileLockException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.time.Instant;
-import java.util.concurrent.atomic.AtomicLong;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
 
 /**
- * The exclusive right of one qualmdp process to write into a folder: the lock file
+ * The exclusive right of one qualmdp run to write into a folder: the hidden lock file
  * {@value RunFolder#LOCK} held with {@link FileChannel#tryLock()}, holding the owner's process id,
- * start time and command. A second writer is refused at once with a message naming the first; the
- * lock file is deleted when released, and one left by a killed process is stale (no process holds
- * its lock) and taken over.
+ * start time and command. A second writer is refused at once with a message naming the first. The
+ * operating system drops the lock when its process dies, so a killed run never blocks the next.
+ *
+ * <p>The lock file stays in the folder (deleting it would let two runs lock two different files of
+ * one name); {@link RunFolder} ignores it. Within one JVM the file is opened once per holder and
+ * other attempts are refused from a table, because closing any other descriptor of a locked file
+ * drops a POSIX lock.
  */
 public final class FolderLock implements AutoCloseable {
-    private static final AtomicLong COUNTER = new AtomicLong();
+    private static final Map<Path, String> HELD = new ConcurrentHashMap<>();
 
     private final Path file;
     private final FileChannel channel;
     private final FileLock lock;
     private final String owner;
+    private final boolean created;
 
-    private FolderLock(Path file, FileChannel channel, FileLock lock, String owner) {
+    private FolderLock(Path file, FileChannel channel, FileLock lock, String owner, boolean created) {
         this.file = file;
         this.channel = channel;
         this.lock = lock;
         this.owner = owner;
-    }
-
-    /** A line naming this process, the time and the command: what a refused second writer is told. */
-    public static String describeThisProcess(String command) {
-        return "qualmdp " + command + " (pid " + ProcessHandle.current().pid() + ", started "
-                + Instant.ofEpochMilli(System.currentTimeMillis()) + ")";
+        this.created = created;
     }
 
     /**
      * Takes the lock of {@code dir} (which must exist) for {@code command}.
      *
-     * @throws FolderBusyException when another process (or another run in this one) holds it
+     * @throws FolderBusyException when another run (in this process or another) holds it
      * @throws InvalidInputException when the folder cannot be written
      */
     public static FolderLock acquire(Path dir, String command) {
-        Path file = dir.resolve(RunFolder.LOCK);
-        String owner = describeThisProcess(command) + " #" + COUNTER.incrementAndGet();
-        for (int attempt = 0; attempt < 20; attempt++) {
-            FileChannel ch;
-            try {
-                ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ,
-                        StandardOpenOption.WRITE);
-            } catch (IOException e) {
-                throw new InvalidInputException(dir + ": cannot write into this folder: "
-                        + OutputFiles.reason(e), e);
-            }
-            FileLock l;
-            try {
-                l = ch.tryLock();
-            } catch (OverlappingFileLockException e) {
-                l = null;
-            } catch (IOException e) {
-                close(ch);
-                throw new UncheckedIOException("cannot lock " + file + ": " + e.getMessage(), e);
-            }
-            if (l == null) {
-                String holder = read(ch);
-                close(ch);
-                throw new FolderBusyException(dir + ": another qualmdp run is writing into this folder"
-                        + (holder.isBlank() ? "" : ": " + holder) + "; wait for it to end or choose another folder");
-            }
-            try {
-                ch.truncate(0);
-                ch.write(ByteBuffer.wrap((owner + "\n").getBytes(StandardCharsets.UTF_8)), 0);
-                ch.force(false);
-                // The file locked must still be the one at the path: a releasing owner deletes it.
-                if (Files.readString(file, StandardCharsets.UTF_8).equals(owner + "\n")) {
-                    return new FolderLock(file, ch, l, owner);
-                }
-            } catch (NoSuchFileException e) {
-                // deleted by the owner that released it: try again
-            } catch (IOException e) {
-                release(l, ch);
-                throw new UncheckedIOException("cannot lock " + file + ": " + e.getMessage(), e);
-            }
-            release(l, ch);
+        Path file;
+        try {
+            file = dir.toRealPath().resolve(RunFolder.LOCK);
+        } catch (IOException e) {
+            throw new InvalidInputException(dir + ": cannot use this folder: " + OutputFiles.reason(e), e);
         }
-        throw new FolderBusyException(dir + ": cannot take the lock " + file + " (other runs keep taking it)");
+        String owner = "qualmdp " + command + " (pid " + ProcessHandle.current().pid() + ", started "
+                + Instant.now() + ")";
+        String other = HELD.putIfAbsent(file, owner);
+        if (other != null) {
+            throw busy(dir, other);
+        }
+        FileChannel ch = null;
+        try {
+            boolean created = !java.nio.file.Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS);
+            ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ, StandardOpenOption.WRITE);
+            FileLock l = ch.tryLock();
+            if (l == null) {
+                throw busy(dir, read(ch));
+            }
+            ch.truncate(0);
+            ch.write(ByteBuffer.wrap((owner + "\n").getBytes(StandardCharsets.UTF_8)), 0);
+            ch.force(false);
+            return new FolderLock(file, ch, l, owner, created);
+        } catch (IOException | RuntimeException e) {
+            HELD.remove(file, owner);
+            close(ch);
+            if (e instanceof FolderBusyException b) {
+                throw b;
+            }
+            if (e instanceof IOException io) {
+                throw new InvalidInputException(dir + ": cannot write into this folder: " + OutputFiles.reason(io), e);
+            }
+            if (e instanceof OverlappingFileLockException) {
+                throw busy(dir, "");
+            }
+            throw (RuntimeException) e;
+        }
+    }
+
+    private static FolderBusyException busy(Path dir, String holder) {
+        return new FolderBusyException(dir + ": another qualmdp run is writing into this folder"
+                + (holder.isBlank() ? "" : ": " + holder) + "; wait for it to end or choose another folder");
     }
 
     private static String read(FileChannel ch) {
@@ -109,32 +108,42 @@ public final class FolderLock implements AutoCloseable {
         return owner;
     }
 
-    /** Deletes the lock file and releases the lock. */
+    /** Releases the lock (the file stays). */
     @Override
     public void close() {
         try {
-            Files.deleteIfExists(file);
-        } catch (IOException e) {
-            // a lock file left behind is stale once released
-        }
-        release(lock, channel);
-    }
-
-    private static void release(FileLock l, FileChannel ch) {
-        try {
-            l.release();
+            lock.release();
         } catch (IOException e) {
             // closing the channel releases it too
         }
-        close(ch);
+        close(channel);
+        HELD.remove(file, owner);
     }
 
     private static void close(FileChannel ch) {
+        if (ch == null) {
+            return;
+        }
         try {
             ch.close();
         } catch (IOException e) {
             // nothing to do
         }
+    }
+
+    /**
+     * Releases the lock and deletes the lock file when this lock created it: for a run that was
+     * refused, so that a folder it may not write is left exactly as it was.
+     */
+    public void closeAndRemoveIfCreated() {
+        if (created) {
+            try {
+                java.nio.file.Files.deleteIfExists(file);
+            } catch (IOException e) {
+                // a lock file left behind is harmless
+            }
+        }
+        close();
     }
 
     /** Another writer holds the folder's lock; exit status 2, the message names it. */

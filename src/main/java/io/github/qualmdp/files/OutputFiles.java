@@ -4,6 +4,10 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.io.Writer;
+import java.nio.channels.Channels;
+import java.nio.channels.FileChannel;
+import java.nio.channels.FileLock;
+import java.nio.channels.OverlappingFileLockException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
@@ -137,7 +141,7 @@ public final class OutputFiles {
 
     /**
      * Deletes the temporaries that interrupted writes of {@code fileNames} left in {@code dir}
-     * (nothing else).
+     * (nothing else): those that no write holds (a write locks its temporary until it is moved).
      *
      * @return the names deleted
      */
@@ -151,8 +155,9 @@ public final class OutputFiles {
                 String n = p.getFileName().toString();
                 for (String f : fileNames) {
                     if (isTemporaryOf(n, f)) {
-                        Files.deleteIfExists(p);
-                        gone.add(n);
+                        if (deleteIfStale(p)) {
+                            gone.add(n);
+                        }
                         break;
                     }
                 }
@@ -163,6 +168,33 @@ public final class OutputFiles {
         return gone;
     }
 
+    /** Deletes {@code tmp} unless a write (in this process or another) holds its lock. */
+    private static boolean deleteIfStale(Path tmp) throws IOException {
+        if (!Files.isRegularFile(tmp, LinkOption.NOFOLLOW_LINKS)) {
+            Files.deleteIfExists(tmp);
+            return true;
+        }
+        try (FileChannel c = FileChannel.open(tmp, StandardOpenOption.WRITE)) {
+            FileLock l;
+            try {
+                l = c.tryLock();
+            } catch (OverlappingFileLockException e) {
+                return false;
+            }
+            if (l == null) {
+                return false;
+            }
+            try {
+                Files.deleteIfExists(tmp);
+                return true;
+            } finally {
+                l.release();
+            }
+        } catch (NoSuchFileException e) {
+            return false;
+        }
+    }
+
     /** Writes {@code body} to {@code target} atomically; refuses an existing file unless {@code force}. */
     public static void write(Path target, boolean force, Body body) {
         checkWritable(target, force);
@@ -170,12 +202,26 @@ public final class OutputFiles {
         Path dir = abs.getParent();
         try {
             Files.createDirectories(dir);
-            Path tmp = createTemporary(dir, temporaryPrefix(abs.getFileName().toString()));
-            try {
-                try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(tmp,
-                        StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING), 1 << 16)) {
-                    body.writeTo(out);
+            String prefix = temporaryPrefix(abs.getFileName().toString());
+            Path tmp = null;
+            FileChannel ch = null;
+            for (int attempt = 0; ch == null; attempt++) {
+                tmp = dir.resolve(prefix + Long.toUnsignedString(ThreadLocalRandom.current().nextLong()) + ".tmp");
+                try {
+                    // the default mode (umask), not createTempFile's 0600
+                    ch = FileChannel.open(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE);
+                } catch (FileAlreadyExistsException e) {
+                    if (attempt > 100) {
+                        throw e;
+                    }
                 }
+            }
+            try (FileChannel c = ch) {
+                // locked until moved: removeTemporaries leaves a temporary alone while someone holds it
+                c.lock();
+                OutputStream out = new java.io.BufferedOutputStream(new Unclosable(Channels.newOutputStream(c)), 1 << 16);
+                body.writeTo(out);
+                out.flush();
                 try {
                     Files.move(tmp, abs, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
                 } catch (AtomicMoveNotSupportedException e) {
@@ -189,18 +235,32 @@ public final class OutputFiles {
         }
     }
 
-    /** A new empty file {@code prefix<random>.tmp} in {@code dir}, created with the process's default mode. */
-    private static Path createTemporary(Path dir, String prefix) throws IOException {
-        for (int attempt = 0; ; attempt++) {
-            Path tmp = dir.resolve(prefix + Long.toUnsignedString(ThreadLocalRandom.current().nextLong()) + ".tmp");
-            try {
-                Files.newByteChannel(tmp, StandardOpenOption.CREATE_NEW, StandardOpenOption.WRITE).close();
-                return tmp;
-            } catch (FileAlreadyExistsException e) {
-                if (attempt > 100) {
-                    throw e;
-                }
-            }
+    /** A stream whose {@code close} only flushes: writers that close what they are given keep the channel open. */
+    private static final class Unclosable extends OutputStream {
+        private final OutputStream out;
+
+        Unclosable(OutputStream out) {
+            this.out = out;
+        }
+
+        @Override
+        public void write(int b) throws IOException {
+            out.write(b);
+        }
+
+        @Override
+        public void write(byte[] b, int off, int len) throws IOException {
+            out.write(b, off, len);
+        }
+
+        @Override
+        public void flush() throws IOException {
+            out.flush();
+        }
+
+        @Override
+        public void close() throws IOException {
+            out.flush();
         }
     }
 

@@ -460,7 +460,7 @@ public final class RunFolder {
         try {
             return new Session(dir, command, recordName, plan, force, created, lock);
         } catch (RuntimeException | Error e) {
-            lock.close();
+            lock.closeAndRemoveIfCreated();
             removeIfEmpty(dir, created);
             throw e;
         }
@@ -469,6 +469,9 @@ public final class RunFolder {
     private static void removeIfEmpty(Path dir, boolean created) {
         if (created) {
             try {
+                if (list(dir).equals(List.of(LOCK))) {
+                    Files.deleteIfExists(dir.resolve(LOCK));
+                }
                 Files.deleteIfExists(dir);
             } catch (IOException e) {
                 // not empty or not ours to remove: leave it
@@ -525,16 +528,17 @@ public final class RunFolder {
                 for (RunRecord.FileEntry f : r.files()) {
                     String why = Files.exists(dir.resolve(f.name()), LinkOption.NOFOLLOW_LINKS)
                             ? mismatch(dir.resolve(f.name()), f) : null;
-                    if (why == null) {
-                        ours.add(f.name());
+                    if (why == null || isCache(f.name())) {
+                        ours.add(f.name()); // a cache is checked by its own digests when it is read
                     } else {
                         changed.put(f.name(), why + " (" + n + " lists it)");
                     }
                 }
             }
+            Set<String> named = new TreeSet<>(ours);
             ours.retainAll(entries);
             changed.keySet().removeAll(ours);
-            Set<String> names = new TreeSet<>(ours);
+            Set<String> names = new TreeSet<>(named);
             names.addAll(planned);
             names.add(IN_PROGRESS);
             names.addAll(RECORDS);
@@ -577,6 +581,7 @@ public final class RunFolder {
                     }
                 }
                 Set<String> temps = new TreeSet<>(leaves);
+                temps.addAll(named);
                 temps.add(IN_PROGRESS);
                 temps.addAll(RECORDS);
                 OutputFiles.removeTemporaries(dir, temps);

@@ -1,5 +1,8 @@
 /**
- * Files that qualmdp writes and the errors it reports for what a user gave it: atomic writes,
- * the {@code --force} rule, owned output folders, and {@link io.github.qualmdp.files.InvalidInputException}.
+ * Files that qualmdp writes and the errors it reports for what a user gave it: atomic writes and
+ * the {@code --force} rule ({@link io.github.qualmdp.files.OutputFiles}), run folders with their
+ * layout, record, manifest, in-progress marker and lock ({@link io.github.qualmdp.files.RunFolder},
+ * {@link io.github.qualmdp.files.RunRecord}, {@link io.github.qualmdp.files.FolderLock}), the
+ * provenance of outputs, and {@link io.github.qualmdp.files.InvalidInputException}.
  */
 package io.github.qualmdp.files;

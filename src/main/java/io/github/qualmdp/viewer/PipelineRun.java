@@ -11,7 +11,8 @@ import java.util.function.Consumer;
 /**
  * {@code qualmdp run} as a child process of the viewer: the same command line as the terminal's,
  * on the viewer's own Java and class path, so a run from the window and one from the shell write
- * the same files; cancelling destroys the process (a cancelled run leaves no {@code run.json}).
+ * the same files; cancelling destroys the process (a cancelled run leaves its folder marked
+ * incomplete, and the next run clears it).
  */
 public final class PipelineRun {
     private final Process process;

@@ -61,7 +61,19 @@ class ExploreCommandTest {
                 Arguments.of("no-free-space.json", "obstacles cover the whole area"),
                 Arguments.of("transitions-zero.json", "exploration: transitions = 0"),
                 Arguments.of("transitions-not-integer.json", "field 'exploration.transitions': expected an integer"),
-                Arguments.of("episode-length-negative.json", "exploration: episodeLength = -3"));
+                Arguments.of("episode-length-negative.json", "exploration: episodeLength = -3"),
+                // issue 13, items 2, 10 and 14
+                Arguments.of("name-climbs-out.json", "name '../../../../esc' must be a plain file name"),
+                Arguments.of("name-a-number.json", "field 'name': expected a string"),
+                Arguments.of("name-with-nul.json", "name 'a\\u0000b' must be a plain file name"),
+                Arguments.of("name-dot-dot.json", "name '..' must be a plain file name"),
+                Arguments.of("step-null.json", "field 'step' is null; give a value or leave the field out"),
+                Arguments.of("step-larger-than-area.json", "step = 50.0 must be smaller than the area's sides"),
+                Arguments.of("step-1e308.json", "step = 1.0E308 must be smaller than the area's sides"),
+                Arguments.of("sigma-huge.json", "noise.sigma = 1000000.0 must be at most the step"),
+                Arguments.of("area-1e308.json", "the area's sides Infinity x Infinity m must be finite"),
+                Arguments.of("step-nan.json", "'NaN' is not a number JSON allows"),
+                Arguments.of("sigma-infinity.json", "'Infinity' is not a number JSON allows"));
     }
 
     @ParameterizedTest(name = "{0}")

@@ -1,0 +1,272 @@
+package io.github.qualmdp.files;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.stream.Collectors;
+import java.util.stream.Stream;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class RunFolderTest {
+    @TempDir
+    Path tmp;
+
+    static final List<String> FILES = List.of("model.json", "report.md", "oracle.bin", "refined-model.json");
+
+    static RunRecord record() {
+        return RunRecord.of("run", List.of(), 1L, null, null, null, null);
+    }
+
+    /** A finished run into {@code dir} that writes {@code names} with {@code content}. */
+    static RunRecord run(Path dir, List<String> names, String content, boolean force) {
+        try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, force)) {
+            for (String n : names) {
+                OutputFiles.writeString(s.file(n), true, content + " " + n);
+            }
+            return s.commit(record());
+        }
+    }
+
+    /** The folder's files but the lock file, which stays in a folder qualmdp wrote. */
+    static Set<String> names(Path dir) throws IOException {
+        Set<String> n = allNames(dir);
+        n.remove(RunFolder.LOCK);
+        return n;
+    }
+
+    static Set<String> allNames(Path dir) throws IOException {
+        try (Stream<Path> s = Files.list(dir)) {
+            return s.map(p -> p.getFileName().toString()).collect(Collectors.toCollection(TreeSet::new));
+        }
+    }
+
+    @Test
+    void aFinishedRunListsEveryFileWithItsDigestLeavesNoMarkerAndFreesTheLock() throws IOException {
+        Path dir = tmp.resolve("d");
+        RunRecord r = run(dir, List.of("model.json", "report.md"), "a", false);
+        assertEquals(Set.of("model.json", "report.md", "run.json"), names(dir));
+        assertEquals(List.of("model.json", "report.md"), r.files().stream().map(RunRecord.FileEntry::name).toList());
+        for (RunRecord.FileEntry f : r.files()) {
+            assertEquals(Hashes.sha256(dir.resolve(f.name())), f.sha256());
+            assertEquals(Files.size(dir.resolve(f.name())), f.bytes());
+        }
+        RunRecord read = RunFolder.readRecord(dir.resolve(RunFolder.RECORD));
+        assertEquals(r, read, "the record reads back as written");
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        FolderLock.acquire(dir, "test").close();
+    }
+
+    @Test
+    void aRerunReplacesItsOwnFilesAndRemovesThoseItDoesNotWrite() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json", "report.md", "refined-model.json"), "first", false);
+        run(dir, List.of("model.json", "report.md"), "second", false);
+        assertEquals(Set.of("model.json", "report.md", "run.json"), names(dir), "refined-model.json of the first run goes");
+        assertEquals("second model.json", Files.readString(dir.resolve("model.json")));
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+    }
+
+    @Test
+    void aFolderWithAForeignRunJsonIsNotOursAndForceNeverDeletesAUsersFile() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        Files.writeString(dir.resolve("run.json"), "other tool log");
+        Files.writeString(dir.resolve("report.md"), "notes");
+        Files.writeString(dir.resolve("mine.txt"), "mine");
+        InvalidInputException e = assertThrows(InvalidInputException.class,
+                () -> run(dir, List.of("model.json", "report.md"), "a", false));
+        assertTrue(e.getMessage().contains("run.json is not one") && e.getMessage().contains("--force"), e.getMessage());
+        assertEquals("notes", Files.readString(dir.resolve("report.md")));
+        assertEquals("other tool log", Files.readString(dir.resolve("run.json")));
+        assertEquals(Set.of("mine.txt", "report.md", "run.json"), allNames(dir), "no lock or marker left behind");
+
+        run(dir, List.of("model.json", "report.md"), "forced", true);
+        assertEquals("forced report.md", Files.readString(dir.resolve("report.md")), "--force overwrites");
+        assertEquals("mine", Files.readString(dir.resolve("mine.txt")));
+        // the next run may replace what qualmdp wrote, but still not mine.txt
+        run(dir, List.of("model.json"), "again", false);
+        assertEquals(Set.of("mine.txt", "model.json", "run.json"), names(dir));
+    }
+
+    @Test
+    void aFileChangedSinceTheRunNeedsForceAndIsNeverDeleted() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json", "report.md", "refined-model.json"), "a", false);
+        Files.writeString(dir.resolve("report.md"), "my edits");
+        Files.writeString(dir.resolve("refined-model.json"), "my refined model");
+        assertEquals(RunFolder.State.MODIFIED, RunFolder.status(dir).state());
+        InvalidInputException e = assertThrows(InvalidInputException.class,
+                () -> run(dir, List.of("model.json", "report.md"), "b", false));
+        assertTrue(e.getMessage().contains("changed since qualmdp wrote it") && e.getMessage().contains("--force"),
+                e.getMessage());
+        assertEquals("my edits", Files.readString(dir.resolve("report.md")));
+        assertEquals(RunFolder.State.MODIFIED, RunFolder.status(dir).state(), "the refused run touched nothing");
+        run(dir, List.of("model.json", "report.md"), "b", true);
+        assertEquals("b report.md", Files.readString(dir.resolve("report.md")));
+        assertEquals("my refined model", Files.readString(dir.resolve("refined-model.json")),
+                "a changed file the run does not write is not deleted");
+    }
+
+    @Test
+    void anUnfinishedRunIsMarkedAndTheNextClearsExactlyTheFilesItNamed() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        // what a run killed mid-way leaves: its marker, some of its files, a temporary
+        RunFolder.InProgress killed = new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999,
+                "2026-01-01T00:00:00Z", List.of("model.json", "refined-model.json", "exploration.arff"));
+        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), RunFolder.json(killed));
+        Files.writeString(dir.resolve("refined-model.json"), "half a run");
+        Files.writeString(dir.resolve(".exploration.arff.123456.tmp"), "x".repeat(1000));
+        Files.writeString(dir.resolve(".notes.txt.1.tmp"), "someone else's temporary");
+        Files.writeString(dir.resolve("exploration.arff.tmp"), "not a qualmdp temporary name");
+        RunFolder.Status st = RunFolder.status(dir);
+        assertEquals(RunFolder.State.INCOMPLETE, st.state());
+        assertTrue(st.detail().contains("99999") && st.detail().contains("did not finish"), st.detail());
+
+        run(dir, List.of("model.json"), "next", false);
+        assertEquals(Set.of(".notes.txt.1.tmp", "exploration.arff.tmp", "model.json", "run.json"), names(dir));
+    }
+
+    @Test
+    void aMarkerIsWrittenBeforeTheEarlierRunIsClearedAndNamesBothRunsFiles() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json", "refined-model.json"), "a", false);
+        try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, List.of("model.json", "report.md"),
+                false)) {
+            RunFolder.InProgress m = RunFolder.readMarker(dir.resolve(RunFolder.IN_PROGRESS));
+            assertNotNull(m);
+            assertEquals(s.marker(), m);
+            assertEquals(ProcessHandle.current().pid(), m.pid());
+            assertTrue(m.files().containsAll(List.of("model.json", "report.md", "refined-model.json", "run.json")),
+                    m.files().toString());
+            assertFalse(Files.exists(dir.resolve("run.json")), "the old record goes first");
+            assertFalse(Files.exists(dir.resolve("model.json")), "so no two runs' files are ever mixed");
+            assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
+            assertTrue(Files.exists(dir.resolve(RunFolder.LOCK)));
+            assertThrows(FolderLock.FolderBusyException.class, () -> FolderLock.acquire(dir, "test"));
+        }
+        assertEquals(Set.of(), names(dir), "a run that wrote nothing removes its marker; the earlier run is gone");
+        assertNull(RunFolder.readRecord(dir.resolve(RunFolder.RECORD)));
+    }
+
+    @Test
+    void cachesSurviveTheStartOfARunAndGoWhenTheRunDoesNotUseThem() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json", "oracle.bin"), "a", false);
+        try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
+            assertEquals("a oracle.bin", Files.readString(dir.resolve("oracle.bin")), "kept for the run to check");
+            OutputFiles.writeString(s.file("model.json"), true, "b");
+            s.commit(record());
+        }
+        assertEquals(Set.of("model.json", "run.json"), names(dir));
+    }
+
+    @Test
+    void aSecondWriterIsRefusedWithTheFirstsPid() throws IOException {
+        Path dir = tmp.resolve("d");
+        try (RunFolder.Session first = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
+            FolderLock.FolderBusyException e = assertThrows(FolderLock.FolderBusyException.class,
+                    () -> RunFolder.open(dir, "learn", RunFolder.RECORD, FILES, true));
+            assertTrue(e.getMessage().contains("pid " + ProcessHandle.current().pid())
+                    && e.getMessage().contains("qualmdp run"), e.getMessage());
+            OutputFiles.writeString(first.file("model.json"), true, "first");
+            first.commit(record());
+        }
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        FolderLock.acquire(dir, "test").close(); // free again
+    }
+
+    @Test
+    void aStaleLockFileOfAKilledRunDoesNotBlock() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        Files.writeString(dir.resolve(RunFolder.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
+        run(dir, List.of("model.json"), "a", false);
+        assertEquals(Set.of("model.json", "run.json"), names(dir));
+    }
+
+    @Test
+    void aRunThatFailsBeforeWritingLeavesNoFolderItCreated() {
+        Path dir = tmp.resolve("new/d");
+        assertThrows(IllegalStateException.class, () -> {
+            try (RunFolder.Session s = RunFolder.open(dir, "learn", RunFolder.RECORD, FILES, false)) {
+                throw new IllegalStateException("K2 failed");
+            }
+        });
+        assertFalse(Files.exists(dir));
+    }
+
+    @Test
+    void aRunThatFailsAfterWritingLeavesTheFolderMarkedIncomplete() {
+        Path dir = tmp.resolve("d");
+        assertThrows(IllegalStateException.class, () -> {
+            try (RunFolder.Session s = RunFolder.open(dir, "learn", RunFolder.RECORD, FILES, false)) {
+                OutputFiles.writeString(s.file("model.json"), true, "half");
+                throw new IllegalStateException("disk full");
+            }
+        });
+        assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
+        run(dir, List.of("report.md"), "next", false);
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        assertFalse(Files.exists(dir.resolve("model.json")), "the failed run's file is cleared");
+    }
+
+    @Test
+    void aRecordWhoseManifestPointsOutsideTheFolderIsNotQualmdps() throws IOException {
+        Path dir = tmp.resolve("d");
+        Path outside = tmp.resolve("precious.txt");
+        Files.writeString(outside, "keep");
+        Files.createDirectories(dir);
+        for (String name : List.of("../precious.txt", "/etc/passwd", "a/b", "..", "", "x\u0000y", ".qualmdp.lock")) {
+            RunRecord r = record().completed("id", "s", "e", List.of(new RunRecord.FileEntry(name, 4,
+                    Hashes.sha256("keep"))));
+            Files.writeString(dir.resolve("run.json"), RunFolder.json(r));
+            assertNull(RunFolder.readRecord(dir.resolve("run.json")), name);
+            assertThrows(InvalidInputException.class, () -> run(dir, List.of("model.json"), "a", false), name);
+            assertEquals("keep", Files.readString(outside));
+        }
+        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), "{\"format\": \"qualmdp-in-progress/1\", "
+                + "\"files\": [\"../precious.txt\"]}");
+        assertNull(RunFolder.readMarker(dir.resolve(RunFolder.IN_PROGRESS)));
+        run(dir, List.of("model.json"), "a", true);
+        assertEquals("keep", Files.readString(outside));
+    }
+
+    @Test
+    void otherFormatTagsAreNotQualmdps() throws IOException {
+        Path f = tmp.resolve("run.json");
+        Files.writeString(f, "{\"format\": \"qualmdp-run/1\", \"command\": \"run\", \"seed\": 1}");
+        assertNull(RunFolder.readRecord(f), "the old untyped record is not read as ours");
+        Files.writeString(f, "[1, 2]");
+        assertNull(RunFolder.readRecord(f));
+        Files.writeString(f, RunFolder.json(record()).replace(RunRecord.FORMAT, "qualmdp-run/3"));
+        assertNull(RunFolder.readRecord(f));
+        Files.writeString(f, RunFolder.json(record()));
+        assertNotNull(RunFolder.readRecord(f));
+    }
+
+    @Test
+    void defaultFoldersAreOneCleanLevelUnderOutput() {
+        assertEquals(Path.of("output", "one-goal"), RunFolder.defaultFolder("one-goal"));
+        assertEquals(Path.of("output", ".._.._esc"), RunFolder.defaultFolder("../../esc"));
+        assertEquals(Path.of("output", "_"), RunFolder.defaultFolder(".."));
+        assertEquals(Path.of("output", "a_b_c"), RunFolder.defaultFolder("a b\u0000c"));
+        for (String n : List.of("../../esc", "..", ".", "a/b", "a\\b", "a\u0000b", "a\nb", "")) {
+            assertFalse(RunFolder.isPlainName(n), n);
+            assertEquals(1, RunFolder.defaultFolder(n).getNameCount() - 1);
+        }
+        assertTrue(RunFolder.isPlainName("my world (v2)"));
+    }
+}
