@@ -96,6 +96,36 @@ class FileSafetyTest {
         assertFalse(Files.exists(d.resolve("grid-model.json")), "the earlier learn's grid model goes");
     }
 
+    /** abstract and compare folders carry the same record and manifest (compare's is compare.json). */
+    @Test
+    void abstractAndCompareFoldersHaveAManifestAndReplaceOnlyTheirOwnFiles() throws IOException {
+        Path a = tmp.resolve("abstract");
+        assertEquals(0, CliHarness.run("abstract", "--data", log.toString(), "--out", a.toString()).status());
+        RunFolder.Status st = RunFolder.status(a);
+        assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+        assertEquals("abstract", st.record().command());
+        assertTrue(st.record().files().stream().anyMatch(f -> f.name().equals("qtree.json")));
+        Files.writeString(a.resolve("qtree.txt"), "my notes on the tree");
+        CliHarness.Result r = CliHarness.run("abstract", "--data", log.toString(), "--out", a.toString());
+        assertEquals(2, r.status(), r.err());
+        assertTrue(r.err().contains("qtree.txt: changed since qualmdp wrote it"), r.err());
+
+        Path c = tmp.resolve("compare");
+        String[] cmp = {"compare", "one-goal", "--seeds", "1", "--transitions", "1500", "--repeat", "1", "--episodes",
+            "50", "--oracle-cell", "0.5", "--oracle-samples", "4", "--no-refine", "--out", c.toString()};
+        for (int i = 0; i < 2; i++) {
+            r = CliHarness.run(cmp);
+            assertEquals(0, r.status(), r.err());
+            st = RunFolder.status(c);
+            assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+            assertEquals("compare", st.record().command());
+            assertTrue(Files.exists(c.resolve(RunFolder.COMPARE_RECORD)) && !Files.exists(c.resolve(RunFolder.RECORD)));
+            Set<String> listed = st.record().files().stream().map(RunRecord.FileEntry::name).collect(Collectors.toSet());
+            assertTrue(listed.containsAll(List.of("table.md", "table.csv", "oracle-one-goal.bin",
+                    "comparison-score.png")), listed.toString());
+        }
+    }
+
     /** Item 2: a scenario name that climbs out of output/ is refused before anything is written. */
     @Test
     void aScenarioNameIsAPlainFileName() throws IOException {

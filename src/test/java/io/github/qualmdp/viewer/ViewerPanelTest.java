@@ -39,6 +39,23 @@ class ViewerPanelTest {
     }
 
     @Test
+    void aRunThatDidNotFinishIsShownAsIncompleteNotAsARun() throws IOException {
+        Path killed = Files.createDirectories(tmp.resolve("killed"));
+        for (String f : List.of("scenario.json", "model.json", "grid-model.json")) {
+            Files.copy(dir.resolve(f), killed.resolve(f));
+        }
+        Files.writeString(killed.resolve(io.github.qualmdp.files.RunFolder.IN_PROGRESS),
+                io.github.qualmdp.files.RunFolder.json(new io.github.qualmdp.files.RunFolder.InProgress(
+                        io.github.qualmdp.files.RunFolder.InProgress.FORMAT, "run", "1-2-3", 4242,
+                        "2026-01-01T00:00:00Z", List.of("scenario.json", "model.json", "grid-model.json"))));
+        List<String> messages = new ArrayList<>();
+        ViewerPanel p = new ViewerPanel((title, msg) -> messages.add(title + ": " + msg));
+        assertFalse(p.openNow(killed));
+        assertTrue(messages.get(0).contains("did not finish") && messages.get(0).contains("pid 4242"),
+                messages.get(0));
+    }
+
+    @Test
     void aFolderWithNoRunOrACorruptModelGivesAMessageAndThePanelStaysUsable() throws IOException {
         List<String> messages = new ArrayList<>();
         ViewerPanel p = new ViewerPanel((title, msg) -> messages.add(title + ": " + msg));
