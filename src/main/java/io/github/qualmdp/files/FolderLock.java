@@ -64,9 +64,14 @@ public final class FolderLock implements AutoCloseable {
         try {
             boolean created = !java.nio.file.Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS);
             ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ, StandardOpenOption.WRITE);
-            FileLock l = ch.tryLock();
-            if (l == null) {
-                throw busy(dir, read(ch));
+            FileLock l;
+            try {
+                l = ch.tryLock();
+                if (l == null) {
+                    throw busy(dir, read(ch));
+                }
+            } catch (IOException e) {
+                l = null; // a file system without locks (some network mounts): this process's table only
             }
             ch.truncate(0);
             ch.write(ByteBuffer.wrap((owner + "\n").getBytes(StandardCharsets.UTF_8)), 0);
@@ -112,7 +117,9 @@ public final class FolderLock implements AutoCloseable {
     @Override
     public void close() {
         try {
-            lock.release();
+            if (lock != null) {
+                lock.release();
+            }
         } catch (IOException e) {
             // closing the channel releases it too
         }

@@ -178,17 +178,21 @@ public final class OutputFiles {
             FileLock l;
             try {
                 l = c.tryLock();
+                if (l == null) {
+                    return false;
+                }
             } catch (OverlappingFileLockException e) {
                 return false;
-            }
-            if (l == null) {
-                return false;
+            } catch (IOException e) {
+                l = null; // a file system without locks: nobody can hold it
             }
             try {
                 Files.deleteIfExists(tmp);
                 return true;
             } finally {
-                l.release();
+                if (l != null) {
+                    l.release();
+                }
             }
         } catch (NoSuchFileException e) {
             return false;
@@ -218,7 +222,11 @@ public final class OutputFiles {
             }
             try (FileChannel c = ch) {
                 // locked until moved: removeTemporaries leaves a temporary alone while someone holds it
-                c.lock();
+                try {
+                    c.lock();
+                } catch (IOException e) {
+                    // a file system without locks: the write goes on unguarded
+                }
                 OutputStream out = new java.io.BufferedOutputStream(new Unclosable(Channels.newOutputStream(c)), 1 << 16);
                 body.writeTo(out);
                 out.flush();
