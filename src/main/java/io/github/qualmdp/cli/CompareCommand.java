@@ -3,12 +3,14 @@ package io.github.qualmdp.cli;
 import io.github.qualmdp.eval.ComparisonTable;
 import io.github.qualmdp.eval.Experiment;
 import io.github.qualmdp.eval.ScenarioResult;
+import io.github.qualmdp.eval.WorldSummary;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 
 import java.io.PrintWriter;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -27,13 +29,21 @@ import picocli.CommandLine.Model.CommandSpec;
  * seed, learns the qualitative MDP and the grid baseline from the same samples, times their
  * solution (median of {@code --repeat} solves, flattening included) and scores them against the
  * oracle; writes {@code table.md} and {@code table.csv} (folder marked by {@code compare.json}).
+ * Sets of generated worlds ({@code --generated standard:1001-1300}) print one line per world and
+ * a {@link WorldSummary} per set (also in {@code summary.md} and {@code summary.csv}); their
+ * per-world rows go to the tables. Comparison figures are drawn for at most
+ * {@value #MAX_FIGURE_SCENARIOS} scenarios.
  */
 @Command(name = "compare", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Reproduces the paper's Table 1: qualitative MDP against the 50 cm grid (and refined q-states).",
             "%nFor every scenario and exploration seed, learns the models from the same samples, times their "
                 + "solution (median of --repeat solves, flattening included) and scores them against the oracle; "
                 + "a third row holds the refined q-states (--no-refine drops it). Prints the table as Markdown "
-                + "and writes table.md and table.csv (and ablation.md with --ablation).%n"})
+                + "and writes table.md and table.csv (and ablation.md with --ablation).",
+            "%nWith --generated FAMILY:SEEDS, every generated world is a row of table.csv; the command prints one line "
+                + "per world and a summary per set (mean score with its standard error across worlds, median, min, the "
+                + "difference to the grid, the share of worlds more than 0.05 below it, states and solve-time ratios), "
+                + "also written to summary.md and summary.csv.%n"})
 public final class CompareCommand implements Callable<Integer> {
     /** The marker of a folder written by {@code compare}. */
     static final String MARKER = "compare.json";
@@ -41,14 +51,40 @@ public final class CompareCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = "Scenario files or bundled names (default: the paper's four; the bundled harder ones are u-trap, many-goals, walls-with-gaps).")
+    /** Exploration seeds of a named scenario when {@code --seeds} is not given. */
+    static final List<Long> DEFAULT_SEEDS = List.of(1L, 2L, 3L);
+    /** Most scenarios in a table whose comparison figures are drawn (one group of bars each). */
+    static final int MAX_FIGURE_SCENARIOS = 12;
+
+    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = "Scenario files or bundled names (default, without --generated: the paper's four; the bundled harder ones are u-trap, many-goals, walls-with-gaps).")
     List<String> scenarios = new ArrayList<>();
 
-    @Option(names = "--seeds", split = ",", paramLabel = "N", description = "Exploration seeds (default: 1,2,3).")
-    List<Long> seeds = new ArrayList<>(List.of(1L, 2L, 3L));
+    @Option(names = "--generated", paramLabel = "FAMILY:SEEDS", converter = GeneratedWorlds.Converter.class,
+            description = {"Generated worlds of a family, e.g. standard:1001-1300 or walls:1,5,9 (repeatable; "
+                + "families: standard, open, walls). Each world is explored once, with its own seed, unless --seeds is "
+                + "given; each set gets a summary (summary.md, summary.csv) and one row per world in table.csv."})
+    List<GeneratedWorlds> generated = new ArrayList<>();
 
-    @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time; the median is reported (default: ${DEFAULT-VALUE}).")
-    int repeat = 11;
+    @Option(names = "--seeds", paramLabel = "SEEDS", converter = SeedList.Converter.class,
+            description = "Exploration seeds: numbers and ranges, e.g. 1,2,3 or 1-9 (default: 1,2,3 for named scenarios, a generated world's own seed).")
+    SeedList seeds;
+
+    /** Solves per model to time for a named scenario when {@code --repeat} is not given. */
+    static final int DEFAULT_REPEAT = 11;
+    /**
+     * Solves per model to time for a generated world when {@code --repeat} is not given: a set
+     * reports the median over its worlds of the solve-time ratio, which needs no 11 solves a world.
+     */
+    static final int DEFAULT_GENERATED_REPEAT = 3;
+
+    @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time; the median is reported (default: "
+            + DEFAULT_REPEAT + " for a named scenario, " + DEFAULT_GENERATED_REPEAT + " for a generated world).")
+    Integer repeat;
+
+    @Option(names = "--oracle-cache", paramLabel = "DIR",
+            description = "Folder of the cached oracles (oracle-<scenario>.bin, keyed by the scenario and the oracle's settings), "
+                + "shared between compare folders (default: the output folder).")
+    Path oracleCache;
 
     @Option(names = "--transitions", paramLabel = "N", description = "Transitions per exploration (default: the scenario's).")
     Integer transitions;
@@ -74,33 +110,67 @@ public final class CompareCommand implements Callable<Integer> {
     @Option(names = "--no-refine", description = "Leave out the refined row (refinement is on by default; --refine CRITERION picks the criteria).")
     boolean noRefine;
 
+    /** A scenario to run, with its exploration seeds and the generated set it belongs to (null: named). */
+    private record Job(Scenario scenario, List<Long> seeds, String set) {
+    }
+
     @Override
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
-        List<String> names = scenarios.isEmpty() ? Scenarios.paperNames() : scenarios;
-        if (seeds.isEmpty()) {
-            throw new InvalidInputException("--seeds: give at least one seed");
+        List<String> names = scenarios.isEmpty() && generated.isEmpty() ? Scenarios.paperNames() : scenarios;
+        List<Job> jobs = new ArrayList<>();
+        for (String n : names) {
+            jobs.add(new Job(Scenarios.load(n), seeds != null ? seeds.seeds() : DEFAULT_SEEDS, null));
         }
-        List<Scenario> loaded = names.stream().map(Scenarios::load).toList();
+        for (GeneratedWorlds g : generated) {
+            for (Scenario s : g.worlds()) {
+                jobs.add(new Job(s, seeds != null ? seeds.seeds() : List.of(s.exploration().seed()), g.label()));
+            }
+        }
+        java.util.Set<String> seen = new java.util.HashSet<>();
+        for (Job j : jobs) {
+            if (!seen.add(j.scenario().name())) {
+                throw new InvalidInputException("compare: scenario " + j.scenario().name()
+                        + " is given twice (its rows and oracle cache would mix)");
+            }
+        }
         OutputFiles.prepareFolder(out, MARKER, force);
+        if (oracleCache != null && Files.exists(oracleCache) && !Files.isDirectory(oracleCache)) {
+            throw new InvalidInputException(oracleCache + ": is a file, expected a folder (--oracle-cache)");
+        }
         List<ScenarioResult> results = new ArrayList<>();
+        List<ScenarioResult> named = new ArrayList<>();
+        java.util.Map<String, List<ScenarioResult>> bySet = new java.util.LinkedHashMap<>();
+        generated.forEach(g -> bySet.put(g.label(), new ArrayList<>()));
+        java.util.Map<String, Long> stageMillis = new java.util.LinkedHashMap<>();
         io.github.qualmdp.refine.RefineOptions refine = noRefine ? null : refineFlags.optionsOrDefault();
         java.util.Map<String, List<List<io.github.qualmdp.eval.Ablation.Row>>> ablations = new java.util.LinkedHashMap<>();
-        for (Scenario s : loaded) {
-            for (long seed : seeds) {
+        for (Job job : jobs) {
+            Scenario s = job.scenario();
+            for (long seed : job.seeds()) {
                 Experiment.Settings st;
                 try {
                     st = new Experiment.Settings(transitions != null ? transitions : s.exploration().transitions(),
                             s.exploration().episodeLength(), seed, gridCell, evaluation.oracle(s),
-                            evaluation.evaluation(), repeat,
+                            evaluation.evaluation(), repeat != null ? repeat : job.set() == null ? DEFAULT_REPEAT
+                                    : DEFAULT_GENERATED_REPEAT,
                             model.options(s.discount())).withRefine(refine);
                 } catch (IllegalArgumentException e) {
                     throw new InvalidInputException("compare: " + e.getMessage());
                 }
-                Experiment.Outcome o = Experiment.run(s, st, out.resolve("oracle-" + s.name() + ".bin"), x -> { });
+                long t0 = System.nanoTime();
+                Experiment.Outcome o = Experiment.run(s, st,
+                        (oracleCache != null ? oracleCache : out).resolve("oracle-" + s.name() + ".bin"), x -> { });
                 results.add(o.result());
-                w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
-                RunCommand.print(w, o.result());
+                o.timingsMillis().forEach((k, v) -> stageMillis.merge(k, v, Long::sum));
+                if (job.set() != null) {
+                    bySet.get(job.set()).add(o.result());
+                    w.println(worldLine(o.result(), (System.nanoTime() - t0) / 1e9));
+                } else {
+                    named.add(o.result());
+                    w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
+                    RunCommand.print(w, o.result());
+                }
                 List<io.github.qualmdp.eval.Ablation.Row> ab = refineFlags.ablation(o, st);
                 if (ab != null) {
                     ablations.computeIfAbsent(s.name(), k -> new ArrayList<>()).add(ab);
@@ -112,21 +182,53 @@ public final class CompareCommand implements Callable<Integer> {
         ComparisonTable t = ComparisonTable.of(results);
         OutputFiles.writeString(out.resolve("table.md"), true, t.markdown());
         OutputFiles.writeString(out.resolve("table.csv"), true, t.csv());
+        List<WorldSummary> summaries = new ArrayList<>();
+        bySet.forEach((label, rs) -> summaries.add(WorldSummary.of(label, rs)));
+        if (!summaries.isEmpty()) {
+            OutputFiles.writeString(out.resolve("summary.md"), true, summaries.stream().map(WorldSummary::markdown)
+                    .collect(java.util.stream.Collectors.joining("\n")));
+            OutputFiles.writeString(out.resolve("summary.csv"), true, WorldSummary.csvHeader()
+                    + summaries.stream().map(WorldSummary::csvRows).collect(java.util.stream.Collectors.joining()));
+        }
         if (!ablations.isEmpty()) {
             OutputFiles.writeString(out.resolve("ablation.md"), true,
                     io.github.qualmdp.eval.Ablation.summary(ablations));
         }
-        io.github.qualmdp.chart.Figures.writeComparisonFigures(out.resolve("table.csv"), out);
+        if (jobs.size() <= MAX_FIGURE_SCENARIOS) {
+            io.github.qualmdp.chart.Figures.writeComparisonFigures(out.resolve("table.csv"), out);
+        }
         OutputFiles.writeString(out.resolve(MARKER), true, "{\"format\": \"qualmdp-compare/1\", \"scenarios\": "
-                + names.size() + ", \"seeds\": " + seeds.size() + "}\n");
-        w.println();
-        w.print(t.markdown());
+                + jobs.size() + ", \"runs\": " + results.size() + ", \"generated\": [" + generated.stream().map(g -> "\"" + g.label() + "\"")
+                .collect(java.util.stream.Collectors.joining(", ")) + "]}\n");
+        if (!named.isEmpty()) {
+            w.println();
+            w.print(summaries.isEmpty() ? t.markdown() : ComparisonTable.of(named).markdown());
+        }
+        for (WorldSummary ws : summaries) {
+            w.println();
+            w.print(ws.markdown());
+        }
         if (!ablations.isEmpty()) {
             w.println();
             w.print(io.github.qualmdp.eval.Ablation.summary(ablations));
         }
+        if (!summaries.isEmpty()) {
+            w.println();
+            w.println("time per stage over all runs (s): " + stageMillis.entrySet().stream()
+                    .map(e -> e.getKey() + " " + String.format(Locale.ROOT, "%.1f", e.getValue() / 1000.0))
+                    .collect(java.util.stream.Collectors.joining(", ")));
+        }
         w.printf("wrote %s%n", out);
         w.flush();
         return 0;
+    }
+
+    /** One line per generated world: name, seed, each model's normalized score, the seconds it took. */
+    static String worldLine(ScenarioResult r, double seconds) {
+        StringBuilder b = new StringBuilder(String.format(Locale.ROOT, "%s seed %d:", r.scenario(), r.seed()));
+        for (io.github.qualmdp.eval.ModelScore m : r.models()) {
+            b.append(String.format(Locale.ROOT, "  %s %.3f", m.model(), m.score()));
+        }
+        return b.append(String.format(Locale.ROOT, "  (%.1f s)", seconds)).toString();
     }
 }

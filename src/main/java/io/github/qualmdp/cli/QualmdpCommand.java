@@ -17,6 +17,7 @@ import picocli.CommandLine.Command;
             ActCommand.class,
             EvaluateCommand.class,
             CompareCommand.class,
+            GenerateCommand.class,
             ViewCommand.class,
             BenchCommand.class,
         })
