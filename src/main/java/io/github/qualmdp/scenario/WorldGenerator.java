@@ -148,6 +148,9 @@ public final class WorldGenerator {
         return (s.maxX() - s.minX()) * (s.maxY() - s.minY());
     }
 
+    /** The kinds of obstacle structure, weighted by {@link WorldFamily.ObstacleMix}. */
+    private enum Kind { WALL, BOX, U_SHAPE, CORRIDOR }
+
     /** An obstacle structure: its parts, its bounding box, a goal inside it (or null), its label. */
     private record Structure(List<Shape> parts, double minX, double maxX, double minY, double maxY, Region goal,
                              String label) {
@@ -180,14 +183,14 @@ public final class WorldGenerator {
             int nPits = count(f.pits());
             for (int i = 0; i < nObstacles; i++) {
                 boolean placed = false;
-                String kind = kind();
-                boolean withGoal = kind.equals("u") && goalCount < nGoals && rng.nextDouble() < f.goalInUShare();
+                Kind kind = kind();
+                boolean withGoal = kind == Kind.U_SHAPE && goalCount < nGoals && rng.nextDouble() < f.goalInUShare();
                 for (int t = 0; t < PLACEMENT_TRIES && !placed; t++) {
                     Structure s = switch (kind) {
-                        case "wall" -> wall();
-                        case "box" -> box();
-                        case "u" -> uShape(withGoal);
-                        default -> corridor();
+                        case WALL -> wall();
+                        case BOX -> box();
+                        case U_SHAPE -> uShape(withGoal);
+                        case CORRIDOR -> corridor();
                     };
                     if (s != null && fits(s)) {
                         structures.add(s);
@@ -245,18 +248,18 @@ public final class WorldGenerator {
             return rng.nextInt(r.min(), r.max() + 1);
         }
 
-        private String kind() {
+        private Kind kind() {
             WorldFamily.ObstacleMix m = f.mix();
             double u = rng.nextDouble() * m.total();
             if (u < m.walls()) {
-                return "wall";
+                return Kind.WALL;
             }
             u -= m.walls();
             if (u < m.boxes()) {
-                return "box";
+                return Kind.BOX;
             }
             u -= m.boxes();
-            return u < m.uShapes() ? "u" : "corridor";
+            return u < m.uShapes() ? Kind.U_SHAPE : Kind.CORRIDOR;
         }
 
         /** A uniform multiple of GRID in [lo, hi], or NaN when there is none. */
