@@ -67,6 +67,7 @@ public final class Reachability {
         int[] succ = new int[n * moves];
         int m = 0;
         int[] ends = new int[moves];
+        int[] mark = new int[n];
         // on a lattice (the step a whole number of cells), a cell far from the edges and from every
         // obstacle has the same moves as every other such cell: index offsets, no segment tests
         int stepCells = (int) Math.round(s.step() / cell);
@@ -107,9 +108,9 @@ public final class Reachability {
                     }
                 }
             }
-            Arrays.sort(ends, 0, e);
             for (int j = 0; j < e; j++) {
-                if (j == 0 || ends[j] != ends[j - 1]) {
+                if (mark[ends[j]] != c + 1) { // each successor once
+                    mark[ends[j]] = c + 1;
                     succ[m++] = ends[j];
                 }
             }
@@ -255,7 +256,9 @@ public final class Reachability {
 
     /** The cells that the moves from cell {@code c} end in, ascending (none for a cell that is not free). */
     int[] successors(int c) {
-        return Arrays.copyOfRange(moveEnd, moveStart[c], moveStart[c + 1]);
+        int[] s = Arrays.copyOfRange(moveEnd, moveStart[c], moveStart[c + 1]);
+        Arrays.sort(s);
+        return s;
     }
 
     /** The cell size in metres. */
@@ -310,26 +313,12 @@ public final class Reachability {
 
     /** Number of cells whose centre lies in region {@code i}. */
     public int regionCells(int i) {
-        Shape r = scenario.regions().get(i).shape();
-        int k = 0;
-        for (int c = 0; c < free.length; c++) {
-            if (r.contains(centreX(c / ny), centreY(c % ny))) {
-                k++;
-            }
-        }
-        return k;
+        return countInRegion(i, c -> true);
     }
 
     /** Number of free cells whose centre lies in region {@code i}. */
     public int regionFreeCells(int i) {
-        Shape r = scenario.regions().get(i).shape();
-        int k = 0;
-        for (int c = 0; c < free.length; c++) {
-            if (free[c] && r.contains(centreX(c / ny), centreY(c % ny))) {
-                k++;
-            }
-        }
-        return k;
+        return countInRegion(i, c -> free[c]);
     }
 
     /**
@@ -338,10 +327,24 @@ public final class Reachability {
      */
     public int regionReachableCells(int i) {
         List<Region> rs = scenario.regions();
+        return countInRegion(i, c -> reachable[c] && decider(rs, centreX(c / ny), centreY(c % ny)) == i);
+    }
+
+    /** The cells of region {@code i}'s bounding box whose centre is in the region and that pass {@code test}. */
+    private int countInRegion(int i, java.util.function.IntPredicate test) {
+        Shape r = scenario.regions().get(i).shape();
+        Area a = scenario.area();
+        int x0 = Math.max(0, (int) Math.floor((r.minX() - a.xMin()) / cell) - 1);
+        int x1 = Math.min(nx - 1, (int) Math.ceil((r.maxX() - a.xMin()) / cell) + 1);
+        int y0 = Math.max(0, (int) Math.floor((r.minY() - a.yMin()) / cell) - 1);
+        int y1 = Math.min(ny - 1, (int) Math.ceil((r.maxY() - a.yMin()) / cell) + 1);
         int k = 0;
-        for (int c = 0; c < free.length; c++) {
-            if (reachable[c] && decider(rs, centreX(c / ny), centreY(c % ny)) == i) {
-                k++;
+        for (int ix = x0; ix <= x1; ix++) {
+            for (int iy = y0; iy <= y1; iy++) {
+                int c = ix * ny + iy;
+                if (r.contains(centreX(ix), centreY(iy)) && test.test(c)) {
+                    k++;
+                }
             }
         }
         return k;

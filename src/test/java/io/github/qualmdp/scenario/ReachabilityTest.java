@@ -105,10 +105,7 @@ class ReachabilityTest {
 
     @Test
     void theLatticeShortcutGivesTheMovesOfTheGeometricTest() {
-        List<Scenario> worlds = new ArrayList<>();
-        for (long seed = 1; seed <= 6; seed++) {
-            worlds.add(WorldGenerator.generate(WorldFamily.walls(), seed));
-        }
+        List<Scenario> worlds = new ArrayList<>(GeneratedFixtures.worlds(WorldFamily.walls(), 6));
         worlds.add(Scenarios.load("u-trap"));
         worlds.add(boxedGoal(0));
         for (Scenario w : worlds) {

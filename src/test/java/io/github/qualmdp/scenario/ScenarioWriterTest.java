@@ -23,8 +23,7 @@ class ScenarioWriterTest {
     @Test
     void generatedWorldsReadBackEqual(@TempDir Path dir) throws Exception {
         for (WorldFamily f : WorldFamily.all()) {
-            for (long seed = 1; seed <= 40; seed++) {
-                Scenario w = WorldGenerator.generate(f, seed);
+            for (Scenario w : GeneratedFixtures.worlds(f, f.name().equals("standard") ? 100 : 20)) {
                 String json = ScenarioWriter.json(w);
                 assertEquals(w, read(json), w.name());
                 assertEquals(json, ScenarioWriter.json(read(json)), w.name() + ": writing is a fixed point");

@@ -11,7 +11,6 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.TreeSet;
-import java.util.stream.LongStream;
 
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -22,8 +21,7 @@ class WorldGeneratorTest {
     @BeforeAll
     static void generate() {
         // not in a static initialiser: the parallel stream's workers would wait for the class to initialise
-        STANDARD = LongStream.rangeClosed(1, 100).parallel()
-                .mapToObj(s -> WorldGenerator.generate(WorldFamily.standard(), s)).toList();
+        STANDARD = GeneratedFixtures.worlds(WorldFamily.standard(), 100);
     }
 
     private static boolean onGrid(double v) {
@@ -33,10 +31,8 @@ class WorldGeneratorTest {
     @Test
     void generatedWorldsKeepEveryRule() {
         List<Scenario> all = new ArrayList<>(STANDARD);
-        for (long s = 1; s <= 20; s++) {
-            all.add(WorldGenerator.generate(WorldFamily.walls(), s));
-            all.add(WorldGenerator.generate(WorldFamily.open(), s));
-        }
+        all.addAll(GeneratedFixtures.worlds(WorldFamily.walls(), 20));
+        all.addAll(GeneratedFixtures.worlds(WorldFamily.open(), 20));
         for (Scenario w : all) {
             String n = w.name();
             WorldFamily f = WorldFamily.named(n.substring(0, n.lastIndexOf('-')));
@@ -205,10 +201,12 @@ class WorldGeneratorTest {
 
     @Test
     void theOpenFamilyHasNoObstaclesAndTheWallsFamilyMany() {
-        for (long s = 1; s <= 10; s++) {
-            assertTrue(WorldGenerator.generate(WorldFamily.open(), s).obstacles().isEmpty());
-            Scenario w = WorldGenerator.generate(WorldFamily.walls(), s);
-            assertTrue(w.description().split(";").length - 1 >= 3, w.description());
+        for (Scenario w : GeneratedFixtures.worlds(WorldFamily.open(), 20)) {
+            assertTrue(w.obstacles().isEmpty(), w.name());
+        }
+        for (Scenario w : GeneratedFixtures.worlds(WorldFamily.walls(), 20)) {
+            int structures = w.description().split(";").length - 1;
+            assertTrue(structures >= 3 && structures <= 6, w.description());
         }
     }
 }
