@@ -84,6 +84,10 @@ public final class RunFolder {
     public static final String TABLE_CSV = "table.csv";
     /** The refinement ablation's summary. */
     public static final String ABLATION_MD = "ablation.md";
+    /** The summaries of the sets of generated worlds, Markdown. */
+    public static final String SUMMARY_MD = "summary.md";
+    /** The summaries of the sets of generated worlds, CSV. */
+    public static final String SUMMARY_CSV = "summary.csv";
 
     /** Fig. 4: the area. */
     public static final String AREA_PNG = "area.png";
