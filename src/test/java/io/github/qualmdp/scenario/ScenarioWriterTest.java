@@ -46,8 +46,9 @@ class ScenarioWriterTest {
 
     @Test
     void awkwardValuesReadBackEqual() {
-        Scenario s = new Scenario("a \"quoted\" name\\ with ünïcode\tand a tab", "line one\nline two\u0001",
-                new Area(-1e-7, 0.1 + 0.2, -3.5e20, 1e22), 1.0 / 3, new Noise(0, 0), new Point(1e-8, 0), -0.0,
+        Scenario s = new Scenario("a \"quoted\" name with ünïcode",
+                "line one\nline two\u0001, a back\\slash\tand a tab",
+                new Area(-1e-7, 0.1 + 0.2, -3.5e20, 1e22), 1.0 / 7, new Noise(0, 0), new Point(1e-8, 0), -0.0,
                 List.of(new Region("r", new Circle(0.1, 1e21, Double.MIN_VALUE), -1.7976931348623157e308),
                         new Region("s", new Rect(0, 0.3, 0, 1e-7), 1e-300)),
                 List.of(), false, 0.9999999999999999, new Exploration(1, 1, Long.MIN_VALUE));
