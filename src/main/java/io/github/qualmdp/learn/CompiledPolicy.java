@@ -25,6 +25,8 @@ public final class CompiledPolicy {
     /**
      * @param abstraction the state abstraction whose factors index {@code policy}
      * @param policy      an action per factored state, {@link Policy#NONE} where undefined
+     * @throws IllegalArgumentException when {@code policy} does not have one entry per factored
+     *         state, an entry is not an action index or {@code NONE}, or no entry is defined
      */
     public CompiledPolicy(Abstraction abstraction, List<String> actionNames, int[] policy) {
         this.abstraction = abstraction;
@@ -40,17 +42,24 @@ public final class CompiledPolicy {
             throw new IllegalArgumentException("policy has " + policy.length + " entries for " + states
                     + " factored states");
         }
-        raw = policy.clone();
-        actions = policy.clone();
         int firstDefined = -1;
-        for (int s = 0; s < policy.length && firstDefined < 0; s++) {
-            if (policy[s] != Policy.NONE) {
+        for (int s = 0; s < policy.length; s++) {
+            if (policy[s] != Policy.NONE && (policy[s] < 0 || policy[s] >= this.actionNames.size())) {
+                throw new IllegalArgumentException("policy entry " + s + " is " + policy[s] + ", not an action index in [0, "
+                        + this.actionNames.size() + ")");
+            }
+            if (firstDefined < 0 && policy[s] != Policy.NONE) {
                 firstDefined = policy[s];
             }
         }
+        if (firstDefined < 0) {
+            throw new IllegalArgumentException("the policy defines no action in any of its " + policy.length + " states");
+        }
+        raw = policy.clone();
+        actions = policy.clone();
         int perQ = policy.length / radix[0];
         for (int q = 0; q < radix[0]; q++) {
-            int fallback = firstDefined < 0 ? 0 : firstDefined;
+            int fallback = firstDefined;
             for (int s = q * perQ; s < (q + 1) * perQ; s++) {
                 if (policy[s] != Policy.NONE) {
                     fallback = policy[s];

@@ -8,6 +8,7 @@ import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.Quote;
 import io.github.qualmdp.mdp.Policy;
 import io.github.qualmdp.mdp.Solution;
 import io.github.qualmdp.mdp.ValueIterationOptions;
@@ -21,14 +22,16 @@ import io.github.qualmdp.qtree.QTreeJson;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 
+import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.json.JsonMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
@@ -38,12 +41,16 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
  * discretizers, one DBN per action (nodes, parents, CPT rows), the policy and value of every
  * factored state (action {@code null} where the solver left the state out), the solver's
  * settings and result, and provenance. Holds no timings, so the same inputs and seed give the
- * same bytes; timings go to {@code run.json}. {@link #readPolicy} restores what {@code act} needs.
+ * same bytes; timings go to {@code run.json}. {@link #readView} reads a model back and checks every
+ * member that a reader uses; {@link #readPolicy} gives what {@code act} needs.
  */
 public final class ModelJson {
     /** The format tag. */
     public static final String FORMAT = "qualmdp-model/1";
     private static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+    private static final ObjectMapper READER = JsonMapper.builder()
+            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
+            .build();
 
     private ModelJson() {
     }
@@ -210,111 +217,64 @@ public final class ModelJson {
         OutputFiles.writeString(file, force, toString(toJson(m, provenance)));
     }
 
-    /** Reads a model file's JSON document. */
+    /**
+     * Reads a model file's JSON document: strict JSON (no duplicate member, nothing after the
+     * document) holding an object with {@code "format": "qualmdp-model/1"}. Checks nothing else;
+     * {@link #readView} and {@link #readPolicy} check the whole model.
+     *
+     * @throws InvalidInputException one line naming the file and what is wrong
+     */
     public static JsonNode readTree(Path file) {
-        if (!Files.isRegularFile(file)) {
+        if (!Files.exists(file)) {
             throw InvalidInputException.at(file, "no such model file");
         }
+        if (!Files.isRegularFile(file)) {
+            throw InvalidInputException.at(file, "is not a file (expected a model.json written by run or learn)");
+        }
         JsonNode o;
-        try {
-            o = MAPPER.readTree(file.toFile());
+        try (JsonParser p = READER.createParser(file.toFile())) {
+            o = READER.readTree(p);
+            if (o != null && p.nextToken() != null) {
+                throw InvalidInputException.at(file, "not valid JSON: text after the end of the document (line "
+                        + p.currentLocation().getLineNr() + ", column " + p.currentLocation().getColumnNr() + ")");
+            }
         } catch (JsonProcessingException e) {
-            throw InvalidInputException.at(file, "not valid JSON: " + e.getOriginalMessage()
+            throw InvalidInputException.at(file, "not valid JSON: " + Quote.oneLine(e.getOriginalMessage())
                     + (e.getLocation() == null ? "" : " (line " + e.getLocation().getLineNr()
                     + ", column " + e.getLocation().getColumnNr() + ")"));
         } catch (IOException e) {
-            throw InvalidInputException.at(file, "cannot read: " + e.getMessage());
+            throw InvalidInputException.at(file, "cannot read: " + Quote.oneLine(String.valueOf(e.getMessage())));
         }
-        if (o == null || !o.isObject() || !FORMAT.equals(o.path("format").asText())) {
-            throw InvalidInputException.at(file, "not a qualmdp model (expected \"format\": \"" + FORMAT + "\")");
+        if (o == null || o.isMissingNode()) {
+            throw InvalidInputException.at(file, "empty file, expected a qualmdp model (\"format\": \"" + FORMAT + "\")");
+        }
+        JsonNode f = o.isObject() ? o.get("format") : null;
+        if (f == null || !f.isTextual() || !FORMAT.equals(f.asText())) {
+            throw InvalidInputException.at(file, "$.format: not a qualmdp model (expected \"format\": \"" + FORMAT
+                    + "\", got " + QTreeJson.brief(f) + ")");
         }
         return o;
     }
 
-    /** The schema, abstraction and policy of a model file: all that {@code act} needs. */
-    public static CompiledPolicy readPolicy(Path file) {
-        return compile(readTree(file), file);
-    }
-
     /**
-     * A model file for reading (figures, viewer): its kind, the compiled policy and the value of
-     * every factored state in the policy's mixed-radix order.
+     * The policy of a model file: all that {@code act} needs, after checking the whole model (DBNs
+     * included, so that a corrupt file is refused whatever the caller uses).
      *
      * @throws InvalidInputException when the file is missing, not a model or inconsistent
      */
+    public static CompiledPolicy readPolicy(Path file) {
+        return readView(file).policy();
+    }
+
+    /**
+     * A model file, checked member by member (see {@link ModelReader}): its kind, the compiled
+     * policy, the value of every factored state in the policy's mixed-radix order and the DBNs.
+     *
+     * @throws InvalidInputException when the file is missing, not a model or inconsistent: one line
+     *         {@code "file: $.json.path: what is wrong"}
+     */
     public static ModelView readView(Path file) {
-        JsonNode o = readTree(file);
-        CompiledPolicy p = compile(o, file);
-        JsonNode pol = o.get("policy");
-        double[] values = new double[pol.size()];
-        for (int s = 0; s < values.length; s++) {
-            JsonNode v = pol.get(s).get("value");
-            if (v == null || !v.isNumber()) {
-                throw InvalidInputException.at(file, "inconsistent model: policy entry " + s + " has no numeric value");
-            }
-            values[s] = v.asDouble();
-        }
-        return new ModelView(o.path("kind").asText("model"), p, values);
-    }
-
-    private static CompiledPolicy compile(JsonNode o, Path file) {
-        try {
-            TransitionSchema schema = schema(o.get("schema"));
-            QTree qt = QTreeJson.fromJson(o.get("qtree"), file + " (qtree)");
-            List<Discretizer> ds = new ArrayList<>();
-            for (JsonNode d : req(o, "discretizers")) {
-                JsonNode cuts = req(d, "cuts");
-                double[] c = new double[cuts.size()];
-                for (int i = 0; i < c.length; i++) {
-                    c[i] = cuts.get(i).asDouble();
-                }
-                ds.add(new Discretizer(req(d, "variable").asText(), c));
-            }
-            Abstraction ab = new Abstraction(schema, qt, ds);
-            JsonNode pol = req(o, "policy");
-            int[] actions = new int[pol.size()];
-            for (int s = 0; s < actions.length; s++) {
-                JsonNode a = pol.get(s).get("action");
-                if (a == null || a.isNull()) {
-                    actions[s] = Policy.NONE;
-                } else {
-                    actions[s] = schema.actionIndex(a.asText());
-                    if (actions[s] < 0) {
-                        throw new IllegalArgumentException("policy entry " + s + " names unknown action " + a);
-                    }
-                }
-            }
-            return new CompiledPolicy(ab, schema.actions(), actions);
-        } catch (InvalidInputException e) {
-            throw e;
-        } catch (RuntimeException e) {
-            throw InvalidInputException.at(file, "inconsistent model: " + e.getMessage());
-        }
-    }
-
-    private static TransitionSchema schema(JsonNode s) {
-        List<StateVariable> vars = new ArrayList<>();
-        for (JsonNode v : req(s, "variables")) {
-            String name = req(v, "name").asText();
-            if ("numeric".equals(req(v, "type").asText())) {
-                vars.add(StateVariable.numeric(name));
-            } else {
-                List<String> vals = new ArrayList<>();
-                req(v, "values").forEach(x -> vals.add(x.asText()));
-                vars.add(StateVariable.nominal(name, vals));
-            }
-        }
-        List<String> actions = new ArrayList<>();
-        req(s, "actions").forEach(a -> actions.add(a.asText()));
-        return new TransitionSchema(vars, actions);
-    }
-
-    private static JsonNode req(JsonNode o, String field) {
-        JsonNode v = o == null ? null : o.get(field);
-        if (v == null || v.isNull()) {
-            throw new IllegalArgumentException("missing field '" + field + "'");
-        }
-        return v;
+        return new ModelReader(file).read(readTree(file));
     }
 
 }

@@ -19,4 +19,14 @@ public enum ModelKind {
     public String label() {
         return label;
     }
+
+    /** The kind whose {@link #label()} is {@code label}, or null. */
+    public static ModelKind ofLabel(String label) {
+        for (ModelKind k : values()) {
+            if (k.label.equals(label)) {
+                return k;
+            }
+        }
+        return null;
+    }
 }

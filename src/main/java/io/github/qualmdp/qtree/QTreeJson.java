@@ -2,9 +2,9 @@ package io.github.qualmdp.qtree;
 
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.Quote;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -102,16 +102,15 @@ public final class QTreeJson {
         OutputFiles.writeString(file, force, toString(tree));
     }
 
-    /** Reads a Q-tree file. */
+    /** Reads a Q-tree file ({@code qtree.json}). */
     public static QTree read(Path file) {
         JsonNode root;
         try {
             root = MAPPER.readTree(Files.readString(file));
+        } catch (JsonProcessingException e) {
+            throw InvalidInputException.at(file, "not valid JSON: " + oneLine(e.getOriginalMessage()));
         } catch (IOException e) {
-            if (e instanceof JsonProcessingException j) {
-                throw InvalidInputException.at(file, "not valid JSON: " + j.getOriginalMessage());
-            }
-            throw new UncheckedIOException("cannot read " + file + ": " + e.getMessage(), e);
+            throw InvalidInputException.at(file, "cannot read: " + oneLine(String.valueOf(e.getMessage())));
         }
         return fromJson(root, file.toString());
     }
@@ -123,97 +122,172 @@ public final class QTreeJson {
      * @throws InvalidInputException on any missing, mistyped or inconsistent member
      */
     public static QTree fromJson(JsonNode o, String source) {
+        return fromJson(o, source, "$");
+    }
+
+    /**
+     * The Q-tree of a JSON tree found at {@code path} (a JSON path such as {@code $.qtree}) of
+     * {@code source}. Besides the invariants of {@link QTree} it checks that every member has its
+     * type (ids and counts integers, thresholds and bounds finite numbers) and that every split's
+     * threshold lies inside its node's interval, so that no q-state's box is empty.
+     *
+     * @throws InvalidInputException {@code "source: path: what is wrong"}, one line
+     */
+    public static QTree fromJson(JsonNode o, String source, String path) {
+        Reader r = new Reader(source);
+        if (o == null || !o.isObject()) {
+            throw r.bad(path, "expected the Q-tree object, got " + brief(o));
+        }
+        JsonNode f = o.get("format");
+        if (f == null || !f.isTextual() || !FORMAT.equals(f.asText())) {
+            throw r.bad(path + ".format", "expected \"" + FORMAT + "\", got " + brief(f));
+        }
+        JsonNode vs = r.require(o, "variables", path);
+        if (!vs.isArray() || vs.isEmpty()) {
+            throw r.bad(path + ".variables", "expected a non-empty array of variable names, got " + brief(vs));
+        }
+        List<String> vars = new ArrayList<>();
+        for (int i = 0; i < vs.size(); i++) {
+            JsonNode v = vs.get(i);
+            if (!v.isTextual() || v.asText().isBlank()) {
+                throw r.bad(path + ".variables[" + i + "]", "expected a variable name, got " + brief(v));
+            }
+            if (vars.contains(v.asText())) {
+                throw r.bad(path + ".variables[" + i + "]", "variable '" + v.asText() + "' comes twice");
+            }
+            vars.add(v.asText());
+        }
+        Box domain = r.box(r.require(o, "domain", path), vars, path + ".domain");
+        for (int v = 0; v < vars.size(); v++) {
+            if (domain.lo(v) > domain.hi(v)) {
+                throw r.bad(path + ".domain." + vars.get(v), "lower bound " + domain.lo(v) + " is above the upper "
+                        + domain.hi(v));
+            }
+        }
+        double[] lo = domain.lo();
+        double[] hi = domain.hi();
+        QNode root = r.node(r.require(o, "root", path), vars, domain, lo, hi, path + ".root");
         try {
-            if (o == null || !o.isObject()) {
-                throw new IllegalArgumentException("expected a JSON object");
-            }
-            JsonNode f = o.get("format");
-            if (f == null || !FORMAT.equals(f.asText())) {
-                throw new IllegalArgumentException("format must be \"" + FORMAT + "\", got " + f);
-            }
-            List<String> vars = new ArrayList<>();
-            JsonNode vs = require(o, "variables", "");
-            if (!vs.isArray()) {
-                throw new IllegalArgumentException("variables must be an array");
-            }
-            vs.forEach(v -> vars.add(v.asText()));
-            Box domain = readBox(require(o, "domain", ""), vars, "domain");
-            Box.domain(domain.lo(), domain.hi());
-            QNode root = readNode(require(o, "root", ""), vars, "root");
             return new QTree(vars, domain, root);
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException(source + ": not a Q-tree: " + e.getMessage(), e);
+            throw r.bad(path + ".root", oneLine(e.getMessage()));
         }
     }
 
-    private static JsonNode require(JsonNode o, String name, String path) {
-        JsonNode n = o.get(name);
-        if (n == null || n.isNull() && !name.equals("reward")) {
-            throw new IllegalArgumentException("missing member " + (path.isEmpty() ? "" : path + ".") + name);
+    /** The reading state: the source's name for messages. */
+    private record Reader(String source) {
+        InvalidInputException bad(String path, String message) {
+            return new InvalidInputException(source + ": " + path + ": " + message);
         }
-        return n;
-    }
 
-    private static double number(JsonNode o, String name, String path) {
-        JsonNode n = require(o, name, path);
-        if (!n.isNumber()) {
-            throw new IllegalArgumentException(path + "." + name + " must be a number, got " + n);
-        }
-        return n.doubleValue();
-    }
-
-    private static Box readBox(JsonNode o, List<String> vars, String path) {
-        if (!o.isObject() || o.size() != vars.size()) {
-            throw new IllegalArgumentException(path + " must be an object with one [lo, hi] per variable " + vars);
-        }
-        double[] lo = new double[vars.size()];
-        double[] hi = new double[vars.size()];
-        for (int v = 0; v < vars.size(); v++) {
-            JsonNode a = o.get(vars.get(v));
-            if (a == null || !a.isArray() || a.size() != 2 || !a.get(0).isNumber() || !a.get(1).isNumber()) {
-                throw new IllegalArgumentException(path + "." + vars.get(v) + " must be [lo, hi]");
+        JsonNode require(JsonNode o, String name, String path) {
+            JsonNode n = o.get(name);
+            if (n == null || n.isNull()) {
+                throw bad(path + "." + name, "missing");
             }
-            lo[v] = a.get(0).doubleValue();
-            hi[v] = a.get(1).doubleValue();
+            return n;
         }
-        return new Box(lo, hi);
+
+        double finite(JsonNode o, String name, String path) {
+            JsonNode n = require(o, name, path);
+            if (!n.isNumber() || !Double.isFinite(n.doubleValue())) {
+                throw bad(path + "." + name, "expected a finite number, got " + brief(n));
+            }
+            return n.doubleValue();
+        }
+
+        int integer(JsonNode o, String name, String path) {
+            JsonNode n = require(o, name, path);
+            if (!n.isIntegralNumber() || !n.canConvertToInt() || n.intValue() < 0) {
+                throw bad(path + "." + name, "expected a non-negative integer, got " + brief(n));
+            }
+            return n.intValue();
+        }
+
+        Box box(JsonNode o, List<String> vars, String path) {
+            if (!o.isObject() || o.size() != vars.size()) {
+                throw bad(path, "expected an object with one [lo, hi] per variable " + vars + ", got " + brief(o));
+            }
+            double[] lo = new double[vars.size()];
+            double[] hi = new double[vars.size()];
+            for (int v = 0; v < vars.size(); v++) {
+                String p = path + "." + vars.get(v);
+                JsonNode a = o.get(vars.get(v));
+                if (a == null || !a.isArray() || a.size() != 2 || !a.get(0).isNumber() || !a.get(1).isNumber()
+                        || !Double.isFinite(a.get(0).doubleValue()) || !Double.isFinite(a.get(1).doubleValue())) {
+                    throw bad(p, "expected [lo, hi] (two finite numbers), got " + brief(a));
+                }
+                lo[v] = a.get(0).doubleValue();
+                hi[v] = a.get(1).doubleValue();
+            }
+            return new Box(lo, hi);
+        }
+
+        /** A node whose region is {@code (lo, hi]} per variable (closed at the domain's lower bound). */
+        QNode node(JsonNode o, List<String> vars, Box domain, double[] lo, double[] hi, String path) {
+            if (!o.isObject()) {
+                throw bad(path, "expected a split or leaf object, got " + brief(o));
+            }
+            if (o.has("var")) {
+                JsonNode vn = require(o, "var", path);
+                int v = vn.isTextual() ? vars.indexOf(vn.asText()) : -1;
+                if (v < 0) {
+                    throw bad(path + ".var", "expected one of " + vars + ", got " + brief(vn));
+                }
+                double thr = finite(o, "threshold", path);
+                // both halves must be non-empty: lo < thr < hi, or thr == lo at the domain's closed lower bound
+                boolean inside = thr < hi[v] && (thr > lo[v] || thr == lo[v] && lo[v] == domain.lo(v));
+                if (!inside) {
+                    throw bad(path + ".threshold", thr + " is not inside the node's interval of " + vars.get(v) + " "
+                            + (lo[v] == domain.lo(v) ? "[" : "(") + lo[v] + ", " + hi[v] + "]");
+                }
+                double oldHi = hi[v];
+                hi[v] = thr;
+                QNode le = node(require(o, "le", path), vars, domain, lo, hi, path + ".le");
+                hi[v] = oldHi;
+                double oldLo = lo[v];
+                lo[v] = thr;
+                QNode gt = node(require(o, "gt", path), vars, domain, lo, hi, path + ".gt");
+                lo[v] = oldLo;
+                return new QNode.Split(v, thr, le, gt);
+            }
+            for (Iterator<String> it = o.fieldNames(); it.hasNext(); ) {
+                String fld = it.next();
+                if (!LEAF_MEMBERS.contains(fld)) {
+                    throw bad(path + "." + fld, "unknown member of a leaf (expected " + LEAF_MEMBERS
+                            + ", or var, threshold, le and gt for a split)");
+                }
+            }
+            int id = integer(o, "id", path);
+            JsonNode name = require(o, "name", path);
+            if (!name.isTextual()) {
+                throw bad(path + ".name", "expected a string, got " + brief(name));
+            }
+            Box box = box(require(o, "box", path), vars, path + ".box");
+            JsonNode rn = o.get("reward");
+            double reward;
+            if (rn == null) {
+                throw bad(path + ".reward", "missing");
+            } else if (rn.isNull()) {
+                reward = Double.NaN;
+            } else if (rn.isNumber() && Double.isFinite(rn.doubleValue())) {
+                reward = rn.doubleValue();
+            } else {
+                throw bad(path + ".reward", "expected a finite number or null, got " + brief(rn));
+            }
+            int count = integer(o, "count", path);
+            return new QNode.Leaf(new QState(id, name.asText(), box, reward, count));
+        }
     }
 
-    private static QNode readNode(JsonNode o, List<String> vars, String path) {
-        if (!o.isObject()) {
-            throw new IllegalArgumentException(path + " must be an object");
-        }
-        if (o.has("var")) {
-            String name = require(o, "var", path).asText();
-            int v = vars.indexOf(name);
-            if (v < 0) {
-                throw new IllegalArgumentException(path + ".var '" + name + "' is not among " + vars);
-            }
-            double thr = number(o, "threshold", path);
-            return new QNode.Split(v, thr, readNode(require(o, "le", path), vars, path + ".le"),
-                    readNode(require(o, "gt", path), vars, path + ".gt"));
-        }
-        int id = (int) number(o, "id", path);
-        String name = require(o, "name", path).asText();
-        Box box = readBox(require(o, "box", path), vars, path + ".box");
-        JsonNode r = o.get("reward");
-        double reward;
-        if (r == null) {
-            throw new IllegalArgumentException("missing member " + path + ".reward");
-        } else if (r.isNull()) {
-            reward = Double.NaN;
-        } else if (r.isNumber()) {
-            reward = r.doubleValue();
-        } else {
-            throw new IllegalArgumentException(path + ".reward must be a number or null");
-        }
-        int count = (int) number(o, "count", path);
-        for (Iterator<String> it = o.fieldNames(); it.hasNext(); ) {
-            String fld = it.next();
-            if (!List.of("id", "name", "box", "reward", "count").contains(fld)) {
-                throw new IllegalArgumentException(path + " has unknown member " + fld);
-            }
-        }
-        return new QNode.Leaf(new QState(id, name, box, reward, count));
+    private static final List<String> LEAF_MEMBERS = List.of("id", "name", "box", "reward", "count");
+
+    /** A JSON value for a message: its text on one line, cut to 40 characters. */
+    public static String brief(JsonNode n) {
+        return n == null || n.isMissingNode() ? "nothing" : Quote.text(n.toString(), 40);
+    }
+
+    private static String oneLine(String s) {
+        return Quote.oneLine(s);
     }
 }
