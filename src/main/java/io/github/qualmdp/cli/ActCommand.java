@@ -1,23 +1,13 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.data.StateVariable;
-import io.github.qualmdp.data.TransitionSchema;
-import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
-import io.github.qualmdp.learn.CompiledPolicy;
 import io.github.qualmdp.learn.ModelJson;
+import io.github.qualmdp.learn.PolicyQueries;
 
-import java.io.BufferedReader;
-import java.io.IOException;
+import java.io.BufferedWriter;
 import java.io.PrintWriter;
-import java.io.UncheckedIOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
+import java.io.Writer;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.HashMap;
-import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.ArgGroup;
@@ -27,17 +17,17 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp act}: a learned model's policy on given continuous states (DESIGN.md §3). Reads
- * a CSV whose header names the state variables by base name ({@code x,y,boundX,boundY}; the
- * {@code _t} suffix is accepted; any column order; extra columns ignored) and writes the same
- * rows, in order, with an {@code action} column added; or answers one {@code --state}. Each
- * state acts through the model's Q-tree, discretizers and policy, exactly as in evaluation.
+ * {@code qualmdp act}: a learned model's policy on given continuous states (DESIGN.md §3), parsed
+ * and printed here, answered by {@link PolicyQueries}: a states CSV in, the same rows with an
+ * {@code action} column out; or one {@code --state}, answered by the action's name.
  */
 @Command(name = "act", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Answers a learned policy's action for continuous states.",
-            "%nStates come from a CSV file whose header names the state variables (x,y,boundX,boundY, any order, "
-                + "extra columns kept) or from --state x=1.2,y=3.4,boundX=none,boundY=none. The output repeats "
-                + "each row with an action column added.%n"})
+            "%nStates come from a CSV file whose header names each state variable once (x,y,boundX,boundY or "
+                + "x_t,…, any order, other columns kept) or from --state x=1.2,y=3.4,boundX=none,boundY=none. The "
+                + "output repeats each row with an action column added (for --state: the action alone). A state "
+                + "outside the model's domain or with an infinite value is refused, naming its line and column, "
+                + "unless --clip is given.%n"})
 public final class ActCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -56,154 +46,50 @@ public final class ActCommand implements Callable<Integer> {
         String state;
     }
 
-    @Option(names = "--out", paramLabel = "CSV", description = "Where to write the answered CSV (default: standard output).")
+    @Option(names = "--out", paramLabel = "FILE", description = "Where to write the answers (default: standard output); "
+            + "written atomically, so nothing is written on an error.")
     Path out;
 
     @Option(names = "--force", description = "Overwrite an existing --out file.")
     boolean force;
 
+    @Option(names = "--clip", description = "Clip states outside the model's domain to it (and infinite values of "
+            + "discretized variables to their outermost bin) instead of refusing them; says how many were clipped.")
+    boolean clip;
+
     @Override
     public Integer call() {
-        CompiledPolicy policy = ModelJson.readPolicy(model);
-        TransitionSchema schema = policy.abstraction().schema();
-        PrintWriter w = spec.commandLine().getOut();
-        if (input.state != null) {
-            double[] s = parseState(schema, input.state);
-            w.println(policy.actionNames().get(policy.act(s)));
-            w.flush();
-            return 0;
-        }
         if (out != null) {
             OutputFiles.checkWritable(out, force);
         }
-        StringBuilder result = new StringBuilder();
-        answer(policy, input.states, result);
+        PolicyQueries q = new PolicyQueries(ModelJson.readPolicy(model), clip);
+        PrintWriter err = spec.commandLine().getErr();
+        if (input.state != null) {
+            PolicyQueries.State s = q.parseState(input.state, "--state");
+            String answer = q.action(s.values()) + "\n";
+            if (out == null) {
+                spec.commandLine().getOut().print(answer);
+                spec.commandLine().getOut().flush();
+            } else {
+                OutputFiles.writeString(out, force, answer);
+            }
+            if (s.clipped()) {
+                err.println("qualmdp: act: clipped the state to the model's domain");
+            }
+            return 0;
+        }
+        PolicyQueries.Answered[] done = new PolicyQueries.Answered[1];
         if (out == null) {
-            w.print(result);
-            w.flush();
+            Writer w = new BufferedWriter(spec.commandLine().getOut(), 1 << 16);
+            done[0] = q.answer(input.states, w);
+            spec.commandLine().getOut().flush();
         } else {
-            OutputFiles.writeString(out, force, result.toString());
+            OutputFiles.writeText(out, force, w -> done[0] = q.answer(input.states, new BufferedWriter(w, 1 << 16)));
         }
+        if (done[0].clipped() > 0) {
+            err.printf("qualmdp: act: clipped %d of %d rows to the model's domain%n", done[0].clipped(), done[0].rows());
+        }
+        err.flush();
         return 0;
-    }
-
-    /** Answers every row of {@code csv} into {@code result}: the input lines with {@code ,action} added. */
-    static void answer(CompiledPolicy policy, Path csv, StringBuilder result) {
-        TransitionSchema schema = policy.abstraction().schema();
-        if (!Files.isRegularFile(csv)) {
-            throw InvalidInputException.at(csv, "no such file");
-        }
-        try (BufferedReader in = Files.newBufferedReader(csv, StandardCharsets.UTF_8)) {
-            String header = in.readLine();
-            if (header == null) {
-                throw InvalidInputException.at(csv, 1, "empty file, expected a header naming " + names(schema));
-            }
-            if (!header.isEmpty() && header.charAt(0) == '\uFEFF') {
-                header = header.substring(1);
-            }
-            String[] cols = header.split(",", -1);
-            int k = schema.size();
-            int[] colOf = new int[k];
-            for (int v = 0; v < k; v++) {
-                colOf[v] = -1;
-                StateVariable sv = schema.variable(v);
-                for (int c = 0; c < cols.length; c++) {
-                    String h = cols[c].trim();
-                    if (h.equals(sv.name()) || h.equals(sv.atT())) {
-                        colOf[v] = c;
-                        break;
-                    }
-                }
-                if (colOf[v] < 0) {
-                    throw InvalidInputException.at(csv, 1, "no column for state variable '" + sv.name()
-                            + "' (header must name " + names(schema) + ")");
-                }
-            }
-            List<Map<String, Integer>> nominal = nominalIndex(schema);
-            result.append(header).append(",action\n");
-            double[] s = new double[k];
-            String line;
-            long lineNo = 1;
-            while ((line = in.readLine()) != null) {
-                lineNo++;
-                if (line.isBlank()) {
-                    continue;
-                }
-                String[] f = line.split(",", -1);
-                for (int v = 0; v < k; v++) {
-                    if (colOf[v] >= f.length) {
-                        throw InvalidInputException.at(csv, lineNo, "row has " + f.length + " fields, no value for "
-                                + schema.variable(v).name());
-                    }
-                    s[v] = value(schema.variable(v), nominal.get(v), f[colOf[v]].trim(), csv, lineNo);
-                }
-                result.append(line).append(',').append(policy.actionNames().get(policy.act(s))).append('\n');
-            }
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + csv + ": " + e.getMessage(), e);
-        }
-    }
-
-    private static List<Map<String, Integer>> nominalIndex(TransitionSchema schema) {
-        List<Map<String, Integer>> out = new ArrayList<>();
-        for (StateVariable v : schema.variables()) {
-            Map<String, Integer> m = new HashMap<>();
-            for (int i = 0; i < v.values().size(); i++) {
-                m.put(v.values().get(i), i);
-            }
-            out.add(m);
-        }
-        return out;
-    }
-
-    private static double value(StateVariable v, Map<String, Integer> nominal, String text, Path file, long line) {
-        if (v.isNumeric()) {
-            try {
-                double d = Double.parseDouble(text);
-                if (Double.isNaN(d)) {
-                    throw new NumberFormatException();
-                }
-                return d;
-            } catch (NumberFormatException e) {
-                String where = file == null ? "--state" : file + ":" + line;
-                throw new InvalidInputException(where + ": " + v.name() + " = '" + text + "' is not a number");
-            }
-        }
-        Integer i = nominal.get(text);
-        if (i == null) {
-            String where = file == null ? "--state" : file + ":" + line;
-            throw new InvalidInputException(where + ": " + v.name() + " = '" + text + "' is not one of " + v.values());
-        }
-        return i;
-    }
-
-    private static double[] parseState(TransitionSchema schema, String text) {
-        Map<String, String> kv = new HashMap<>();
-        for (String part : text.split(",")) {
-            int eq = part.indexOf('=');
-            if (eq <= 0) {
-                throw new InvalidInputException("--state: '" + part + "' is not VAR=VALUE");
-            }
-            String key = part.substring(0, eq).trim();
-            if (key.endsWith(StateVariable.AT_T)) {
-                key = key.substring(0, key.length() - StateVariable.AT_T.length());
-            }
-            kv.put(key, part.substring(eq + 1).trim());
-        }
-        List<Map<String, Integer>> nominal = nominalIndex(schema);
-        double[] s = new double[schema.size()];
-        for (int v = 0; v < s.length; v++) {
-            String val = kv.get(schema.variable(v).name());
-            if (val == null) {
-                throw new InvalidInputException("--state: no value for '" + schema.variable(v).name() + "' (expected "
-                        + names(schema) + ")");
-            }
-            s[v] = value(schema.variable(v), nominal.get(v), val, null, 0);
-        }
-        return s;
-    }
-
-    private static String names(TransitionSchema schema) {
-        return String.join(",", schema.variables().stream().map(StateVariable::name).toList());
     }
 }
