@@ -4,6 +4,8 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.Limits;
 import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.J48Options;
@@ -63,21 +65,23 @@ public final class AbstractCommand implements Callable<Integer> {
         int rewardClasses = flags.rewardClasses();
         List<String> rewardVars = flags.rewardVars();
         List<Discretizer.Spec> specs = flags.discretizers();
+        Limits limits = flags.limits();
         TransitionDataset log = TransitionIO.read(data);
-        RewardTree tree;
-        Abstraction abs;
         try {
             RewardTree.resolveVariables(log.schema(), rewardVars);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --reward-vars: " + e.getMessage());
         }
-        tree = RewardTree.learn(log, rewardVars, rewardClasses, j48);
+        Learner.checkInputs(log.schema(), rewardVars, rewardClasses, specs, limits);
+        RewardTree tree = RewardTree.learn(log, rewardVars, rewardClasses, j48);
         QTree q = tree.qtree();
+        Abstraction abs;
         try {
             abs = Abstraction.build(log, q, specs);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --discretize: " + e.getMessage());
         }
+        Learner.checkAbstraction(abs, limits);
         QualifiedDataset qd = abs.qualify(log);
         OutputFiles.prepareFolder(out, MARKER, force);
         WekaExports.writeReward(tree, out.resolve("reward.arff"), true);

@@ -1,19 +1,22 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.learn.Limits;
 import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.J48Options;
 import io.github.qualmdp.qtree.RewardTree;
 
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 
 import picocli.CommandLine.Option;
 
 /**
  * The flags of steps 1–3, shared by every command that abstracts a log: reward variables, the
- * reward-class limit, J48's settings and the discretizers. Bad values are
+ * reward-class limit, J48's settings, the discretizers and the size limits. Bad values are
  * {@link InvalidInputException}s naming the flag.
  */
 public final class AbstractionFlags {
@@ -56,6 +59,28 @@ public final class AbstractionFlags {
     @Option(names = "--reward-classes", paramLabel = "N",
             description = "Most reward classes before binning distinct rewards by 1-D k-means (default: ${DEFAULT-VALUE}).")
     int rewardClasses = RewardTree.DEFAULT_MAX_CLASSES;
+
+    @Option(names = "--limit", paramLabel = "NAME=N", mapFallbackValue = "",
+            description = "Raises (or lowers) a limit on the model's size, checked before the work: qstates (default "
+                    + Limits.DEFAULT_QSTATES + "), factored-states (" + Limits.DEFAULT_FACTORED_STATES + "), values "
+                    + "(nominal values or bins of one variable, " + Limits.DEFAULT_VALUES + "), reward-classes "
+                    + "(largest --reward-classes, " + Limits.DEFAULT_REWARD_CLASSES + "). Repeatable.")
+    Map<String, String> limit = new LinkedHashMap<>();
+
+    /** The limits, the defaults with {@code --limit}'s changes. */
+    public Limits limits() {
+        Limits l = Limits.DEFAULTS;
+        for (Map.Entry<String, String> e : limit.entrySet()) {
+            long v;
+            try {
+                v = Long.parseLong(e.getValue().trim());
+            } catch (NumberFormatException x) {
+                throw new InvalidInputException("--limit " + e.getKey() + "=" + e.getValue() + ": expected a whole number");
+            }
+            l = l.with(e.getKey(), v);
+        }
+        return l;
+    }
 
     /** J48's settings from the flags. */
     public J48Options j48() {

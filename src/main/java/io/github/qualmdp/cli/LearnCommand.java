@@ -80,6 +80,9 @@ public final class LearnCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --reward-vars: " + e.getMessage());
         }
+        if (grid) {
+            Learner.checkGrid(log, gridCell, lo);
+        }
         OutputFiles.prepareFolder(out, RunFiles.MARKER, force);
         String sha = Hashes.sha256(data);
         LearnedModel q = Learner.qualitative(log, lo);

@@ -71,7 +71,7 @@ public final class ModelFlags {
             throw new InvalidInputException("solver: " + e.getMessage());
         }
         return new LearnOptions(abstraction.rewardVars(), abstraction.rewardClasses(), abstraction.j48(),
-                abstraction.discretizers(), k2, prior, vi, null);
+                abstraction.discretizers(), k2, prior, vi, null, abstraction.limits());
     }
 
     private Sweep sweep() {

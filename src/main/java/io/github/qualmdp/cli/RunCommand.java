@@ -11,12 +11,17 @@ import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.World;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.concurrent.Callable;
@@ -90,6 +95,7 @@ public final class RunCommand implements Callable<Integer> {
         Scenario s = Scenarios.load(scenario);
         Path dir = out != null ? out : Path.of("output", s.name());
         Experiment.Settings st = settings(s).withRefine(refineFlags.options());
+        checkLimits(s, st);
         OutputFiles.prepareFolder(dir, RunFiles.MARKER, force);
         w.printf(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)…%n", s.name(), st.transitions(), st.seed());
         w.flush();
@@ -115,6 +121,16 @@ public final class RunCommand implements Callable<Integer> {
         w.printf("wrote %s%n", dir);
         w.flush();
         return 0;
+    }
+
+    /** The learning inputs and limits, before any work; the grid over the whole area bounds the data's. */
+    private static void checkLimits(Scenario s, Experiment.Settings st) {
+        LearnOptions lo = st.learn();
+        Learner.checkInputs(new World(s).schema(), lo.rewardVariables(), lo.maxRewardClasses(), lo.discretize(),
+                lo.limits());
+        Area a = s.area();
+        Learner.checkGrid(List.of("x", "y"), Box.domain(new double[] {a.xMin(), a.yMin()},
+                new double[] {a.xMax(), a.yMax()}), st.gridCell(), lo.limits());
     }
 
     private Experiment.Settings settings(Scenario s) {

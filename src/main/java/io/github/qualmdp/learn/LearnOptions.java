@@ -15,13 +15,13 @@ import java.util.Objects;
 /**
  * Every setting of the learning pipeline, validated: the reward variables (empty: every numeric
  * state variable), the reward-class limit and J48 settings (steps 1–2), discretizers (step 3),
- * the K2 search and CPT prior (step 7), the solver, and the domain of the reward variables
- * (null: from the data; a scenario gives its area). {@link #defaults(double)} holds the
- * defaults, with the discount of the problem.
+ * the K2 search and CPT prior (step 7), the solver, the domain of the reward variables
+ * (null: from the data; a scenario gives its area) and the {@link Limits} on the model's size.
+ * {@link #defaults(double)} holds the defaults, with the discount of the problem.
  */
 public record LearnOptions(List<String> rewardVariables, int maxRewardClasses, J48Options j48,
                            List<Discretizer.Spec> discretize, K2Options k2, CptPrior prior,
-                           ValueIterationOptions solver, Box domain) {
+                           ValueIterationOptions solver, Box domain, Limits limits) {
     public LearnOptions {
         rewardVariables = List.copyOf(rewardVariables);
         discretize = List.copyOf(discretize);
@@ -29,6 +29,7 @@ public record LearnOptions(List<String> rewardVariables, int maxRewardClasses, J
         Objects.requireNonNull(k2, "k2");
         Objects.requireNonNull(prior, "prior");
         Objects.requireNonNull(solver, "solver");
+        Objects.requireNonNull(limits, "limits");
         if (maxRewardClasses < 1) {
             throw new IllegalArgumentException("maxRewardClasses must be >= 1, got " + maxRewardClasses);
         }
@@ -38,14 +39,18 @@ public record LearnOptions(List<String> rewardVariables, int maxRewardClasses, J
     public static LearnOptions defaults(double gamma) {
         return new LearnOptions(List.of(), RewardTree.DEFAULT_MAX_CLASSES, J48Options.DEFAULTS, List.of(),
                 K2Options.defaults(), CptPrior.defaults(),
-                ValueIterationOptions.defaults().withGamma(gamma).withSweep(Sweep.GAUSS_SEIDEL), null);
+                ValueIterationOptions.defaults().withGamma(gamma).withSweep(Sweep.GAUSS_SEIDEL), null, Limits.DEFAULTS);
     }
 
     public LearnOptions withDomain(Box d) {
-        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, d);
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, d, limits);
     }
 
     public LearnOptions withSolver(ValueIterationOptions s) {
-        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, s, domain);
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, s, domain, limits);
+    }
+
+    public LearnOptions withLimits(Limits l) {
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, domain, l);
     }
 }

@@ -1,20 +1,27 @@
 package io.github.qualmdp.learn;
 
 import io.github.qualmdp.bn.DbnLearner;
+import io.github.qualmdp.data.DiscreteVariable;
+import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.data.TransitionSchema;
+import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.mdp.FactoredMdp;
 import io.github.qualmdp.mdp.FlatMdp;
 import io.github.qualmdp.mdp.Solution;
 import io.github.qualmdp.mdp.ValueIteration;
 import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.QState;
 import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.qtree.QualifiedDataset;
 import io.github.qualmdp.qtree.RewardTree;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.stream.IntStream;
 
 /**
@@ -30,19 +37,33 @@ public final class Learner {
     private Learner() {
     }
 
-    /** The qualitative MDP of {@code data} (the paper's method). */
+    /**
+     * The qualitative MDP of {@code data} (the paper's method).
+     *
+     * @throws InvalidInputException when the options do not fit the log or a {@link Limits limit}
+     *         is exceeded (checked before J48 for what the schema and options fix, before K2 for
+     *         the q-states)
+     */
     public static LearnedModel qualitative(TransitionDataset data, LearnOptions o) {
         long t0 = System.nanoTime();
+        checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
         RewardTree rt = RewardTree.learn(data, o.rewardVariables(), o.maxRewardClasses(), o.j48(), o.domain());
         return fromQTree(ModelKind.QUALITATIVE, data, rt.qtree(), rt, o, t0);
     }
 
-    /** The baseline: a factored MDP on a uniform grid of {@code cell} over the reward variables. */
+    /**
+     * The baseline: a factored MDP on a uniform grid of {@code cell} over the reward variables.
+     *
+     * @throws InvalidInputException as {@link #qualitative}, and when the grid would have more
+     *         cells than the q-state limit (checked before it is built)
+     */
     public static LearnedModel grid(TransitionDataset data, double cell, LearnOptions o) {
         long t0 = System.nanoTime();
+        checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
         List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
         Box dom = o.domain() != null ? o.domain()
                 : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
+        checkGrid(vars, dom, cell, o.limits());
         QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cell).withStatistics(data);
         return fromQTree(ModelKind.GRID, data, g, null, o, t0);
     }
@@ -51,11 +72,26 @@ public final class Learner {
     public static LearnedModel fromQTree(ModelKind kind, TransitionDataset data, QTree qtree, RewardTree rt,
                                          LearnOptions o, long t0) {
         Abstraction ab = Abstraction.build(data, qtree, o.discretize());
+        checkAbstraction(ab, o.limits());
         QualifiedDataset qd = ab.qualify(data);
         DbnLearner learner = new DbnLearner(o.k2(), o.prior());
         List<String> actions = data.schema().actions();
-        List<DbnLearner.Learned> dbns = IntStream.range(0, actions.size()).parallel()
-                .mapToObj(a -> learner.learnDetailed(actions.get(a), qd.forAction(a))).toList();
+        List<DbnLearner.Learned> dbns;
+        try {
+            dbns = IntStream.range(0, actions.size()).parallel()
+                    .mapToObj(a -> learner.learnDetailed(actions.get(a), qd.forAction(a))).toList();
+        } catch (IllegalArgumentException e) {
+            Throwable root = e;
+            while (root.getCause() != null) {
+                root = root.getCause();
+            }
+            // K2 refuses a count table over its cap: the size of the model asked for, not a fault of ours
+            if (root.getMessage() != null && root.getMessage().startsWith("K2: ")) {
+                throw new InvalidInputException(root.getMessage() + " (--max-parents; or fewer q-states, "
+                        + "fewer discretizer bins)", e);
+            }
+            throw e;
+        }
         List<QState> qs = qtree.states();
         double[] rq = new double[qs.size()];
         for (int i = 0; i < rq.length; i++) {
@@ -81,6 +117,165 @@ public final class Learner {
         FlatMdp flat = FlatMdp.fromFactored(m.mdp());
         ValueIteration.solve(flat, m.options().solver());
         return System.nanoTime() - s0;
+    }
+
+    /**
+     * Checks what the log's schema and the options fix before any learning: the reward variables,
+     * each discretizer (a numeric state variable outside the reward variables, named once, with
+     * at most {@link Limits#values()} bins), the nominal values of every state variable, the
+     * reward-class limit, and the factored states that the factors other than {@code Q} give.
+     *
+     * @throws InvalidInputException one line naming the option or the limit (and how to raise it)
+     */
+    public static void checkInputs(TransitionSchema schema, List<String> rewardVariables, int rewardClasses,
+                                   List<Discretizer.Spec> specs, Limits limits) {
+        List<String> rewardVars;
+        try {
+            rewardVars = RewardTree.resolveVariables(schema, rewardVariables);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--reward-vars: " + e.getMessage());
+        }
+        if (rewardClasses > limits.rewardClasses()) {
+            throw Limits.exceeded("--reward-classes " + rewardClasses + " asks for " + rewardClasses + " classes",
+                    limits.rewardClasses(), "reward classes", "reward-classes");
+        }
+        Map<String, Discretizer.Spec> byVar = new HashMap<>();
+        for (Discretizer.Spec d : specs) {
+            String text = "--discretize " + specText(d);
+            int i = schema.indexOf(d.variable());
+            if (i < 0) {
+                throw new InvalidInputException(text + ": '" + d.variable() + "' is not a state variable of the log "
+                        + "(its state variables: " + String.join(", ", schema.variables().stream()
+                        .map(StateVariable::name).toList()) + ")");
+            }
+            if (!schema.variable(i).isNumeric()) {
+                throw new InvalidInputException(text + ": '" + d.variable() + "' is nominal; discrete variables stay "
+                        + "as they are");
+            }
+            if (rewardVars.contains(d.variable())) {
+                throw new InvalidInputException(text + ": '" + d.variable() + "' is a reward variable, which the "
+                        + "Q-tree covers (every numeric variable is one unless --reward-vars names the others)");
+            }
+            if (byVar.put(d.variable(), d) != null) {
+                throw new InvalidInputException(text + ": '" + d.variable() + "' is discretized twice");
+            }
+            long bins = d.bins() > 0 ? d.bins() : d.cuts().size() + 1L;
+            if (bins > limits.values()) {
+                throw Limits.exceeded(text + " asks for " + bins + " bins", limits.values(), "values of a factor",
+                        "values");
+            }
+        }
+        long states = 1;
+        for (StateVariable v : schema.variables()) {
+            long values;
+            if (!v.isNumeric()) {
+                values = v.values().size();
+                if (values > limits.values()) {
+                    throw Limits.exceeded("state variable '" + v.name() + "' has " + values + " nominal values",
+                            limits.values(), "values of a factor", "values");
+                }
+            } else if (rewardVars.contains(v.name())) {
+                continue;
+            } else {
+                Discretizer.Spec d = byVar.get(v.name());
+                values = d == null ? Abstraction.DEFAULT_BINS : d.bins() > 0 ? d.bins() : d.cuts().size() + 1L;
+            }
+            states = saturatedProduct(states, values);
+        }
+        if (states > limits.factoredStates()) {
+            throw Limits.exceeded("the factors other than Q already give " + count(states) + " factored states",
+                    limits.factoredStates(), "factored states", "factored-states");
+        }
+    }
+
+    /**
+     * Checks an abstraction against the limits before its DBNs are learned: its q-states and its
+     * factored states (the product of its factors' cardinalities).
+     *
+     * @throws InvalidInputException naming the limit and how to raise it
+     */
+    public static void checkAbstraction(Abstraction ab, Limits limits) {
+        int q = ab.qtree().size();
+        if (q > limits.qStates()) {
+            throw Limits.exceeded("the Q-tree has " + q + " q-states", limits.qStates(), "q-states", "qstates");
+        }
+        long states = 1;
+        for (DiscreteVariable f : ab.factors()) {
+            states = saturatedProduct(states, f.cardinality());
+        }
+        if (states > limits.factoredStates()) {
+            throw Limits.exceeded("the factors " + ab.factors().stream().map(f -> f.name() + "(" + f.cardinality()
+                    + ")").toList() + " give " + count(states) + " factored states", limits.factoredStates(),
+                    "factored states", "factored-states");
+        }
+    }
+
+    /**
+     * Checks, without building it, that a uniform grid of {@code cell} over {@code domain} (one
+     * interval per variable of {@code vars}) has at most {@link Limits#qStates()} cells.
+     *
+     * @throws InvalidInputException naming the cell count, the limit and how to raise it
+     */
+    public static void checkGrid(List<String> vars, Box domain, double cell, Limits limits) {
+        long cells = 1;
+        for (int v = 0; v < vars.size(); v++) {
+            cells = saturatedProduct(cells, gridCells(domain.lo(v), domain.hi(v), cell));
+        }
+        if (cells > limits.qStates()) {
+            throw Limits.exceeded("a grid of cell " + cell + " over " + vars + " has " + count(cells) + " cells",
+                    limits.qStates(), "q-states", "qstates");
+        }
+    }
+
+    /**
+     * {@link #checkInputs} and {@link #checkGrid} for {@link #grid}{@code (data, cell, o)}, before
+     * any learning: what a command calls to refuse a request before it writes anything.
+     */
+    public static void checkGrid(TransitionDataset data, double cell, LearnOptions o) {
+        checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
+        Box dom = o.domain() != null ? o.domain()
+                : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
+        checkGrid(vars, dom, cell, o.limits());
+    }
+
+    private static String specText(Discretizer.Spec d) {
+        if (d.bins() > 0) {
+            return d.variable() + "=#" + d.bins();
+        }
+        return d.variable() + "=" + String.join(",", d.cuts().stream().map(String::valueOf).toList());
+    }
+
+    private static long saturatedProduct(long a, long b) {
+        long p = a * b;
+        return b != 0 && (p / b != a || p < 0) ? Long.MAX_VALUE : p;
+    }
+
+    private static String count(long n) {
+        return n == Long.MAX_VALUE ? "more than 9.2e18" : Long.toString(n);
+    }
+
+    /**
+     * The cells of {@link QTree#uniformGrid} on one variable: one more than the multiples of
+     * {@code cell} strictly inside {@code (lo, hi)}, counted without enumerating them.
+     */
+    static long gridCells(double lo, double hi, double cell) {
+        if (!(cell > 0) || !Double.isFinite(cell) || !(hi > lo)) {
+            return 1;
+        }
+        double span = (hi - lo) / cell;
+        if (!(span < 1e15)) {
+            return Long.MAX_VALUE;
+        }
+        long k = (long) Math.floor(lo / cell);
+        while (k * cell <= lo) {
+            k++;
+        }
+        long last = (long) Math.ceil(hi / cell);
+        while (last * cell >= hi) {
+            last--;
+        }
+        return Math.max(0, last - k + 1) + 1;
     }
 
     /** The factored states seen at t in the data. */

@@ -114,6 +114,32 @@ class AbstractCommandTest {
         assertBad(csv(dir, "empty.csv", header, "", out), "no data rows");
     }
 
+    /** Issue 13: a discretizer of no variable and a million bins were exit 1; every limit refuses before writing. */
+    @Test
+    void learningInputsOutsideTheLogOrTheLimitsAreExitTwoBeforeAnyFileIsWritten(@TempDir Path dir) throws Exception {
+        Path data = dir.resolve("log.arff");
+        TransitionIO.writeArff(log(300, false), "log", data, false);
+        Path out = dir.resolve("o");
+        for (String cmd : List.of("abstract", "learn")) {
+            assertBad(run(cmd, "--data", data.toString(), "--discretize", "foo=#3", "--out", out.toString()),
+                    "--discretize foo=#3: 'foo' is not a state variable");
+            assertBad(run(cmd, "--data", data.toString(), "--reward-vars", "x,y", "--discretize", "z=#1000000",
+                    "--out", out.toString()), "--limit values=N");
+            assertBad(run(cmd, "--data", data.toString(), "--discretize", "x=0.3,0.6", "--out", out.toString()),
+                    "'x' is a reward variable");
+            assertBad(run(cmd, "--data", data.toString(), "--limit", "qstates=1", "--out", out.toString()),
+                    "--limit qstates=N");
+            assertBad(run(cmd, "--data", data.toString(), "--limit", "states=1", "--out", out.toString()),
+                    "unknown limit 'states'");
+            assertTrue(!Files.exists(out), cmd + " wrote " + out);
+        }
+        assertBad(run("learn", "--data", data.toString(), "--grid-cell", "1e-5", "--out", out.toString()),
+                "cells, more than the limit of 4096 q-states");
+        assertBad(run("run", "one-goal", "--grid-cell", "1e-5", "--out", out.toString()), "--limit qstates=N");
+        assertBad(run("run", "one-goal", "--discretize", "foo=1", "--out", out.toString()), "'foo'");
+        assertTrue(!Files.exists(out));
+    }
+
     static CliHarness.Result csv(Path dir, String name, String header, String row, String out) throws Exception {
         Path f = dir.resolve(name);
         Files.writeString(f, header + "\n" + row + "\n");
