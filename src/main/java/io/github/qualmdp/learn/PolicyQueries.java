@@ -2,6 +2,7 @@ package io.github.qualmdp.learn;
 
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionSchema;
+import io.github.qualmdp.files.Decimals;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.Quote;
 import io.github.qualmdp.qtree.Box;
@@ -31,8 +32,8 @@ import java.util.Map;
  * each non-blank line with {@code ,action} added. One state may also be given as text
  * {@code VAR=VALUE,…} ({@link #parseState}).
  *
- * <p>A value is checked before it acts: a numeric one is a decimal number ({@code 1.5},
- * {@code -2e-3}; no hexadecimal, no {@code d}/{@code f} suffix, no NaN), a nominal one one of its
+ * <p>A value is checked before it acts: a numeric one is a strict decimal ({@link Decimals}: no
+ * hexadecimal, no {@code d}/{@code f} suffix, no NaN), a nominal one one of its
  * variable's values. A state outside the model's domain (the Q-tree's bounds on its variables)
  * or with an infinite value is an {@link InvalidInputException} naming the line and column,
  * unless the queries clip: then a Q-tree variable is clipped to its bounds and an infinite value
@@ -180,7 +181,7 @@ public final class PolicyQueries {
             s[v] = i;
             return false;
         }
-        double x = decimal(text);
+        double x = Decimals.parse(text);
         if (x >= lo[v] && x <= hi[v] && Double.isFinite(x)) {
             s[v] = x;
             return false;
@@ -201,56 +202,6 @@ public final class PolicyQueries {
     private static InvalidInputException bad(String source, long line, int column, String message) {
         return new InvalidInputException(line < 0 ? source + ": " + message
                 : source + ":" + line + ": column " + column + ": " + message);
-    }
-
-    /**
-     * A strict decimal number: optional sign, digits with an optional fraction (or a fraction
-     * alone), an optional exponent; or {@code Infinity} with an optional sign. NaN when the
-     * text is anything else (hexadecimal, a type suffix, NaN, blank).
-     */
-    static double decimal(String t) {
-        int n = t.length();
-        int i = 0;
-        if (i < n && (t.charAt(i) == '+' || t.charAt(i) == '-')) {
-            i++;
-        }
-        if (t.startsWith("Infinity", i) && i + 8 == n) {
-            return t.charAt(0) == '-' ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
-        }
-        int digits = 0;
-        while (i < n && isDigit(t.charAt(i))) {
-            i++;
-            digits++;
-        }
-        if (i < n && t.charAt(i) == '.') {
-            i++;
-            while (i < n && isDigit(t.charAt(i))) {
-                i++;
-                digits++;
-            }
-        }
-        if (digits == 0) {
-            return Double.NaN;
-        }
-        if (i < n && (t.charAt(i) == 'e' || t.charAt(i) == 'E')) {
-            i++;
-            if (i < n && (t.charAt(i) == '+' || t.charAt(i) == '-')) {
-                i++;
-            }
-            int e = 0;
-            while (i < n && isDigit(t.charAt(i))) {
-                i++;
-                e++;
-            }
-            if (e == 0) {
-                return Double.NaN;
-            }
-        }
-        return i == n ? Double.parseDouble(t) : Double.NaN;
-    }
-
-    private static boolean isDigit(char c) {
-        return c >= '0' && c <= '9';
     }
 
     private String names() {

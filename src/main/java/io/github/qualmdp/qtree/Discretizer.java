@@ -1,6 +1,8 @@
 package io.github.qualmdp.qtree;
 
 import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.files.Decimals;
+import io.github.qualmdp.files.Quote;
 
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -110,37 +112,41 @@ public final class Discretizer {
      * @throws IllegalArgumentException with a message that quotes {@code text}
      */
     public static Spec parse(String text) {
+        String quoted = "discretizer '" + Quote.text(text, 60) + "'";
         int eq = text.indexOf('=');
         if (eq <= 0 || eq == text.length() - 1) {
-            throw new IllegalArgumentException("discretizer '" + text + "': expected VAR=c1,c2,… or VAR=#BINS");
+            throw new IllegalArgumentException(quoted + ": expected VAR=c1,c2,… or VAR=#BINS");
         }
         String var = text.substring(0, eq).trim();
         String rhs = text.substring(eq + 1).trim();
-        try {
-            if (rhs.startsWith("#")) {
-                int bins = Integer.parseInt(rhs.substring(1).trim());
-                if (bins < 1) {
-                    throw new IllegalArgumentException("discretizer '" + text + "': bin count must be at least 1");
-                }
-                return new Spec(var, List.of(), bins);
-            }
-            List<Double> cuts = new ArrayList<>();
-            for (String s : rhs.split(",", -1)) {
-                double c = Double.parseDouble(s.trim());
-                if (!Double.isFinite(c)) {
-                    throw new IllegalArgumentException("discretizer '" + text + "': cut point " + s + " is not finite");
-                }
-                cuts.add(c);
-            }
-            for (int i = 1; i < cuts.size(); i++) {
-                if (!(cuts.get(i) > cuts.get(i - 1))) {
-                    throw new IllegalArgumentException("discretizer '" + text + "': cut points must increase strictly");
-                }
-            }
-            return new Spec(var, cuts, 0);
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException("discretizer '" + text + "': not a number in '" + rhs + "'");
+        if (var.isEmpty()) {
+            throw new IllegalArgumentException(quoted + ": expected VAR=c1,c2,… or VAR=#BINS");
         }
+        if (rhs.startsWith("#")) {
+            int bins = Decimals.parseCount(rhs.substring(1).trim());
+            if (bins < 1) {
+                throw new IllegalArgumentException(quoted + ": the bin count after # must be a whole number from 1 to "
+                        + Integer.MAX_VALUE);
+            }
+            return new Spec(var, List.of(), bins);
+        }
+        List<Double> cuts = new ArrayList<>();
+        for (String s : rhs.split(",", -1)) {
+            double c = Decimals.parse(s.trim());
+            if (Double.isNaN(c)) {
+                throw new IllegalArgumentException(quoted + ": '" + Quote.text(s.trim(), 40) + "' is not a decimal number");
+            }
+            if (!Double.isFinite(c)) {
+                throw new IllegalArgumentException(quoted + ": cut point " + Quote.text(s.trim(), 40) + " is not finite");
+            }
+            cuts.add(c);
+        }
+        for (int i = 1; i < cuts.size(); i++) {
+            if (!(cuts.get(i) > cuts.get(i - 1))) {
+                throw new IllegalArgumentException(quoted + ": cut points must increase strictly");
+            }
+        }
+        return new Spec(var, cuts, 0);
     }
 
     public String variable() {

@@ -159,19 +159,6 @@ class PolicyQueriesTest {
     }
 
     @Test
-    void decimalsAreWhatJavaReadsAndNothingElse() {
-        for (String ok : List.of("0", "-0", "+3", "1.5", ".5", "5.", "-2e-3", "1E+10", "123456789012345678901234567890",
-                "4.9e-324", "1e400", "-1e400")) {
-            assertEquals(Double.parseDouble(ok), PolicyQueries.decimal(ok), ok);
-        }
-        assertEquals(Double.POSITIVE_INFINITY, PolicyQueries.decimal("+Infinity"));
-        assertEquals(Double.NEGATIVE_INFINITY, PolicyQueries.decimal("-Infinity"));
-        for (String bad : List.of("0x10", "1d", "1D", "1F", "NaN", "Inf", "infinity", " 1", "1 ", "1e+", "--1", "1,5")) {
-            assertTrue(Double.isNaN(PolicyQueries.decimal(bad)), bad);
-        }
-    }
-
-    @Test
     void aFileIsAnsweredAndAMissingOneNamed() throws IOException {
         Path f = tmp.resolve("states.csv");
         Files.writeString(f, "x,y,boundX,boundY\n1,2,none,none\n");
