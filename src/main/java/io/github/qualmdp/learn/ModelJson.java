@@ -239,7 +239,7 @@ public final class ModelJson {
                         + p.currentLocation().getLineNr() + ", column " + p.currentLocation().getColumnNr() + ")");
             }
         } catch (JsonProcessingException e) {
-            throw InvalidInputException.at(file, "not valid JSON: " + Quote.oneLine(e.getOriginalMessage())
+            throw InvalidInputException.at(file, "not valid JSON: " + jacksonMessage(e)
                     + (e.getLocation() == null ? "" : " (line " + e.getLocation().getLineNr()
                     + ", column " + e.getLocation().getColumnNr() + ")"));
         } catch (IOException e) {
@@ -254,6 +254,16 @@ public final class ModelJson {
                     + "\", got " + QTreeJson.brief(f) + ")");
         }
         return o;
+    }
+
+    /** Jackson's message without its own source and location (we give the file, line and column). */
+    static String jacksonMessage(JsonProcessingException e) {
+        String m = String.valueOf(e.getOriginalMessage());
+        int at = m.indexOf(" (start marker at [Source");
+        if (at >= 0) {
+            m = m.substring(0, at);
+        }
+        return Quote.oneLine(m);
     }
 
     /**

@@ -284,7 +284,13 @@ public final class QTreeJson {
 
     /** A JSON value for a message: its text on one line, cut to 40 characters. */
     public static String brief(JsonNode n) {
-        return n == null || n.isMissingNode() ? "nothing" : Quote.text(n.toString(), 40);
+        if (n == null || n.isMissingNode()) {
+            return "nothing";
+        }
+        if (n.isNumber() && !Double.isFinite(n.doubleValue())) {
+            return "a number beyond the range of a double";
+        }
+        return Quote.text(n.toString(), 40);
     }
 
     private static String oneLine(String s) {
