@@ -10,6 +10,7 @@ import picocli.CommandLine.Command;
 @Command(name = "bench", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Benchmarks of the pipeline's stages; each prints its figures.",
         subcommands = {
+            BenchActCommand.class,
             BenchExploreCommand.class,
             BenchK2Command.class,
             BenchQtreeCommand.class,

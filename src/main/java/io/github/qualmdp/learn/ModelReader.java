@@ -381,19 +381,22 @@ final class ModelReader {
         }
         double[] table = new double[(int) rows * card];
         for (int r = 0; r < rows; r++) {
-            String rp = p + ".rows[" + r + "]";
             JsonNode row = rs.get(r);
             double sum = 0;
             for (int v = 0; v < card; v++) {
-                double x = finite(row.get(v), rp + "[" + v + "]");
-                if (x < 0 || x > 1) {
-                    throw bad(rp + "[" + v + "]", "probability " + x + " is outside [0, 1]");
+                JsonNode e = row.get(v);
+                double x = e.doubleValue();
+                if (!e.isNumber() || !(x >= 0 && x <= 1)) {
+                    String at = p + ".rows[" + r + "][" + v + "]";
+                    finite(e, at);
+                    throw bad(at, "probability " + x + " is outside [0, 1]");
                 }
                 table[r * card + v] = x;
                 sum += x;
             }
             if (Math.abs(sum - 1) > ROW_SUM_TOLERANCE) {
-                throw bad(rp, "probabilities sum to " + sum + ", expected 1 (within " + ROW_SUM_TOLERANCE + ")");
+                throw bad(p + ".rows[" + r + "]", "probabilities sum to " + sum + ", expected 1 (within "
+                        + ROW_SUM_TOLERANCE + ")");
             }
         }
         return new Cpt(node, parents, cards, card, table);
@@ -425,38 +428,42 @@ final class ModelReader {
         int[] digit = new int[k];
         boolean any = false;
         for (int s = 0; s < actions.length; s++) {
-            String p = "$.policy[" + s + "]";
             JsonNode e = pol.get(s);
             if (!e.isObject()) {
-                throw bad(p, "expected an object {\"state\": [...], \"action\": ..., \"value\": ...}, got " + brief(e));
+                throw bad("$.policy[" + s + "]", "expected an object {\"state\": [...], \"action\": ..., \"value\": ...}, "
+                        + "got " + brief(e));
             }
             JsonNode st = e.get("state");
             if (st == null || !st.isArray() || st.size() != k) {
-                throw bad(p + ".state", "expected " + k + " factor values, got " + brief(st));
+                throw bad("$.policy[" + s + "].state", "expected " + k + " factor values, got " + brief(st));
             }
             for (int f = 0; f < k; f++) {
                 JsonNode v = st.get(f);
                 String want = factors.get(f).values().get(digit[f]);
                 if (!v.isTextual() || !v.asText().equals(want)) {
-                    throw bad(p + ".state[" + f + "]", "expected " + brief(want) + " (entries run in mixed-radix order, "
-                            + "last factor fastest), got " + brief(v));
+                    throw bad("$.policy[" + s + "].state[" + f + "]", "expected " + brief(want) + " (entries run in "
+                            + "mixed-radix order, last factor fastest), got " + brief(v));
                 }
             }
-            if (!e.has("action")) {
-                throw bad(p + ".action", "missing (null where the solver left the state out)");
-            }
             JsonNode a = e.get("action");
+            if (a == null) {
+                throw bad("$.policy[" + s + "].action", "missing (null where the solver left the state out)");
+            }
             if (a.isNull()) {
                 actions[s] = Policy.NONE;
             } else {
                 Integer i = a.isTextual() ? actionIndex.get(a.asText()) : null;
                 if (i == null) {
-                    throw bad(p + ".action", "expected one of " + actionNames + " or null, got " + brief(a));
+                    throw bad("$.policy[" + s + "].action", "expected one of " + actionNames + " or null, got " + brief(a));
                 }
                 actions[s] = i;
                 any = true;
             }
-            values[s] = finite(e.get("value"), p + ".value");
+            JsonNode value = e.get("value");
+            if (value == null || !value.isNumber() || !Double.isFinite(value.doubleValue())) {
+                finite(value, "$.policy[" + s + "].value");
+            }
+            values[s] = value.doubleValue();
             for (int f = k - 1; f >= 0; f--) {
                 if (++digit[f] < factors.get(f).cardinality()) {
                     break;

@@ -1,0 +1,24 @@
+package io.github.qualmdp.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code qualmdp bench act} answers its random states (every one inside the domain) and prints its figures. */
+class BenchActCommandTest {
+    @Test
+    void aSmallBenchAnswersEveryState(@TempDir Path dir) {
+        Path log = dir.resolve("e.arff");
+        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "1000", "--out", log.toString()).status());
+        assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", dir.resolve("m").toString(),
+                "--no-grid").status());
+        CliHarness.Result r = CliHarness.run("bench", "act", "--model", dir.resolve("m/model.json").toString(),
+                "--rows", "2000", "--repetitions", "1");
+        assertEquals(0, r.status(), r.err());
+        assertTrue(r.out().contains("answer 2,000 states") && r.out().contains("answering / reading"), r.out());
+    }
+}
