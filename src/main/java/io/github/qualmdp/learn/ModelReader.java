@@ -138,6 +138,13 @@ final class ModelReader {
         }
         TransitionSchema schema = schema(object(o, "schema", "$"));
         QTree qt = QTreeJson.fromJson(object(o, "qtree", "$"), file.toString(), "$.qtree");
+        for (int v = 0; v < qt.variables().size(); v++) {
+            int i = schema.indexOf(qt.variables().get(v));
+            if (i < 0 || !schema.variable(i).isNumeric()) {
+                throw bad("$.qtree.variables[" + v + "]", brief(qt.variables().get(v)) + " is not a numeric variable "
+                        + "of $.schema");
+            }
+        }
         Abstraction ab = abstraction(schema, qt, array(o, "discretizers", "$"));
         checkQStates(qt, array(o, "qstates", "$"));
         List<DiscreteVariable> factors = ab.factors();
