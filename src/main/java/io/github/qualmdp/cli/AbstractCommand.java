@@ -7,6 +7,8 @@ import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.Limits;
 import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.J48Options;
@@ -65,6 +67,7 @@ public final class AbstractCommand implements Callable<Integer> {
         int rewardClasses = flags.rewardClasses();
         List<String> rewardVars = flags.rewardVars();
         List<Discretizer.Spec> specs = flags.discretizers();
+        Limits limits = flags.limits();
         OutputFiles.checkFolder(out);
         TransitionDataset log = TransitionIO.read(data);
         RewardTree tree;
@@ -74,6 +77,7 @@ public final class AbstractCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --reward-vars: " + e.getMessage());
         }
+        Learner.checkInputs(log.schema(), rewardVars, rewardClasses, specs, limits);
         tree = RewardTree.learn(log, rewardVars, rewardClasses, j48);
         QTree q = tree.qtree();
         try {
@@ -81,6 +85,7 @@ public final class AbstractCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --discretize: " + e.getMessage());
         }
+        Learner.checkAbstraction(abs, limits);
         QualifiedDataset qd = abs.qualify(log);
         List<String> files = new ArrayList<>(List.of(RunFolder.REWARD_ARFF, RunFolder.QUALIFIED_ARFF));
         qd.actions().forEach(a -> files.add(RunFolder.qualified(a)));

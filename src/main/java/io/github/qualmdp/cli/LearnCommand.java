@@ -84,6 +84,7 @@ public final class LearnCommand implements Callable<Integer> {
             throw new InvalidInputException(data + ": --reward-vars: " + e.getMessage());
         }
         if (grid) {
+            Learner.checkGrid(log, gridCell, lo);
             Learner.requireGridFeasible(Learner.gridCells(log, gridCell, lo), log.schema().actions().size(), gridCell);
         }
         String sha = Hashes.sha256(data);

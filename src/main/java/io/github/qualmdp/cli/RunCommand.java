@@ -15,6 +15,8 @@ import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.Provenances;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.sim.World;
@@ -93,6 +95,7 @@ public final class RunCommand implements Callable<Integer> {
         Scenario s = Scenarios.load(scenario);
         Path dir = out != null ? out : RunFolder.defaultFolder(s.name());
         Experiment.Settings st = settings(s).withRefine(refineFlags.options());
+        checkLimits(s, st);
         Oracle.requireFeasible(s, st.oracle());
         Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
                 new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
@@ -130,6 +133,15 @@ public final class RunCommand implements Callable<Integer> {
         w.printf("wrote %s%n", dir);
         w.flush();
         return 0;
+    }
+
+    private static void checkLimits(Scenario s, Experiment.Settings st) {
+        LearnOptions lo = st.learn();
+        Learner.checkInputs(new World(s).schema(), lo.rewardVariables(), lo.maxRewardClasses(), lo.discretize(),
+                lo.limits());
+        Area a = s.area();
+        Learner.checkGrid(List.of("x", "y"), Box.domain(new double[] {a.xMin(), a.yMin()},
+                new double[] {a.xMax(), a.yMax()}), st.gridCell(), lo.limits());
     }
 
     private Experiment.Settings settings(Scenario s) {
