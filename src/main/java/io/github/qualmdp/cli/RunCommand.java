@@ -95,10 +95,10 @@ public final class RunCommand implements Callable<Integer> {
         Scenario s = Scenarios.load(scenario);
         Path dir = out != null ? out : RunFolder.defaultFolder(s.name());
         Experiment.Settings st = settings(s).withRefine(refineFlags.options());
-        checkLimits(s, st);
         Oracle.requireFeasible(s, st.oracle());
         Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
                 new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
+        checkLimits(s, st);
         boolean refined = st.refine() != null;
         List<String> files = new ArrayList<>(List.of(RunFolder.EXPLORATION, RunFolder.SCENARIO, RunFolder.ORACLE,
                 RunFolder.REPORT));
