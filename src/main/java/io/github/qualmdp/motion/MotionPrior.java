@@ -1,0 +1,258 @@
+package io.github.qualmdp.motion;
+
+import io.github.qualmdp.bn.CountTable;
+import io.github.qualmdp.bn.Cpt;
+import io.github.qualmdp.bn.Dbn;
+import io.github.qualmdp.bn.DbnLearner;
+import io.github.qualmdp.data.DiscreteDataset;
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.qtree.Abstraction;
+import io.github.qualmdp.qtree.QTree;
+import io.github.qualmdp.qtree.QualifiedDataset;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * A prior for the CPT of {@code Q_t1} learned from the robot's motion, mixed with the counts K2's
+ * structure gives. For a parent configuration of {@code Q_t1} (its parents are all in the t
+ * slice: {@code Q_t} and the discrete variables K2 chose), the log's positions at t with that
+ * configuration (rows of any action, at most {@code positions} of them taken at an even stride)
+ * are moved by the action's displacements (at most {@code displacements} of the moves that changed
+ * the position, also at an even stride); a move whose straight path meets a cell of the
+ * {@link OccupancyMap} that no position reached stays put, and the landing point, clipped to the
+ * domain, falls in a q-state. A configuration that no row shows (a q-state with a discrete value
+ * it cannot have, reachable only through the factored product) takes the positions of its
+ * {@code Q_t} value alone. With those landing frequencies {@code p} and the row's counts
+ * {@code N_k} (total {@code N}): {@code P(k) = (N_k + κ p_k) / (N + κ)}.
+ *
+ * <p>Why: displacements are the same wherever the robot is, away from obstacles, so every sample
+ * of an action tells how a move goes, while the counts of one cell or q-state are few (about 3 a
+ * cell and action on a 50 cm grid from 5,000 transitions) and a configuration that the log never
+ * shows would otherwise keep its value forever. Near a wall the counts show the blocked moves and
+ * the occupancy map stops the prior from leaking through it. {@code kappa} = 0 leaves K2's CPTs
+ * unchanged. Defaults and their measurements: {@code docs/refinement.md}.
+ *
+ * @param kappa            pseudo-samples of the prior in every row (finite, ≥ 0)
+ * @param positionsPerCell mean positions per free cell of the occupancy map (> 0)
+ * @param positions        most positions per configuration (≥ 1)
+ * @param displacements    most displacements per action (≥ 1)
+ */
+public record MotionPrior(double kappa, double positionsPerCell, int positions, int displacements) {
+    public MotionPrior {
+        if (!(kappa >= 0) || !Double.isFinite(kappa)) {
+            throw new IllegalArgumentException("motion prior kappa must be finite and >= 0, got " + kappa);
+        }
+        if (!(positionsPerCell > 0) || !Double.isFinite(positionsPerCell)) {
+            throw new IllegalArgumentException("motion prior positions per cell must be finite and > 0, got "
+                    + positionsPerCell);
+        }
+        if (positions < 1 || displacements < 1) {
+            throw new IllegalArgumentException("motion prior positions and displacements must be >= 1, got "
+                    + positions + " and " + displacements);
+        }
+    }
+
+    /** κ = 2, 6 positions a cell, 32 positions, 64 displacements. */
+    public static MotionPrior defaults() {
+        return new MotionPrior(2, 6, 32, 64);
+    }
+
+    /** These settings with another κ. */
+    public MotionPrior withKappa(double k) {
+        return new MotionPrior(k, positionsPerCell, positions, displacements);
+    }
+
+    /**
+     * The DBNs {@code dbns} (one per action, in action order, learned on {@code qd}, the
+     * qualification of {@code data} by {@code ab}) with the CPT of {@code Q_t1} mixed with this
+     * prior; the DBNs themselves when κ = 0.
+     */
+    public List<DbnLearner.Learned> apply(List<DbnLearner.Learned> dbns, TransitionDataset data, Abstraction ab,
+                                          QualifiedDataset qd) {
+        if (kappa == 0) {
+            return dbns;
+        }
+        Motion m = new Motion(data, ab.qtree(), positionsPerCell, displacements);
+        return java.util.stream.IntStream.range(0, dbns.size()).parallel()
+                .mapToObj(a -> smooth(dbns.get(a), a, m, qd)).toList();
+    }
+
+    private DbnLearner.Learned smooth(DbnLearner.Learned learned, int action, Motion m, QualifiedDataset qd) {
+        Dbn dbn = learned.dbn();
+        int slice = dbn.sliceSize();
+        Cpt old = dbn.cptOf(0);
+        int[] parents = old.parents();
+        int[] pc = old.parentCardinalities();
+        int r = old.cardinality();
+        int rows = old.rows();
+        for (int p : parents) {
+            if (p >= slice) {
+                return learned; // Q_t1 is first in its slice; a later-slice parent cannot occur
+            }
+        }
+        int n = qd.size();
+        int[] config = new int[n];
+        int[] perConfig = new int[rows];
+        for (int row = 0; row < n; row++) {
+            int j = 0;
+            for (int i = 0; i < parents.length; i++) {
+                j = j * pc[i] + qd.valueT(parents[i], row);
+            }
+            config[row] = j;
+            perConfig[j]++;
+        }
+        int[][] members = new int[rows][];
+        for (int j = 0; j < rows; j++) {
+            members[j] = new int[perConfig[j]];
+        }
+        int[] fill = new int[rows];
+        for (int row = 0; row < n; row++) {
+            members[config[row]][fill[config[row]]++] = row;
+        }
+        int qDigit = -1;
+        for (int i = 0; i < parents.length; i++) {
+            if (parents[i] == 0) {
+                qDigit = i;
+            }
+        }
+        int[][] byQ = byQ(qd, qDigit < 0 ? 0 : r);
+        DiscreteDataset ds = qd.forAction(action);
+        int[] counts = CountTable.count(ds, slice, parents).counts();
+        double[] table = old.tableView().clone();
+        int[] digits = new int[parents.length];
+        for (int j = 0; j < rows; j++) {
+            int[] from = members[j];
+            if (from.length == 0) {
+                from = qDigit < 0 ? byQ[0] : byQ[digits[qDigit]];
+            }
+            for (int i = parents.length - 1; i >= 0; i--) {
+                if (++digits[i] < pc[i]) {
+                    break;
+                }
+                digits[i] = 0;
+            }
+            double[] p = m.landing(action, from, positions, r);
+            if (p == null) {
+                continue;
+            }
+            long nij = 0;
+            for (int k = 0; k < r; k++) {
+                nij += counts[j * r + k];
+            }
+            double sum = 0;
+            for (int k = 0; k < r; k++) {
+                double v = (counts[j * r + k] + kappa * p[k]) / (nij + kappa);
+                table[j * r + k] = v;
+                sum += v;
+            }
+            for (int k = 0; k < r; k++) {
+                table[j * r + k] /= sum;
+            }
+        }
+        List<Cpt> cpts = new ArrayList<>(dbn.cpts());
+        cpts.set(0, new Cpt(old.node(), parents, pc, r, table));
+        return new DbnLearner.Learned(new Dbn(dbn.action(), dbn.nodes(), slice, cpts), learned.structure());
+    }
+
+    /** The rows of each value of {@code Q_t} ({@code q} values), or all rows as one group when {@code q} is 0. */
+    private static int[][] byQ(QualifiedDataset qd, int q) {
+        int n = qd.size();
+        int groups = Math.max(1, q);
+        int[] cnt = new int[groups];
+        for (int row = 0; row < n; row++) {
+            cnt[q == 0 ? 0 : qd.valueT(0, row)]++;
+        }
+        int[][] out = new int[groups][];
+        for (int g = 0; g < groups; g++) {
+            out[g] = new int[cnt[g]];
+        }
+        int[] fill = new int[groups];
+        for (int row = 0; row < n; row++) {
+            int g = q == 0 ? 0 : qd.valueT(0, row);
+            out[g][fill[g]++] = row;
+        }
+        return out;
+    }
+
+    /** The log's positions, each action's displacements and the occupancy map, over a Q-tree. */
+    private static final class Motion {
+        final QTree qt;
+        final double[][] t;
+        final double[][][] disp; // [action][k][var]
+        final OccupancyMap map;
+
+        Motion(TransitionDataset data, QTree qt, double positionsPerCell, int most) {
+            this.qt = qt;
+            int[] idx = qt.schemaIndex(data.schema());
+            int k = idx.length;
+            t = new double[k][];
+            double[][] t1 = new double[k][];
+            for (int v = 0; v < k; v++) {
+                t[v] = data.columnT(idx[v]);
+                t1[v] = data.columnT1(idx[v]);
+            }
+            map = OccupancyMap.of(qt.domain(), t, t1, positionsPerCell);
+            int actions = data.schema().actions().size();
+            int[] act = data.actions();
+            int n = data.size();
+            disp = new double[actions][][];
+            for (int a = 0; a < actions; a++) {
+                List<Integer> moved = new ArrayList<>();
+                for (int row = 0; row < n; row++) {
+                    if (act[row] != a) {
+                        continue;
+                    }
+                    for (int v = 0; v < k; v++) {
+                        if (t1[v][row] != t[v][row]) {
+                            moved.add(row);
+                            break;
+                        }
+                    }
+                }
+                int take = Math.min(most, moved.size());
+                disp[a] = new double[take][k];
+                for (int i = 0; i < take; i++) {
+                    int row = moved.get((int) ((long) i * moved.size() / take));
+                    for (int v = 0; v < k; v++) {
+                        disp[a][i][v] = t1[v][row] - t[v][row];
+                    }
+                }
+            }
+        }
+
+        /** Landing frequencies over the q-states of moves of {@code action} from the positions of {@code rows}. */
+        double[] landing(int action, int[] rows, int most, int states) {
+            double[][] d = disp[action];
+            if (d.length == 0 || rows.length == 0) {
+                return null;
+            }
+            int take = Math.min(most, rows.length);
+            int k = t.length;
+            double[] from = new double[k];
+            double[] to = new double[k];
+            long[] hits = new long[states];
+            for (int i = 0; i < take; i++) {
+                int row = rows[(int) ((long) i * rows.length / take)];
+                for (int v = 0; v < k; v++) {
+                    from[v] = t[v][row];
+                }
+                for (double[] dv : d) {
+                    for (int v = 0; v < k; v++) {
+                        to[v] = Math.max(qt.domain().lo(v), Math.min(qt.domain().hi(v), from[v] + dv[v]));
+                    }
+                    int q = map.pathFree(from, to) ? qt.lookup(to) : qt.lookup(from);
+                    if (q < states) {
+                        hits[q]++;
+                    }
+                }
+            }
+            double total = (double) take * d.length;
+            double[] p = new double[states];
+            for (int q = 0; q < states; q++) {
+                p[q] = hits[q] / total;
+            }
+            return p;
+        }
+    }
+}
