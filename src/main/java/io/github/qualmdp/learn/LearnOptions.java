@@ -4,6 +4,7 @@ import io.github.qualmdp.bn.CptPrior;
 import io.github.qualmdp.bn.K2Options;
 import io.github.qualmdp.mdp.Sweep;
 import io.github.qualmdp.mdp.ValueIterationOptions;
+import io.github.qualmdp.motion.MotionPrior;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.J48Options;
@@ -16,12 +17,14 @@ import java.util.Objects;
  * Every setting of the learning pipeline, validated: the reward variables (empty: every numeric
  * state variable), the reward-class limit and J48 settings (steps 1–2), discretizers (step 3),
  * the K2 search and CPT prior (step 7), the solver, the domain of the reward variables
- * (null: from the data; a scenario gives its area) and the {@link Limits} on the model's size.
- * {@link #defaults(double)} holds the defaults, with the discount of the problem.
+ * (null: from the data; a scenario gives its area), the {@link Limits} on the model's size, and
+ * the {@link MotionPrior} that smooths the CPT of {@code Q_t1} (null: none, K2's CPTs as the paper
+ * has them). {@link #defaults(double)} holds the defaults, with the discount of the problem: the
+ * paper's model, without a motion prior.
  */
 public record LearnOptions(List<String> rewardVariables, int maxRewardClasses, J48Options j48,
                            List<Discretizer.Spec> discretize, K2Options k2, CptPrior prior,
-                           ValueIterationOptions solver, Box domain, Limits limits) {
+                           ValueIterationOptions solver, Box domain, Limits limits, MotionPrior motion) {
     public LearnOptions {
         rewardVariables = List.copyOf(rewardVariables);
         discretize = List.copyOf(discretize);
@@ -35,6 +38,13 @@ public record LearnOptions(List<String> rewardVariables, int maxRewardClasses, J
         }
     }
 
+    /** Options without a motion prior. */
+    public LearnOptions(List<String> rewardVariables, int maxRewardClasses, J48Options j48,
+                        List<Discretizer.Spec> discretize, K2Options k2, CptPrior prior,
+                        ValueIterationOptions solver, Box domain, Limits limits) {
+        this(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, domain, limits, null);
+    }
+
     /** The defaults of every stage, with discount {@code gamma}. */
     public static LearnOptions defaults(double gamma) {
         return new LearnOptions(List.of(), RewardTree.DEFAULT_MAX_CLASSES, J48Options.DEFAULTS, List.of(),
@@ -43,14 +53,19 @@ public record LearnOptions(List<String> rewardVariables, int maxRewardClasses, J
     }
 
     public LearnOptions withDomain(Box d) {
-        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, d, limits);
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, d, limits, motion);
     }
 
     public LearnOptions withSolver(ValueIterationOptions s) {
-        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, s, domain, limits);
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, s, domain, limits, motion);
     }
 
     public LearnOptions withLimits(Limits l) {
-        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, domain, l);
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, domain, l, motion);
+    }
+
+    /** These options with motion prior {@code m} (null: none). */
+    public LearnOptions withMotion(MotionPrior m) {
+        return new LearnOptions(rewardVariables, maxRewardClasses, j48, discretize, k2, prior, solver, domain, limits, m);
     }
 }

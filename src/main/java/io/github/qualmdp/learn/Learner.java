@@ -120,6 +120,9 @@ public final class Learner {
         try {
             dbns = IntStream.range(0, actions.size()).parallel()
                     .mapToObj(a -> learner.learnDetailed(actions.get(a), qd.forAction(a))).toList();
+        if (o.motion() != null) {
+            dbns = o.motion().apply(dbns, data, ab, qd);
+        }
         } catch (IllegalArgumentException e) {
             Throwable root = e;
             while (root.getCause() != null) {

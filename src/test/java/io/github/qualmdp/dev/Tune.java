@@ -87,8 +87,8 @@ public final class Tune {
                 LearnOptions lo = LearnOptions.defaults(s.discount());
                 LearnedModel q = Learner.qualitative(data, lo);
                 LearnedModel g = Learner.grid(data, 0.5, lo);
-                Oracle oracle = Oracle.cached(s, world, s.discount(), Oracle.Options.defaults(s),
-                        cache.resolve(s.name().replaceAll("[^A-Za-z0-9._-]", "_") + ".bin"));
+                Oracle oracle = io.github.qualmdp.eval.OracleCache.solve(s, world, s.discount(), Oracle.Options.defaults(s),
+                        cache.resolve(s.name().replaceAll("[^A-Za-z0-9._-]", "_") + ".bin"), true);
                 Evaluator ev = new Evaluator(world, s.discount(), Evaluator.Options.defaults());
                 double jo = ev.evaluate(oracle).mean();
                 double jr = ev.evaluateRandom().mean();
@@ -106,7 +106,7 @@ public final class Tune {
                     if (png != null) {
                         Files.createDirectories(png);
                         io.github.qualmdp.learn.ModelView mv = new io.github.qualmdp.learn.ModelView("refined", m.policy(),
-                                m.solution().values());
+                                m.solution().values(), List.of());
                         io.github.qualmdp.chart.RunData rd = new io.github.qualmdp.chart.RunData(png, s, world, mv, null, mv, oracle);
                         String f = s.name() + "-" + seed + "-" + v;
                         io.github.qualmdp.chart.Figures.writePng(io.github.qualmdp.chart.AreaCharts.policy(rd, mv,
