@@ -16,8 +16,8 @@ import picocli.CommandLine.Option;
  */
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
-            description = {"Refine the q-states after the first solution: default, or value, policy, blocked, wall,",
-                "reward-size, size-cap, gradient, or a comma-separated list (default when given without a value)."})
+            description = {"Refine the q-states after the first solution: default, or reward-size, wall, size-cap,",
+                "value, policy, blocked, gradient, or a comma-separated list (default when given without a value)."})
     String refine;
 
     @Option(names = "--refine-budget", paramLabel = "N",
@@ -25,7 +25,8 @@ public final class RefineFlags {
     Integer budget;
 
     @Option(names = "--refine-min-samples", paramLabel = "N",
-            description = "Refinement: fewest samples on each side of a split (default: 30).")
+            description = "Refinement: fewest samples on each side of a split (default: 0, from the data's density: "
+                    + "0.8 of the samples of an average step-by-step square).")
     Integer minSamples;
 
     @Option(names = "--refine-min-gain", paramLabel = "G",
@@ -57,8 +58,9 @@ public final class RefineFlags {
         try {
             RefineOptions d = RefineOptions.defaults();
             return new RefineOptions(RefineOptions.parseCriteria(spec), budget != null ? budget : d.maxQStates(),
-                    minSamples != null ? minSamples : d.minSamples(), minGain != null ? minGain : d.minGain(),
-                    rounds != null ? rounds : d.maxRounds(), d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps());
+                    minSamples != null ? minSamples : d.minSamples(), d.sideShare(),
+                    minGain != null ? minGain : d.minGain(), rounds != null ? rounds : d.maxRounds(),
+                    d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps());
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--refine: " + e.getMessage());
         }

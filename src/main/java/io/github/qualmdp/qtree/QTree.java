@@ -286,6 +286,45 @@ public final class QTree {
     }
 
     /**
+     * This tree without the splits that leave a side narrower than {@code minWidth} on their
+     * variable (within the node's box, clipped to the domain): such a node is replaced by its wider
+     * child's subtree, which then covers the node's whole box. Leaves keep their reward and count
+     * (call {@link #withStatistics} to recount); the tree itself when no split is that thin.
+     */
+    public QTree withoutThinSplits(double minWidth) {
+        if (!(minWidth > 0)) {
+            return this;
+        }
+        double[] lo = domain.lo();
+        double[] hi = domain.hi();
+        QNode pruned = prune(root, lo, hi, minWidth);
+        return pruned == root ? this : of(variables, domain, pruned);
+    }
+
+    private static QNode prune(QNode node, double[] lo, double[] hi, double minWidth) {
+        if (node instanceof QNode.Leaf) {
+            return node;
+        }
+        QNode.Split sp = (QNode.Split) node;
+        int v = sp.var();
+        double t = sp.threshold();
+        double below = Math.min(t, hi[v]) - lo[v];
+        double above = hi[v] - Math.max(t, lo[v]);
+        if (below < minWidth || above < minWidth) {
+            return prune(below >= above ? sp.le() : sp.gt(), lo, hi, minWidth);
+        }
+        double oldHi = hi[v];
+        hi[v] = t;
+        QNode a = prune(sp.le(), lo, hi, minWidth);
+        hi[v] = oldHi;
+        double oldLo = lo[v];
+        lo[v] = t;
+        QNode b = prune(sp.gt(), lo, hi, minWidth);
+        lo[v] = oldLo;
+        return a == sp.le() && b == sp.gt() ? sp : new QNode.Split(v, t, a, b);
+    }
+
+    /**
      * The same tree with each q-state's reward and count recomputed from {@code data}: a row counts
      * for the q-state of its state at t; reward is the mean reward of those rows (NaN when none).
      */

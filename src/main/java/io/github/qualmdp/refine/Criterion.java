@@ -3,65 +3,25 @@ package io.github.qualmdp.refine;
 import java.util.Locale;
 
 /**
- * Why a q-state is split. Three criteria search thresholds among the samples and rank the
- * candidates by gain ({@link #VALUE}, {@link #POLICY}, {@link #BLOCKED}); {@link #WALL} places thresholds on obstacle faces before
- * any solution; two are geometric and halve boxes ({@link #REWARD_SIZE}, {@link #SIZE_CAP}).
+ * Why a q-state is split: the names of the criteria a refinement can use, each implemented by one
+ * {@link SplitCriterion}. The first three need no solution ({@link #geometric()}) and run first, in
+ * this order of precedence when they propose splits of the same q-state; the others rank splits on
+ * the current solution. See each class for what it measures and the unit of its gain.
  */
 public enum Criterion {
-    /**
-     * Value disagreement: a regression-tree split on the one-step lookahead targets
-     * {@code y = r + γ V(s')} of the q-state's samples under the current solution, the within-side
-     * squared error summed over the actions (each action's samples about their own mean). Gain:
-     * the fraction of the model's remaining within-(q-state, action) squared error removed.
-     */
-    VALUE("value"),
-    /**
-     * Policy disagreement: on the same one-step targets {@code y = r + γ V(s')}, the threshold
-     * where the two sides would prefer different actions. Each side's action means are shrunk
-     * towards the q-state's (a few pseudo-samples) so that a handful of samples cannot flip an
-     * action; the gain {@code Σ_side n_side max_a mean_side(a) − max_a Σ_side n_side mean_side(a)} is zero unless
-     * the sides' greedy actions differ and weighs a q-state by its samples (its visit mass).
-     * Gain: that sum over all samples, divided by the number of samples and the targets' range.
-     */
-    POLICY("policy"),
-    /**
-     * Blocked-move boundaries: the same split search on the indicator "the position did not
-     * change" (obstacle faces), per action; the squared error of an indicator is its Gini
-     * impurity. Gain: the fraction of the remaining impurity removed.
-     */
-    BLOCKED("blocked"),
-    /**
-     * Walls: a threshold where moves towards it are blocked rather than cross it. For every
-     * action whose moves (estimated from the data: the mean displacement of the moves that
-     * changed the position) go along a variable, the samples within one step of a candidate
-     * threshold that move towards it either cross it ({@code C}) or stay put ({@code B}); the
-     * threshold with the largest {@code B²/(B+C)} is a wall face, or the middle of a thin wall
-     * (the sample-free gap). Needs no solution, so it runs with the geometric criteria. Gain:
-     * {@code B²/(B+C)} over the number of samples.
-     */
-    WALL("wall"),
-    /**
-     * Rewarded q-states (reward above the background's, the reward of the q-state with most
-     * samples) are halved along their longer side until both sides are at most
-     * {@link RefineOptions#rewardSteps()} steps, so that "stay inside" is representable; a
-     * penalised q-state (a pit) is only to be left, so it is not halved (measured: 6 seeds x 7
-     * scenarios at 96 q-states, 0.949 against 0.947 when pits were halved too). Gain: the length
-     * of the halved side (m).
-     */
+    /** Rewarded q-states halved until "stay inside" is representable ({@link RewardSize}). */
     REWARD_SIZE("reward-size"),
-    /**
-     * A cap on a q-state's size: a box wider than {@link RefineOptions#capSteps()} steps on a
-     * variable is halved there (longest side first). Gain: the length of the halved side (m).
-     */
+    /** Obstacle faces and ends found from blocked moves ({@link WallSplit}). */
+    WALL("wall"),
+    /** A cap on a q-state's side ({@link SizeCap}). */
     SIZE_CAP("size-cap"),
-    /**
-     * Value gradient (an adaptive quadtree on V): each q-state's value is the mean of the current
-     * solution's V over its samples at t; a q-state whose value differs most from its neighbours'
-     * (boxes sharing a face of positive length that at least a third of
-     * {@link RefineOptions#minSamples()} samples move between, so not across a wall), times its
-     * longer side, is halved at the midpoint of that side. Spends resolution where V changes. Gain: that largest value
-     * difference times the side's length (value x m).
-     */
+    /** Value disagreement of the one-step lookahead targets ({@link ValueSplit}). */
+    VALUE("value"),
+    /** Policy disagreement of the one-step lookahead targets ({@link PolicySplit}). */
+    POLICY("policy"),
+    /** Blocked-move boundaries ({@link BlockedSplit}). */
+    BLOCKED("blocked"),
+    /** Value-gradient halvings, an adaptive quadtree on V ({@link Gradient}). */
     GRADIENT("gradient");
 
     private final String label;
@@ -80,6 +40,23 @@ public enum Criterion {
         return this == REWARD_SIZE || this == SIZE_CAP || this == WALL;
     }
 
+    /**
+     * The criterion's implementation for a refinement with options {@code o}, on data whose move is
+     * {@code step} metres and whose background reward (the base Q-tree's q-state with most
+     * samples) is {@code background}.
+     */
+    SplitCriterion instance(RefineOptions o, double step, double background) {
+        return switch (this) {
+            case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
+            case WALL -> new WallSplit();
+            case SIZE_CAP -> new SizeCap(o.capSteps() * step);
+            case VALUE -> new ValueSplit(o.minGain());
+            case POLICY -> new PolicySplit(o.minGain());
+            case BLOCKED -> new BlockedSplit(o.minGain());
+            case GRADIENT -> new Gradient();
+        };
+    }
+
     /** The criterion of {@code label} (case-insensitive; {@code _} accepted for {@code -}). */
     public static Criterion parse(String label) {
         String l = label.trim().toLowerCase(Locale.ROOT).replace('_', '-');
@@ -89,6 +66,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "value, policy, blocked, wall, reward-size, size-cap, gradient");
+                + "reward-size, wall, size-cap, value, policy, blocked, gradient");
     }
 }

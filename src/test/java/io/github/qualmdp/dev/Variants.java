@@ -98,8 +98,7 @@ final class Variants {
 
     static io.github.qualmdp.refine.RefineOptions withMin(int ms) {
         io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();
-        return new io.github.qualmdp.refine.RefineOptions(d.criteria(), d.maxQStates(), ms, d.minGain(), d.maxRounds(),
-                d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps());
+        return d.withMinSamples(ms);
     }
 
     /** Columns the split search needs. */

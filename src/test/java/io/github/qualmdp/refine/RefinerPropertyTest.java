@@ -31,7 +31,7 @@ class RefinerPropertyTest {
             List<Split> log = new ArrayList<>();
             int rounds = 1 + rng.nextInt(5);
             for (int round = 1; round <= rounds; round++) {
-                List<Refiner.Candidate> cs = new ArrayList<>();
+                List<Candidate> cs = new ArrayList<>();
                 Set<Integer> used = new HashSet<>();
                 int k = 1 + rng.nextInt(Math.min(6, t.size()));
                 for (int i = 0; i < k; i++) {
@@ -42,13 +42,13 @@ class RefinerPropertyTest {
                     Box b = t.state(s).box();
                     int v = rng.nextInt(2);
                     double thr = b.lo(v) + (0.05 + 0.9 * rng.nextDouble()) * (b.hi(v) - b.lo(v));
-                    cs.add(new Refiner.Candidate(s, v, thr, Criterion.VALUE, rng.nextDouble()));
+                    cs.add(new Candidate(s, v, thr, Criterion.VALUE, rng.nextDouble()));
                 }
                 int before = t.size();
                 QTree next = Refiner.apply(t, cs, round, log);
                 assertEquals(before + cs.size(), next.size());
                 // every chosen q-state's region is now covered by two boxes cut at the threshold
-                for (Refiner.Candidate c : cs) {
+                for (Candidate c : cs) {
                     Box old = t.state(c.state()).box();
                     double[] mid = {(old.lo(0) + old.hi(0)) / 2, (old.lo(1) + old.hi(1)) / 2};
                     mid[c.var()] = c.threshold();
@@ -65,8 +65,8 @@ class RefinerPropertyTest {
     @Test
     void twoSplitsOfOneQStateInARoundAreRejected() {
         QTree t = QTree.uniformGrid(List.of("x", "y"), new double[] {0, 0}, new double[] {4, 4}, 2);
-        List<Refiner.Candidate> cs = List.of(new Refiner.Candidate(1, 0, 0.5, Criterion.VALUE, 1),
-                new Refiner.Candidate(1, 1, 3, Criterion.VALUE, 1));
+        List<Candidate> cs = List.of(new Candidate(1, 0, 0.5, Criterion.VALUE, 1),
+                new Candidate(1, 1, 3, Criterion.VALUE, 1));
         assertThrows(IllegalArgumentException.class, () -> Refiner.apply(t, cs, 1, new ArrayList<>()));
     }
 
@@ -90,7 +90,7 @@ class RefinerPropertyTest {
             SplittableRandom rng = new SplittableRandom(1000 + seed);
             TransitionDataset d = randomLog(rng, 20 + rng.nextInt(60));
             QTree t = QTree.uniformGrid(List.of("x", "y"), new double[] {0, 0}, new double[] {1, 1}, 1);
-            Refiner.Samples smp = new Refiner.Samples(d, t);
+            Samples smp = new Samples(d, t);
             int n = d.size();
             double[] y = new double[n];
             int[] rows = new int[n];
@@ -101,7 +101,7 @@ class RefinerPropertyTest {
             int minSamples = 1 + rng.nextInt(8);
             double minSide = rng.nextInt(3) * 0.1;
             Box box = t.state(0).box();
-            Refiner.Candidate c = Refiner.bestSplit(0, box, minSide, rows, y, smp, minSamples, 2, Criterion.VALUE, 1);
+            Candidate c = Lookahead.bestSplit(0, box, minSide, rows, y, smp, minSamples, 2, Criterion.VALUE, 1);
             // brute force: every distinct midpoint on each variable, SSE per action computed directly
             double parent = bruteSse(d, y, -1, 0, Double.NaN, true) + 0;
             double best = 0;
@@ -166,20 +166,20 @@ class RefinerPropertyTest {
     void optionsAreValidatedAndCriteriaParsed() {
         RefineOptions d = RefineOptions.defaults();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(Set.of(), 10, 1, 0, 1, 1, 1, 1, 1));
+                () -> new RefineOptions(Set.of(), 10, 1, 0.8, 0, 1, 1, 1, 1, 1, 0));
         assertTrue(e.getMessage().contains("criteria"));
         e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(d.criteria(), 0, 1, 0, 1, 1, 1, 1, 1));
+                () -> new RefineOptions(d.criteria(), 0, 1, 0.8, 0, 1, 1, 1, 1, 1, 0));
         assertTrue(e.getMessage().contains("maxQStates") && e.getMessage().contains("0"));
         e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(d.criteria(), 10, 1, -1, 1, 1, 1, 1, 1));
+                () -> new RefineOptions(d.criteria(), 10, 1, 0.8, -1, 1, 1, 1, 1, 1, 0));
         assertTrue(e.getMessage().contains("minGain"));
         e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(d.criteria(), 10, 1, 0, -1, 1, 1, 1, 1));
+                () -> new RefineOptions(d.criteria(), 10, 1, 0.8, 0, -1, 1, 1, 1, 1, 0));
         assertTrue(e.getMessage().contains("maxRounds"));
         assertEquals(RefineOptions.DEFAULT_CRITERIA, RefineOptions.parseCriteria("default"));
         assertEquals(Set.of(Criterion.VALUE, Criterion.SIZE_CAP), RefineOptions.parseCriteria("value,size_cap"));
-        assertEquals("value+size-cap", RefineOptions.label(Set.of(Criterion.SIZE_CAP, Criterion.VALUE)));
+        assertEquals("size-cap+value", RefineOptions.label(Set.of(Criterion.VALUE, Criterion.SIZE_CAP)));
         e = assertThrows(IllegalArgumentException.class, () -> RefineOptions.parseCriteria("value,nope"));
         assertTrue(e.getMessage().contains("nope"));
         for (QState s : QTree.uniformGrid(List.of("x"), new double[] {0}, new double[] {1}, 1).states()) {
@@ -209,7 +209,7 @@ class RefinerPropertyTest {
             boolean expected = face && !overlap;
             Box ba = new Box(new double[] {a[0][0], a[0][1]}, new double[] {a[1][0], a[1][1]});
             Box bb = new Box(new double[] {b[0][0], b[0][1]}, new double[] {b[1][0], b[1][1]});
-            assertEquals(expected, Refiner.adjacent(ba, bb), ba + " " + bb);
+            assertEquals(expected, Gradient.adjacent(ba, bb), ba + " " + bb);
         }
     }
 
@@ -221,12 +221,12 @@ class RefinerPropertyTest {
 
     @Test
     void interleaveTakesOnePerStateAlternatelyWithinTheRoom() {
-        List<Refiner.Candidate> a = List.of(new Refiner.Candidate(0, 0, 1, Criterion.VALUE, 3),
-                new Refiner.Candidate(1, 0, 1, Criterion.VALUE, 2), new Refiner.Candidate(2, 0, 1, Criterion.VALUE, 1));
-        List<Refiner.Candidate> b = List.of(new Refiner.Candidate(1, 1, 2, Criterion.GRADIENT, 9),
-                new Refiner.Candidate(3, 1, 2, Criterion.GRADIENT, 8));
-        List<Refiner.Candidate> c = Refiner.interleave(a, b, 3);
+        List<Candidate> a = List.of(new Candidate(0, 0, 1, Criterion.VALUE, 3),
+                new Candidate(1, 0, 1, Criterion.VALUE, 2), new Candidate(2, 0, 1, Criterion.VALUE, 1));
+        List<Candidate> b = List.of(new Candidate(1, 1, 2, Criterion.GRADIENT, 9),
+                new Candidate(3, 1, 2, Criterion.GRADIENT, 8));
+        List<Candidate> c = Refiner.inTurn(List.of(a, b), 3);
         assertEquals(List.of(a.get(0), b.get(0), a.get(2)), c); // a.get(1) is state 1, already taken
-        assertEquals(List.of(a.get(0), b.get(0), a.get(2), b.get(1)), Refiner.interleave(a, b, 10));
+        assertEquals(List.of(a.get(0), b.get(0), a.get(2), b.get(1)), Refiner.inTurn(List.of(a, b), 10));
     }
 }

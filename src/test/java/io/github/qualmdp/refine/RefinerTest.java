@@ -156,8 +156,7 @@ class RefinerTest {
                 Box.domain(new double[] {0, 0}, new double[] {10, 10})));
         RefineOptions def = RefineOptions.defaults();
         // 30 samples a side: enough to halve every goal of goals-and-pits to rewardSteps
-        RefineOptions o = new RefineOptions(Set.of(Criterion.REWARD_SIZE), def.maxQStates(), 30, def.minGain(),
-                def.maxRounds(), def.splitsPerRound(), def.capSteps(), def.rewardSteps(), def.minSideSteps());
+        RefineOptions o = def.withCriteria(Set.of(Criterion.REWARD_SIZE)).withMinSamples(30);
         Refinement r = Refiner.refine(b, d, o);
         assertFalse(r.splits().isEmpty());
         double widest = 0;

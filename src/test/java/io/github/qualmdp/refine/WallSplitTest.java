@@ -82,7 +82,7 @@ class WallSplitTest {
             TransitionDataset d = Explorer.explore(new World(s), 20_000, 40, 1L, x -> { });
             LearnedModel base = Learner.qualitative(d, LearnOptions.defaults(s.discount()).withDomain(
                     Box.domain(new double[] {0, 0}, new double[] {10, 10})));
-            double sigma = new Refiner.Samples(d, base.abstraction().qtree()).noise();
+            double sigma = new Samples(d, base.abstraction().qtree()).noise();
             double want = s.noise().sigma();
             assertTrue(Math.abs(sigma - want) < 0.15 * want, name + ": estimated " + sigma + ", declared " + want);
         }
@@ -97,8 +97,8 @@ class WallSplitTest {
         Scenario s = Scenarios.load("u-trap");
         TransitionDataset d = Explorer.explore(new World(s), 20_000, 40, 1L, x -> { });
         QTree qt = walls("u-trap").model().abstraction().qtree();
-        Refiner.Samples smp = new Refiner.Samples(d, qt);
-        int[][] m = Refiner.moves(qt, smp, smp.statesAtT(qt));
+        Samples smp = new Samples(d, qt);
+        int[][] m = Gradient.moves(qt, smp, smp.statesAtT(qt));
         int q = qt.size();
         int[][] want = new int[q][q];
         for (int r = 0; r < d.size(); r++) {
