@@ -58,19 +58,19 @@ public final class Refiner {
         long r0 = System.nanoTime();
         long t0 = r0 - base.learnNanos();
         QTree base0 = base.abstraction().qtree();
-        if (o.maxRounds() == 0 || o.maxQStates() <= base0.size()) {
+        Samples smp = new Samples(data, base0);
+        double step = smp.step();
+        QTree qt = o.maxRounds() == 0 ? base0 : base0.withoutThinSplits(o.minLeafSteps() * step);
+        if (qt != base0) {
+            qt = qt.withStatistics(data);
+        }
+        int merged = base0.size() - qt.size();
+        if (o.maxRounds() == 0 || (merged == 0 && o.maxQStates() <= base0.size())) {
             String why = o.maxRounds() == 0 ? "max rounds (0)" : "q-state budget (" + o.maxQStates() + ")";
             LearnedModel m = learn.equals(base.options()) ? base
                     : Learner.fromQTree(ModelKind.REFINED, data, base0, base.rewardTree(), learn, t0);
             return new Refinement(m, 0, List.of(), 0, why, System.nanoTime() - r0, o);
         }
-        Samples smp = new Samples(data, base0);
-        double step = smp.step();
-        QTree qt = base0.withoutThinSplits(o.minLeafSteps() * step);
-        if (qt != base0) {
-            qt = qt.withStatistics(data);
-        }
-        int merged = base0.size() - qt.size();
         double background = backgroundReward(base0);
         int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
         double minSide = o.minSideSteps() * step;

@@ -135,6 +135,26 @@ final class Thresholds {
         return lo;
     }
 
+    /**
+     * The G statistic (twice the log-likelihood ratio) of the 2x2 table {@code [[a, b], [c, d]]}
+     * against independence of rows and columns; 0 for an empty table.
+     */
+    static double gStatistic(int a, int b, int c, int d) {
+        double n = (double) a + b + c + d;
+        if (n == 0) {
+            return 0;
+        }
+        double r1 = a + b;
+        double r2 = c + d;
+        double c1 = a + c;
+        double c2 = b + d;
+        return 2 * (xlog(a, r1 * c1 / n) + xlog(b, r1 * c2 / n) + xlog(c, r2 * c1 / n) + xlog(d, r2 * c2 / n));
+    }
+
+    private static double xlog(double observed, double expected) {
+        return observed > 0 ? observed * Math.log(observed / expected) : 0;
+    }
+
     /** {@code n} times the Gini impurity of {@code b} positives among {@code n}. */
     static double gini(int b, int n) {
         return n == 0 ? 0 : b * (1 - (double) b / n);

@@ -191,6 +191,9 @@ final class WallSplit implements SplitCriterion {
                 }
             }
         }
+        if (Thresholds.gStatistic(bl, nl - bl, br, nr - br) < END_SIGNIFICANCE) {
+            return null; // the blocked fractions differ no more than chance would make them
+        }
         boolean below = (double) bl / nl >= (double) br / nr;
         double thr = snapToEnd(v, c.threshold(), below, box, rows, smp, minSamples, minSide);
         // an end that meets a wall across it (the foot of the U's arms on its base) goes into that wall
@@ -304,6 +307,14 @@ final class WallSplit implements SplitCriterion {
 
     /** See {@link #FACE_GAP}. */
     static final double FACE_OUTLIER = 2;
+
+    /**
+     * The least G statistic (likelihood ratio of the side-by-blocked table of the moves across) of a
+     * wall end: 20 is p of about 1e-5 for one degree of freedom, which the search over a few hundred
+     * thresholds still leaves rare; a spurious end (moves that slipped into a face, counted on two
+     * sides of an arbitrary threshold) scored under 10 on a tiny wall world (CriteriaTest).
+     */
+    static final double END_SIGNIFICANCE = 20;
 
     /** How far, in units of the move noise, a wall end's threshold moves into the blocked side. */
     static final double END_MARGIN = 2;

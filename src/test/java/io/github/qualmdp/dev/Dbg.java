@@ -4,6 +4,7 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.sim.Explorer;
@@ -13,27 +14,14 @@ public final class Dbg {
     public static void main(String[] a) {
         Scenario s = Scenarios.load(a[0]);
         World w = new World(s);
-        TransitionDataset data = Explorer.explore(w, 20000, 40, 1, x -> { });
-        LearnOptions lo = LearnOptions.defaults(0.9);
-        LearnedModel g = Learner.grid(data, 0.5, lo);
-        LearnedModel d = Smooth.motion(g, data, 2, -6);
-        LearnedModel p = Learner.grid(data, 0.5, lo.withMotion(new io.github.qualmdp.motion.MotionPrior(2, 6, 48, 96)));
-        for (int act = 0; act < 4; act++) {
-            double[] td = d.dbns().get(act).dbn().cptOf(0).tableView();
-            double[] tp = p.dbns().get(act).dbn().cptOf(0).tableView();
-            double[] tg = g.dbns().get(act).dbn().cptOf(0).tableView();
-            int r = d.dbns().get(act).dbn().cptOf(0).cardinality();
-            double maxd = 0;
-            int bad = 0;
-            for (int i = 0; i < td.length; i++) {
-                maxd = Math.max(maxd, Math.abs(td[i] - tp[i]));
-                if (Math.abs(td[i] - tp[i]) > 0.05) {
-                    if (bad++ < 5) {
-                        System.out.printf("act %d row %d val %d dev %.3f prod %.3f k2 %.3f%n", act, i / r, i % r, td[i], tp[i], tg[i]);
-                    }
-                }
-            }
-            System.out.println("act " + act + " max diff " + maxd + " bad " + bad + " parents " + java.util.Arrays.toString(d.dbns().get(act).dbn().cptOf(0).parents()));
+        TransitionDataset data = Explorer.explore(w, 20000, 40, s.exploration().seed(), x -> { });
+        LearnedModel q = Learner.qualitative(data, LearnOptions.defaults(0.9));
+        QTree t = q.abstraction().qtree();
+        System.out.println("base " + t.size() + " domain " + t.domain());
+        for (double m : new double[] {0.1, 0.25, 0.5, 1}) {
+            QTree p = t.withoutThinSplits(m);
+            System.out.println("minWidth " + m + " -> " + p.size());
         }
+        System.out.println(io.github.qualmdp.qtree.QTreeText.format(t).substring(0, 1500));
     }
 }

@@ -89,12 +89,28 @@ final class Variants {
         }
         m.put("gridM48", c -> Learner.grid(c.data(), 0.5, c.q().options().withMotion(new io.github.qualmdp.motion.MotionPrior(2, 6, 48, 96))));
         m.put("gridM128", c -> Learner.grid(c.data(), 0.5, c.q().options().withMotion(new io.github.qualmdp.motion.MotionPrior(2, 6, 128, 256))));
+        io.github.qualmdp.motion.MotionPrior mp = io.github.qualmdp.motion.MotionPrior.defaults();
+        m.put("new", c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), io.github.qualmdp.refine.RefineOptions.defaults()).model());
+        m.put("newM", c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), io.github.qualmdp.refine.RefineOptions.defaults(),
+                c.q().options().withMotion(mp)).model());
+        m.put("newMl0", c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), lopt(0, 1.5),
+                c.q().options().withMotion(mp)).model());
+        m.put("newMl1", c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), lopt(1, 1.5),
+                c.q().options().withMotion(mp)).model());
+        m.put("newMr1", c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), lopt(0.5, 1),
+                c.q().options().withMotion(mp)).model());
         m.put("vg96m20", c -> vref(c, Ref.GRID, 96, 20, 1.5, 1));
         m.put("vg96m60", c -> vref(c, Ref.GRID, 96, 60, 1.5, 1));
         m.put("vg96s0", c -> vref(c, Ref.GRID, 96, 40, 1.5, 0));
     }
 
     enum Ref { GRID, ORACLE }
+
+    static io.github.qualmdp.refine.RefineOptions lopt(double leaf, double reward) {
+        io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();
+        return new io.github.qualmdp.refine.RefineOptions(d.criteria(), d.maxQStates(), d.minSamples(), d.sideShare(),
+                d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), reward, d.minSideSteps(), leaf);
+    }
 
     static io.github.qualmdp.refine.RefineOptions withMin(int ms) {
         io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();

@@ -140,9 +140,13 @@ class RefinerTest {
             assertNotEquals(0, r.splits().size(), c.toString());
             Tiling.assertTiles(r.model().abstraction().qtree(), new SplittableRandom(7));
         }
-        // one-goal has no obstacle: few blocked moves (corners only), never a blocked split in the open
+        // one-goal has no obstacle: moves are blocked only where the area's edge clips them, so a
+        // blocked split, if any, lies within a step of the edge (CriteriaTest has one by a wall)
         Refinement b = Refiner.refine(base, data, RefineOptions.defaults().withCriteria(Set.of(Criterion.BLOCKED)));
-        assertTrue(b.splits().stream().allMatch(s -> s.criterion() == Criterion.BLOCKED));
+        for (Split s : b.splits()) {
+            assertEquals(Criterion.BLOCKED, s.criterion());
+            assertTrue(s.threshold() < 0.6 || s.threshold() > 9.4, "a blocked split in the open: " + s);
+        }
     }
     /**
      * Reward-size halves goals, never pits: on goals-and-pits every goal box ends at most

@@ -1,0 +1,175 @@
+package io.github.qualmdp.refine;
+
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.qtree.QState;
+import io.github.qualmdp.scenario.Area;
+import io.github.qualmdp.scenario.Exploration;
+import io.github.qualmdp.scenario.Noise;
+import io.github.qualmdp.scenario.Point;
+import io.github.qualmdp.scenario.Rect;
+import io.github.qualmdp.scenario.Region;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Shape;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.util.List;
+import java.util.Set;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * Each criterion alone on a tiny world where the place of its split is known; each assertion
+ * fails for a criterion that splits elsewhere.
+ */
+class CriteriaTest {
+    private static final Box DOMAIN = Box.domain(new double[] {0, 0}, new double[] {10, 10});
+
+    private static Scenario world(String name, List<Region> regions, List<Shape> obstacles) {
+        return new Scenario(name, "", new Area(0, 10, 0, 10), 0.5, new Noise(0.1, 0.05), new Point(0.25, 0.25), 0,
+                regions, obstacles, true, 0.9, new Exploration(12_000, 40, 3));
+    }
+
+    private record Run(TransitionDataset data, LearnedModel base) {
+    }
+
+    private static Run learn(Scenario s) {
+        TransitionDataset d = Explorer.explore(new World(s), s.exploration().transitions(), 40, 3L, x -> { });
+        return new Run(d, Learner.qualitative(d, LearnOptions.defaults(s.discount()).withDomain(DOMAIN)));
+    }
+
+    private static Refinement alone(Run r, Criterion c, int budget) {
+        Refinement out = Refiner.refine(r.base(), r.data(), RefineOptions.defaults().withCriteria(Set.of(c))
+                .withMaxQStates(budget));
+        assertFalse(out.splits().isEmpty(), c + " made no split");
+        assertTrue(out.splits().stream().allMatch(s -> s.criterion() == c), c + ": " + out.splits());
+        Tiling.assertTiles(out.model().abstraction().qtree(), new SplittableRandom(1));
+        return out;
+    }
+
+    @Test
+    void rewardSizeHalvesTheGoalAndNothingElse() {
+        Run r = learn(world("goal", List.of(new Region("goal", new Rect(4, 6.5, 4, 6.5), 10)), List.of()));
+        Refinement out = alone(r, Criterion.REWARD_SIZE, 64);
+        for (Split s : out.splits()) {
+            assertTrue(s.threshold() > 4 && s.threshold() < 6.5, "a goal halving inside the goal: " + s);
+        }
+        for (QState q : out.model().abstraction().qtree().states()) {
+            if (q.reward() > 5) {
+                Box b = q.box();
+                assertTrue(b.hi(0) - b.lo(0) <= 0.75 + 1e-9 && b.hi(1) - b.lo(1) <= 0.75 + 1e-9, "goal box " + q);
+            }
+        }
+    }
+
+    @Test
+    void sizeCapLeavesNoSideWiderThanTheCap() {
+        Run r = learn(world("open", List.of(new Region("goal", new Rect(8, 10, 8, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.SIZE_CAP, 200);
+        for (QState q : out.model().abstraction().qtree().states()) {
+            Box b = q.box();
+            assertTrue(b.hi(0) - b.lo(0) <= 1.5 + 1e-9 && b.hi(1) - b.lo(1) <= 1.5 + 1e-9, q.toString());
+        }
+    }
+
+    /** A wall along x = 4.9..5.1 from y = 0 to 7 (a gap above it): its face splits lie in the obstacle. */
+    @Test
+    void wallSplitsLieOnTheWallOrAtItsEnd() {
+        Run r = learn(world("wall", List.of(new Region("goal", new Rect(8, 10, 0, 2), 10)),
+                List.of(new Rect(4.9, 5.1, 0, 7))));
+        Refinement out = alone(r, Criterion.WALL, 64);
+        boolean face = false;
+        for (Split s : out.splits()) {
+            if (s.variable().equals("x")) {
+                assertTrue(s.threshold() > 4.4 && s.threshold() < 5.6, "an x split near the wall: " + s);
+                face |= s.threshold() >= 4.9 && s.threshold() <= 5.1;
+            } else {
+                assertTrue(Math.abs(s.threshold() - 7) < 0.75, "a y split at the wall's end: " + s);
+            }
+        }
+        assertTrue(face, "a face moved into the obstacle: " + out.splits());
+    }
+
+    /** Blocked moves happen only in front of the wall (and where the area's edge clips a move). */
+    @Test
+    void blockedSplitsLieWithinAStepOfTheWallOrTheEdge() {
+        Run r = learn(world("wall", List.of(new Region("goal", new Rect(8, 10, 0, 2), 10)),
+                List.of(new Rect(4.9, 5.1, 0, 7))));
+        Refinement out = alone(r, Criterion.BLOCKED, 12);
+        for (Split s : out.splits()) {
+            double t = s.threshold();
+            boolean nearWall = s.variable().equals("x") ? t > 4.3 && t < 5.7 : Math.abs(t - 7) < 0.7;
+            boolean nearEdge = t < 0.6 || t > 9.4;
+            assertTrue(nearWall || nearEdge, "a blocked split in the open: " + s);
+        }
+    }
+
+    /** A goal strip along x <= 1: samples within a step of it enter it, the others do not. */
+    @Test
+    void valueSplitsAStepFromTheGoal() {
+        Run r = learn(world("strip", List.of(new Region("goal", new Rect(0, 1, 0, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.VALUE, r.base().qStates() + 1);
+        Split s = out.splits().get(0);
+        assertTrue(s.variable().equals("x") && s.threshold() > 1.2 && s.threshold() < 1.8, s.toString());
+    }
+
+    /**
+     * Goals at both ends: under the first solution the samples by the left goal prefer {@code left}
+     * and the others do not; the policy split separates two sides whose best actions (mean one-step
+     * lookahead per action) differ.
+     */
+    @Test
+    void policySplitsWhereTheSidesPreferDifferentActions() {
+        Run r = learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
+                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.POLICY, r.base().qStates() + 1);
+        Split s = out.splits().get(0);
+        var qt = r.base().abstraction().qtree();
+        Samples smp = new Samples(r.data(), qt);
+        double[] y = Lookahead.targets(r.base(), smp);
+        int state = qt.states().stream().filter(q -> q.name().equals(s.state())).findFirst().orElseThrow().id();
+        int v = qt.variables().indexOf(s.variable());
+        double[][] sum = new double[2][smp.actionCount];
+        int[][] n = new int[2][smp.actionCount];
+        for (int row : Round.of(qt, r.base(), smp, 1, 0).rows(state)) {
+            int side = smp.t[v][row] <= s.threshold() ? 0 : 1;
+            sum[side][smp.action[row]] += y[row];
+            n[side][smp.action[row]]++;
+        }
+        int[] best = new int[2];
+        for (int side = 0; side < 2; side++) {
+            for (int a = 1; a < smp.actionCount; a++) {
+                if (sum[side][a] / n[side][a] > sum[side][best[side]] / n[side][best[side]]) {
+                    best[side] = a;
+                }
+            }
+        }
+        assertTrue(best[0] != best[1], "the sides of " + s + " prefer actions " + best[0] + " and " + best[1]);
+    }
+
+    /**
+     * A goal in a corner: V changes fastest next to it, so the first halving is of a box that
+     * shares a face with the goal's, at the middle of that box's longest side.
+     */
+    @Test
+    void gradientFirstHalvesABoxNextToTheGoal() {
+        Run r = learn(world("corner", List.of(new Region("goal", new Rect(8, 10, 8, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.GRADIENT, r.base().qStates() + 1);
+        Split first = out.splits().get(0);
+        var base = r.base().abstraction().qtree();
+        Box b = base.states().stream().filter(q -> q.name().equals(first.state())).findFirst().orElseThrow().box();
+        int v = Thresholds.longestSide(b);
+        assertTrue(base.variables().get(v).equals(first.variable())
+                && Math.abs(first.threshold() - (b.lo(v) + b.hi(v)) / 2) < 1e-12, "a halving: " + first + " of " + b);
+        boolean nextToGoal = base.states().stream().anyMatch(q -> q.reward() > 5 && Gradient.adjacent(b, q.box()));
+        assertTrue(nextToGoal, "the halved box " + b + " touches the goal");
+    }
+}
