@@ -96,14 +96,14 @@ public final class LearnCommand implements Callable<Integer> {
         }
         try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force)) {
             List<LearnedModel> models = new ArrayList<>();
-            LearnedModel q = Learner.qualitative(log, lo);
+            LearnedModel q = Learner.qualitative(log, lo.withMotion(null));
             models.add(q);
-            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, lo));
+            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, q.options()));
             report(w, q);
             if (grid) {
                 LearnedModel g = Learner.grid(log, gridCell, lo);
                 models.add(g);
-                RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, lo));
+                RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, g.options()));
                 report(w, g);
             }
             folder.commit(RunRecords.learn(data.toString(), sha, log.size(), seed, discount, grid ? gridCell : null,

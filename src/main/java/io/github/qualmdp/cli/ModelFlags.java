@@ -7,6 +7,7 @@ import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.mdp.Sweep;
 import io.github.qualmdp.mdp.ValueIterationOptions;
+import io.github.qualmdp.motion.MotionPrior;
 
 import java.util.Locale;
 
@@ -16,7 +17,8 @@ import picocli.CommandLine.Option;
 /**
  * The flags of the whole learning pipeline: the abstraction's ({@link AbstractionFlags}), K2's
  * ({@code --max-parents}, {@code --score}, {@code --alpha}), the CPT prior, and the solver's.
- * {@link #options(double)} turns them into validated {@link LearnOptions}.
+ * {@link #options(double)} turns them into validated {@link LearnOptions}; their motion prior is for
+ * the grid and refined models (the callers learn the paper's model without it).
  */
 public final class ModelFlags {
     @Mixin
@@ -40,6 +42,13 @@ public final class ModelFlags {
                     + "pseudo-counts only on the values seen after a parent configuration; an unseen configuration "
                     + "keeps the node's value).")
     String cptPrior;
+
+    @Option(names = "--motion-prior", paramLabel = "KAPPA",
+            description = "Pseudo-samples of the motion prior in the CPT of Q_t1 of the grid and refined models "
+                    + "(the robot's displacements applied to the log's positions, stopped by the free space the log "
+                    + "shows); 0 leaves K2's CPTs as they are. The paper's qualitative model never has it "
+                    + "(default: ${DEFAULT-VALUE}).")
+    double motionPrior = MotionPrior.defaults().kappa();
 
     @Option(names = "--epsilon", paramLabel = "EPS",
             description = "Value iteration: the greedy policy is EPS-optimal (default: ${DEFAULT-VALUE}).")
@@ -70,8 +79,14 @@ public final class ModelFlags {
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("solver: " + e.getMessage());
         }
+        MotionPrior motion;
+        try {
+            motion = motionPrior == 0 ? null : MotionPrior.defaults().withKappa(motionPrior);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--motion-prior: " + e.getMessage());
+        }
         return new LearnOptions(abstraction.rewardVars(), abstraction.rewardClasses(), abstraction.j48(),
-                abstraction.discretizers(), k2, prior, vi, null, abstraction.limits());
+                abstraction.discretizers(), k2, prior, vi, null, abstraction.limits(), motion);
     }
 
     private Sweep sweep() {

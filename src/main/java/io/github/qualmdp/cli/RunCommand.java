@@ -121,7 +121,7 @@ public final class RunCommand implements Callable<Integer> {
             RunFiles.writeGrid(folder, o.grid(), Provenances.of(sha, rows, st.seed(), o.grid().options()));
             if (o.refinement() != null) {
                 RunFiles.writeRefined(folder, o.refinement(),
-                        Provenances.of(sha, rows, st.seed(), o.qualitative().options()));
+                        Provenances.of(sha, rows, st.seed(), o.refined().options()));
             }
             OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, Scenarios.text(scenario));
             OutputFiles.writeString(folder.file(RunFolder.REPORT), true,

@@ -44,7 +44,7 @@ public final class Ablation {
         ModelScore q = r.model(o.qualitative().kind().label());
         rows.add(new Row("unrefined", q.qStates(), q.states(), q.score(), 0, 0));
         for (Set<Criterion> c : variants()) {
-            Refinement rf = Refiner.refine(o.qualitative(), o.data(), base.withCriteria(c));
+            Refinement rf = Refiner.refine(o.qualitative(), o.data(), base.withCriteria(c), o.grid().options());
             LearnedModel m = rf.model();
             double score = Returns.normalizedScore(ev.evaluate(m::act).mean(), r.random().mean(), r.oracle().mean());
             rows.add(new Row(RefineOptions.label(c), m.qStates(), m.states(), score, rf.splits().size(),

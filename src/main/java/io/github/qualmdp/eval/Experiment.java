@@ -5,6 +5,8 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.refine.RefineOptions;
 import io.github.qualmdp.refine.Refinement;
 import io.github.qualmdp.refine.Refiner;
@@ -33,7 +35,9 @@ public final class Experiment {
     /**
      * Settings of a run: exploration size, episode length and seed; the grid baseline's cell;
      * the oracle and evaluation settings; how many times each model is solved to time it (the
-     * median is reported); the learning options (their discount is replaced by the scenario's);
+     * median is reported); the learning options (their discount is replaced by the scenario's, a
+     * missing domain by its area; their motion prior serves the grid and refined models, never the
+     * paper's qualitative model);
      * the refinement of the qualitative model (null: none, no "refined" model).
      */
     public record Settings(int transitions, int episodeLength, long seed, double gridCell, Oracle.Options oracle,
@@ -103,13 +107,17 @@ public final class Experiment {
                 exploreProgress);
         ms.put("explore", millis(t));
         LearnOptions lo = st.learn().withSolver(st.learn().solver().withGamma(scenario.discount()));
-        LearnedModel q = Learner.qualitative(data, lo);
+        if (lo.domain() == null) {
+            Area a = scenario.area();
+            lo = lo.withDomain(Box.domain(new double[] {a.xMin(), a.yMin()}, new double[] {a.xMax(), a.yMax()}));
+        }
+        LearnedModel q = Learner.qualitative(data, lo.withMotion(null));
         ms.put("learnQualitative", q.learnNanos() / 1_000_000);
         LearnedModel g = Learner.grid(data, st.gridCell(), lo);
         ms.put("learnGrid", g.learnNanos() / 1_000_000);
         Refinement rf = null;
         if (st.refine() != null) {
-            rf = Refiner.refine(q, data, st.refine());
+            rf = Refiner.refine(q, data, st.refine(), lo);
             ms.put("refine", rf.nanos() / 1_000_000);
         }
         t = System.nanoTime();

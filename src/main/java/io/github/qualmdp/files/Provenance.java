@@ -22,10 +22,10 @@ public record Provenance(Data data, Long seed, Options options, Versions version
 
     /**
      * The learning options: reward variables, reward classes, J48's Weka options, discretizers,
-     * K2's options, the CPT prior and the solver's settings, as text.
+     * K2's options, the CPT prior, the motion prior (null: none) and the solver's settings, as text.
      */
     public record Options(List<String> rewardVariables, int maxRewardClasses, String j48, List<String> discretize,
-                          String k2, String cptPrior, String solver) {
+                          String k2, String cptPrior, String motionPrior, String solver) {
     }
 
     /** Versions of qualmdp, Java (specification) and Weka. */

@@ -16,7 +16,7 @@ public final class Provenances {
     public static Provenance.Options options(LearnOptions o) {
         return new Provenance.Options(o.rewardVariables(), o.maxRewardClasses(), o.j48().wekaOptions(),
                 o.discretize().stream().map(Object::toString).toList(), o.k2().toString(), o.prior().label(),
-                o.solver().toString());
+                o.motion() == null ? null : o.motion().label(), o.solver().toString());
     }
 
     /** This program's versions: qualmdp (from the jar, {@code dev} from classes), Java's specification, Weka. */

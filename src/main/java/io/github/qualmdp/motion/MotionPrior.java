@@ -34,18 +34,18 @@ import java.util.List;
  * unchanged. Defaults and their measurements: {@code docs/refinement.md}.
  *
  * @param kappa            pseudo-samples of the prior in every row (finite, ≥ 0)
- * @param positionsPerCell mean positions per free cell of the occupancy map (> 0)
+ * @param visitsPerCell    mean visits of the moves' paths per cell of the occupancy map (> 0)
  * @param positions        most positions per configuration (≥ 1)
  * @param displacements    most displacements per action (≥ 1)
  */
-public record MotionPrior(double kappa, double positionsPerCell, int positions, int displacements) {
+public record MotionPrior(double kappa, double visitsPerCell, int positions, int displacements) {
     public MotionPrior {
         if (!(kappa >= 0) || !Double.isFinite(kappa)) {
             throw new IllegalArgumentException("motion prior kappa must be finite and >= 0, got " + kappa);
         }
-        if (!(positionsPerCell > 0) || !Double.isFinite(positionsPerCell)) {
-            throw new IllegalArgumentException("motion prior positions per cell must be finite and > 0, got "
-                    + positionsPerCell);
+        if (!(visitsPerCell > 0) || !Double.isFinite(visitsPerCell)) {
+            throw new IllegalArgumentException("motion prior visits per cell must be finite and > 0, got "
+                    + visitsPerCell);
         }
         if (positions < 1 || displacements < 1) {
             throw new IllegalArgumentException("motion prior positions and displacements must be >= 1, got "
@@ -53,14 +53,20 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
         }
     }
 
-    /** κ = 2, 6 positions a cell, 32 positions, 64 displacements. */
+    /** κ = 2, 6 visits a cell, 32 positions, 64 displacements. */
     public static MotionPrior defaults() {
         return new MotionPrior(2, 6, 32, 64);
     }
 
+    /** The settings as text, e.g. {@code kappa=2,visitsPerCell=6,positions=32,displacements=64}. */
+    public String label() {
+        return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",positions=" + positions
+                + ",displacements=" + displacements;
+    }
+
     /** These settings with another κ. */
     public MotionPrior withKappa(double k) {
-        return new MotionPrior(k, positionsPerCell, positions, displacements);
+        return new MotionPrior(k, visitsPerCell, positions, displacements);
     }
 
     /**
@@ -73,7 +79,7 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
         if (kappa == 0) {
             return dbns;
         }
-        Motion m = new Motion(data, ab.qtree(), positionsPerCell, displacements);
+        Motion m = new Motion(data, ab.qtree(), visitsPerCell, displacements);
         return java.util.stream.IntStream.range(0, dbns.size()).parallel()
                 .mapToObj(a -> smooth(dbns.get(a), a, m, qd)).toList();
     }
@@ -121,10 +127,17 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
         int[] counts = CountTable.count(ds, slice, parents).counts();
         double[] table = old.tableView().clone();
         int[] digits = new int[parents.length];
+        double[][] byQLanding = new double[byQ.length][];
         for (int j = 0; j < rows; j++) {
-            int[] from = members[j];
-            if (from.length == 0) {
-                from = qDigit < 0 ? byQ[0] : byQ[digits[qDigit]];
+            double[] p;
+            if (members[j].length > 0) {
+                p = m.landing(action, members[j], positions, r);
+            } else {
+                int g = qDigit < 0 ? 0 : digits[qDigit];
+                if (byQLanding[g] == null) {
+                    byQLanding[g] = m.landing(action, byQ[g], positions, r);
+                }
+                p = byQLanding[g];
             }
             for (int i = parents.length - 1; i >= 0; i--) {
                 if (++digits[i] < pc[i]) {
@@ -132,7 +145,6 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
                 }
                 digits[i] = 0;
             }
-            double[] p = m.landing(action, from, positions, r);
             if (p == null) {
                 continue;
             }
@@ -182,7 +194,7 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
         final double[][][] disp; // [action][k][var]
         final OccupancyMap map;
 
-        Motion(TransitionDataset data, QTree qt, double positionsPerCell, int most) {
+        Motion(TransitionDataset data, QTree qt, double visitsPerCell, int most) {
             this.qt = qt;
             int[] idx = qt.schemaIndex(data.schema());
             int k = idx.length;
@@ -192,11 +204,12 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
                 t[v] = data.columnT(idx[v]);
                 t1[v] = data.columnT1(idx[v]);
             }
-            map = OccupancyMap.of(qt.domain(), t, t1, positionsPerCell);
+            OccupancyMap visited = OccupancyMap.of(qt.domain(), t, t1, visitsPerCell);
             int actions = data.schema().actions().size();
             int[] act = data.actions();
             int n = data.size();
             disp = new double[actions][][];
+            double reach = 0;
             for (int a = 0; a < actions; a++) {
                 List<Integer> moved = new ArrayList<>();
                 for (int row = 0; row < n; row++) {
@@ -214,11 +227,15 @@ public record MotionPrior(double kappa, double positionsPerCell, int positions, 
                 disp[a] = new double[take][k];
                 for (int i = 0; i < take; i++) {
                     int row = moved.get((int) ((long) i * moved.size() / take));
+                    double len = 0;
                     for (int v = 0; v < k; v++) {
                         disp[a][i][v] = t1[v][row] - t[v][row];
+                        len += disp[a][i][v] * disp[a][i][v];
                     }
+                    reach = Math.max(reach, Math.sqrt(len));
                 }
             }
+            map = visited.withReach(reach);
         }
 
         /** Landing frequencies over the q-states of moves of {@code action} from the positions of {@code rows}. */

@@ -5,12 +5,15 @@ import io.github.qualmdp.qtree.Box;
 import java.util.BitSet;
 
 /**
- * The free space a log shows: a uniform grid over a box whose cells are free when some position of
- * the log (at t or at t+1) falls in them. The robot is never inside an obstacle, so a cell that no
- * position reaches is taken for one; a move whose straight path meets such a cell is blocked. The
- * cell side is chosen from the density of positions, so that a free cell holds
- * {@code positionsPerCell} positions on average (a cell left empty by chance then has probability
- * about {@code exp(-positionsPerCell)}). Immutable.
+ * The free space a log shows: a uniform grid over a box whose cells are visited when the straight
+ * path of some move of the log passes through them (a move that changed the position travelled
+ * that path, so it is free) or some position lies in them. Regions of unvisited cells (connected
+ * along the axes) of at least {@value #MIN_OBSTACLE_CELLS} cells are taken for obstacles, and a
+ * move whose straight path meets such a cell is blocked. The cell side is chosen from the data so that the paths visit a cell
+ * {@code visitsPerCell} times on average: a free cell is then left empty by chance with
+ * probability about {@code exp(-visitsPerCell)}, a region of several such cells far more rarely,
+ * while the cells inside a wall are never visited (moves into it are blocked and travel nothing).
+ * Immutable.
  */
 public final class OccupancyMap {
     /** Most cells a map may have; beyond it, cells are made larger. */
@@ -19,49 +22,163 @@ public final class OccupancyMap {
     private final Box domain;
     private final double cell;
     private final int[] count;
-    private final BitSet free;
+    private final BitSet obstacle;
+    /** Cells within {@code reach} of an obstacle cell (null: not computed). */
+    private final BitSet near;
+    private final double reach;
 
-    private OccupancyMap(Box domain, double cell, int[] count, BitSet free) {
+    private OccupancyMap(Box domain, double cell, int[] count, BitSet obstacle, BitSet near, double reach) {
         this.domain = domain;
         this.cell = cell;
         this.count = count;
-        this.free = free;
+        this.obstacle = obstacle;
+        this.near = near;
+        this.reach = reach;
     }
 
     /**
-     * The map of the positions {@code t[v][r]} and {@code t1[v][r]} (one column per dimension of
-     * {@code domain}), with cells that hold {@code positionsPerCell} positions on average.
+     * The map of the moves from {@code t[v][r]} to {@code t1[v][r]} (one column per dimension of
+     * {@code domain}), with cells that the paths visit {@code visitsPerCell} times on average.
      */
-    public static OccupancyMap of(Box domain, double[][] t, double[][] t1, double positionsPerCell) {
+    public static OccupancyMap of(Box domain, double[][] t, double[][] t1, double visitsPerCell) {
         int k = domain.dimensions();
         if (t.length != k || t1.length != k) {
             throw new IllegalArgumentException("positions have " + t.length + " columns for a " + k + "-d domain");
         }
-        if (!(positionsPerCell > 0) || !Double.isFinite(positionsPerCell)) {
-            throw new IllegalArgumentException("positionsPerCell must be finite and > 0, got " + positionsPerCell);
+        if (!(visitsPerCell > 0) || !Double.isFinite(visitsPerCell)) {
+            throw new IllegalArgumentException("visitsPerCell must be finite and > 0, got " + visitsPerCell);
         }
         int n = t.length == 0 ? 0 : t[0].length;
         double volume = 1;
         for (int v = 0; v < k; v++) {
             volume *= Math.max(domain.hi(v) - domain.lo(v), 1e-12);
         }
-        double h = Math.pow(positionsPerCell * volume / Math.max(1, 2.0 * n), 1.0 / k);
+        double length = 0;
+        for (int r = 0; r < n; r++) {
+            double l = 0;
+            for (int v = 0; v < k; v++) {
+                l += (t1[v][r] - t[v][r]) * (t1[v][r] - t[v][r]);
+            }
+            length += Math.sqrt(l);
+        }
+        // a path of length L visits about L / h cells of side h: n paths, volume / h^k cells
+        double perCellFactor = Math.max(length, 1e-12) / volume;
+        double h = k == 1 ? volume / Math.max(1, n) * visitsPerCell
+                : Math.pow(visitsPerCell / Math.max(perCellFactor, 1e-300), 1.0 / (k - 1));
+        if (!(h > 0) || !Double.isFinite(h)) {
+            h = Math.pow(volume, 1.0 / k);
+        }
         int[] cnt = counts(domain, h);
         while (cells(cnt) > MAX_CELLS) {
             h *= 1.25;
             cnt = counts(domain, h);
         }
-        BitSet free = new BitSet();
-        for (double[][] c : new double[][][] {t, t1}) {
-            double[] p = new double[k];
-            for (int r = 0; r < n; r++) {
+        BitSet visited = new BitSet();
+        double[] a = new double[k];
+        double[] b = new double[k];
+        double[] p = new double[k];
+        for (int r = 0; r < n; r++) {
+            double l = 0;
+            for (int v = 0; v < k; v++) {
+                a[v] = t[v][r];
+                b[v] = t1[v][r];
+                l += (b[v] - a[v]) * (b[v] - a[v]);
+            }
+            int steps = Math.max(1, (int) Math.ceil(Math.sqrt(l) / (h / 2)));
+            for (int i = 0; i <= steps; i++) {
+                double f = (double) i / steps;
                 for (int v = 0; v < k; v++) {
-                    p[v] = c[v][r];
+                    p[v] = a[v] + f * (b[v] - a[v]);
                 }
-                free.set(index(domain, h, cnt, p));
+                visited.set(index(domain, h, cnt, p));
             }
         }
-        return new OccupancyMap(domain, h, cnt, free);
+        return new OccupancyMap(domain, h, cnt, obstacles(visited, cnt), null, 0);
+    }
+
+    /**
+     * The unvisited cells whose connected region of unvisited cells (neighbours along an axis)
+     * holds at least {@value #MIN_OBSTACLE_CELLS} cells: a wall's inside is one long region, the
+     * cells that chance leaves empty are alone or in pairs.
+     */
+    private static BitSet obstacles(BitSet visited, int[] cnt) {
+        int total = (int) cells(cnt);
+        BitSet empty = new BitSet(total);
+        empty.set(0, total);
+        empty.andNot(visited);
+        int[] stride = strides(cnt);
+        BitSet seen = new BitSet(total);
+        BitSet out = new BitSet(total);
+        int[] queue = new int[Math.max(1, empty.cardinality())];
+        for (int i = empty.nextSetBit(0); i >= 0; i = empty.nextSetBit(i + 1)) {
+            if (seen.get(i)) {
+                continue;
+            }
+            int head = 0;
+            int tail = 0;
+            queue[tail++] = i;
+            seen.set(i);
+            while (head < tail) {
+                int c = queue[head++];
+                for (int v = 0; v < cnt.length; v++) {
+                    int coord = (c / stride[v]) % cnt[v];
+                    if (coord > 0 && empty.get(c - stride[v]) && !seen.get(c - stride[v])) {
+                        seen.set(c - stride[v]);
+                        queue[tail++] = c - stride[v];
+                    }
+                    if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !seen.get(c + stride[v])) {
+                        seen.set(c + stride[v]);
+                        queue[tail++] = c + stride[v];
+                    }
+                }
+            }
+            if (tail >= MIN_OBSTACLE_CELLS) {
+                for (int q = 0; q < tail; q++) {
+                    out.set(queue[q]);
+                }
+            }
+        }
+        return out;
+    }
+
+    /** The fewest cells of a region of unvisited cells taken for an obstacle. */
+    static final int MIN_OBSTACLE_CELLS = 6;
+
+    private static int[] strides(int[] cnt) {
+        int[] stride = new int[cnt.length];
+        int st = 1;
+        for (int v = cnt.length - 1; v >= 0; v--) {
+            stride[v] = st;
+            st *= cnt[v];
+        }
+        return stride;
+    }
+
+    /**
+     * This map with the cells marked that lie within {@code reach} (in each coordinate) of an
+     * unvisited cell, so that {@link #pathFree} answers at once for a segment no longer than
+     * {@code reach} that starts away from them.
+     */
+    public OccupancyMap withReach(double reach) {
+        if (!(reach >= 0) || !Double.isFinite(reach)) {
+            throw new IllegalArgumentException("reach must be finite and >= 0, got " + reach);
+        }
+        BitSet n = (BitSet) obstacle.clone();
+        int radius = (int) Math.ceil(reach / cell) + 1;
+        int[] stride = strides(count);
+        for (int v = 0; v < count.length; v++) {
+            BitSet out = (BitSet) n.clone();
+            for (int i = n.nextSetBit(0); i >= 0; i = n.nextSetBit(i + 1)) {
+                int coord = (i / stride[v]) % count[v];
+                int lo = Math.max(0, coord - radius);
+                int hi = Math.min(count[v] - 1, coord + radius);
+                for (int c = lo; c <= hi; c++) {
+                    out.set(i + (c - coord) * stride[v]);
+                }
+            }
+            n = out;
+        }
+        return new OccupancyMap(domain, cell, count, obstacle, n, reach);
     }
 
     private static int[] counts(Box domain, double h) {
@@ -95,13 +212,13 @@ public final class OccupancyMap {
         return cell;
     }
 
-    /** Whether the cell holding {@code p} (clipped to the domain) was visited. */
+    /** Whether the cell holding {@code p} (clipped to the domain) is not taken for an obstacle. */
     public boolean isFree(double[] p) {
-        return free.get(index(domain, cell, count, p));
+        return !obstacle.get(index(domain, cell, count, p));
     }
 
     /**
-     * Whether the straight segment from {@code a} to {@code b} meets only visited cells (checked at
+     * Whether the straight segment from {@code a} to {@code b} meets no obstacle cell (checked at
      * points half a cell apart, {@code b} included, {@code a} not).
      */
     public boolean pathFree(double[] a, double[] b) {
@@ -110,6 +227,9 @@ public final class OccupancyMap {
             len += (b[v] - a[v]) * (b[v] - a[v]);
         }
         len = Math.sqrt(len);
+        if (near != null && len <= reach && !near.get(index(domain, cell, count, a))) {
+            return true;
+        }
         int steps = Math.max(1, (int) Math.ceil(len / (cell / 2)));
         double[] p = new double[a.length];
         for (int i = 1; i <= steps; i++) {
@@ -117,15 +237,15 @@ public final class OccupancyMap {
             for (int v = 0; v < a.length; v++) {
                 p[v] = a[v] + f * (b[v] - a[v]);
             }
-            if (!free.get(index(domain, cell, count, p))) {
+            if (obstacle.get(index(domain, cell, count, p))) {
                 return false;
             }
         }
         return true;
     }
 
-    /** The fraction of cells that were visited. */
+    /** The fraction of cells that are not taken for an obstacle. */
     public double freeFraction() {
-        return (double) free.cardinality() / cells(count);
+        return 1 - (double) obstacle.cardinality() / cells(count);
     }
 }
