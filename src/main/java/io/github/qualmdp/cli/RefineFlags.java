@@ -60,7 +60,8 @@ public final class RefineFlags {
             return new RefineOptions(RefineOptions.parseCriteria(spec), budget != null ? budget : d.maxQStates(),
                     minSamples != null ? minSamples : d.minSamples(), d.sideShare(),
                     minGain != null ? minGain : d.minGain(), rounds != null ? rounds : d.maxRounds(),
-                    d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps());
+                    d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps(),
+                    d.referenceSteps(), d.structureShare());
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--refine: " + e.getMessage());
         }

@@ -204,7 +204,7 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
                 t[v] = data.columnT(idx[v]);
                 t1[v] = data.columnT1(idx[v]);
             }
-            OccupancyMap visited = OccupancyMap.of(qt.domain(), t, t1, visitsPerCell);
+            OccupancyMap visited = OccupancyMap.of(qt.domain(), t, t1, data.actions(), visitsPerCell);
             int actions = data.schema().actions().size();
             int[] act = data.actions();
             int n = data.size();

@@ -8,8 +8,8 @@ import java.util.BitSet;
  * The free space a log shows: a uniform grid over a box whose cells are visited when the straight
  * path of some move of the log passes through them (a move that changed the position travelled
  * that path, so it is free) or some position lies in them. Regions of unvisited cells (connected
- * along the axes) of at least {@value #MIN_OBSTACLE_CELLS} cells are taken for obstacles, and a
- * move whose straight path meets such a cell is blocked. The cell side is chosen from the data so that the paths visit a cell
+ * along the axes) of at least {@value #MIN_OBSTACLE_CELLS} cells that a blocked move would have
+ * crossed are taken for obstacles, and a move whose straight path meets such a cell is blocked. The cell side is chosen from the data so that the paths visit a cell
  * {@code visitsPerCell} times on average: a free cell is then left empty by chance with
  * probability about {@code exp(-visitsPerCell)}, a region of several such cells far more rarely,
  * while the cells inside a wall are never visited (moves into it are blocked and travel nothing).
@@ -38,9 +38,10 @@ public final class OccupancyMap {
 
     /**
      * The map of the moves from {@code t[v][r]} to {@code t1[v][r]} (one column per dimension of
-     * {@code domain}), with cells that the paths visit {@code visitsPerCell} times on average.
+     * {@code domain}) made by actions {@code action[r]}, with cells that the paths visit
+     * {@code visitsPerCell} times on average.
      */
-    public static OccupancyMap of(Box domain, double[][] t, double[][] t1, double visitsPerCell) {
+    public static OccupancyMap of(Box domain, double[][] t, double[][] t1, int[] action, double visitsPerCell) {
         int k = domain.dimensions();
         if (t.length != k || t1.length != k) {
             throw new IllegalArgumentException("positions have " + t.length + " columns for a " + k + "-d domain");
@@ -93,15 +94,80 @@ public final class OccupancyMap {
                 visited.set(index(domain, h, cnt, p));
             }
         }
-        return new OccupancyMap(domain, h, cnt, obstacles(visited, cnt), null, 0);
+        return new OccupancyMap(domain, h, cnt, obstacles(visited, blockedPaths(domain, h, cnt, t, t1, action), cnt),
+                null, 0);
+    }
+
+    /**
+     * The cells that a blocked move (the position did not change) would have crossed on its way:
+     * from its position along its action's mean displacement over the moves that changed the
+     * position, clipped to the domain; the start cell excluded.
+     */
+    private static BitSet blockedPaths(Box domain, double h, int[] cnt, double[][] t, double[][] t1, int[] action) {
+        int k = t.length;
+        int n = action.length;
+        int actions = 0;
+        for (int a : action) {
+            actions = Math.max(actions, a + 1);
+        }
+        double[][] mean = new double[actions][k];
+        int[] moved = new int[actions];
+        boolean[] blocked = new boolean[n];
+        for (int r = 0; r < n; r++) {
+            boolean same = true;
+            for (int v = 0; v < k; v++) {
+                same &= t1[v][r] == t[v][r];
+            }
+            blocked[r] = same;
+            if (!same) {
+                moved[action[r]]++;
+                for (int v = 0; v < k; v++) {
+                    mean[action[r]][v] += t1[v][r] - t[v][r];
+                }
+            }
+        }
+        for (int a = 0; a < actions; a++) {
+            for (int v = 0; v < k; v++) {
+                mean[a][v] = moved[a] == 0 ? 0 : mean[a][v] / moved[a];
+            }
+        }
+        BitSet out = new BitSet();
+        double[] a = new double[k];
+        double[] b = new double[k];
+        double[] p = new double[k];
+        for (int r = 0; r < n; r++) {
+            if (!blocked[r]) {
+                continue;
+            }
+            double l = 0;
+            for (int v = 0; v < k; v++) {
+                a[v] = t[v][r];
+                b[v] = Math.max(domain.lo(v), Math.min(domain.hi(v), a[v] + mean[action[r]][v]));
+                l += (b[v] - a[v]) * (b[v] - a[v]);
+            }
+            int start = index(domain, h, cnt, a);
+            int steps = Math.max(1, (int) Math.ceil(Math.sqrt(l) / (h / 2)));
+            for (int i = 1; i <= steps; i++) {
+                double f = (double) i / steps;
+                for (int v = 0; v < k; v++) {
+                    p[v] = a[v] + f * (b[v] - a[v]);
+                }
+                int c = index(domain, h, cnt, p);
+                if (c != start) {
+                    out.set(c);
+                }
+            }
+        }
+        return out;
     }
 
     /**
      * The unvisited cells whose connected region of unvisited cells (neighbours along an axis)
-     * holds at least {@value #MIN_OBSTACLE_CELLS} cells: a wall's inside is one long region, the
-     * cells that chance leaves empty are alone or in pairs.
+     * holds at least {@value #MIN_OBSTACLE_CELLS} cells and is crossed by the path of some blocked
+     * move: a wall's inside is one long region that blocked moves run into, the cells that chance
+     * leaves empty are few and in the open, where no move is blocked.
      */
-    private static BitSet obstacles(BitSet visited, int[] cnt) {
+    private static BitSet obstacles(BitSet visited, BitSet blockedPaths, int[] cnt) {
         int total = (int) cells(cnt);
         BitSet empty = new BitSet(total);
         empty.set(0, total);
@@ -118,8 +184,10 @@ public final class OccupancyMap {
             int tail = 0;
             queue[tail++] = i;
             seen.set(i);
+            boolean crossed = false;
             while (head < tail) {
                 int c = queue[head++];
+                crossed |= blockedPaths.get(c);
                 for (int v = 0; v < cnt.length; v++) {
                     int coord = (c / stride[v]) % cnt[v];
                     if (coord > 0 && empty.get(c - stride[v]) && !seen.get(c - stride[v])) {
@@ -132,7 +200,7 @@ public final class OccupancyMap {
                     }
                 }
             }
-            if (tail >= MIN_OBSTACLE_CELLS) {
+            if (tail >= MIN_OBSTACLE_CELLS && crossed) {
                 for (int q = 0; q < tail; q++) {
                     out.set(queue[q]);
                 }

@@ -1,12 +1,14 @@
 package io.github.qualmdp.refine;
 
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.learn.LearnOptions;
+
 import java.util.Locale;
 
 /**
  * Why a q-state is split: the names of the criteria a refinement can use, each implemented by one
- * {@link SplitCriterion}. The first three need no solution ({@link #geometric()}) and run first, in
- * this order of precedence when they propose splits of the same q-state; the others rank splits on
- * the current solution. See each class for what it measures and the unit of its gain.
+ * {@link SplitCriterion}, and the {@link Phase} of the refinement each runs in. See each class for
+ * what it measures and the unit of its gain.
  */
 public enum Criterion {
     /** Rewarded q-states halved until "stay inside" is representable ({@link RewardSize}). */
@@ -15,6 +17,8 @@ public enum Criterion {
     WALL("wall"),
     /** A cap on a q-state's side ({@link SizeCap}). */
     SIZE_CAP("size-cap"),
+    /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
+    REFERENCE("reference"),
     /** Value disagreement of the one-step lookahead targets ({@link ValueSplit}). */
     VALUE("value"),
     /** Policy disagreement of the one-step lookahead targets ({@link PolicySplit}). */
@@ -35,21 +39,40 @@ public enum Criterion {
         return label;
     }
 
-    /** Whether the criterion needs no solution (it halves boxes or finds walls), so it runs first. */
-    public boolean geometric() {
-        return this == REWARD_SIZE || this == SIZE_CAP || this == WALL;
+    /** When a criterion runs. */
+    public enum Phase {
+        /**
+         * First, before any solution: every q-state may be split each round (the proposal of the
+         * first criterion in {@link Criterion}'s order, the order of precedence).
+         */
+        STRUCTURE,
+        /** Then the best single split, round after round, on a reference learned once. */
+        REFERENCE,
+        /** Last, on the current model's solution, re-learned after every round of splits. */
+        SOLUTION
+    }
+
+    /** The phase the criterion runs in. */
+    public Phase phase() {
+        return switch (this) {
+            case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
+            case REFERENCE -> Phase.REFERENCE;
+            case VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
+        };
     }
 
     /**
-     * The criterion's implementation for a refinement with options {@code o}, on data whose move is
-     * {@code step} metres and whose background reward (the base Q-tree's q-state with most
-     * samples) is {@code background}.
+     * The criterion's implementation for a refinement with options {@code o} of {@code data}
+     * (learned with {@code learn}), whose move is {@code step} metres and whose background reward
+     * (the base Q-tree's q-state with most samples) is {@code background}.
      */
-    SplitCriterion instance(RefineOptions o, double step, double background) {
+    SplitCriterion instance(RefineOptions o, TransitionDataset data, LearnOptions learn, double step,
+                            double background) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
+            case REFERENCE -> ReferencePolicy.of(data, o.referenceSteps() * step, learn);
             case VALUE -> new ValueSplit(o.minGain());
             case POLICY -> new PolicySplit(o.minGain());
             case BLOCKED -> new BlockedSplit(o.minGain());
@@ -66,6 +89,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, size-cap, value, policy, blocked, gradient");
+                + "reward-size, wall, size-cap, reference, value, policy, blocked, gradient");
     }
 }

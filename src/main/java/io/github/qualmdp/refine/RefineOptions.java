@@ -26,7 +26,10 @@ import java.util.stream.Collectors;
  *     first solution may leave (no sliver that one move jumps over);</li>
  * <li>{@code minLeafSteps}: before refining, the base Q-tree's splits that leave a side narrower
  *     than this are undone (J48 fits a round region's edge with slivers of a few centimetres that
- *     no move can stay in and that would spend the budget); 0 keeps the base tree as it is.</li>
+ *     no move can stay in and that would spend the budget); 0 keeps the base tree as it is;</li>
+ * <li>{@code referenceSteps}: the cell of {@link Criterion#REFERENCE}'s reference grid;</li>
+ * <li>{@code structureShare}: the share of the budget that the {@link Criterion.Phase#STRUCTURE}
+ *     rounds may fill when {@link Criterion#REFERENCE} follows them.</li>
  * </ul>
  *
  * <p>The defaults ({@link #defaults()}) were chosen on generated worlds {@code standard:1-100}
@@ -35,7 +38,7 @@ import java.util.stream.Collectors;
  */
 public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double sideShare,
                             double minGain, int maxRounds, int splitsPerRound, double capSteps, double rewardSteps,
-                            double minSideSteps, double minLeafSteps) {
+                            double minSideSteps, double minLeafSteps, double referenceSteps, double structureShare) {
     /** The fewest samples a side keeps when {@code minSamples} is derived from the data. */
     public static final int MIN_DERIVED_SAMPLES = 5;
 
@@ -76,6 +79,10 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         requireFinite("rewardSteps", rewardSteps, 1, true);
         requireFinite("minSideSteps", minSideSteps, 0, true);
         requireFinite("minLeafSteps", minLeafSteps, 0, true);
+        requireFinite("referenceSteps", referenceSteps, 0, false);
+        if (!(structureShare > 0 && structureShare <= 1)) {
+            throw new IllegalArgumentException("structureShare must be in (0, 1], got " + structureShare);
+        }
     }
 
     private static void requireFinite(String name, double v, double min, boolean inclusive) {
@@ -92,28 +99,28 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * base tree's slivers under half a step undone.
      */
     public static RefineOptions defaults() {
-        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 0.5);
+        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 0.5, 0.5, 0.5);
     }
 
     /** These settings with other criteria. */
     public RefineOptions withCriteria(Set<Criterion> c) {
         return new RefineOptions(c, maxQStates, minSamples, sideShare, minGain, maxRounds, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
     }
 
     public RefineOptions withMaxQStates(int n) {
         return new RefineOptions(criteria, n, minSamples, sideShare, minGain, maxRounds, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
     }
 
     public RefineOptions withMaxRounds(int n) {
         return new RefineOptions(criteria, maxQStates, minSamples, sideShare, minGain, n, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
     }
 
     public RefineOptions withMinSamples(int n) {
         return new RefineOptions(criteria, maxQStates, n, sideShare, minGain, maxRounds, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
     }
 
     /**

@@ -10,8 +10,10 @@ import io.github.qualmdp.qtree.QTree;
 
 import java.util.ArrayList;
 import java.util.Comparator;
+import java.util.EnumMap;
 import java.util.HashSet;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
 
@@ -22,12 +24,15 @@ import java.util.Set;
  *
  * <ol>
  * <li>The base Q-tree's slivers are undone ({@link RefineOptions#minLeafSteps()}).</li>
- * <li>Rounds before any solution: every geometric criterion proposes; a q-state takes the proposal
- * of the first criterion in {@link Criterion}'s order of precedence (goals, walls, size cap), and
- * proposals are applied in that order, then by gain, up to the budget less
- * {@link RefineOptions#splitsPerRound()} when criteria that need a solution follow.</li>
- * <li>Rounds on the solution: the model is learned and solved on the current Q-tree
- * ({@link Learner#fromQTree}, {@link ModelKind#REFINED}); every other criterion ranks its
+ * <li>{@link Criterion.Phase#STRUCTURE} rounds: every such criterion proposes; a q-state takes the
+ * proposal of the first criterion in {@link Criterion}'s order of precedence (goals, walls, size
+ * cap), and proposals are applied in that order, then by gain, up to
+ * {@link RefineOptions#structureShare()} of the budget when {@link Criterion#REFERENCE} follows,
+ * else the budget less one round of {@link Criterion.Phase#SOLUTION} splits when those follow.</li>
+ * <li>{@link Criterion.Phase#REFERENCE} rounds: the single best split by gain, round after round
+ * (the reference does not change).</li>
+ * <li>{@link Criterion.Phase#SOLUTION} rounds: the model is learned and solved on the current
+ * Q-tree ({@link Learner#fromQTree}, {@link ModelKind#REFINED}); every such criterion ranks its
  * proposals by gain, and the {@link RefineOptions#splitsPerRound()} splits of the round are taken
  * from those rankings in turn (one per q-state).</li>
  * </ol>
@@ -74,33 +79,54 @@ public final class Refiner {
         double background = backgroundReward(base0);
         int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
         double minSide = o.minSideSteps() * step;
-        List<SplitCriterion> geometric = new ArrayList<>();
-        List<SplitCriterion> solved = new ArrayList<>();
+        Map<Criterion.Phase, List<SplitCriterion>> phases = new EnumMap<>(Criterion.Phase.class);
+        for (Criterion.Phase p : Criterion.Phase.values()) {
+            phases.put(p, new ArrayList<>());
+        }
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                (c.geometric() ? geometric : solved).add(c.instance(o, step, background));
+                phases.get(c.phase()).add(c.instance(o, data, learn, step, background));
             }
         }
+        List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
+        List<SplitCriterion> reference = phases.get(Criterion.Phase.REFERENCE);
+        List<SplitCriterion> solved = phases.get(Criterion.Phase.SOLUTION);
         List<Split> splits = new ArrayList<>();
         int round = 0;
         String stop = "no criterion proposed a split";
-        int geoBudget = solved.isEmpty() ? o.maxQStates() : Math.max(1, o.maxQStates() - o.splitsPerRound());
-        while (!geometric.isEmpty() && round < o.maxRounds()) {
-            if (qt.size() >= geoBudget) {
-                stop = "q-state budget (" + geoBudget + ")";
+        int laterBudget = solved.isEmpty() ? o.maxQStates() : Math.max(1, o.maxQStates() - o.splitsPerRound());
+        int structureBudget = reference.isEmpty() ? laterBudget
+                : Math.max(1, (int) Math.floor(o.structureShare() * o.maxQStates()));
+        while (!structure.isEmpty() && round < o.maxRounds()) {
+            if (qt.size() >= structureBudget) {
+                stop = "q-state budget (" + structureBudget + ")";
                 break;
             }
-            List<Candidate> cs = firstPerState(geometric, Round.of(qt, null, smp, minSamples, minSide));
+            List<Candidate> cs = firstPerState(structure, Round.of(qt, null, smp, minSamples, minSide));
             if (cs.isEmpty()) {
                 stop = "every box within its size limits (or too few samples to split it)";
                 break;
             }
             cs.sort(Comparator.comparingInt((Candidate c) -> c.criterion().ordinal()).thenComparing(Candidate.BY_GAIN));
             round++;
-            qt = apply(qt, cs.subList(0, Math.min(cs.size(), geoBudget - qt.size())), round, splits)
+            qt = apply(qt, cs.subList(0, Math.min(cs.size(), structureBudget - qt.size())), round, splits)
                     .withStatistics(data);
         }
-        if (round >= o.maxRounds() && !geometric.isEmpty()) {
+        while (!reference.isEmpty() && round < o.maxRounds()) {
+            if (qt.size() >= laterBudget) {
+                stop = "q-state budget (" + laterBudget + ")";
+                break;
+            }
+            List<Candidate> cs = firstPerState(reference, Round.of(qt, null, smp, minSamples, minSide));
+            if (cs.isEmpty()) {
+                stop = "no split keeps more of the reference's policy (with " + minSamples + " samples on each side)";
+                break;
+            }
+            cs.sort(Candidate.BY_GAIN);
+            round++;
+            qt = apply(qt, cs.subList(0, 1), round, splits).withStatistics(data);
+        }
+        if (round >= o.maxRounds()) {
             stop = "max rounds (" + o.maxRounds() + ")";
         }
         boolean changed = merged > 0 || !splits.isEmpty() || !learn.equals(base.options());

@@ -14,7 +14,7 @@ public final class OccDbg {
         TransitionDataset d = Explorer.explore(new World(s), Integer.parseInt(a[1]), 40, 1, x -> { });
         double[][] t = {d.columnT(0), d.columnT(1)};
         double[][] t1 = {d.columnT1(0), d.columnT1(1)};
-        OccupancyMap m = OccupancyMap.of(Box.domain(new double[] {0, 0}, new double[] {10, 10}), t, t1, 6);
+        OccupancyMap m = OccupancyMap.of(Box.domain(new double[] {0, 0}, new double[] {10, 10}), t, t1, d.actions(), Double.parseDouble(a[2]));
         System.out.println("cell " + m.cell() + " free " + m.freeFraction());
         int n = (int) Math.ceil(10 / m.cell());
         StringBuilder b = new StringBuilder();

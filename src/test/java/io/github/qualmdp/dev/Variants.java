@@ -99,6 +99,33 @@ final class Variants {
                 c.q().options().withMotion(mp)).model());
         m.put("newMr1", c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), lopt(0.5, 1),
                 c.q().options().withMotion(mp)).model());
+        for (double vc : new double[] {2, 3, 4, 6}) {
+            io.github.qualmdp.motion.MotionPrior pv = new io.github.qualmdp.motion.MotionPrior(2, vc, 32, 64);
+            m.put("gridV" + (int) vc, c -> Learner.grid(c.data(), 0.5, c.q().options().withMotion(pv)));
+            m.put("refV" + (int) vc, c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), lopt(1, 1.5),
+                    c.q().options().withMotion(pv)).model());
+        }
+        for (double cell : new double[] {0.25, 0.333, 1.0}) {
+            io.github.qualmdp.motion.MotionPrior pv = new io.github.qualmdp.motion.MotionPrior(2, 3, 32, 64);
+            m.put("grid" + (int) (cell * 100) + "V3", c -> Learner.grid(c.data(), cell, c.q().options().withMotion(pv)));
+        }
+        io.github.qualmdp.motion.MotionPrior p3 = new io.github.qualmdp.motion.MotionPrior(2, 3, 32, 64);
+        m.put("rg50", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.5, 96, 5, 0.5, 1, false, 0)));
+        m.put("rg25", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.25, 96, 5, 0.5, 1, false, 0)));
+        m.put("rg25w", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.25, 96, 5, 0.5, 1, true, 0)));
+        m.put("rg25m20", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.25, 96, 20, 0.5, 1, false, 0)));
+        m.put("rg25s1", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.25, 96, 5, 1, 1, false, 0)));
+        m.put("rg25wt", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.25, 96, 5, 0.5, 1, true, 1e-4)));
+        m.put("rg33wt", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.333, 96, 5, 0.5, 1, true, 1e-4)));
+        m.put("rg25wm10", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.25, 96, 10, 0.5, 1, true, 1e-4)));
+        for (String crit : new String[] {"wall,reference", "reward-size,wall,reference", "wall,reference,gradient",
+                "reward-size,wall,size-cap,reference"}) {
+            String key = "P" + crit.replace("reward-size", "r").replace("wall", "w").replace("reference", "f")
+                    .replace("gradient", "g").replace("size-cap", "c").replace(",", "");
+            m.put(key, c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(),
+                    lopt(1, 1.5).withCriteria(io.github.qualmdp.refine.RefineOptions.parseCriteria(crit)),
+                    c.q().options().withMotion(p3)).model());
+        }
         m.put("vg96m20", c -> vref(c, Ref.GRID, 96, 20, 1.5, 1));
         m.put("vg96m60", c -> vref(c, Ref.GRID, 96, 60, 1.5, 1));
         m.put("vg96s0", c -> vref(c, Ref.GRID, 96, 40, 1.5, 0));
@@ -109,7 +136,7 @@ final class Variants {
     static io.github.qualmdp.refine.RefineOptions lopt(double leaf, double reward) {
         io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();
         return new io.github.qualmdp.refine.RefineOptions(d.criteria(), d.maxQStates(), d.minSamples(), d.sideShare(),
-                d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), reward, d.minSideSteps(), leaf);
+                d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), reward, d.minSideSteps(), leaf, 0.5, 0.5);
     }
 
     static io.github.qualmdp.refine.RefineOptions withMin(int ms) {

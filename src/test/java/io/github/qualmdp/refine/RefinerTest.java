@@ -95,7 +95,7 @@ class RefinerTest {
         assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.GRADIENT));
         // the geometric rounds leave room for a data round
         RefineOptions d = RefineOptions.defaults();
-        long geometric = refined.splits().stream().filter(s -> s.criterion().geometric()).count();
+        long geometric = refined.splits().stream().filter(s -> s.criterion().phase() == Criterion.Phase.STRUCTURE).count();
         assertTrue(base.qStates() + geometric <= d.maxQStates() - d.splitsPerRound(), geometric + " geometric splits");
     }
 
