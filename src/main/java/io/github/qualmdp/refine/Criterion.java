@@ -63,16 +63,18 @@ public enum Criterion {
 
     /**
      * The criterion's implementation for a refinement with options {@code o} of {@code data}
-     * (learned with {@code learn}), whose move is {@code step} metres and whose background reward
-     * (the base Q-tree's q-state with most samples) is {@code background}.
+     * (learned with {@code learn}) over a domain of {@code volume}, whose move is {@code step}
+     * metres and whose background reward (the base Q-tree's q-state with most samples) is
+     * {@code background}.
      */
-    SplitCriterion instance(RefineOptions o, TransitionDataset data, LearnOptions learn, double step,
+    SplitCriterion instance(RefineOptions o, TransitionDataset data, LearnOptions learn, double volume, double step,
                             double background) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
-            case REFERENCE -> ReferencePolicy.of(data, o.referenceSteps() * step, learn);
+            case REFERENCE -> ReferencePolicy.of(data, o.referenceCell(data.size(), step, volume), learn,
+                    o.minSideSteps() * step / 2);
             case VALUE -> new ValueSplit(o.minGain());
             case POLICY -> new PolicySplit(o.minGain());
             case BLOCKED -> new BlockedSplit(o.minGain());

@@ -23,14 +23,27 @@ import java.util.List;
  * removed, in value units per sample of the log.
  */
 final class ReferencePolicy implements SplitCriterion {
-    private final double[][] q;
+    /**
+     * The fewest samples a side of a reference split keeps: the reference, not the box's own
+     * samples, says what the box should do, and the motion prior (or the counts) estimate a small
+     * box's moves. Larger minimums (20, the density rule's 40) kept less of the reference's policy on
+     * the tuning worlds (docs/refinement.md).
+     */
+    static final int MIN_SAMPLES = 5;
 
-    private ReferencePolicy(double[][] q) {
+    private final double[][] q;
+    private final double minSide;
+
+    private ReferencePolicy(double[][] q, double minSide) {
         this.q = q;
+        this.minSide = minSide;
     }
 
-    /** The criterion with a reference grid of {@code cell} metres learned from {@code data} with {@code learn}. */
-    static ReferencePolicy of(TransitionDataset data, double cell, LearnOptions learn) {
+    /**
+     * The criterion with a reference grid of {@code cell} metres learned from {@code data} with
+     * {@code learn}, whose splits leave at least {@code minSide} metres on each side.
+     */
+    static ReferencePolicy of(TransitionDataset data, double cell, LearnOptions learn, double minSide) {
         LearnedModel ref = Learner.grid(data, cell, learn);
         FlatMdp flat = FlatMdp.fromFactored(ref.mdp());
         double[] v = ref.solution().values();
@@ -57,7 +70,7 @@ final class ReferencePolicy implements SplitCriterion {
                 q[r][a] = sum;
             }
         }
-        return new ReferencePolicy(q);
+        return new ReferencePolicy(q, minSide);
     }
 
     @Override
@@ -80,7 +93,7 @@ final class ReferencePolicy implements SplitCriterion {
     private Candidate best(Round round, int s) {
         int[] rows = round.rows(s);
         int n = rows.length;
-        int minSamples = round.minSamples();
+        int minSamples = MIN_SAMPLES;
         if (n < 2 * minSamples) {
             return null;
         }
@@ -93,7 +106,6 @@ final class ReferencePolicy implements SplitCriterion {
             }
         }
         double parent = max(all, null);
-        double minSide = round.minSide();
         var box = round.box(s);
         double bestGain = 1e-12;
         int bestVar = -1;

@@ -27,7 +27,9 @@ import java.util.stream.Collectors;
  * <li>{@code minLeafSteps}: before refining, the base Q-tree's splits that leave a side narrower
  *     than this are undone (J48 fits a round region's edge with slivers of a few centimetres that
  *     no move can stay in and that would spend the budget); 0 keeps the base tree as it is;</li>
- * <li>{@code referenceSteps}: the cell of {@link Criterion#REFERENCE}'s reference grid;</li>
+ * <li>{@code referenceSteps}: the cell of {@link Criterion#REFERENCE}'s reference grid; 0 derives it
+ *     from the data: the side of a square that holds {@value #REFERENCE_SAMPLES} samples on average
+ *     (a quarter of a step at 20,000 transitions over 100 m², half a step at 5,000);</li>
  * <li>{@code structureShare}: the share of the budget that the {@link Criterion.Phase#STRUCTURE}
  *     rounds may fill when {@link Criterion#REFERENCE} follows them.</li>
  * </ul>
@@ -39,6 +41,9 @@ import java.util.stream.Collectors;
 public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double sideShare,
                             double minGain, int maxRounds, int splitsPerRound, double capSteps, double rewardSteps,
                             double minSideSteps, double minLeafSteps, double referenceSteps, double structureShare) {
+    /** The mean samples of a reference cell when {@code referenceSteps} is derived from the data. */
+    public static final int REFERENCE_SAMPLES = 12;
+
     /** The fewest samples a side keeps when {@code minSamples} is derived from the data. */
     public static final int MIN_DERIVED_SAMPLES = 5;
 
@@ -79,7 +84,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         requireFinite("rewardSteps", rewardSteps, 1, true);
         requireFinite("minSideSteps", minSideSteps, 0, true);
         requireFinite("minLeafSteps", minLeafSteps, 0, true);
-        requireFinite("referenceSteps", referenceSteps, 0, false);
+        requireFinite("referenceSteps", referenceSteps, 0, true);
         if (!(structureShare > 0 && structureShare <= 1)) {
             throw new IllegalArgumentException("structureShare must be in (0, 1], got " + structureShare);
         }
@@ -136,6 +141,20 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         double cube = Math.pow(step, dimensions);
         double perCube = volume > 0 ? rows * cube / volume : rows;
         return Math.max(MIN_DERIVED_SAMPLES, (int) Math.round(sideShare * perCube));
+    }
+
+    /**
+     * The reference grid's cell (m) for {@code rows} samples over a domain of {@code volume} (0:
+     * unknown, taken as the data's) and a move of {@code step}: {@code referenceSteps} steps, or
+     * when that is 0 the side of a square holding {@value #REFERENCE_SAMPLES} samples on average,
+     * at most a step.
+     */
+    public double referenceCell(int rows, double step, double volume) {
+        if (referenceSteps > 0) {
+            return referenceSteps * step;
+        }
+        double v = volume > 0 ? volume : 100 * step * step;
+        return Math.min(step, Math.sqrt(REFERENCE_SAMPLES * v / Math.max(1, rows)));
     }
 
     /**

@@ -29,8 +29,8 @@ import java.util.Set;
  * cap), and proposals are applied in that order, then by gain, up to
  * {@link RefineOptions#structureShare()} of the budget when {@link Criterion#REFERENCE} follows,
  * else the budget less one round of {@link Criterion.Phase#SOLUTION} splits when those follow.</li>
- * <li>{@link Criterion.Phase#REFERENCE} rounds: the single best split by gain, round after round
- * (the reference does not change).</li>
+ * <li>One {@link Criterion.Phase#REFERENCE} round: the tree grows best split first (the reference
+ * does not change), up to the budget less one round of solution splits when those follow.</li>
  * <li>{@link Criterion.Phase#SOLUTION} rounds: the model is learned and solved on the current
  * Q-tree ({@link Learner#fromQTree}, {@link ModelKind#REFINED}); every such criterion ranks its
  * proposals by gain, and the {@link RefineOptions#splitsPerRound()} splits of the round are taken
@@ -85,7 +85,7 @@ public final class Refiner {
         }
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, data, learn, step, background));
+                phases.get(c.phase()).add(c.instance(o, data, learn, base0.domain().volume(), step, background));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
@@ -112,19 +112,22 @@ public final class Refiner {
             qt = apply(qt, cs.subList(0, Math.min(cs.size(), structureBudget - qt.size())), round, splits)
                     .withStatistics(data);
         }
-        while (!reference.isEmpty() && round < o.maxRounds()) {
-            if (qt.size() >= laterBudget) {
-                stop = "q-state budget (" + laterBudget + ")";
-                break;
-            }
-            List<Candidate> cs = firstPerState(reference, Round.of(qt, null, smp, minSamples, minSide));
-            if (cs.isEmpty()) {
-                stop = "no split keeps more of the reference's policy (with " + minSamples + " samples on each side)";
-                break;
-            }
-            cs.sort(Candidate.BY_GAIN);
+        if (!reference.isEmpty() && round < o.maxRounds()) {
+            // one round: the tree grows best split first on the fixed reference
             round++;
-            qt = apply(qt, cs.subList(0, 1), round, splits).withStatistics(data);
+            while (true) {
+                if (qt.size() >= laterBudget) {
+                    stop = "q-state budget (" + laterBudget + ")";
+                    break;
+                }
+                List<Candidate> cs = firstPerState(reference, Round.of(qt, null, smp, minSamples, minSide));
+                if (cs.isEmpty()) {
+                    stop = "no split keeps more of the reference's policy";
+                    break;
+                }
+                cs.sort(Candidate.BY_GAIN);
+                qt = apply(qt, cs.subList(0, 1), round, splits).withStatistics(data);
+            }
         }
         if (round >= o.maxRounds()) {
             stop = "max rounds (" + o.maxRounds() + ")";

@@ -126,6 +126,24 @@ final class Variants {
                     lopt(1, 1.5).withCriteria(io.github.qualmdp.refine.RefineOptions.parseCriteria(crit)),
                     c.q().options().withMotion(p3)).model());
         }
+        for (double share : new double[] {0.1, 0.3}) {
+            for (double side : new double[] {0.5, 1}) {
+                String key = "Q" + (int) (share * 10) + "s" + (int) (side * 10);
+                m.put(key, c -> io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), opt(
+                        "wall,reference", share, side, 0.5), c.q().options().withMotion(p3)).model());
+            }
+        }
+        for (double ref : new double[] {0, 0.5, 1}) {
+            String key = "W" + (int) (ref * 10);
+            m.put(key, c -> {
+                io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();
+                io.github.qualmdp.refine.RefineOptions o = new io.github.qualmdp.refine.RefineOptions(
+                        io.github.qualmdp.refine.RefineOptions.parseCriteria("wall,reference"), d.maxQStates(), 0, 0.8,
+                        d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), d.rewardSteps(), 1, 1, ref, 0.5);
+                return io.github.qualmdp.refine.Refiner.refine(c.q(), c.data(), o, c.q().options().withMotion(p3)).model();
+            });
+        }
+        m.put("rg50w", c -> RefGuide.refine(c, c.q().options().withMotion(p3), new RefGuide.Opts(0.5, 96, 5, 0.5, 1, true, 0)));
         m.put("vg96m20", c -> vref(c, Ref.GRID, 96, 20, 1.5, 1));
         m.put("vg96m60", c -> vref(c, Ref.GRID, 96, 60, 1.5, 1));
         m.put("vg96s0", c -> vref(c, Ref.GRID, 96, 40, 1.5, 0));
@@ -137,6 +155,13 @@ final class Variants {
         io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();
         return new io.github.qualmdp.refine.RefineOptions(d.criteria(), d.maxQStates(), d.minSamples(), d.sideShare(),
                 d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), reward, d.minSideSteps(), leaf, 0.5, 0.5);
+    }
+
+    static io.github.qualmdp.refine.RefineOptions opt(String crit, double share, double side, double structure) {
+        io.github.qualmdp.refine.RefineOptions d = io.github.qualmdp.refine.RefineOptions.defaults();
+        return new io.github.qualmdp.refine.RefineOptions(io.github.qualmdp.refine.RefineOptions.parseCriteria(crit),
+                d.maxQStates(), 0, share, d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), d.rewardSteps(),
+                side, 1, 0.5, structure);
     }
 
     static io.github.qualmdp.refine.RefineOptions withMin(int ms) {
