@@ -20,7 +20,8 @@ public final class EvaluationFlags {
     Double oracleCell;
 
     @Option(names = "--oracle-samples", paramLabel = "N",
-            description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
+            description = "Sampled moves per oracle cell and move direction where a move can meet an obstacle "
+                    + "(elsewhere the transitions are computed exactly; default: ${DEFAULT-VALUE}).")
     int oracleSamples = 64;
 
     @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")

@@ -1,26 +1,25 @@
 package io.github.qualmdp.eval;
 
-import io.github.qualmdp.mdp.FlatMdp;
-import io.github.qualmdp.mdp.Solution;
-import io.github.qualmdp.mdp.Sweep;
-import io.github.qualmdp.mdp.ValueIteration;
 import io.github.qualmdp.mdp.ValueIterationOptions;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.sim.World;
 
-import java.util.Arrays;
-import java.util.SplittableRandom;
-import java.util.stream.IntStream;
 
 /**
  * The yardstick of every learned policy (DESIGN.md §2): value iteration on a fine uniform grid
- * over the area (default cell = step / 10) whose transitions are estimated from the true
- * dynamics: for each cell and action, {@code samples} moves from start points drawn uniformly in
- * the cell's free part, counted by the cell where they end. A cell's reward is the reward at its
- * centre. The oracle acts by the cell that contains the position. Deterministic for a given
- * world, options and seed; {@link OracleCache} keeps a solved one in a file.
+ * over the area (default cell = step / 10) whose transitions are those of the true dynamics from
+ * a start point uniform in the cell's free part: computed exactly where no move can meet an
+ * obstacle and applied as x and y stencils, and estimated from {@code samples} moves per cell and
+ * move direction where one can (see {@link OracleGrid}, solved by {@link StencilIteration}). A
+ * cell's reward is the reward at its centre. The oracle acts by the cell that contains the
+ * position. Deterministic for a given world, options and seed (whatever the number of threads);
+ * {@link OracleCache} keeps a solved one in a file.
  */
 public final class Oracle implements Controller {
+    /** The oracle's policy is ε-optimal on its grid MDP for this ε. */
+    static final double EPSILON = 1e-4;
+    private static final int MAX_SWEEPS = ValueIterationOptions.DEFAULT_MAX_ITERATIONS;
+
     private final double xMin;
     private final double yMin;
     private final double cell;
@@ -30,7 +29,10 @@ public final class Oracle implements Controller {
     private final double[] values;
     private final int iterations;
 
-    /** Oracle settings: cell size in metres, sampled moves per cell and action, the seed. */
+    /**
+     * Oracle settings: cell size in metres; sampled moves per cell and move direction, where a move
+     * can meet an obstacle; the seed of those samples.
+     */
     public record Options(double cell, int samples, long seed) {
         public Options {
             if (!(cell > 0)) {
@@ -41,7 +43,7 @@ public final class Oracle implements Controller {
             }
         }
 
-        /** Cells of step / 10, 64 samples per cell and action, seed 7. */
+        /** Cells of step / 10, 64 samples per cell and direction near obstacles, seed 7. */
         public static Options defaults(Scenario s) {
             return new Options(s.step() / 10, 64, 7L);
         }
@@ -51,120 +53,33 @@ public final class Oracle implements Controller {
         this.xMin = s.area().xMin();
         this.yMin = s.area().yMin();
         this.cell = cell;
-        this.nx = cells(s.area().xMax() - xMin, cell);
-        this.ny = cells(s.area().yMax() - yMin, cell);
+        this.nx = OracleGrid.cells(s.area().xMax() - xMin, cell);
+        this.ny = OracleGrid.cells(s.area().yMax() - yMin, cell);
         this.policy = policy;
         this.values = values;
         this.iterations = iterations;
     }
 
-    private static int cells(double extent, double cell) {
-        return Math.max(1, (int) Math.ceil(extent / cell - 1e-9));
-    }
-
-    /** Builds and solves the oracle's grid MDP with discount {@code gamma}. */
+    /** Builds and solves the oracle's grid MDP with discount {@code gamma}, on every available core. */
     public static Oracle solve(Scenario scenario, World world, double gamma, Options o) {
-        double x0 = scenario.area().xMin();
-        double y0 = scenario.area().yMin();
-        int nx = cells(scenario.area().xMax() - x0, o.cell());
-        int ny = cells(scenario.area().yMax() - y0, o.cell());
-        int n = nx * ny;
-        int actions = world.schema().actions().size();
-        double xMax = scenario.area().xMax();
-        double yMax = scenario.area().yMax();
-        int[][][] succ = new int[n][actions][];
-        double[][][] prob = new double[n][actions][];
-        double[] reward = new double[n];
-        IntStream.range(0, n).parallel().forEach(c -> {
-            int ix = c / ny;
-            int iy = c % ny;
-            double lx = x0 + ix * o.cell();
-            double ly = y0 + iy * o.cell();
-            double hx = Math.min(xMax, lx + o.cell());
-            double hy = Math.min(yMax, ly + o.cell());
-            reward[c] = world.reward((lx + hx) / 2, (ly + hy) / 2);
-            SplittableRandom rng = new SplittableRandom(mix(o.seed(), c));
-            double[] next = new double[2];
-            int[] ends = new int[o.samples()];
-            for (int a = 0; a < actions; a++) {
-                int m = 0;
-                for (int k = 0; k < o.samples(); k++) {
-                    double px = 0;
-                    double py = 0;
-                    boolean free = false;
-                    for (int tries = 0; tries < 16 && !free; tries++) {
-                        px = lx + rng.nextDouble() * (hx - lx);
-                        py = ly + rng.nextDouble() * (hy - ly);
-                        free = world.isFree(px, py);
-                    }
-                    if (!free) {
-                        ends[m++] = c; // a cell inside an obstacle: never entered, kept in place
-                        continue;
-                    }
-                    world.move(px, py, a, rng, next);
-                    ends[m++] = index(next[0], next[1], x0, y0, o.cell(), nx, ny);
-                }
-                Arrays.sort(ends, 0, m);
-                int distinct = 0;
-                for (int k = 0; k < m; k++) {
-                    if (k == 0 || ends[k] != ends[k - 1]) {
-                        distinct++;
-                    }
-                }
-                int[] s = new int[distinct];
-                double[] p = new double[distinct];
-                int j = -1;
-                for (int k = 0; k < m; k++) {
-                    if (k == 0 || ends[k] != ends[k - 1]) {
-                        s[++j] = ends[k];
-                    }
-                    p[j] += 1.0 / m;
-                }
-                succ[c][a] = s;
-                prob[c][a] = p;
-            }
-        });
-        FlatMdp.Builder b = FlatMdp.builder(n, world.schema().actions());
-        b.rewards(reward);
-        for (int c = 0; c < n; c++) {
-            for (int a = 0; a < actions; a++) {
-                b.addRow(c, a, succ[c][a], normalised(prob[c][a]));
-            }
-        }
-        FlatMdp mdp = b.build();
-        Solution sol = ValueIteration.solve(mdp, ValueIterationOptions.defaults().withGamma(gamma).withEpsilon(1e-4)
-                .withSweep(Sweep.GAUSS_SEIDEL));
-        return new Oracle(scenario, o.cell(), sol.policy(), sol.values(), sol.iterations());
+        return solve(scenario, world, gamma, o, Runtime.getRuntime().availableProcessors());
     }
 
-    private static double[] normalised(double[] p) {
-        double sum = 0;
-        for (double v : p) {
-            sum += v;
-        }
-        double[] out = p.clone();
-        for (int i = 0; i < out.length; i++) {
-            out[i] /= sum;
-        }
-        return out;
+    /** {@link #solve(Scenario, World, double, Options)} on {@code threads} threads (the result does not depend on them). */
+    static Oracle solve(Scenario scenario, World world, double gamma, Options o, int threads) {
+        OracleGrid grid = OracleGrid.estimate(scenario, world, o.cell(), o.samples(), o.seed());
+        StencilIteration.Result r = StencilIteration.solve(grid, gamma, stopThreshold(gamma), MAX_SWEEPS, threads);
+        return new Oracle(scenario, o.cell(), r.policy(), r.values(), r.iterations());
     }
 
-    private static long mix(long seed, long c) {
-        long z = seed * 0x9E3779B97F4A7C15L + c * 0xBF58476D1CE4E5B9L;
-        z = (z ^ (z >>> 30)) * 0xBF58476D1CE4E5B9L;
-        z = (z ^ (z >>> 27)) * 0x94D049BB133111EBL;
-        return z ^ (z >>> 31);
-    }
-
-    private static int index(double x, double y, double x0, double y0, double cell, int nx, int ny) {
-        int ix = Math.min(nx - 1, Math.max(0, (int) Math.floor((x - x0) / cell)));
-        int iy = Math.min(ny - 1, Math.max(0, (int) Math.floor((y - y0) / cell)));
-        return ix * ny + iy;
+    /** The residual below which the oracle's sweeps stop: ε(1−γ)/(2γ) with ε = {@value #EPSILON}. */
+    static double stopThreshold(double gamma) {
+        return ValueIterationOptions.defaults().withGamma(gamma).withEpsilon(EPSILON).stopThreshold();
     }
 
     /** The grid cell that holds {@code (x, y)}. */
     public int cellOf(double x, double y) {
-        return index(x, y, xMin, yMin, cell, nx, ny);
+        return OracleGrid.index(x, y, xMin, yMin, cell, nx, ny);
     }
 
     @Override

@@ -28,7 +28,7 @@ import java.util.Arrays;
 public final class OracleCache {
     private static final int MAGIC = 0x514f5233; // "QOR3"
     /** Bumped when the oracle's computation changes, so that older caches are not taken for new ones. */
-    private static final String ALGORITHM = "oracle/1";
+    private static final String ALGORITHM = "oracle/2"; // 2: exact transitions as stencils away from obstacles
 
     private OracleCache() {
     }

@@ -4,7 +4,7 @@ package io.github.qualmdp.mdp;
  * The tie-break rule shared by all solvers: among the actions whose Q-value is within
  * {@code 1e-12 · max(1, |Q_best|)} of the best Q-value, the lowest action index wins.
  */
-final class Greedy {
+public final class Greedy {
     /** Relative tie tolerance. */
     static final double TIE = 1e-12;
 
@@ -17,7 +17,7 @@ final class Greedy {
     }
 
     /** The chosen action among {@code q[0 … actions-1]}. */
-    static int select(double[] q, int actions) {
+    public static int select(double[] q, int actions) {
         double best = Double.NEGATIVE_INFINITY;
         for (int a = 0; a < actions; a++) {
             if (q[a] > best) {
