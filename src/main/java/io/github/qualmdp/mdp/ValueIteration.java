@@ -137,32 +137,84 @@ public final class ValueIteration {
     }
 
     /**
-     * One sweep over states [lo, hi): out[s] = R(s) + γ max_a Σ P·in. In place when
-     * {@code in == out} (Gauss–Seidel). Returns max |out[s] − in[s]| over the chunk.
+     * One sweep over states [lo, hi): out[s] = R(s) + γ max_a Σ P·in. In place, in increasing state
+     * order, when {@code in == out} (Gauss–Seidel). Returns max |out[s] − in[s]| over the chunk.
+     *
+     * <p>A Jacobi sweep walks the two halves of the chunk side by side (state lo + i, then state
+     * lo + half + i): two independent streams through the matrix keep more cache misses in flight
+     * than one. Each state is computed exactly as in the in-place order (the same sums in the same
+     * order), so the values do not depend on the walk.
      */
     static double sweep(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob, double[] reward,
                         double gamma, double[] in, double[] out) {
+        if (in == out) {
+            return sweepInPlace(lo, hi, actions, rowPtr, col, prob, reward, gamma, in);
+        }
         double res = 0;
-        int k = rowPtr[lo * actions];
-        for (int s = lo; s < hi; s++) {
-            int row = s * actions;
-            double best = Double.NEGATIVE_INFINITY;
-            for (int a = 1; a <= actions; a++) {
-                int end = rowPtr[row + a];
-                double sum = 0;
-                for (; k < end; k++) {
-                    sum += prob[k] * in[col[k]];
+        int half = (hi - lo) / 2;
+        for (int i = 0; i < half; i++) {
+            int s = lo + i;
+            int t = lo + half + i;
+            int rs = s * actions;
+            int rt = t * actions;
+            double bs = Double.NEGATIVE_INFINITY;
+            double bt = Double.NEGATIVE_INFINITY;
+            for (int a = 0; a < actions; a++) {
+                double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, in);
+                double y = rowSum(rowPtr[rt + a], rowPtr[rt + a + 1], col, prob, in);
+                if (x > bs) {
+                    bs = x;
                 }
-                if (sum > best) {
-                    best = sum;
+                if (y > bt) {
+                    bt = y;
+                }
+            }
+            double ns = reward[s] + gamma * bs;
+            double nt = reward[t] + gamma * bt;
+            res = Math.max(res, Math.max(Math.abs(ns - in[s]), Math.abs(nt - in[t])));
+            out[s] = ns;
+            out[t] = nt;
+        }
+        for (int s = lo + 2 * half; s < hi; s++) {
+            int rs = s * actions;
+            double bs = Double.NEGATIVE_INFINITY;
+            for (int a = 0; a < actions; a++) {
+                double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, in);
+                if (x > bs) {
+                    bs = x;
+                }
+            }
+            double ns = reward[s] + gamma * bs;
+            res = Math.max(res, Math.abs(ns - in[s]));
+            out[s] = ns;
+        }
+        return res;
+    }
+
+    /** Σ prob[k] · v[col[k]] over k in [from, to), in increasing k. */
+    private static double rowSum(int from, int to, int[] col, double[] prob, double[] v) {
+        double sum = 0;
+        for (int k = from; k < to; k++) {
+            sum += prob[k] * v[col[k]];
+        }
+        return sum;
+    }
+
+    private static double sweepInPlace(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob,
+                                       double[] reward, double gamma, double[] v) {
+        double res = 0;
+        for (int s = lo; s < hi; s++) {
+            int rs = s * actions;
+            double best = Double.NEGATIVE_INFINITY;
+            for (int a = 0; a < actions; a++) {
+                double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, v);
+                if (x > best) {
+                    best = x;
                 }
             }
             double nv = reward[s] + gamma * best;
-            double d = Math.abs(nv - in[s]);
-            if (d > res) {
-                res = d;
-            }
-            out[s] = nv;
+            res = Math.max(res, Math.abs(nv - v[s]));
+            v[s] = nv;
         }
         return res;
     }
