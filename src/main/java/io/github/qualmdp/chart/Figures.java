@@ -10,6 +10,11 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
@@ -36,48 +41,57 @@ public final class Figures {
     /** The figures of a run, in a fixed order (the viewer's tabs, the files). */
     public static List<Figure> runFigures(RunData run) {
         List<Figure> f = new ArrayList<>();
+        for (Supplier<Figure> m : makers(run)) {
+            f.add(m.get());
+        }
+        return f;
+    }
+
+    /** One maker per figure of {@link #runFigures}, in its order; each builds its figure alone (thread-safe). */
+    static List<Supplier<Figure>> makers(RunData run) {
+        List<Supplier<Figure>> f = new ArrayList<>();
         String name = run.scenario().name();
         double aspect = AreaCharts.aspect(run.scenario());
         double[] range = AreaCharts.valueRange(run);
         ModelView q = run.qualitative();
         ModelView g = run.grid();
         ModelView r = run.refined();
-        f.add(new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
-        f.add(new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
+        f.add(() -> new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
+        f.add(() -> new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
                 "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
-        f.add(new Figure(RunFolder.PARTITION_PNG, "Partition", AreaCharts.partition(run, q, "Q-state partition: " + name),
-                null, aspect, q));
-        f.add(new Figure(RunFolder.POLICY_PNG, "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
+        f.add(() -> new Figure(RunFolder.PARTITION_PNG, "Partition", AreaCharts.partition(run, q,
+                "Q-state partition: " + name), null, aspect, q));
+        f.add(() -> new Figure(RunFolder.POLICY_PNG, "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
                 null, aspect, q));
         if (g != null) {
-            f.add(new Figure(RunFolder.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g, "Grid MDP policy: " + name),
-                    null, aspect, g));
+            f.add(() -> new Figure(RunFolder.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g,
+                    "Grid MDP policy: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(new Figure(RunFolder.POLICY_ORACLE_PNG, "Oracle policy",
+            f.add(() -> new Figure(RunFolder.POLICY_ORACLE_PNG, "Oracle policy",
                     AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING), null, aspect, q));
         }
-        f.add(new Figure(RunFolder.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
+        f.add(() -> new Figure(RunFolder.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
                 "Qualitative MDP value function: " + name), null, aspect, q));
         if (g != null) {
-            f.add(new Figure(RunFolder.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0], range[1],
+            f.add(() -> new Figure(RunFolder.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0], range[1],
                     "Grid MDP value function: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(new Figure(RunFolder.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run, range[0], range[1]),
-                    null, aspect, q));
+            f.add(() -> new Figure(RunFolder.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run, range[0],
+                    range[1]), null, aspect, q));
         }
         if (g != null) {
-            f.add(new Figure(RunFolder.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
+            f.add(() -> new Figure(RunFolder.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
                     "Grid partition: " + name), null, aspect, g));
         }
         if (r != null) {
-            f.add(new Figure(RunFolder.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
+            f.add(() -> new Figure(RunFolder.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
                     "Refined q-state partition: " + name), null, aspect, r));
-            f.add(new Figure(RunFolder.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
+            f.add(() -> new Figure(RunFolder.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
                     "Refined qualitative MDP policy: " + name), null, aspect, r));
-            f.add(new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0], range[1],
-                    "Refined qualitative MDP value function: " + name), null, aspect, r));
+            f.add(() -> new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0],
+                    range[1], "Refined qualitative MDP value function: " + name), null, aspect, r));
         }
         return f;
     }
@@ -98,14 +112,52 @@ public final class Figures {
      * @throws io.github.qualmdp.files.InvalidInputException when the folder holds no readable run
      */
     public static List<Path> writeRunFigures(Path runDir) {
-        RunData run = RunData.load(runDir);
-        List<Path> out = new ArrayList<>();
-        for (Figure f : runFigures(run)) {
-            Path p = runDir.resolve(f.file());
-            writePng(f.render(SIZE).image(), p);
-            out.add(p);
+        return writeRunFigures(runDir, RunData.load(runDir));
+    }
+
+    /**
+     * Writes the figures of {@code run} into {@code runDir} (replacing earlier ones), built, drawn
+     * and encoded in parallel on every available core; the files are those of a one-by-one pass.
+     *
+     * @return the files written, in {@link #runFigures} order
+     */
+    public static List<Path> writeRunFigures(Path runDir, RunData run) {
+        List<Supplier<Figure>> makers = makers(run);
+        int threads = Math.max(1, Math.min(makers.size(), Runtime.getRuntime().availableProcessors()));
+        ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+            Thread t = new Thread(r, "figures");
+            t.setDaemon(true);
+            return t;
+        });
+        try {
+            List<Future<Path>> done = new ArrayList<>();
+            for (Supplier<Figure> m : makers) {
+                done.add(pool.submit(() -> {
+                    Figure f = m.get();
+                    Path p = runDir.resolve(f.file());
+                    writePng(f.render(SIZE).image(), p);
+                    return p;
+                }));
+            }
+            List<Path> out = new ArrayList<>();
+            for (Future<Path> f : done) {
+                out.add(f.get());
+            }
+            return out;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while writing figures", e);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException re) {
+                throw re;
+            }
+            if (e.getCause() instanceof Error err) {
+                throw err;
+            }
+            throw new IllegalStateException(e.getCause());
+        } finally {
+            pool.shutdownNow();
         }
-        return out;
     }
 
     /**

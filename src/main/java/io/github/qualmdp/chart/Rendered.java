@@ -14,7 +14,8 @@ import org.jfree.chart.plot.XYPlot;
  * A chart drawn into an image, with the data area it was drawn in, so that a point in metres can
  * be found on the picture ({@link #toPixel}). {@link #of} draws an area chart with equal metres
  * per pixel on both axes: it widens or narrows the image until the data area has the area's
- * aspect ratio.
+ * aspect ratio (the data area at the first width comes from a layout pass into a one-pixel image,
+ * so a figure is drawn in full once).
  *
  * @param image    the picture (RGB)
  * @param dataArea the plot's data area in image pixels; null for a picture that is not an XY plot
@@ -24,19 +25,26 @@ public record Rendered(BufferedImage image, Rectangle2D dataArea, JFreeChart cha
 
     /** Draws {@code chart} at {@code height} pixels high, the width fitted to {@code aspect} (width/height of the data, NaN: {@code width} as given). */
     public static Rendered of(JFreeChart chart, int width, int height, double aspect) {
-        Rendered r = draw(chart, width, height);
-        if (Double.isFinite(aspect) && r.dataArea != null) {
-            double want = r.dataArea.getHeight() * aspect;
-            int w = (int) Math.round(width + want - r.dataArea.getWidth());
+        if (Double.isFinite(aspect) && chart.getPlot() instanceof XYPlot) {
+            // the data area at this width, from a layout pass that draws into a single pixel
+            Rectangle2D area = paint(chart, new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB), width, height);
+            double want = area.getHeight() * aspect;
+            int w = (int) Math.round(width + want - area.getWidth());
             if (Math.abs(w - width) > 1 && w > 100 && w < 4 * width) {
-                r = draw(chart, w, height);
+                return draw(chart, w, height);
             }
         }
-        return r;
+        return draw(chart, width, height);
     }
 
     private static Rendered draw(JFreeChart chart, int width, int height) {
         BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
+        Rectangle2D area = paint(chart, img, width, height);
+        return new Rendered(img, area, chart);
+    }
+
+    /** Draws {@code chart} laid out on width x height into {@code img}; the XY data area, or null. */
+    private static Rectangle2D paint(JFreeChart chart, BufferedImage img, int width, int height) {
         Graphics2D g = img.createGraphics();
         try {
             g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_NEAREST_NEIGHBOR);
@@ -44,7 +52,7 @@ public record Rendered(BufferedImage image, Rectangle2D dataArea, JFreeChart cha
             ChartRenderingInfo info = new ChartRenderingInfo();
             chart.draw(g, new Rectangle2D.Double(0, 0, width, height), info);
             Rectangle2D area = chart.getPlot() instanceof XYPlot ? info.getPlotInfo().getDataArea() : null;
-            return new Rendered(img, area == null ? null : (Rectangle2D) area.clone(), chart);
+            return area == null ? null : (Rectangle2D) area.clone();
         } finally {
             g.dispose();
         }

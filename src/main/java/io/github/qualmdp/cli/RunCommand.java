@@ -14,6 +14,7 @@ import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.learn.Provenances;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.scenario.Area;
@@ -24,8 +25,10 @@ import io.github.qualmdp.sim.World;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
@@ -112,6 +115,8 @@ public final class RunCommand implements Callable<Integer> {
             try (Progress p = Progress.start("explore", st.transitions())) {
                 o = Experiment.run(s, st, folder.file(RunFolder.ORACLE), p.step());
             }
+            Map<String, Long> timings = new LinkedHashMap<>(o.timingsMillis());
+            long t0 = System.nanoTime();
             Path arff = folder.file(RunFolder.EXPLORATION);
             TransitionIO.writeArff(o.data(), s.name(), arff, true);
             String sha = Hashes.sha256(arff);
@@ -124,15 +129,26 @@ public final class RunCommand implements Callable<Integer> {
                         Provenances.of(sha, rows, st.seed(), o.qualitative().options()));
             }
             OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, Scenarios.text(scenario));
+            timings.put("exports", millisSince(t0));
+            t0 = System.nanoTime();
             OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
                     RunReport.markdown(o, refineFlags.ablation(o, st)));
-            folder.wrote(io.github.qualmdp.chart.Figures.writeRunFigures(dir));
-            folder.commit(RunRecords.run(o, st, sha));
+            timings.put("report", millisSince(t0));
+            t0 = System.nanoTime();
+            folder.wrote(io.github.qualmdp.chart.Figures.writeRunFigures(dir, new io.github.qualmdp.chart.RunData(dir,
+                    s, o.world(), ModelView.of(o.qualitative()), ModelView.of(o.grid()),
+                    o.refined() == null ? null : ModelView.of(o.refined()), o.oracle())));
+            timings.put("figures", millisSince(t0));
+            folder.commit(RunRecords.run(o, st, sha, timings));
             print(w, o.result());
         }
         w.printf("wrote %s%n", dir);
         w.flush();
         return 0;
+    }
+
+    private static long millisSince(long t0) {
+        return (System.nanoTime() - t0) / 1_000_000;
     }
 
     private static void checkLimits(Scenario s, Experiment.Settings st) {

@@ -32,6 +32,12 @@ public final class RunRecords {
 
     /** The record of {@code run}: scenario and exploration, settings, scores of every model, timings. */
     public static RunRecord run(Experiment.Outcome o, Experiment.Settings st, String explorationSha256) {
+        return run(o, st, explorationSha256, o.timingsMillis());
+    }
+
+    /** As {@link #run(Experiment.Outcome, Experiment.Settings, String)} with the run's timings of every stage. */
+    public static RunRecord run(Experiment.Outcome o, Experiment.Settings st, String explorationSha256,
+                                Map<String, Long> timingsMillis) {
         List<LearnedModel> models = new ArrayList<>(List.of(o.qualitative(), o.grid()));
         if (o.refined() != null) {
             models.add(o.refined());
@@ -49,7 +55,7 @@ public final class RunRecords {
                 st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
                 Provenances.options(o.qualitative().options()));
         return RunRecord.of("run", List.of(scenario(o.scenario()), data("exploration.arff", explorationSha256,
-                o.data().size())), st.seed(), settings, Provenances.versions(), o.timingsMillis(),
+                o.data().size())), st.seed(), settings, Provenances.versions(), timingsMillis,
                 new RunRecord.Results(r.oracle().mean(), r.random().mean(), rows));
     }
 

@@ -1,6 +1,7 @@
 package io.github.qualmdp.learn;
 
 import io.github.qualmdp.bn.Dbn;
+import io.github.qualmdp.bn.DbnLearner;
 import io.github.qualmdp.qtree.QState;
 
 import java.util.List;
@@ -33,6 +34,12 @@ public record ModelView(String kind, CompiledPolicy policy, double[] values, Lis
     @Override
     public double[] values() {
         return values.clone();
+    }
+
+    /** The view of a model in memory: what {@link ModelJson#readView} reads back from its file. */
+    public static ModelView of(LearnedModel m) {
+        return new ModelView(m.kind().label(), m.policy(), m.solution().values(),
+                m.dbns().stream().map(DbnLearner.Learned::dbn).toList());
     }
 
     /** The q-states of the model's Q-tree, in id order. */

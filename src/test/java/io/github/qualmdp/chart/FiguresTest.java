@@ -82,6 +82,20 @@ class FiguresTest {
     }
 
     @Test
+    void theRunsParallelFiguresFromMemoryAreTheFiguresOfTheFolderDrawnOneByOne() throws IOException {
+        // run drew its figures from the models in memory, several at a time; draw them again from the
+        // files it wrote, one after the other, and compare the encoded bytes
+        List<Figure> figures = Figures.runFigures(RunData.load(dir));
+        assertTrue(figures.size() >= 10);
+        for (Figure f : figures) {
+            java.io.ByteArrayOutputStream png = new java.io.ByteArrayOutputStream();
+            assertTrue(ImageIO.write(f.render(Figures.SIZE).image(), "png", png));
+            byte[] written = Files.readAllBytes(dir.resolve(f.file()));
+            assertTrue(java.util.Arrays.equals(png.toByteArray(), written), f.file() + " differs");
+        }
+    }
+
+    @Test
     void areaShowsGoalsInBlueDarkerForHigherRewardAndZonesInYellowDarkerForMoreNegative() {
         Rendered r = Rendered.of(AreaCharts.area(run), 800, 800, AreaCharts.aspect(run.scenario()));
         Color high = r.colourAt(inside(region("goal-high"))[0], inside(region("goal-high"))[1]);

@@ -56,6 +56,17 @@ class RunCommandTest {
     }
 
     @Test
+    void runJsonTimesEveryStageFiguresAndExportsIncluded() throws IOException {
+        com.fasterxml.jackson.databind.JsonNode t = new com.fasterxml.jackson.databind.ObjectMapper()
+                .readTree(first.resolve("run.json").toFile()).get("timingsMillis");
+        for (String stage : List.of("explore", "learnQualitative", "learnGrid", "oracle", "evaluate", "exports",
+                "report", "figures")) {
+            assertTrue(t.has(stage) && t.get(stage).isIntegralNumber() && t.get(stage).asLong() >= 0, stage + " in " + t);
+        }
+        assertTrue(t.get("figures").asLong() > 0, "drawing ten figures takes time: " + t);
+    }
+
+    @Test
     void theSameSeedGivesTheSameModelAndReportBytes() throws IOException {
         Path second = tmp.resolve("second");
         assertEquals(0, run(second).status());
