@@ -12,15 +12,22 @@ import io.github.qualmdp.mdp.Sweep;
 import io.github.qualmdp.mdp.ValueIteration;
 import io.github.qualmdp.mdp.ValueIterationOptions;
 
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.mdp.CsrFiles;
+
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Locale;
+import java.util.Map;
 import java.util.SplittableRandom;
 import java.util.concurrent.Callable;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -30,13 +37,19 @@ import picocli.CommandLine.Model.CommandSpec;
 /**
  * {@code qualmdp bench vi}: (a) value iteration on an N×N grid (default 1000×1000: 1M states, 4
  * actions, move 0.8 along the action and 0.1 along each perpendicular, walls keep the robot in
- * place) built through {@link FlatMdp#builder}: median seconds per Jacobi sweep at 1 and 2
- * threads, sweeps to converge, and the memory-bandwidth bound (the time to stream-read as many
- * bytes as a sweep must touch, measured in the same run) with the ratio of the two; (b) median
+ * place) built through {@link FlatMdp#builder}: seconds per Jacobi sweep (mean over the sweeps to
+ * converge, best of {@code --rounds}) at each thread count, beside the memory-bandwidth bound (the
+ * bytes a sweep must touch over the read bandwidth measured in the same run by {@link ReadProbe}
+ * and, when given, the C probe {@code ../shared/peers/stream.c}) and, when given, the C CSR kernel
+ * {@code ../shared/peers/csr_vi.c} run on the same matrix ({@link CsrFiles}) with the same γ, stop
+ * threshold and threads, alternated with the Java solves, its values compared with ours; (b) median
  * solve time, build included, of a 20-state and a 400-state factored model of the pipeline's kind.
+ * The C programs are not part of the build: compile them and pass their paths
+ * ({@code scripts/bench-peers.sh} does both).
  */
 @Command(name = "vi", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = "Value iteration speed: a large grid against the memory-bandwidth bound, and the pipeline's small models.")
+        description = "Value iteration speed: a large grid against the memory-bandwidth bound and the C reference "
+                + "kernels (when given), and the pipeline's small models.")
 public final class BenchViCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -58,6 +71,40 @@ public final class BenchViCommand implements Callable<Integer> {
     @Option(names = "--seed", defaultValue = "1", description = "Seed of the small models (default ${DEFAULT-VALUE}).")
     long seed;
 
+    @Option(names = "--threads", split = ",", defaultValue = "1,2",
+            description = "Thread counts of the grid's sweeps and of the bandwidth probes (default ${DEFAULT-VALUE}).")
+    int[] threadCounts;
+
+    @Option(names = "--probe-mb", defaultValue = "800",
+            description = "Array size of the bandwidth probe in MiB, well past every cache (default ${DEFAULT-VALUE}; "
+                    + "at most a third of the heap).")
+    int probeMb;
+
+    @Option(names = "--probe-passes", defaultValue = "8", description = "Passes of each bandwidth probe (default ${DEFAULT-VALUE}).")
+    int probePasses;
+
+    @Option(names = "--export-csr", paramLabel = "DIR",
+            description = "Write the grid's matrix into DIR in the reference kernels' format (indptr.i32, indices.i32, "
+                    + "data.f64, R.f64).")
+    Path exportCsr;
+
+    @Option(names = "--peer-stream", paramLabel = "EXE",
+            description = "A compiled ../shared/peers/stream.c, run beside the Java probe with the same array and threads.")
+    Path peerStream;
+
+    @Option(names = "--peer-csr", paramLabel = "EXE",
+            description = "A compiled ../shared/peers/csr_vi.c, run on the grid's exported matrix with the same gamma, "
+                    + "stop threshold and threads.")
+    Path peerCsr;
+
+    @Option(names = "--rounds", defaultValue = "3",
+            description = "Solves of the grid per thread count, Java and the C kernel alternated; the best of each is "
+                    + "compared (default ${DEFAULT-VALUE}).")
+    int rounds;
+
+    @Option(names = "--force", description = "Overwrite the files of --export-csr.")
+    boolean force;
+
     static final List<String> ACTIONS = List.of("right", "left", "up", "down");
 
     @Override
@@ -68,6 +115,10 @@ public final class BenchViCommand implements Callable<Integer> {
         }
         if (repetitions < 1) {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--repetitions must be >= 1");
+        }
+        if (probeMb < 1 || probePasses < 1 || rounds < 1 || threadCounts.length == 0 || Arrays.stream(threadCounts).anyMatch(t -> t < 1)) {
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
+                    "--probe-mb, --probe-passes, --rounds and every --threads must be >= 1");
         }
         ValueIterationOptions base = new ValueIterationOptions(gamma, 1e-6, 100_000, Sweep.JACOBI, 1);
         out.printf("bench vi: gamma %s, epsilon %s (stop at residual < %.3g), %d cores, max heap %d MiB%n",
@@ -130,98 +181,146 @@ public final class BenchViCommand implements Callable<Integer> {
                 side, side, g.stateCount(), nnz, nnz / (4.0 * g.stateCount()), buildS);
         out.printf("    bytes a Jacobi sweep must touch: %d (%.1f MiB: row pointers, 12 B per non-zero, rewards, V read,"
                 + " V' written)%n", bytes, bytes / 1048576.0);
-        // streaming read of the same bytes: doubles (prob + rewards + V + V') and ints (colIdx + rowPtr)
-        int dLen = (int) (nnz + 3L * g.stateCount());
-        int iLen = (int) (nnz + 4L * g.stateCount() + 1);
-        double[] dArr = new double[dLen];
-        int[] iArr = new int[iLen];
-        Arrays.fill(dArr, 1.0);
-        Arrays.fill(iArr, 1);
-        long streamBytes = 8L * dLen + 4L * iLen;
-        double[] sec = new double[3];
-        Solution[] sols = new Solution[3];
-        for (int threads = 1; threads <= 2; threads++) {
-            double bw = bandwidth(dArr, iArr, threads, streamBytes);
-            double bound = bytes / bw;
-            ValueIterationOptions o = base.withThreads(threads);
-            List<Long> sweeps = new ArrayList<>();
-            ValueIteration.solve(g, o.withMaxIterations(5)); // warm-up
-            Solution s = ValueIteration.solve(g, o, (i, r, ns) -> sweeps.add(ns));
-            sols[threads] = s;
-            double med = median(sweeps) / 1e9;
-            sec[threads] = med;
-            out.printf("    %d thread%s: %.2f ms per sweep (median of %d), %d sweeps to converge (residual %.3g),"
-                            + " %.2f s total%n", threads, threads == 1 ? " " : "s", med * 1e3, sweeps.size(),
-                    s.iterations(), s.residual(), s.nanos() / 1e9);
-            out.printf("              bandwidth %.2f GB/s (stream-summing %.1f MiB of double[] + int[]):"
-                            + " bound %.2f ms per sweep, sweep/bound = %.2fx%n", bw / 1e9, streamBytes / 1048576.0,
-                    bound * 1e3, med / bound);
+        out.flush();
+        double[] readBest = bandwidth(out);
+        Path dir = exportCsr;
+        boolean temporary = false;
+        if (dir == null && peerCsr != null) {
+            dir = Files.createTempDirectory("qualmdp-csr");
+            temporary = true;
         }
-        out.printf("    2 threads vs 1: %.2fx faster; same values and policy: %b%n", sec[1] / sec[2],
-                Arrays.equals(sols[1].values(), sols[2].values()) && Arrays.equals(sols[1].policy(), sols[2].policy()));
-        Solution gs = ValueIteration.solve(g, base.withSweep(Sweep.GAUSS_SEIDEL));
-        out.printf("    Gauss-Seidel (1 thread): %d sweeps, %.2f s total, max |V_gs - V_jacobi| = %.3g%n",
-                gs.iterations(), gs.nanos() / 1e9, maxDiff(gs.values(), sols[1].values()));
-    }
-
-    /** Bytes per second of stream-summing both arrays, best of several passes, split over threads. */
-    static double bandwidth(double[] d, int[] ints, int threads, long bytes) throws Exception {
-        ExecutorService pool = threads > 1 ? Executors.newFixedThreadPool(threads - 1) : null;
+        if (dir != null) {
+            CsrFiles.write(g, dir, force || temporary);
+            out.printf("    CSR of the grid written to %s (indptr.i32, indices.i32, data.f64, R.f64)%n", dir);
+        }
         try {
-            double best = Double.POSITIVE_INFINITY;
-            double sink = 0;
-            for (int rep = 0; rep < 12; rep++) {
-                long t0 = System.nanoTime();
-                List<Future<Double>> fs = new ArrayList<>();
-                for (int c = 1; c < threads; c++) {
-                    final int cc = c;
-                    fs.add(pool.submit(() -> sumChunk(d, ints, cc, threads)));
+            double[] sec = new double[threadCounts.length];
+            Solution[] sols = new Solution[threadCounts.length];
+            for (int i = 0; i < threadCounts.length; i++) {
+                int threads = threadCounts[i];
+                ValueIterationOptions o = base.withThreads(threads);
+                ValueIteration.solve(g, o.withMaxIterations(5)); // warm-up
+                double[] java = new double[rounds];
+                double[] c = new double[rounds];
+                String agree = "";
+                for (int r = 0; r < rounds; r++) {
+                    List<Long> sweeps = new ArrayList<>();
+                    Solution s = ValueIteration.solve(g, o, (it, res, ns) -> sweeps.add(ns));
+                    sols[i] = s;
+                    java[r] = s.nanos() / 1e9 / s.iterations();
+                    double bound = readBest[i] > 0 ? bytes / readBest[i] : Double.NaN;
+                    out.printf("    Java, %d thread%s, round %d: %.2f ms per sweep (mean of %d to converge; median %.2f ms),"
+                                    + " residual %.3g, %.2f s total; sweep/bound = %.2fx%n", threads, threads == 1 ? " " : "s",
+                            r + 1, java[r] * 1e3, s.iterations(), median(sweeps) / 1e6, s.residual(), s.nanos() / 1e9,
+                            java[r] / bound);
+                    if (peerCsr != null) {
+                        Map<String, Object> m = peer(peerCsr, threads, dir.toString(), Integer.toString(g.stateCount()),
+                                "f64", Double.toString(base.stopThreshold()), Double.toString(base.gamma()));
+                        c[r] = number(m, "s_per_sweep");
+                        Path vf = dir.resolve("V_f64.f64");
+                        agree = "no values written";
+                        if (Files.isRegularFile(vf)) {
+                            double[] cv = CsrFiles.readDoubles(vf);
+                            agree = cv.length == g.stateCount() ? String.format(Locale.ROOT, "max |V_java - V_c| = %.3g",
+                                    maxDiff(cv, s.values())) : "values of another size";
+                        }
+                        out.printf("    C CSR,  %d thread%s, round %d: %.2f ms per sweep (mean of %d); %s%n", threads,
+                                threads == 1 ? " " : "s", r + 1, c[r] * 1e3, (long) number(m, "sweeps"), agree);
+                    }
+                    out.flush();
                 }
-                double s = sumChunk(d, ints, 0, threads);
-                for (Future<Double> f : fs) {
-                    s += f.get();
-                }
-                long ns = System.nanoTime() - t0;
-                sink += s;
-                if (rep >= 2) {
-                    best = Math.min(best, ns);
+                sec[i] = Arrays.stream(java).min().orElseThrow();
+                if (peerCsr != null) {
+                    double cBest = Arrays.stream(c).min().orElseThrow();
+                    out.printf("    => %d thread%s: Java %.2f ms, C %.2f ms per sweep (best of %d rounds each, alternated):"
+                                    + " Java/C = %.2fx%n", threads, threads == 1 ? " " : "s", sec[i] * 1e3, cBest * 1e3,
+                            rounds, sec[i] / cBest);
                 }
             }
-            if (sink == 42) {
-                System.out.print("");
+            for (int i = 1; i < threadCounts.length; i++) {
+                out.printf("    %d threads vs %d: %.2fx faster; same values and policy: %b%n", threadCounts[i],
+                        threadCounts[0], sec[0] / sec[i], Arrays.equals(sols[0].values(), sols[i].values())
+                                && Arrays.equals(sols[0].policy(), sols[i].policy()));
             }
-            return bytes / (best / 1e9);
+            Solution gs = ValueIteration.solve(g, base.withSweep(Sweep.GAUSS_SEIDEL));
+            out.printf("    Gauss-Seidel (1 thread): %d sweeps, %.2f s total, max |V_gs - V_jacobi| = %.3g%n",
+                    gs.iterations(), gs.nanos() / 1e9, maxDiff(gs.values(), sols[0].values()));
         } finally {
-            if (pool != null) {
-                pool.shutdownNow();
+            if (temporary) {
+                for (String f : List.of("indptr.i32", "indices.i32", "data.f64", "R.f64", "V_f64.f64")) {
+                    Files.deleteIfExists(dir.resolve(f));
+                }
+                Files.deleteIfExists(dir);
             }
         }
     }
 
-    private static double sumChunk(double[] d, int[] ints, int chunk, int chunks) {
-        int lo = (int) ((long) d.length * chunk / chunks);
-        int hi = (int) ((long) d.length * (chunk + 1) / chunks);
-        double a0 = 0;
-        double a1 = 0;
-        double a2 = 0;
-        double a3 = 0;
-        int i = lo;
-        for (; i + 3 < hi; i += 4) {
-            a0 += d[i];
-            a1 += d[i + 1];
-            a2 += d[i + 2];
-            a3 += d[i + 3];
+    /**
+     * The read bandwidth of this machine, Java beside the C probe when given: best and median
+     * GB/s of summing a {@code --probe-mb} array, one sequential stream per thread and four
+     * interleaved streams per thread. Returns the best read figure (bytes/s) per entry of
+     * {@code --threads}: the C probe's when it ran, else the Java one.
+     */
+    private double[] bandwidth(PrintWriter out) throws Exception {
+        long want = (long) probeMb << 20;
+        long cap = Runtime.getRuntime().maxMemory() / 3;
+        int n = (int) Math.min(Integer.MAX_VALUE - 8, Math.min(want, cap) / 8);
+        long[] a = new long[n];
+        Arrays.fill(a, 1L);
+        out.printf("    read bandwidth, summing %.0f MB (GB/s, best / median of %d passes):%n", 8.0 * n / 1e6,
+                probePasses);
+        double[] best = new double[threadCounts.length];
+        for (int i = 0; i < threadCounts.length; i++) {
+            int t = threadCounts[i];
+            double[] one = ReadProbe.measure(a, t, 1, probePasses);
+            double[] four = ReadProbe.measure(a, t, 4, probePasses);
+            String c = "";
+            best[i] = Math.max(one[0], four[0]);
+            if (peerStream != null) {
+                Map<String, Object> m = peer(peerStream, t, Integer.toString(n), Integer.toString(probePasses));
+                double cb = number(m, "read_best");
+                c = String.format(Locale.ROOT, "; C probe %.2f / %.2f (Java 4 streams / C = %.2f)", cb,
+                        number(m, "read_med"), four[0] / 1e9 / cb);
+                best[i] = cb * 1e9;
+            }
+            out.printf(Locale.ROOT, "      %d thread%s: Java 1 stream %.2f / %.2f, Java 4 streams %.2f / %.2f%s%n", t,
+                    t == 1 ? " " : "s", one[0] / 1e9, one[1] / 1e9, four[0] / 1e9, four[1] / 1e9, c);
+            out.flush();
         }
-        for (; i < hi; i++) {
-            a0 += d[i];
+        return best;
+    }
+
+    /** Runs a peer program with OMP_NUM_THREADS = {@code threads}; its last output line parsed as JSON. */
+    private Map<String, Object> peer(Path exe, int threads, String... args) throws IOException, InterruptedException {
+        List<String> cmd = new ArrayList<>();
+        cmd.add(exe.toString());
+        cmd.addAll(List.of(args));
+        ProcessBuilder pb = new ProcessBuilder(cmd).redirectErrorStream(true);
+        pb.environment().put("OMP_NUM_THREADS", Integer.toString(threads));
+        Process p;
+        try {
+            p = pb.start();
+        } catch (IOException e) {
+            throw new InvalidInputException(exe + ": cannot run (" + e.getMessage() + "); expected a compiled peer program");
         }
-        int ilo = (int) ((long) ints.length * chunk / chunks);
-        int ihi = (int) ((long) ints.length * (chunk + 1) / chunks);
-        long si = 0;
-        for (int j = ilo; j < ihi; j++) {
-            si += ints[j];
+        String text = new String(p.getInputStream().readAllBytes(), java.nio.charset.StandardCharsets.UTF_8);
+        int rc = p.waitFor();
+        String[] lines = text.strip().split("\\R");
+        String last = lines[lines.length - 1];
+        if (rc != 0 || !last.startsWith("{")) {
+            throw new InvalidInputException(exe + ": exit " + rc + ", expected one JSON line, got: " + last);
         }
-        return a0 + a1 + a2 + a3 + si;
+        @SuppressWarnings("unchecked")
+        Map<String, Object> m = new ObjectMapper().readValue(last, Map.class);
+        return m;
+    }
+
+    private static double number(Map<String, Object> m, String key) {
+        Object v = m.get(key);
+        if (!(v instanceof Number num)) {
+            throw new InvalidInputException("peer output: expected a number for \"" + key + "\", got " + v);
+        }
+        return num.doubleValue();
     }
 
     // ---------------------------------------------------------------- (b) the pipeline's models
