@@ -191,13 +191,32 @@ public final class ValueIteration {
         return res;
     }
 
-    /** Σ prob[k] · v[col[k]] over k in [from, to), in increasing k. */
+    /**
+     * Σ prob[k] · v[col[k]] over k in [from, to), summed in increasing k from 0. Rows of one to
+     * three successors (most of a grid's) are summed without a loop: the compiled loop's set-up
+     * costs more than such a row.
+     */
     private static double rowSum(int from, int to, int[] col, double[] prob, double[] v) {
-        double sum = 0;
-        for (int k = from; k < to; k++) {
-            sum += prob[k] * v[col[k]];
+        switch (to - from) {
+            case 1:
+                return 0.0 + prob[from] * v[col[from]];
+            case 2: {
+                double sum = 0.0 + prob[from] * v[col[from]];
+                return sum + prob[from + 1] * v[col[from + 1]];
+            }
+            case 3: {
+                double sum = 0.0 + prob[from] * v[col[from]];
+                sum += prob[from + 1] * v[col[from + 1]];
+                return sum + prob[from + 2] * v[col[from + 2]];
+            }
+            default: {
+                double sum = 0;
+                for (int k = from; k < to; k++) {
+                    sum += prob[k] * v[col[k]];
+                }
+                return sum;
+            }
         }
-        return sum;
     }
 
     private static double sweepInPlace(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob,
