@@ -15,9 +15,12 @@ class BenchK2CommandTest {
         var cl = Cli.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out));
-        int code = cl.execute("bench", "k2", "--rows", "5000", "--repeats", "1");
+        int code = cl.execute("bench", "k2", "--rows", "5000", "--repeats", "2", "--warmups", "1");
         assertEquals(0, code, out.toString());
         assertTrue(out.toString().contains("identical"), out.toString());
         assertTrue(out.toString().contains("Q_t1 <- Q_t"), out.toString());
+        // the search alone, search + CPTs and Weka's whole build, the same runs on both sides
+        assertTrue(out.toString().contains("1 warm-up runs and 2 timed runs of each path on both sides"), out.toString());
+        assertTrue(out.toString().contains("Weka search+CPT") && out.toString().contains("Weka build"), out.toString());
     }
 }
