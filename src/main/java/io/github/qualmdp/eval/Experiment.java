@@ -18,6 +18,10 @@ import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import java.util.function.LongConsumer;
 
 /**
@@ -94,10 +98,35 @@ public final class Experiment {
         }
     }
 
-    /** Runs every stage; the oracle comes from {@code oracleCache} when it holds it (null: no cache). */
+    /**
+     * Runs every stage; the oracle comes from {@code oracleCache} when it holds it (null: no cache).
+     * The oracle depends on the scenario alone: it is solved on its own thread while the models are
+     * learned (its timing is its own duration), and joined before the evaluation.
+     */
     public static Outcome run(Scenario scenario, Settings st, Path oracleCache, LongConsumer exploreProgress) {
         Map<String, Long> ms = new LinkedHashMap<>();
         World world = new World(scenario);
+        ExecutorService side = Executors.newSingleThreadExecutor(r -> {
+            Thread th = new Thread(r, "oracle");
+            th.setDaemon(true);
+            return th;
+        });
+        Future<Timed<Oracle>> pending;
+        try {
+            pending = side.submit(() -> {
+                long t0 = System.nanoTime();
+                Oracle o;
+                if (oracleCache == null) {
+                    Oracle.requireFeasible(scenario, st.oracle());
+                    o = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
+                } else {
+                    o = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
+                }
+                return new Timed<>(o, millis(t0));
+            });
+        } finally {
+            side.shutdown();
+        }
         long t = System.nanoTime();
         TransitionDataset data = Explorer.explore(world, st.transitions(), st.episodeLength(), st.seed(),
                 exploreProgress);
@@ -112,15 +141,9 @@ public final class Experiment {
             rf = Refiner.refine(q, data, st.refine());
             ms.put("refine", rf.nanos() / 1_000_000);
         }
-        t = System.nanoTime();
-        Oracle oracle;
-        if (oracleCache == null) {
-            Oracle.requireFeasible(scenario, st.oracle());
-            oracle = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
-        } else {
-            oracle = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
-        }
-        ms.put("oracle", millis(t));
+        Timed<Oracle> solved = join(pending);
+        Oracle oracle = solved.value();
+        ms.put("oracle", solved.millis());
         t = System.nanoTime();
         Evaluator ev = new Evaluator(world, scenario.discount(), st.evaluation());
         Returns jo = ev.evaluate(oracle);
@@ -158,6 +181,28 @@ public final class Experiment {
         double solve = solves[repeats / 2] / 1e9;
         return new ModelScore(label, m.qStates(), m.states(), m.nonZeros(), m.learnNanos() / 1e9, solve, j,
                 Returns.normalizedScore(j.mean(), random.mean(), oracle.mean()));
+    }
+
+    /** A result and the milliseconds it took. */
+    private record Timed<T>(T value, long millis) {
+    }
+
+    /** The task's result; its exception as thrown (unchecked ones unwrapped). */
+    private static <T> T join(Future<T> f) {
+        try {
+            return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while solving the oracle", e);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException re) {
+                throw re;
+            }
+            if (e.getCause() instanceof Error err) {
+                throw err;
+            }
+            throw new IllegalStateException(e.getCause());
+        }
     }
 
     private static long millis(long t0) {
