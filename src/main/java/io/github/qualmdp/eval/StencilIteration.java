@@ -183,11 +183,7 @@ final class StencilIteration {
                     double[] w = k.w;
                     java.util.Arrays.fill(out, base, base + ny, 0.0);
                     for (int b = 0; b < k.band; b++) {
-                        int off = pad + k.lo + b;
-                        int wb = b * ny;
-                        for (int iy = 0; iy < ny; iy++) {
-                            out[base + iy] += w[wb + iy] * buf[off + iy];
-                        }
+                        multiplyAdd(out, base, w, b * ny, buf, pad + k.lo + b, ny);
                     }
                 }
             }
@@ -203,10 +199,7 @@ final class StencilIteration {
                 if (wa == 0) {
                     continue;
                 }
-                int from = Math.min(nx - 1, Math.max(0, ix + k.lo + a)) * ny;
-                for (int iy = 0; iy < ny; iy++) {
-                    ed[iy] += wa * src[from + iy];
-                }
+                axpy(ed, 0, wa, src, Math.min(nx - 1, Math.max(0, ix + k.lo + a)) * ny, ny);
             }
         }
 
@@ -218,67 +211,96 @@ final class StencilIteration {
         private double combine(int lo, int hi, double[] v, double[] out, int[] policy, Scratch s) {
             double res = 0;
             double[][] e = s.e;
-            double[] q = s.q;
             int actions = g.actions();
-            double[] reward = g.reward;
             for (int ix = lo; ix < hi; ix++) {
                 int base = ix * ny;
                 for (int d = 0; d < dirs; d++) {
-                    double[] ed = e[d];
                     if (uniform != null) {
-                        uniform.expectation(d, ix, ed);
+                        uniform.expectation(d, ix, e[d]);
                     } else {
-                        expectation(d, ix, ed);
+                        expectation(d, ix, e[d]);
                     }
-                    OracleGrid.Explicit x = g.explicit[d];
-                    for (int r = x.firstOfColumn[ix]; r < x.firstOfColumn[ix + 1]; r++) {
-                        double sum = 0;
-                        for (int j = x.ptr[r]; j < x.ptr[r + 1]; j++) {
-                            sum += x.p[j] * v[x.col[j]];
-                        }
-                        ed[x.cells[r] - base] = sum;
-                    }
+                    explicitRows(g.explicit[d], ix, base, v, e[d]);
                 }
-                if (out != null) {
-                    double[] best = s.best;
-                    for (int a = 0; a < actions; a++) {
-                        double[] p = g.outcomeProbability[a];
-                        int[] dd = g.outcomeDirection[a];
-                        double p0 = p[0];
-                        double p1 = p[1];
-                        double p2 = p[2];
-                        double[] e0 = e[dd[0]];
-                        double[] e1 = e[dd[1]];
-                        double[] e2 = e[dd[2]];
-                        if (a == 0) {
-                            for (int iy = 0; iy < ny; iy++) {
-                                best[iy] = p0 * e0[iy] + p1 * e1[iy] + p2 * e2[iy];
-                            }
-                        } else {
-                            for (int iy = 0; iy < ny; iy++) {
-                                best[iy] = Math.max(best[iy], p0 * e0[iy] + p1 * e1[iy] + p2 * e2[iy]);
-                            }
-                        }
-                    }
-                    for (int iy = 0; iy < ny; iy++) {
-                        double nv = reward[base + iy] + gamma * best[iy];
-                        res = Math.max(res, Math.abs(nv - v[base + iy]));
-                        out[base + iy] = nv;
-                    }
-                } else {
-                    for (int iy = 0; iy < ny; iy++) {
-                        int c = base + iy;
-                        for (int a = 0; a < actions; a++) {
-                            double[] p = g.outcomeProbability[a];
-                            int[] dd = g.outcomeDirection[a];
-                            q[a] = reward[c] + gamma * (p[0] * e[dd[0]][iy] + p[1] * e[dd[1]][iy]
-                                    + p[2] * e[dd[2]][iy]);
-                        }
-                        policy[c] = Greedy.select(q, actions);
-                    }
+                if (out == null) {
+                    greedy(base, e, s.q, policy);
+                    continue;
                 }
+                double[] best = s.best;
+                for (int a = 0; a < actions; a++) {
+                    int[] dd = g.outcomeDirection[a];
+                    double[] p = g.outcomeProbability[a];
+                    mix(best, a == 0, p[0], e[dd[0]], p[1], e[dd[1]], p[2], e[dd[2]], ny);
+                }
+                res = Math.max(res, update(g.reward, base, gamma, best, v, out, ny));
             }
             return res;
+        }
+
+        /** The greedy actions of column {@code base / ny} into {@code policy}. */
+        private void greedy(int base, double[][] e, double[] q, int[] policy) {
+            int actions = g.actions();
+            for (int iy = 0; iy < ny; iy++) {
+                int c = base + iy;
+                for (int a = 0; a < actions; a++) {
+                    double[] p = g.outcomeProbability[a];
+                    int[] dd = g.outcomeDirection[a];
+                    q[a] = g.reward[c] + gamma * (p[0] * e[dd[0]][iy] + p[1] * e[dd[1]][iy] + p[2] * e[dd[2]][iy]);
+                }
+                policy[c] = Greedy.select(q, actions);
+            }
+        }
+    }
+
+    // Small kernels, shared by both sweeps: each is compiled once and early.
+
+    /** y[yo + i] += a · x[xo + i] for i in [0, n). */
+    static void axpy(double[] y, int yo, double a, double[] x, int xo, int n) {
+        for (int i = 0; i < n; i++) {
+            y[yo + i] += a * x[xo + i];
+        }
+    }
+
+    /** y[yo + i] += w[wo + i] · x[xo + i] for i in [0, n). */
+    static void multiplyAdd(double[] y, int yo, double[] w, int wo, double[] x, int xo, int n) {
+        for (int i = 0; i < n; i++) {
+            y[yo + i] += w[wo + i] * x[xo + i];
+        }
+    }
+
+    /** best[i] = (first ? · : max(best[i], ·)) of p0·e0[i] + p1·e1[i] + p2·e2[i], for i in [0, n). */
+    static void mix(double[] best, boolean first, double p0, double[] e0, double p1, double[] e1, double p2,
+                    double[] e2, int n) {
+        if (first) {
+            for (int i = 0; i < n; i++) {
+                best[i] = p0 * e0[i] + p1 * e1[i] + p2 * e2[i];
+            }
+        } else {
+            for (int i = 0; i < n; i++) {
+                best[i] = Math.max(best[i], p0 * e0[i] + p1 * e1[i] + p2 * e2[i]);
+            }
+        }
+    }
+
+    /** out[base + i] = reward[base + i] + γ·best[i] for i in [0, n); the largest change from v. */
+    static double update(double[] reward, int base, double gamma, double[] best, double[] v, double[] out, int n) {
+        double res = 0;
+        for (int i = 0; i < n; i++) {
+            double nv = reward[base + i] + gamma * best[i];
+            res = Math.max(res, Math.abs(nv - v[base + i]));
+            out[base + i] = nv;
+        }
+        return res;
+    }
+
+    /** ed[cell − base] = Σ P V over the explicit rows of column ix. */
+    static void explicitRows(OracleGrid.Explicit x, int ix, int base, double[] v, double[] ed) {
+        for (int r = x.firstOfColumn[ix]; r < x.firstOfColumn[ix + 1]; r++) {
+            double sum = 0;
+            for (int j = x.ptr[r]; j < x.ptr[r + 1]; j++) {
+                sum += x.p[j] * v[x.col[j]];
+            }
+            ed[x.cells[r] - base] = sum;
         }
     }
 
@@ -350,11 +372,7 @@ final class StencilIteration {
                 int out = ix * len;
                 java.util.Arrays.fill(y, out, out + len, 0.0);
                 for (int l = 0; l < band; l++) {
-                    double wl = w[l];
-                    int off = reach - m + lo + l;
-                    for (int t = 0; t < len; t++) {
-                        y[out + t] += wl * buf[off + t];
-                    }
+                    axpy(y, out, w[l], buf, reach - m + lo + l, len);
                 }
             }
             return 0;
@@ -367,11 +385,7 @@ final class StencilIteration {
                 int out = r * len;
                 java.util.Arrays.fill(d, out, out + len, 0.0);
                 for (int k = 0; k < band; k++) {
-                    double wk = w[k];
-                    int src = Math.min(nx - 1, Math.max(0, ix + lo + k)) * len;
-                    for (int t = 0; t < len; t++) {
-                        d[out + t] += wk * y[src + t];
-                    }
+                    axpy(d, out, w[k], y, Math.min(nx - 1, Math.max(0, ix + lo + k)) * len, len);
                 }
             }
             return 0;
