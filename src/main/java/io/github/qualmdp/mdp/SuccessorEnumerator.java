@@ -9,8 +9,9 @@ import java.util.Arrays;
  * Enumerates the successor distribution of (state, action) of a factored MDP: the product of the
  * t+1 CPTs, taken by the chain rule in the t+1 node order, depth first, skipping every branch of
  * probability zero (so no zero entry is ever produced). Successors come out in increasing flat
- * index (the first factor is the outermost loop, values ascending). Reuses its buffers: one
- * instance per thread.
+ * index (the first factor is the outermost loop, values ascending). The positive entries of every
+ * CPT row are listed once, at construction, so a row with a few successors among many values
+ * costs its successors, not its values. Reuses its buffers: one instance per thread.
  */
 final class SuccessorEnumerator {
     private final int n;
@@ -18,6 +19,9 @@ final class SuccessorEnumerator {
     private final double[][][] tables; // [action][var]
     private final int[][][] parents;
     private final int[][][] parentCards;
+    /** [action][var]: row r's positive values are nonZero[rowStart[r] … rowStart[r+1]), ascending. */
+    private final int[][][] rowStart;
+    private final int[][][] nonZero;
     private final int[] assignment;
     private int[] outStates = new int[16];
     private double[] outProbs = new double[16];
@@ -30,13 +34,36 @@ final class SuccessorEnumerator {
         tables = new double[actions][n][];
         parents = new int[actions][n][];
         parentCards = new int[actions][n][];
+        rowStart = new int[actions][n][];
+        nonZero = new int[actions][n][];
         for (int a = 0; a < actions; a++) {
             Dbn d = mdp.dbn(a);
             for (int i = 0; i < n; i++) {
                 Cpt c = d.cptOf(i);
-                tables[a][i] = c.tableView();
+                double[] t = c.tableView();
+                tables[a][i] = t;
                 parents[a][i] = c.parents();
                 parentCards[a][i] = c.parentCardinalities();
+                int rows = t.length / card[i];
+                int[] start = new int[rows + 1];
+                int positive = 0;
+                for (double q : t) {
+                    if (q > 0) {
+                        positive++;
+                    }
+                }
+                int[] nz = new int[positive];
+                int k = 0;
+                for (int r = 0; r < rows; r++) {
+                    for (int v = 0; v < card[i]; v++) {
+                        if (t[r * card[i] + v] > 0) {
+                            nz[k++] = v;
+                        }
+                    }
+                    start[r + 1] = k;
+                }
+                rowStart[a][i] = start;
+                nonZero[a][i] = nz;
             }
         }
         assignment = new int[2 * n];
@@ -92,14 +119,14 @@ final class SuccessorEnumerator {
         int c = card[i];
         double[] table = tables[action][i];
         int base = row * c;
-        for (int v = 0; v < c; v++) {
-            double q = table[base + v];
-            if (q > 0) {
-                double pq = p * q;
-                if (pq > 0) {
-                    assignment[n + i] = v;
-                    dfs(action, i + 1, pq, index * c + v);
-                }
+        int[] nz = nonZero[action][i];
+        int end = rowStart[action][i][row + 1];
+        for (int k = rowStart[action][i][row]; k < end; k++) {
+            int v = nz[k];
+            double pq = p * table[base + v];
+            if (pq > 0) {
+                assignment[n + i] = v;
+                dfs(action, i + 1, pq, index * c + v);
             }
         }
     }
