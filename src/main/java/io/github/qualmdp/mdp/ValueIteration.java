@@ -140,9 +140,9 @@ public final class ValueIteration {
      * One sweep over states [lo, hi): out[s] = R(s) + γ max_a Σ P·in. In place, in increasing state
      * order, when {@code in == out} (Gauss–Seidel). Returns max |out[s] − in[s]| over the chunk.
      *
-     * <p>A Jacobi sweep walks the two halves of the chunk side by side (state lo + i, then state
-     * lo + half + i): two independent streams through the matrix keep more cache misses in flight
-     * than one. Each state is computed exactly as in the in-place order (the same sums in the same
+     * <p>A Jacobi sweep walks the four quarters of the chunk side by side (states lo + i,
+     * lo + q + i, lo + 2q + i, lo + 3q + i): four independent streams through the matrix keep more
+     * cache misses in flight than one. Each state is computed exactly as in the in-place order (the same sums in the same
      * order), so the values do not depend on the walk.
      */
     static double sweep(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob, double[] reward,
@@ -151,31 +151,50 @@ public final class ValueIteration {
             return sweepInPlace(lo, hi, actions, rowPtr, col, prob, reward, gamma, in);
         }
         double res = 0;
-        int half = (hi - lo) / 2;
-        for (int i = 0; i < half; i++) {
-            int s = lo + i;
-            int t = lo + half + i;
-            int rs = s * actions;
-            int rt = t * actions;
-            double bs = Double.NEGATIVE_INFINITY;
-            double bt = Double.NEGATIVE_INFINITY;
+        int q = (hi - lo) / 4;
+        for (int i = 0; i < q; i++) {
+            int s0 = lo + i;
+            int s1 = s0 + q;
+            int s2 = s1 + q;
+            int s3 = s2 + q;
+            int r0 = s0 * actions;
+            int r1 = s1 * actions;
+            int r2 = s2 * actions;
+            int r3 = s3 * actions;
+            double b0 = Double.NEGATIVE_INFINITY;
+            double b1 = Double.NEGATIVE_INFINITY;
+            double b2 = Double.NEGATIVE_INFINITY;
+            double b3 = Double.NEGATIVE_INFINITY;
             for (int a = 0; a < actions; a++) {
-                double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, in);
-                double y = rowSum(rowPtr[rt + a], rowPtr[rt + a + 1], col, prob, in);
-                if (x > bs) {
-                    bs = x;
+                double x0 = rowSum(rowPtr[r0 + a], rowPtr[r0 + a + 1], col, prob, in);
+                double x1 = rowSum(rowPtr[r1 + a], rowPtr[r1 + a + 1], col, prob, in);
+                double x2 = rowSum(rowPtr[r2 + a], rowPtr[r2 + a + 1], col, prob, in);
+                double x3 = rowSum(rowPtr[r3 + a], rowPtr[r3 + a + 1], col, prob, in);
+                if (x0 > b0) {
+                    b0 = x0;
                 }
-                if (y > bt) {
-                    bt = y;
+                if (x1 > b1) {
+                    b1 = x1;
+                }
+                if (x2 > b2) {
+                    b2 = x2;
+                }
+                if (x3 > b3) {
+                    b3 = x3;
                 }
             }
-            double ns = reward[s] + gamma * bs;
-            double nt = reward[t] + gamma * bt;
-            res = Math.max(res, Math.max(Math.abs(ns - in[s]), Math.abs(nt - in[t])));
-            out[s] = ns;
-            out[t] = nt;
+            double n0 = reward[s0] + gamma * b0;
+            double n1 = reward[s1] + gamma * b1;
+            double n2 = reward[s2] + gamma * b2;
+            double n3 = reward[s3] + gamma * b3;
+            res = Math.max(res, Math.max(Math.max(Math.abs(n0 - in[s0]), Math.abs(n1 - in[s1])),
+                    Math.max(Math.abs(n2 - in[s2]), Math.abs(n3 - in[s3]))));
+            out[s0] = n0;
+            out[s1] = n1;
+            out[s2] = n2;
+            out[s3] = n3;
         }
-        for (int s = lo + 2 * half; s < hi; s++) {
+        for (int s = lo + 4 * q; s < hi; s++) {
             int rs = s * actions;
             double bs = Double.NEGATIVE_INFINITY;
             for (int a = 0; a < actions; a++) {

@@ -8,7 +8,7 @@ import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 
 /**
- * The Jacobi sweep walks a chunk's two halves side by side; every state must still get exactly the
+ * The Jacobi sweep walks a chunk's four quarters side by side; every state must still get exactly the
  * textbook update (row sums in increasing successor order, the first best action), whatever the
  * chunk bounds, so that results do not depend on the walk or the thread count.
  */
@@ -34,7 +34,9 @@ class ValueIterationSweepTest {
     void everyChunkGetsTheTextbookUpdateBitForBit() {
         SplittableRandom rnd = new SplittableRandom(5);
         for (int trial = 0; trial < 40; trial++) {
-            FlatMdp m = FlatMdp.fromFactored(RandomMdps.mdp(rnd));
+            // 8 to 125 states, rows of one successor to dozens
+            int[] card = {2 + rnd.nextInt(4), 2 + rnd.nextInt(4), 2 + rnd.nextInt(4)};
+            FlatMdp m = FlatMdp.fromFactored(RandomMdps.mdp(rnd, card, 2 + rnd.nextInt(3)));
             int n = m.stateCount();
             double[] in = new double[n];
             for (int s = 0; s < n; s++) {
@@ -46,12 +48,13 @@ class ValueIterationSweepTest {
                 want[s] = update(m, in, 0.9, s);
                 res = Math.max(res, Math.abs(want[s] - in[s]));
             }
-            // Jacobi over random chunks (odd and even lengths, empty ones)
+            // Jacobi over random chunks (every length mod 4, empty ones), or the whole range
             double[] out = new double[n];
             double got = 0;
             int lo = 0;
+            boolean whole = trial % 4 == 0;
             while (lo < n) {
-                int hi = Math.min(n, lo + rnd.nextInt(0, 8));
+                int hi = whole ? n : Math.min(n, lo + rnd.nextInt(0, 24));
                 got = Math.max(got, ValueIteration.sweep(lo, hi, m.actionCount, m.rowPtr, m.colIdx, m.prob, m.reward,
                         0.9, in, out));
                 lo = hi;
