@@ -238,16 +238,70 @@ public final class ValueIteration {
         }
     }
 
+    /**
+     * max over the four rows rs … rs + 3 of their sums, the rows summed side by side (four
+     * independent chains of additions) but each in increasing k from 0, as {@link #rowSum} does.
+     */
+    private static double bestOfFour(int[] rowPtr, int rs, int[] col, double[] prob, double[] v) {
+        int k0 = rowPtr[rs];
+        int e0 = rowPtr[rs + 1];
+        int k1 = e0;
+        int e1 = rowPtr[rs + 2];
+        int k2 = e1;
+        int e2 = rowPtr[rs + 3];
+        int k3 = e2;
+        int e3 = rowPtr[rs + 4];
+        int n = Math.min(Math.min(e0 - k0, e1 - k1), Math.min(e2 - k2, e3 - k3));
+        double s0 = 0;
+        double s1 = 0;
+        double s2 = 0;
+        double s3 = 0;
+        for (int j = 0; j < n; j++) {
+            s0 += prob[k0 + j] * v[col[k0 + j]];
+            s1 += prob[k1 + j] * v[col[k1 + j]];
+            s2 += prob[k2 + j] * v[col[k2 + j]];
+            s3 += prob[k3 + j] * v[col[k3 + j]];
+        }
+        for (int k = k0 + n; k < e0; k++) {
+            s0 += prob[k] * v[col[k]];
+        }
+        for (int k = k1 + n; k < e1; k++) {
+            s1 += prob[k] * v[col[k]];
+        }
+        for (int k = k2 + n; k < e2; k++) {
+            s2 += prob[k] * v[col[k]];
+        }
+        for (int k = k3 + n; k < e3; k++) {
+            s3 += prob[k] * v[col[k]];
+        }
+        double best = s0;
+        if (s1 > best) {
+            best = s1;
+        }
+        if (s2 > best) {
+            best = s2;
+        }
+        if (s3 > best) {
+            best = s3;
+        }
+        return best;
+    }
+
     private static double sweepInPlace(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob,
                                        double[] reward, double gamma, double[] v) {
         double res = 0;
         for (int s = lo; s < hi; s++) {
             int rs = s * actions;
-            double best = Double.NEGATIVE_INFINITY;
-            for (int a = 0; a < actions; a++) {
-                double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, v);
-                if (x > best) {
-                    best = x;
+            double best;
+            if (actions == 4) {
+                best = bestOfFour(rowPtr, rs, col, prob, v);
+            } else {
+                best = Double.NEGATIVE_INFINITY;
+                for (int a = 0; a < actions; a++) {
+                    double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, v);
+                    if (x > best) {
+                        best = x;
+                    }
                 }
             }
             double nv = reward[s] + gamma * best;
