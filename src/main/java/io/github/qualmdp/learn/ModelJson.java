@@ -35,6 +35,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.databind.util.RawValue;
 
 /**
  * {@code model.json} ({@code "format": "qualmdp-model/1"}, DESIGN.md §3): the schema of the log,
@@ -202,15 +203,30 @@ public final class ModelJson {
                 ps.add(d.nodes().get(p).name());
             }
             cn.put("score", l.structure().nodeScore(c.node()));
-            ArrayNode rows = cn.putArray("rows");
-            for (int r = 0; r < c.rows(); r++) {
-                ArrayNode row = rows.addArray();
-                for (int k = 0; k < c.cardinality(); k++) {
-                    row.add(c.p(r, k));
-                }
-            }
+            cn.putRawValue("rows", new RawValue(rowsText(c)));
         }
         return o;
+    }
+
+    /**
+     * The CPT's rows as the JSON text the pretty printer writes for an array of arrays of numbers
+     * ({@code [ [ p, p ], [ p, p ] ]}, numbers as {@link Double#toString}), without a node per
+     * number: a grid model's CPTs hold about two million.
+     */
+    static String rowsText(Cpt c) {
+        StringBuilder b = new StringBuilder(16 + 5 * c.rows() * c.cardinality());
+        b.append('[');
+        for (int r = 0; r < c.rows(); r++) {
+            b.append(r == 0 ? " [ " : ", [ ");
+            for (int k = 0; k < c.cardinality(); k++) {
+                if (k > 0) {
+                    b.append(", ");
+                }
+                b.append(c.p(r, k));
+            }
+            b.append(" ]");
+        }
+        return b.append(" ]").toString();
     }
 
     /** The document as text, as written to disk. */
