@@ -88,6 +88,38 @@ public final class AreaCharts {
         return Palette.reward(reward, r[1], r[0]);
     }
 
+    /**
+     * The reward colour scale of a run: its scenario's, or without one the lowest and highest mean
+     * reward of the models' q-states (and 0).
+     */
+    public static double[] rewardRange(RunData run) {
+        if (run.scenario() != null) {
+            return rewardRange(run.scenario());
+        }
+        double lo = 0;
+        double hi = 0;
+        for (ModelView m : new ModelView[] {run.qualitative(), run.grid(), run.refined()}) {
+            if (m != null) {
+                for (QState q : m.qstates()) {
+                    if (Double.isFinite(q.reward())) {
+                        lo = Math.min(lo, q.reward());
+                        hi = Math.max(hi, q.reward());
+                    }
+                }
+            }
+        }
+        return new double[] {lo, hi};
+    }
+
+    static Color rewardColour(double[] range, double reward) {
+        return Palette.reward(reward, range[1], range[0]);
+    }
+
+    /** Width over height of the run's plane: the aspect a picture should keep (1 without metres). */
+    public static double aspect(RunData run) {
+        return run.plane().metres() ? run.plane().area().width() / run.plane().area().height() : 1;
+    }
+
     /** Fig. 4: regions coloured by reward, obstacles hatched, the start marked. */
     public static JFreeChart area(RunData run) {
         Scenario s = run.scenario();
@@ -133,55 +165,118 @@ public final class AreaCharts {
     /** Fig. 6 left: every q-state's box outlined, filled by its reward, labelled with its name. */
     public static JFreeChart partition(RunData run, ModelView m, String title) {
         Scenario s = run.scenario();
-        XYPlot p = basePlot(s.area());
+        Plane pl = run.plane();
+        double[] range = rewardRange(run);
+        XYPlot p = basePlot(pl);
         List<QState> qs = m.qstates();
         for (QState q : qs) {
-            Color c = rewardColour(s, q.reward());
-            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, s.area())), THIN, Color.BLACK, c));
+            Color c = rewardColour(range, q.reward());
+            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, pl)), THIN, Color.BLACK, c));
         }
         obstacles(p, s);
         if (qs.size() <= 120) {
             List<BoxLabelAnnotation.Label> labels = new ArrayList<>();
             for (QState q : qs) {
-                labels.add(new BoxLabelAnnotation.Label(q.name(), xy(m, q, s.area()),
-                        Palette.textOn(rewardColour(s, q.reward()))));
+                labels.add(new BoxLabelAnnotation.Label(q.name(), xy(m, q, pl),
+                        Palette.textOn(rewardColour(range, q.reward()))));
             }
             p.addAnnotation(new BoxLabelAnnotation(labels));
         }
         start(p, s);
         JFreeChart c = chart(title, p, false);
-        c.addSubtitle(subtitle(qs.size() + " q-states; fill = mean reward observed in the q-state"));
-        double[] r = rewardRange(s);
+        c.addSubtitle(subtitle(qs.size() + " q-states; fill = mean reward observed in the q-state" + fixed(pl)));
+        double[] r = range;
         c.addSubtitle(colourBar(Palette.rewardScale(r[0], r[1]), "reward"));
         return c;
     }
 
     /**
-     * Fig. 6 right: the policy of a model as arrows. One arrow per q-state at the centre of its
-     * largest sensor sub-area (where {@code boundX}/{@code boundY} are constant); a small arrow at
-     * the centre of every other sub-area whose action differs.
+     * Fig. 6 right: the policy of a model. Every part of a q-state where the bound sensors are
+     * constant (the whole q-state without a simulator) is filled with its action's colour; with
+     * actions that name a direction ({@code right}, {@code left}, {@code up}, {@code down}) one arrow
+     * per q-state at the centre of its largest part and a small arrow on every other part whose
+     * action differs. A legend names the actions and the arrows; q-states are labelled in their
+     * top-left corner.
      */
     public static JFreeChart policy(RunData run, ModelView m, String title) {
         Scenario s = run.scenario();
-        XYPlot p = basePlot(s.area());
-        Color grid = new Color(0x9A, 0x9A, 0x9A);
+        Plane pl = run.plane();
+        XYPlot p = basePlot(pl);
+        List<String> names = m.policy().actionNames();
+        boolean directed = directed(names);
         for (QState q : m.qstates()) {
-            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, s.area())), THIN, grid,
-                    Palette.pale(rewardColour(s, q.reward()), 0.45)));
+            for (double[] cell : cells(run, m, q)) {
+                Color c = Palette.pale(Palette.action(action(run, m, cell)), 0.5);
+                p.addAnnotation(new XYShapeAnnotation(rect(cell), null, null, c));
+            }
+        }
+        Color grid = new Color(0x70, 0x70, 0x70);
+        for (QState q : m.qstates()) {
+            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, pl)), THIN, grid, null));
         }
         obstacles(p, s);
         int arrows = 0;
-        for (PolicyArrow a : arrows(run, m)) {
-            double[] u = World.unit(a.action());
-            p.addAnnotation(new ArrowAnnotation(a.x(), a.y(), u[0], u[1], a.length(), Palette.ARROW));
-            arrows++;
+        if (directed) {
+            for (PolicyArrow a : arrows(run, m)) {
+                double[] u = unit(names.get(a.action()));
+                p.addAnnotation(new ArrowAnnotation(a.x(), a.y(), u[0], u[1], a.length(), Palette.ARROW));
+                arrows++;
+            }
+        }
+        if (m.qstates().size() <= 120) {
+            List<BoxLabelAnnotation.Label> labels = new ArrayList<>();
+            for (QState q : m.qstates()) {
+                labels.add(new BoxLabelAnnotation.Label(q.name(), xy(m, q, pl), new Color(0x30, 0x30, 0x30)));
+            }
+            p.addAnnotation(new BoxLabelAnnotation(labels, true));
         }
         start(p, s);
-        JFreeChart c = chart(title, p, false);
-        c.addSubtitle(subtitle(m.qstates().size() + " q-states, " + arrows + " arrows; "
-                + (m.qstates().size() > 100 ? "one arrow per cell" : "large arrow: the q-state's action, "
-                + "small arrows: where a bound sensor changes it")));
+        LegendItemCollection items = new LegendItemCollection();
+        for (int a = 0; a < names.size(); a++) {
+            items.add(legendItem(names.get(a) + (directed ? " " + ARROW_GLYPHS.get(direction(names.get(a))) : ""),
+                    Palette.pale(Palette.action(a), 0.5)));
+        }
+        p.setFixedLegendItems(items);
+        JFreeChart c = chart(title, p, true);
+        String how = !directed ? "fill: the action of each q-state"
+                : m.qstates().size() > 100 ? "fill and arrow: the action of each cell"
+                : s == null ? "fill and arrow: the q-state's action"
+                : "large arrow: the q-state's action; small arrows and fill: where a bound sensor changes it";
+        c.addSubtitle(subtitle(m.qstates().size() + " q-states" + (directed ? ", " + arrows + " arrows" : "") + "; "
+                + how + fixed(pl)));
         return c;
+    }
+
+    private static final List<String> ARROW_GLYPHS = List.of("\u2192", "\u2190", "\u2191", "\u2193");
+
+    /** Whether every action names a direction of the plane ({@link #direction}). */
+    static boolean directed(List<String> actions) {
+        return !actions.isEmpty() && actions.stream().allMatch(a -> direction(a) >= 0);
+    }
+
+    /** The direction an action names: {@link World#RIGHT}, LEFT, UP, DOWN ({@code +x}, {@code -x}, …), else -1. */
+    static int direction(String action) {
+        return switch (action.toLowerCase(Locale.ROOT)) {
+            case "right", "+x", "east" -> World.RIGHT;
+            case "left", "-x", "west" -> World.LEFT;
+            case "up", "+y", "north" -> World.UP;
+            case "down", "-y", "south" -> World.DOWN;
+            default -> -1;
+        };
+    }
+
+    private static double[] unit(String action) {
+        return World.unit(direction(action));
+    }
+
+    /** The parts of q-state {@code q} where the policy is drawn: its sensor cells with a scenario, else its box. */
+    private static List<double[]> cells(RunData run, ModelView m, QState q) {
+        double[] box = xy(m, q, run.plane());
+        return run.scenario() != null ? sensorCells(box, run.scenario()) : List.of(box);
+    }
+
+    private static String fixed(Plane pl) {
+        return pl.fixed().isEmpty() ? "" : "; drawn at " + pl.fixed();
     }
 
     /** An arrow of a policy figure: centre (m), action index, length (m), whether it is a q-state's main arrow. */
@@ -190,10 +285,10 @@ public final class AreaCharts {
 
     /** The arrows of {@link #policy}: per q-state its main arrow, then the differing sensor sub-areas. */
     public static List<PolicyArrow> arrows(RunData run, ModelView m) {
-        Scenario s = run.scenario();
         List<PolicyArrow> out = new ArrayList<>();
+        List<String> names = m.policy().actionNames();
         for (QState q : m.qstates()) {
-            List<double[]> cells = sensorCells(xy(m, q, s.area()), s);
+            List<double[]> cells = cells(run, m, q);
             if (cells.isEmpty()) {
                 continue;
             }
@@ -204,14 +299,16 @@ public final class AreaCharts {
                 }
             }
             int main = action(run, m, big);
-            out.add(new PolicyArrow(cx(big), cy(big), main, length(big, main, 0.25, 0.9), true, q.id()));
+            out.add(new PolicyArrow(cx(big), cy(big), main, length(run, big, names.get(main), 0.25, 0.9), true,
+                    q.id()));
             for (double[] c : cells) {
                 if (c == big) {
                     continue;
                 }
                 int a = action(run, m, c);
                 if (a != main) {
-                    out.add(new PolicyArrow(cx(c), cy(c), a, length(c, a, 0.12, 0.32), false, q.id()));
+                    out.add(new PolicyArrow(cx(c), cy(c), a, length(run, c, names.get(a), 0.12, 0.32), false,
+                            q.id()));
                 }
             }
         }
@@ -222,9 +319,13 @@ public final class AreaCharts {
         return m.policy().act(run.observe(cx(cell), cy(cell)));
     }
 
-    private static double length(double[] cell, int action, double min, double max) {
-        double extent = action <= World.LEFT ? cell[1] - cell[0] : cell[3] - cell[2];
-        return Math.max(min, Math.min(max, 0.7 * extent));
+    /** An arrow's length in data units: 70% of the cell along its direction, within {@code min..max} metres (scaled to the plane). */
+    private static double length(RunData run, double[] cell, String action, double min, double max) {
+        int d = direction(action);
+        double extent = d == World.RIGHT || d == World.LEFT ? cell[1] - cell[0] : cell[3] - cell[2];
+        Area a = run.plane().area();
+        double scale = run.plane().metres() ? 1 : Math.max(a.width(), a.height()) / 10;
+        return Math.max(min * scale, Math.min(max * scale, 0.7 * extent));
     }
 
     private static double area(double[] c) {
@@ -296,22 +397,55 @@ public final class AreaCharts {
         return c;
     }
 
+    /**
+     * The data's coverage: the samples at t of each cell of the plane (white: none, darker: more, on
+     * a square-root scale), with the qualitative model's q-states outlined.
+     */
+    public static JFreeChart coverage(RunData run) {
+        io.github.qualmdp.learn.Diagnostics.Coverage cv = run.diagnostics().coverage();
+        Plane pl = run.plane();
+        XYPlot p = basePlot(pl);
+        int nx = cv.counts().length;
+        int ny = cv.counts()[0].length;
+        int max = Math.max(1, cv.max());
+        BufferedImage img = new BufferedImage(nx, ny, BufferedImage.TYPE_INT_RGB);
+        Color none = Color.WHITE;
+        Color full = new Color(0x08, 0x30, 0x6B);
+        for (int i = 0; i < nx; i++) {
+            for (int j = 0; j < ny; j++) {
+                int n = cv.counts()[i][j];
+                Color c = n == 0 ? none : Palette.mix(new Color(0xC6, 0xDB, 0xEF), full, Math.sqrt((double) n / max));
+                img.setRGB(i, ny - 1 - j, c.getRGB());
+            }
+        }
+        p.addAnnotation(new RasterAnnotation(img, cv.xMin(), cv.xMax(), cv.yMin(), cv.yMax()));
+        for (QState q : run.qualitative().qstates()) {
+            p.addAnnotation(new XYShapeAnnotation(rect(xy(run.qualitative(), q, pl)), THIN, new Color(0xD0, 0x20, 0x20),
+                    null));
+        }
+        obstacles(p, run.scenario());
+        JFreeChart c = chart("Data coverage: " + run.name(), p, false);
+        c.addSubtitle(subtitle(String.format(Locale.ROOT, "samples at t per cell (%d x %d cells; white: none, %d of "
+                + "them; darkest: %d); red: the q-states", nx, ny, cv.empty(), cv.max())));
+        return c;
+    }
+
     /** The value of {@code m} at every raster point (obstacles: NaN). */
     public static double valueAt(RunData run, ModelView m, double x, double y) {
-        return run.world().isFree(x, y) ? m.value(run.observe(x, y)) : Double.NaN;
+        return run.isFree(x, y) ? m.value(run.observe(x, y)) : Double.NaN;
     }
 
     /** The lowest and highest value of the run's models and oracle over free points of a lattice. */
     public static double[] valueRange(RunData run) {
         double lo = Double.POSITIVE_INFINITY;
         double hi = Double.NEGATIVE_INFINITY;
-        Area a = run.scenario().area();
+        Area a = run.plane().area();
         int n = 120;
         for (int i = 0; i < n; i++) {
             for (int j = 0; j < n; j++) {
                 double x = a.xMin() + (i + 0.5) * a.width() / n;
                 double y = a.yMin() + (j + 0.5) * a.height() / n;
-                if (!run.world().isFree(x, y)) {
+                if (!run.isFree(x, y)) {
                     continue;
                 }
                 for (ModelView m : new ModelView[] {run.qualitative(), run.grid(), run.refined()}) {
@@ -340,25 +474,27 @@ public final class AreaCharts {
     /** The oracle's value function as a heat map. */
     public static JFreeChart oracleValues(RunData run, double lo, double hi) {
         Oracle o = run.oracle();
-        return heat(run, o::value, lo, hi, "Oracle value function: " + run.scenario().name(),
+        return heat(run, o::value, lo, hi, "Oracle value function: " + run.name(),
                 "optimal value on the oracle's fine grid (discounted return), brighter = higher");
     }
 
     private static JFreeChart heat(RunData run, DoubleBinaryOperator value, double lo, double hi, String title,
                                    String sub) {
         Scenario s = run.scenario();
-        World w = run.world();
-        XYPlot p = basePlot(s.area());
-        p.addAnnotation(raster(s.area(), (x, y) -> w.isFree(x, y) ? Integer.MIN_VALUE : 0,
+        Plane pl = run.plane();
+        XYPlot p = basePlot(pl);
+        p.addAnnotation(raster(pl.area(), (x, y) -> run.isFree(x, y) ? Integer.MIN_VALUE : 0,
                 (x, y) -> Palette.value(value.applyAsDouble(x, y), lo, hi).getRGB()));
         obstacles(p, s);
-        for (Region r : s.regions()) {
-            p.addAnnotation(new XYShapeAnnotation(shape(r.shape()), new BasicStroke(1f, BasicStroke.CAP_BUTT,
-                    BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), new Color(255, 255, 255, 150), null));
+        if (s != null) {
+            for (Region r : s.regions()) {
+                p.addAnnotation(new XYShapeAnnotation(shape(r.shape()), new BasicStroke(1f, BasicStroke.CAP_BUTT,
+                        BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), new Color(255, 255, 255, 150), null));
+            }
         }
         start(p, s);
         JFreeChart c = chart(title, p, false);
-        c.addSubtitle(subtitle(sub + "; dashed: reward regions"));
+        c.addSubtitle(subtitle(sub + (s != null ? "; dashed: reward regions" : fixed(pl))));
         c.addSubtitle(colourBar(Palette.valueScale(lo, hi), "value"));
         return c;
     }
@@ -390,6 +526,18 @@ public final class AreaCharts {
             }
         }
         return new RasterAnnotation(img, a.xMin(), a.xMax(), a.yMin(), a.yMax());
+    }
+
+    static XYPlot basePlot(Plane pl) {
+        XYPlot p = basePlot(pl.area());
+        p.getDomainAxis().setLabel(pl.xLabel());
+        p.getRangeAxis().setLabel(pl.yLabel());
+        if (!pl.metres()) {
+            Area a = pl.area();
+            ((NumberAxis) p.getDomainAxis()).setTickUnit(new org.jfree.chart.axis.NumberTickUnit(niceStep(a.width() / 10)));
+            ((NumberAxis) p.getRangeAxis()).setTickUnit(new org.jfree.chart.axis.NumberTickUnit(niceStep(a.height() / 10)));
+        }
+        return p;
     }
 
     static XYPlot basePlot(Area a) {
@@ -455,12 +603,18 @@ public final class AreaCharts {
     }
 
     private static void obstacles(XYPlot p, Scenario s) {
+        if (s == null) {
+            return;
+        }
         for (Shape o : s.obstacles()) {
             p.addAnnotation(new XYShapeAnnotation(shape(o), THIN, Color.BLACK, hatch()));
         }
     }
 
     private static void start(XYPlot p, Scenario s) {
+        if (s == null) {
+            return;
+        }
         double r = 0.012 * Math.max(s.area().width(), s.area().height());
         double x = s.start().x();
         double y = s.start().y();
@@ -509,10 +663,20 @@ public final class AreaCharts {
      * the Q-tree keeps its variables in; a variable the Q-tree does not split spans the area.
      */
     public static double[] xy(ModelView m, QState q, Area a) {
+        return xy(m, q, m.policy().abstraction().schema().variable(0).name(),
+                m.policy().abstraction().schema().variable(1).name(), a);
+    }
+
+    /** The box of q-state {@code q} as {@code {xLo, xHi, yLo, yHi}} on plane {@code pl}. */
+    public static double[] xy(ModelView m, QState q, Plane pl) {
+        return xy(m, q, pl.x(), pl.y(), pl.area());
+    }
+
+    private static double[] xy(ModelView m, QState q, String xName, String yName, Area a) {
         QTree t = m.policy().abstraction().qtree();
         Box b = q.box();
-        int ix = t.variables().indexOf(m.policy().abstraction().schema().variable(0).name());
-        int iy = t.variables().indexOf(m.policy().abstraction().schema().variable(1).name());
+        int ix = t.variables().indexOf(xName);
+        int iy = t.variables().indexOf(yName);
         return new double[] {ix < 0 ? a.xMin() : Math.max(a.xMin(), b.lo(ix)), ix < 0 ? a.xMax() : Math.min(a.xMax(), b.hi(ix)),
             iy < 0 ? a.yMin() : Math.max(a.yMin(), b.lo(iy)), iy < 0 ? a.yMax() : Math.min(a.yMax(), b.hi(iy))};
     }
@@ -520,6 +684,12 @@ public final class AreaCharts {
     /** A reward as the figures write it: signed, at most two decimals. */
     public static String rewardLabel(double r) {
         return signed(r);
+    }
+
+    /** A number as the figures write it: at most four significant digits. */
+    public static String number(double v) {
+        String t = String.format(Locale.ROOT, "%.4g", v);
+        return t.contains("e") ? t : t.replaceAll("(\\.\\d*?)0+$", "$1").replaceAll("\\.$", "");
     }
 
     static String signed(double r) {

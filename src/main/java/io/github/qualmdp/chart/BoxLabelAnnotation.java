@@ -29,9 +29,19 @@ final class BoxLabelAnnotation extends AbstractXYAnnotation {
     }
 
     private final List<Label> labels;
+    private final boolean corner;
 
     BoxLabelAnnotation(List<Label> labels) {
+        this(labels, false);
+    }
+
+    /**
+     * Labels centred on their boxes, or with {@code corner} in each box's top-left corner at
+     * {@value #MIN} to 11 points (left out where they do not fit), so that the centre stays free.
+     */
+    BoxLabelAnnotation(List<Label> labels, boolean corner) {
         this.labels = List.copyOf(labels);
+        this.corner = corner;
     }
 
     BoxLabelAnnotation(String text, double xLo, double xHi, double yLo, double yHi, Color colour) {
@@ -43,6 +53,10 @@ final class BoxLabelAnnotation extends AbstractXYAnnotation {
                      int rendererIndex, PlotRenderingInfo info) {
         List<Rectangle2D> placed = new ArrayList<>();
         List<Object[]> later = new ArrayList<>();
+        if (corner) {
+            drawCorners(g2, plot, dataArea, domainAxis, rangeAxis);
+            return;
+        }
         for (Label l : labels) {
             double x0 = domainAxis.valueToJava2D(l.box()[0], dataArea, plot.getDomainAxisEdge());
             double x1 = domainAxis.valueToJava2D(l.box()[1], dataArea, plot.getDomainAxisEdge());
@@ -88,6 +102,31 @@ final class BoxLabelAnnotation extends AbstractXYAnnotation {
             g2.setPaint(Color.BLACK);
             g2.drawString(l.text(), (float) tx, (float) ty);
             placed.add(patch);
+        }
+    }
+
+    private void drawCorners(Graphics2D g2, XYPlot plot, Rectangle2D dataArea, ValueAxis domainAxis,
+                             ValueAxis rangeAxis) {
+        for (Label l : labels) {
+            double x0 = domainAxis.valueToJava2D(l.box()[0], dataArea, plot.getDomainAxisEdge());
+            double x1 = domainAxis.valueToJava2D(l.box()[1], dataArea, plot.getDomainAxisEdge());
+            double y0 = rangeAxis.valueToJava2D(l.box()[2], dataArea, plot.getRangeAxisEdge());
+            double y1 = rangeAxis.valueToJava2D(l.box()[3], dataArea, plot.getRangeAxisEdge());
+            double left = Math.min(x0, x1);
+            double top = Math.min(y0, y1);
+            double w = Math.abs(x1 - x0);
+            double h = Math.abs(y1 - y0);
+            for (int size = 11; size >= MIN; size--) {
+                Font font = new Font(Font.SANS_SERIF, Font.PLAIN, size);
+                FontMetrics fm = g2.getFontMetrics(font);
+                int tw = fm.stringWidth(l.text());
+                if (tw + 6 <= w / 2 && fm.getHeight() + 4 <= h / 3) {
+                    g2.setFont(font);
+                    g2.setPaint(l.colour());
+                    g2.drawString(l.text(), (float) (left + 3), (float) (top + 2 + fm.getAscent()));
+                    break;
+                }
+            }
         }
     }
 }

@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Supplier;
 
 import javax.imageio.ImageIO;
 
@@ -33,51 +34,76 @@ public final class Figures {
     private Figures() {
     }
 
-    /** The figures of a run, in a fixed order (the viewer's tabs, the files). */
+    /**
+     * The figures of a run, in a fixed order (the viewer's tabs, the files): the area with a
+     * scenario, the reward tree, the models' partitions, policies and values (and the oracle's with
+     * one), the data's coverage with diagnostics; without a plane (fewer than two numeric state
+     * variables) only the reward tree.
+     */
     public static List<Figure> runFigures(RunData run) {
         List<Figure> f = new ArrayList<>();
-        String name = run.scenario().name();
-        double aspect = AreaCharts.aspect(run.scenario());
-        double[] range = AreaCharts.valueRange(run);
+        for (Supplier<Figure> m : makers(run)) {
+            f.add(m.get());
+        }
+        return f;
+    }
+
+    /** One maker per figure of {@link #runFigures}, in its order; each builds its figure alone. */
+    static List<Supplier<Figure>> makers(RunData run) {
+        List<Supplier<Figure>> f = new ArrayList<>();
+        String name = run.name();
         ModelView q = run.qualitative();
         ModelView g = run.grid();
         ModelView r = run.refined();
-        f.add(new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
-        f.add(new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, run.scenario(),
+        double[] rewards = AreaCharts.rewardRange(run);
+        if (run.plane() == null) {
+            f.add(() -> new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
+                    "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
+            return f;
+        }
+        double aspect = AreaCharts.aspect(run);
+        double[] range = AreaCharts.valueRange(run);
+        if (run.scenario() != null) {
+            f.add(() -> new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
+        }
+        f.add(() -> new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
                 "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
-        f.add(new Figure(RunFolder.PARTITION_PNG, "Partition", AreaCharts.partition(run, q, "Q-state partition: " + name),
-                null, aspect, q));
-        f.add(new Figure(RunFolder.POLICY_PNG, "Policy", AreaCharts.policy(run, q, "Qualitative MDP policy: " + name),
-                null, aspect, q));
+        f.add(() -> new Figure(RunFolder.PARTITION_PNG, "Partition", AreaCharts.partition(run, q,
+                "Q-state partition: " + name), null, aspect, q));
+        f.add(() -> new Figure(RunFolder.POLICY_PNG, "Policy", AreaCharts.policy(run, q,
+                "Qualitative MDP policy: " + name), null, aspect, q));
         if (g != null) {
-            f.add(new Figure(RunFolder.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g, "Grid MDP policy: " + name),
-                    null, aspect, g));
+            f.add(() -> new Figure(RunFolder.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g,
+                    "Grid MDP policy: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(new Figure(RunFolder.POLICY_ORACLE_PNG, "Oracle policy",
+            f.add(() -> new Figure(RunFolder.POLICY_ORACLE_PNG, "Oracle policy",
                     AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING), null, aspect, q));
         }
-        f.add(new Figure(RunFolder.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
+        f.add(() -> new Figure(RunFolder.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
                 "Qualitative MDP value function: " + name), null, aspect, q));
         if (g != null) {
-            f.add(new Figure(RunFolder.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0], range[1],
-                    "Grid MDP value function: " + name), null, aspect, g));
+            f.add(() -> new Figure(RunFolder.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0],
+                    range[1], "Grid MDP value function: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(new Figure(RunFolder.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run, range[0], range[1]),
-                    null, aspect, q));
+            f.add(() -> new Figure(RunFolder.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run,
+                    range[0], range[1]), null, aspect, q));
         }
         if (g != null) {
-            f.add(new Figure(RunFolder.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
+            f.add(() -> new Figure(RunFolder.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
                     "Grid partition: " + name), null, aspect, g));
         }
+        if (run.diagnostics() != null && run.diagnostics().coverage() != null) {
+            f.add(() -> new Figure(RunFolder.COVERAGE_PNG, "Coverage", AreaCharts.coverage(run), null, aspect, q));
+        }
         if (r != null) {
-            f.add(new Figure(RunFolder.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
+            f.add(() -> new Figure(RunFolder.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
                     "Refined q-state partition: " + name), null, aspect, r));
-            f.add(new Figure(RunFolder.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
+            f.add(() -> new Figure(RunFolder.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
                     "Refined qualitative MDP policy: " + name), null, aspect, r));
-            f.add(new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0], range[1],
-                    "Refined qualitative MDP value function: " + name), null, aspect, r));
+            f.add(() -> new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0],
+                    range[1], "Refined qualitative MDP value function: " + name), null, aspect, r));
         }
         return f;
     }
@@ -98,9 +124,18 @@ public final class Figures {
      * @throws io.github.qualmdp.files.InvalidInputException when the folder holds no readable run
      */
     public static List<Path> writeRunFigures(Path runDir) {
-        RunData run = RunData.load(runDir);
+        return writeRunFigures(runDir, RunData.load(runDir));
+    }
+
+    /**
+     * Writes the figures of {@code run} into {@code runDir} (replacing earlier ones).
+     *
+     * @return the files written, in {@link #runFigures} order
+     */
+    public static List<Path> writeRunFigures(Path runDir, RunData run) {
         List<Path> out = new ArrayList<>();
-        for (Figure f : runFigures(run)) {
+        for (Supplier<Figure> m : makers(run)) {
+            Figure f = m.get();
             Path p = runDir.resolve(f.file());
             writePng(f.render(SIZE).image(), p);
             out.add(p);

@@ -61,6 +61,17 @@ public final class Palette {
     }
 
     /** {@code c} blended towards white by {@code amount} in [0, 1]. */
+    /** Distinct colours of actions (a colour-blind safe qualitative scheme), repeated past eight. */
+    private static final Color[] ACTIONS = {
+        new Color(0x00, 0x72, 0xB2), new Color(0xE6, 0x9F, 0x00), new Color(0x00, 0x9E, 0x73),
+        new Color(0xCC, 0x79, 0xA7), new Color(0x56, 0xB4, 0xE9), new Color(0xD5, 0x5E, 0x00),
+        new Color(0xF0, 0xE4, 0x42), new Color(0x99, 0x99, 0x99)};
+
+    /** The colour of action {@code index}. */
+    public static Color action(int index) {
+        return ACTIONS[Math.floorMod(index, ACTIONS.length)];
+    }
+
     public static Color pale(Color c, double amount) {
         return mix(c, Color.WHITE, amount);
     }

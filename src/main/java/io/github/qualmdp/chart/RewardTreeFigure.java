@@ -35,21 +35,26 @@ public final class RewardTreeFigure {
     private static final int TOP = 70;
 
     private final QTree tree;
-    private final Scenario scenario;
+    private final double[] rewardRange;
     private final Map<QNode, double[][]> contours = new IdentityHashMap<>();
     private final Map<QNode, Double> offsets = new IdentityHashMap<>();
     private final Map<QNode, Double> xs = new IdentityHashMap<>();
     private FontMetrics fm;
     private double gap;
 
-    private RewardTreeFigure(QTree tree, Scenario scenario) {
+    private RewardTreeFigure(QTree tree, double[] rewardRange) {
         this.tree = tree;
-        this.scenario = scenario;
+        this.rewardRange = rewardRange.clone();
     }
 
     /** The reward tree of model {@code m} (its Q-tree), about {@code width} x {@code height} pixels. */
     public static BufferedImage render(ModelView m, Scenario s, String title, int width, int height) {
-        return new RewardTreeFigure(m.policy().abstraction().qtree(), s).draw(title, width, height);
+        return render(m, AreaCharts.rewardRange(s), title, width, height);
+    }
+
+    /** The reward tree of model {@code m}, its leaves coloured on the reward scale {@code rewardRange} ({@code {lo, hi}}). */
+    public static BufferedImage render(ModelView m, double[] rewardRange, String title, int width, int height) {
+        return new RewardTreeFigure(m.policy().abstraction().qtree(), rewardRange).draw(title, width, height);
     }
 
     private BufferedImage draw(String title, int width, int height) {
@@ -226,7 +231,7 @@ public final class RewardTreeFigure {
             drawNode(g, s.gt(), level + 1, levelH, x, y + h, "no");
         } else {
             QState q = ((QNode.Leaf) n).state();
-            Color c = AreaCharts.rewardColour(scenario, q.reward());
+            Color c = AreaCharts.rewardColour(rewardRange, q.reward());
             g.setPaint(c);
             g.fill(r);
             g.setPaint(Color.BLACK);

@@ -23,7 +23,7 @@ public final class EvaluationFlags {
             description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
     int oracleSamples = 64;
 
-    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--eval-episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
     int episodes = Evaluator.Options.defaults().episodes();
 
     @Option(names = "--eval-seed", paramLabel = "N",
@@ -44,7 +44,7 @@ public final class EvaluationFlags {
         try {
             return new Evaluator.Options(episodes, evalSeed);
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--episodes: " + e.getMessage());
+            throw new InvalidInputException("--eval-episodes: " + e.getMessage());
         }
     }
 }

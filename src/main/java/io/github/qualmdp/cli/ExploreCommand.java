@@ -61,6 +61,9 @@ public final class ExploreCommand implements Callable<Integer> {
     @Option(names = "--force", description = "Overwrite the output file if it exists.")
     boolean force;
 
+    @Option(names = "--quiet", description = OutputFlags.QUIET)
+    boolean quiet;
+
     @Override
     public Integer call() {
         Scenario s = Scenarios.load(scenario);
@@ -89,8 +92,9 @@ public final class ExploreCommand implements Callable<Integer> {
         try {
             OutputFiles.removeTemporaries(dir, List.of(file.getFileName().toString()));
             World w = new World(s);
-            try (Progress p = Progress.start("explore " + s.name(), n)) {
-                data = Explorer.explore(w, n, len, sd, p.step());
+            try (io.github.qualmdp.learn.Stages.Stage p = Progress.of(spec.commandLine().getErr(), quiet).live()
+                    .begin("explore " + s.name(), n)) {
+                data = Explorer.explore(w, n, len, sd, p::progress);
             }
             TransitionIO.writeArff(data, s.name(), file, force);
             done = true;

@@ -11,6 +11,13 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.Provenances;
+import io.github.qualmdp.learn.Diagnostics;
+import io.github.qualmdp.learn.ModelReport;
+import io.github.qualmdp.learn.RewardTime;
+import io.github.qualmdp.learn.Stages;
+import io.github.qualmdp.chart.Figures;
+import io.github.qualmdp.files.RunRecord;
+import io.github.qualmdp.mdp.Discount;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -27,15 +34,19 @@ import picocli.CommandLine.Model.CommandSpec;
 
 /**
  * {@code qualmdp learn}: the seven steps and the solution on a transition log alone (a real
- * robot's, or one written by {@code explore}), no simulator needed. Writes the same model files
- * as {@code run} (and the grid baseline unless {@code --no-grid}) into a {@link RunFolder}, its
- * record {@code run.json} last.
+ * robot's, or one written by {@code explore}), no simulator needed. Writes a run folder without an
+ * oracle ({@link RunFolder}): the model files of {@code run} (and the grid baseline unless
+ * {@code --no-grid}), the data's {@code diagnostics.json}, {@code report.md} and the figures that
+ * need no simulator; its record {@code run.json} last.
  */
 @Command(name = "learn", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Learns and solves the qualitative MDP from a transition log (no simulator).",
             "%nReads an ARFF or CSV log of the exploration shape (name_t / name_t1 pairs, a nominal action, a "
                 + "numeric reward), learns the qualitative MDP and the uniform-grid baseline, solves them and writes "
-                + "model.json, grid-model.json, dbn-<action>.xml, the Weka exports and run.json.%n"})
+                + "a run folder without an oracle: model.json, grid-model.json, dbn-<action>.xml, the Weka exports, "
+                + "diagnostics.json, report.md (Q-tree, policy and structures in words, samples per q-state and "
+                + "action, unseen configurations), the figures (partition, reward tree, policy, values, coverage) "
+                + "and run.json. 'qualmdp view DIR' opens it.%n"})
 public final class LearnCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -46,8 +57,14 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     Path out;
 
+    @Option(names = "--reward-of", paramLabel = "t|t1", converter = RewardOfConverter.class,
+            description = "Which state the log's reward belongs to: t, the state left (qualmdp's and the simulator's "
+                    + "convention), or t1, the state reached (reward on arrival); warns when the data fit the other "
+                    + "much better (default: ${DEFAULT-VALUE}).")
+    RewardTime rewardOf = RewardTime.T;
+
     @Option(names = "--discount", paramLabel = "GAMMA", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
-    double discount = 0.9;
+    double discount = Discount.DEFAULT;
 
     @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline (default: ${DEFAULT-VALUE}).")
     double gridCell = 0.5;
@@ -66,18 +83,43 @@ public final class LearnCommand implements Callable<Integer> {
     @Mixin
     ModelFlags model = new ModelFlags();
 
+    @Mixin
+    OutputFlags output = new OutputFlags();
+
+    /** {@code t} or {@code t1}. */
+    static final class RewardOfConverter implements picocli.CommandLine.ITypeConverter<RewardTime> {
+        @Override
+        public RewardTime convert(String value) {
+            try {
+                return RewardTime.parse(value);
+            } catch (IllegalArgumentException e) {
+                throw new picocli.CommandLine.TypeConversionException(e.getMessage());
+            }
+        }
+    }
+
+    /** What {@code learn --json} prints: the folder, its record ({@code run.json}) and the warnings. */
+    record Json(String folder, RunRecord record, List<String> warnings) {
+    }
+
     @Override
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
-        if (!(discount > 0 && discount < 1)) {
-            throw new InvalidInputException("--discount must be in (0, 1), got " + discount);
+        try {
+            Discount.check("--discount", discount);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException(e.getMessage());
         }
         if (!(gridCell > 0) || !Double.isFinite(gridCell)) {
             throw new InvalidInputException("--grid-cell must be a finite number > 0, got " + gridCell);
         }
+        Progress progress = output.progress(spec);
         LearnOptions lo = model.options(discount);
         OutputFiles.checkFolder(out);
-        TransitionDataset log = TransitionIO.read(data);
+        TransitionDataset log;
+        try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
+            log = TransitionIO.read(data);
+        }
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
         } catch (IllegalArgumentException e) {
@@ -90,24 +132,51 @@ public final class LearnCommand implements Callable<Integer> {
         String sha = Hashes.sha256(data);
         List<String> files;
         try {
-            files = RunFolder.modelFiles(log.schema().actions(), grid, false);
+            files = new ArrayList<>(RunFolder.modelFiles(log.schema().actions(), grid, false));
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": " + e.getMessage());
         }
+        files.addAll(List.of(RunFolder.DIAGNOSTICS, RunFolder.REPORT));
+        files.addAll(RunFolder.runFigures(false, grid, false, false, true));
+        List<String> warnings = new ArrayList<>();
+        RunRecord record;
+        List<LearnedModel> models = new ArrayList<>();
         try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force)) {
-            List<LearnedModel> models = new ArrayList<>();
-            LearnedModel q = Learner.qualitative(log, lo);
+            progress.live();
+            TransitionDataset rewards = rewardOf.rewardSamples(log);
+            LearnedModel q = Learner.qualitative(log, rewards, lo, progress);
             models.add(q);
-            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, lo));
-            report(w, q);
-            if (grid) {
-                LearnedModel g = Learner.grid(log, gridCell, lo);
-                models.add(g);
-                RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, lo));
-                report(w, g);
+            RewardTime.Fit fit;
+            try (Stages.Stage st = progress.begin("reward time check (J48 at t and t+1)", 0)) {
+                fit = rewardOf.check(log, q);
             }
-            folder.commit(RunRecords.learn(data.toString(), sha, log.size(), seed, discount, grid ? gridCell : null,
-                    lo, models));
+            if (fit.warning() != null) {
+                warnings.add(fit.warning());
+                spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + fit.warning());
+                spec.commandLine().getErr().flush();
+            }
+            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, lo, rewardOf));
+            if (grid) {
+                LearnedModel g = Learner.grid(log, rewards, gridCell, lo, progress);
+                models.add(g);
+                RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, lo, rewardOf));
+            }
+            Diagnostics d = Diagnostics.of(log, q, fit);
+            d.write(folder.file(RunFolder.DIAGNOSTICS), true);
+            OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
+                    ModelReport.learn(data.toString(), discount, models, d));
+            try (Stages.Stage st = progress.begin("figures", 0)) {
+                folder.wrote(Figures.writeRunFigures(out));
+            }
+            record = folder.commit(RunRecords.learn(data.toString(), sha, log.size(), seed, discount,
+                    grid ? gridCell : null, lo, rewardOf, models));
+        }
+        if (output.json) {
+            OutputFlags.printJson(spec, new Json(out.toString(), record, warnings));
+            return 0;
+        }
+        for (LearnedModel m : models) {
+            report(w, m);
         }
         w.printf("wrote %s%n", out);
         w.flush();

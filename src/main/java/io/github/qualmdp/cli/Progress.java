@@ -1,45 +1,114 @@
 package io.github.qualmdp.cli;
 
-import java.util.function.LongConsumer;
+import io.github.qualmdp.learn.Stages;
 
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.util.Locale;
+
+import me.tongfei.progressbar.ConsoleProgressBarConsumer;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
 import me.tongfei.progressbar.ProgressBarStyle;
 
 /**
- * A progress bar on the terminal for work that takes more than about a second; silent when
- * standard output is not a terminal (pipes, CI, tests). Use as try-with-resources and hand
- * {@link #step()} to the worker as its progress callback.
+ * The command line's {@link Stages}: on a terminal a bar per stage (on standard error), off one a
+ * line per finished stage on standard error ({@code qualmdp: K2 (qualitative, 4 actions): 0.4 s})
+ * once the command is {@linkplain #live live}, nothing with {@code --quiet}. Standard output keeps
+ * the results alone.
  */
-public final class Progress implements AutoCloseable {
-    private final ProgressBar bar;
+final class Progress implements Stages {
+    private enum Mode { QUIET, BARS, LINES }
 
-    private Progress(ProgressBar bar) {
-        this.bar = bar;
+    private final Mode mode;
+    private final PrintWriter err;
+    private volatile boolean live;
+
+    private Progress(Mode mode, PrintWriter err) {
+        this.mode = mode;
+        this.err = err;
     }
 
-    /** A bar named {@code task} counting to {@code total}, or a silent one off a terminal. */
-    public static Progress start(String task, long total) {
-        if (System.console() == null || System.getenv("CI") != null) {
-            return new Progress(null);
+    /** Bars on a terminal, lines to {@code err} off one, nothing when {@code quiet}. */
+    static Progress of(PrintWriter err, boolean quiet) {
+        if (quiet) {
+            return new Progress(Mode.QUIET, err);
         }
-        ProgressBar b = new ProgressBarBuilder().setTaskName(task).setInitialMax(total)
-                .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200).continuousUpdate().build();
-        return new Progress(b);
+        boolean terminal = System.console() != null && System.getenv("CI") == null;
+        return new Progress(terminal ? Mode.BARS : Mode.LINES, err);
     }
 
-    /** A callback that sets the bar to the amount of work done so far. */
-    public LongConsumer step() {
-        return done -> {
-            if (bar != null) {
-                bar.stepTo(done);
-            }
-        };
+    /** Reports nothing. */
+    static Progress quiet(PrintWriter err) {
+        return new Progress(Mode.QUIET, err);
+    }
+
+    /**
+     * From now on, lines are printed: a command calls this once its inputs are checked and its
+     * folder is open, so that a refused input is the one line on standard error.
+     */
+    Progress live() {
+        live = true;
+        return this;
     }
 
     @Override
-    public void close() {
-        if (bar != null) {
+    public Stage begin(String name, long total) {
+        return switch (mode) {
+            case QUIET -> Stage.NONE;
+            case LINES -> live ? new Line(name, total) : Stage.NONE;
+            case BARS -> new Bar(name, total);
+        };
+    }
+
+    /** A line said now (a warning, a note), unless quiet. */
+    void note(String text) {
+        if (mode != Mode.QUIET && (live || mode == Mode.BARS)) {
+            err.println("qualmdp: " + text);
+            err.flush();
+        }
+    }
+
+    private final class Line implements Stage {
+        private final String name;
+        private final long t0 = System.nanoTime();
+
+        Line(String name, long total) {
+            this.name = total > 1 && !name.contains(" (") ? name + " (" + total + ")" : name;
+        }
+
+        @Override
+        public void progress(long done) {
+        }
+
+        @Override
+        public void close() {
+            err.printf(Locale.ROOT, "qualmdp: %s: %.1f s%n", name, (System.nanoTime() - t0) / 1e9);
+            err.flush();
+        }
+    }
+
+    private static final class Bar implements Stage {
+        private final ProgressBar bar;
+        private final long total;
+
+        Bar(String name, long total) {
+            this.total = total;
+            this.bar = new ProgressBarBuilder().setTaskName(name).setInitialMax(total > 0 ? total : -1)
+                    .setStyle(ProgressBarStyle.ASCII).setUpdateIntervalMillis(200).continuousUpdate()
+                    .setConsumer(new ConsoleProgressBarConsumer(new PrintStream(System.err, true))).build();
+        }
+
+        @Override
+        public void progress(long done) {
+            bar.stepTo(done);
+        }
+
+        @Override
+        public void close() {
+            if (total > 0) {
+                bar.stepTo(total);
+            }
             bar.close();
         }
     }

@@ -54,8 +54,7 @@ public final class RunCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
-            description = "Scenario file or bundled name (default: " + Scenarios.DEFAULT + "; bundled: one-goal, "
-                    + "multi-goal, goals-and-pits, mixed, u-trap, many-goals, walls-with-gaps).")
+            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
     String scenario = Scenarios.DEFAULT;
 
     @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/<scenario>).")
@@ -73,7 +72,7 @@ public final class RunCommand implements Callable<Integer> {
     @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline in metres (default: ${DEFAULT-VALUE}).")
     double gridCell = 0.5;
 
-    @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time (median reported; default: ${DEFAULT-VALUE}).")
+    @Option(names = "--repeat", paramLabel = "N", description = "Solves per model to time; the median is reported (default: ${DEFAULT-VALUE}).")
     int repeat = 5;
 
     @Option(names = "--force", description = "Write into a folder that qualmdp did not write (its files are never "
@@ -89,10 +88,21 @@ public final class RunCommand implements Callable<Integer> {
     @Mixin
     RefineFlags refineFlags = new RefineFlags();
 
+    @Mixin
+    ScenarioFlags scenarioFlags = new ScenarioFlags();
+
+    @Mixin
+    OutputFlags output = new OutputFlags();
+
+    /** What {@code run --json} prints: the folder written and its record ({@code run.json}). */
+    record Json(String folder, io.github.qualmdp.files.RunRecord record) {
+    }
+
     @Override
     public Integer call() {
         PrintWriter w = spec.commandLine().getOut();
-        Scenario s = Scenarios.load(scenario);
+        Scenario s = scenarioFlags.apply(Scenarios.load(scenario));
+        Progress progress = output.progress(spec);
         Path dir = out != null ? out : RunFolder.defaultFolder(s.name());
         Experiment.Settings st = settings(s).withRefine(refineFlags.options());
         Oracle.requireFeasible(s, st.oracle());
@@ -104,31 +114,46 @@ public final class RunCommand implements Callable<Integer> {
                 RunFolder.REPORT));
         files.addAll(RunFolder.modelFiles(World.ACTIONS, true, refined));
         files.addAll(RunFolder.runFigures(true, true, refined));
+        files.add(RunFolder.DIAGNOSTICS);
+        io.github.qualmdp.files.RunRecord record;
         try (RunFolder.Session folder = RunFolder.open(dir, "run", RunFolder.RECORD, files, force)) {
-            w.printf(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)…%n", s.name(), st.transitions(),
-                    st.seed());
-            w.flush();
-            Experiment.Outcome o;
-            try (Progress p = Progress.start("explore", st.transitions())) {
-                o = Experiment.run(s, st, folder.file(RunFolder.ORACLE), p.step());
-            }
+            progress.live();
+            progress.note(String.format(Locale.ROOT, "scenario %s: exploring %d transitions (seed %d)", s.name(),
+                    st.transitions(), st.seed()));
+            Experiment.Outcome o = Experiment.run(s, st, folder.file(RunFolder.ORACLE), progress);
             Path arff = folder.file(RunFolder.EXPLORATION);
-            TransitionIO.writeArff(o.data(), s.name(), arff, true);
-            String sha = Hashes.sha256(arff);
-            int rows = o.data().size();
-            RunFiles.writeQualitative(folder, o.data(), o.qualitative(),
-                    Provenances.of(sha, rows, st.seed(), o.qualitative().options()));
-            RunFiles.writeGrid(folder, o.grid(), Provenances.of(sha, rows, st.seed(), o.grid().options()));
-            if (o.refinement() != null) {
-                RunFiles.writeRefined(folder, o.refinement(),
-                        Provenances.of(sha, rows, st.seed(), o.qualitative().options()));
+            String sha;
+            io.github.qualmdp.learn.Diagnostics diagnostics;
+            try (io.github.qualmdp.learn.Stages.Stage x = progress.begin("write models and exports", 0)) {
+                TransitionIO.writeArff(o.data(), s.name(), arff, true);
+                sha = Hashes.sha256(arff);
+                int rows = o.data().size();
+                RunFiles.writeQualitative(folder, o.data(), o.qualitative(),
+                        Provenances.of(sha, rows, st.seed(), o.qualitative().options(), s));
+                RunFiles.writeGrid(folder, o.grid(), Provenances.of(sha, rows, st.seed(), o.grid().options(), s));
+                if (o.refinement() != null) {
+                    RunFiles.writeRefined(folder, o.refinement(),
+                            Provenances.of(sha, rows, st.seed(), o.qualitative().options(), s));
+                }
+                OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, scenarioFlags.discount == null
+                        ? Scenarios.text(scenario) : io.github.qualmdp.scenario.ScenarioWriter.json(s));
+                diagnostics = io.github.qualmdp.learn.Diagnostics.of(o.data(), o.qualitative(),
+                        io.github.qualmdp.learn.RewardTime.T.check(o.data(), o.qualitative()));
+                diagnostics.write(folder.file(RunFolder.DIAGNOSTICS), true);
+                OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
+                        RunReport.markdown(o, refineFlags.ablation(o, st), diagnostics));
             }
-            OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, Scenarios.text(scenario));
-            OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
-                    RunReport.markdown(o, refineFlags.ablation(o, st)));
-            folder.wrote(io.github.qualmdp.chart.Figures.writeRunFigures(dir));
-            folder.commit(RunRecords.run(o, st, sha));
-            print(w, o.result());
+            try (io.github.qualmdp.learn.Stages.Stage x = progress.begin("figures", 0)) {
+                folder.wrote(io.github.qualmdp.chart.Figures.writeRunFigures(dir));
+            }
+            record = folder.commit(RunRecords.run(o, st, sha));
+            if (!output.json) {
+                print(w, o.result());
+            }
+        }
+        if (output.json) {
+            OutputFlags.printJson(spec, new Json(dir.toString(), record));
+            return 0;
         }
         w.printf("wrote %s%n", dir);
         w.flush();

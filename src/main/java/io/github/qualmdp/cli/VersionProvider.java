@@ -13,7 +13,7 @@ public final class VersionProvider implements IVersionProvider {
     public String[] getVersion() {
         return new String[] {
             "qualmdp " + version(),
-            "Java " + System.getProperty("java.version") + ", Weka " + weka.core.Version.VERSION,
+            "Java " + System.getProperty("java.version") + ", Weka " + io.github.qualmdp.learn.Provenances.wekaVersion(),
         };
     }
 }

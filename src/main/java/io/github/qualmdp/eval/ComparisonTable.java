@@ -9,7 +9,7 @@ import java.util.Map;
 /**
  * The paper's Table 1, measured: per scenario and model, the states, non-zero transitions,
  * learning and solving times, the solve-time ratio of the 50 cm grid to the model, the normalized
- * score as mean ± standard error over exploration seeds, and the oracle's and a random walk's
+ * score as mean ± standard error over exploration seeds ("–" and NaN for a single seed), and the oracle's and a random walk's
  * returns. Sizes and times are the mean over seeds (solve time: the mean of per-seed medians).
  * Rendered as Markdown and as CSV.
  */
@@ -58,7 +58,8 @@ public final class ComparisonTable {
                 double solve = mean(rs, m, ModelScore::solveSeconds);
                 rows.add(new Row(e.getKey(), m, mean(rs, m, x -> x.qStates()), mean(rs, m, x -> x.states()),
                         mean(rs, m, x -> x.nonZeros()), mean(rs, m, ModelScore::learnSeconds), solve,
-                        baseSolve / solve, sc.mean(), sc.standardError(), oracle, random, scores.length));
+                        baseSolve / solve, sc.mean(), scores.length > 1 ? sc.standardError() : Double.NaN, oracle, random,
+                        scores.length));
             }
         }
         return new ComparisonTable(rows);
@@ -82,7 +83,7 @@ public final class ComparisonTable {
                     .append(" | ").append(num(r.learnSeconds(), 3))
                     .append(" | ").append(sci(r.solveSeconds()))
                     .append(" | ").append(num(r.ratio(), 1)).append("×")
-                    .append(" | ").append(num(r.scoreMean(), 3)).append(" ± ").append(num(r.scoreSe(), 3))
+                    .append(" | ").append(num(r.scoreMean(), 3)).append(" ± ").append(spread(r.scoreSe(), 3))
                     .append(" | ").append(num(r.oracleJ(), 3))
                     .append(" | ").append(num(r.randomJ(), 3)).append(" |\n");
         }
@@ -105,6 +106,11 @@ public final class ComparisonTable {
 
     static String num(double v, int decimals) {
         return Double.isNaN(v) ? "n/a" : String.format(Locale.ROOT, "%." + decimals + "f", v);
+    }
+
+    /** A spread (standard error): "–" when there is none (a single seed, NaN). */
+    static String spread(double v, int decimals) {
+        return Double.isNaN(v) ? "–" : num(v, decimals);
     }
 
     static String sci(double v) {

@@ -35,9 +35,7 @@ public final class Evaluator {
     }
 
     public Evaluator(World world, double gamma, Options options) {
-        if (!(gamma > 0 && gamma < 1)) {
-            throw new IllegalArgumentException("gamma must be in (0, 1), got " + gamma);
-        }
+        io.github.qualmdp.mdp.Discount.check("discount", gamma);
         this.world = world;
         this.gamma = gamma;
         this.horizon = horizon(gamma);

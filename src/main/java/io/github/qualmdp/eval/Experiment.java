@@ -5,6 +5,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.refine.RefineOptions;
 import io.github.qualmdp.refine.Refinement;
 import io.github.qualmdp.refine.Refiner;
@@ -96,42 +97,76 @@ public final class Experiment {
 
     /** Runs every stage; the oracle comes from {@code oracleCache} when it holds it (null: no cache). */
     public static Outcome run(Scenario scenario, Settings st, Path oracleCache, LongConsumer exploreProgress) {
+        return run(scenario, st, oracleCache, (name, total) -> name.equals(EXPLORE) ? new Stages.Stage() {
+            @Override
+            public void progress(long done) {
+                exploreProgress.accept(done);
+            }
+
+            @Override
+            public void close() {
+            }
+        } : Stages.Stage.NONE);
+    }
+
+    /** The name of the exploration stage reported to {@link Stages}. */
+    public static final String EXPLORE = "explore";
+
+    /**
+     * Runs every stage, each reported to {@code stages}; the oracle comes from {@code oracleCache}
+     * when it holds it (null: no cache).
+     */
+    public static Outcome run(Scenario scenario, Settings st, Path oracleCache, Stages stages) {
         Map<String, Long> ms = new LinkedHashMap<>();
         World world = new World(scenario);
         long t = System.nanoTime();
-        TransitionDataset data = Explorer.explore(world, st.transitions(), st.episodeLength(), st.seed(),
-                exploreProgress);
+        TransitionDataset data;
+        try (Stages.Stage s = stages.begin(EXPLORE, st.transitions())) {
+            data = Explorer.explore(world, st.transitions(), st.episodeLength(), st.seed(), s::progress);
+        }
         ms.put("explore", millis(t));
         LearnOptions lo = st.learn().withSolver(st.learn().solver().withGamma(scenario.discount()));
-        LearnedModel q = Learner.qualitative(data, lo);
+        LearnedModel q = Learner.qualitative(data, data, lo, stages);
         ms.put("learnQualitative", q.learnNanos() / 1_000_000);
-        LearnedModel g = Learner.grid(data, st.gridCell(), lo);
+        LearnedModel g = Learner.grid(data, data, st.gridCell(), lo, stages);
         ms.put("learnGrid", g.learnNanos() / 1_000_000);
         Refinement rf = null;
         if (st.refine() != null) {
-            rf = Refiner.refine(q, data, st.refine());
+            try (Stages.Stage s = stages.begin("refine", 0)) {
+                rf = Refiner.refine(q, data, st.refine());
+            }
             ms.put("refine", rf.nanos() / 1_000_000);
         }
         t = System.nanoTime();
         Oracle oracle;
-        if (oracleCache == null) {
-            Oracle.requireFeasible(scenario, st.oracle());
-            oracle = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
-        } else {
-            oracle = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
+        try (Stages.Stage s = stages.begin("oracle", 0)) {
+            if (oracleCache == null) {
+                Oracle.requireFeasible(scenario, st.oracle());
+                oracle = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
+            } else {
+                oracle = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
+            }
         }
         ms.put("oracle", millis(t));
         t = System.nanoTime();
         Evaluator ev = new Evaluator(world, scenario.discount(), st.evaluation());
-        Returns jo = ev.evaluate(oracle);
-        Returns jr = ev.evaluateRandom();
         List<ModelScore> scores = new ArrayList<>();
-        for (LearnedModel m : List.of(q, g)) {
-            scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
-        }
-        if (rf != null) {
-            LearnedModel m = rf.model();
-            scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+        Returns jo;
+        Returns jr;
+        try (Stages.Stage s = stages.begin("evaluate", rf == null ? 4 : 5)) {
+            jo = ev.evaluate(oracle);
+            s.progress(1);
+            jr = ev.evaluateRandom();
+            s.progress(2);
+            for (LearnedModel m : List.of(q, g)) {
+                scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+                s.progress(scores.size() + 2);
+            }
+            if (rf != null) {
+                LearnedModel m = rf.model();
+                scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+                s.progress(5);
+            }
         }
         ms.put("evaluate", millis(t));
         ScenarioResult r = new ScenarioResult(scenario.name(), st.seed(), data.size(), oracle.states(), jo, jr, scores);

@@ -59,6 +59,14 @@ public final class RunRecords {
      */
     public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
                                   LearnOptions options, List<LearnedModel> models) {
+        return learn(log, logSha256, rows, seed, discount, gridCell, options, io.github.qualmdp.learn.RewardTime.T,
+                models);
+    }
+
+    /** The record of {@code learn} from a log whose rewards belong to the states at {@code rewardOf}. */
+    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
+                                  LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
+                                  List<LearnedModel> models) {
         Map<String, RunRecord.ModelResult> out = new LinkedHashMap<>();
         Map<String, Long> timings = new LinkedHashMap<>();
         for (LearnedModel m : models) {
@@ -70,7 +78,7 @@ public final class RunRecords {
             timings.put("solve" + cap, m.solveNanos() / 1_000_000);
         }
         RunRecord.Settings settings = new RunRecord.Settings(null, null, null, discount, gridCell, null, null, null,
-                null, Provenances.options(options));
+                null, Provenances.options(options, rewardOf));
         return RunRecord.of("learn", List.of(data(log, logSha256, rows)), seed, settings, Provenances.versions(),
                 timings, new RunRecord.Results(null, null, out));
     }

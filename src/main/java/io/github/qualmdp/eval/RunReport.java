@@ -1,9 +1,8 @@
 package io.github.qualmdp.eval;
 
-import io.github.qualmdp.bn.Cpt;
-import io.github.qualmdp.bn.Dbn;
-import io.github.qualmdp.bn.DbnLearner;
+import io.github.qualmdp.learn.Diagnostics;
 import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.ModelReport;
 import io.github.qualmdp.qtree.QTreeText;
 
 import java.util.ArrayList;
@@ -30,6 +29,14 @@ public final class RunReport {
      * run refined, and the ablation table when {@code ablation} is not null.
      */
     public static String markdown(Experiment.Outcome o, List<Ablation.Row> ablation) {
+        return markdown(o, ablation, null);
+    }
+
+    /**
+     * The Markdown text of the report as {@link #markdown(Experiment.Outcome, List)}, with the
+     * qualitative policy in words and the data diagnostics {@code d} (null: none).
+     */
+    public static String markdown(Experiment.Outcome o, List<Ablation.Row> ablation, Diagnostics d) {
         ScenarioResult r = o.result();
         StringBuilder b = new StringBuilder();
         b.append("# qualmdp run: ").append(o.scenario().name()).append("\n\n");
@@ -50,8 +57,11 @@ public final class RunReport {
                 .append(" | 1 |\n");
         b.append("| random | | | | ").append(j(r.random())).append(" | 0 |\n\n");
         b.append("Normalized score = (J − J_random) / (J_oracle − J_random).\n\n");
-        b.append("## Q-tree (qualitative model)\n\n```\n").append(QTreeText.format(o.qualitative().abstraction().qtree()))
-                .append("```\n\n");
+        b.append(ModelReport.qtree(o.qualitative()));
+        b.append("## Policy (qualitative model)\n\n").append(ModelReport.policy(o.qualitative())).append('\n');
+        if (d != null) {
+            b.append(ModelReport.diagnostics(d));
+        }
         if (o.refinement() != null) {
             b.append(refinement(o.refinement()));
         }
@@ -94,28 +104,13 @@ public final class RunReport {
         return b.toString();
     }
 
-    /** Each action's DBN in words: every t+1 node with its parents. */
+    /** Each action's DBN in words: every t+1 node with its parents ({@link ModelReport#structures}). */
     public static String structures(LearnedModel m) {
-        StringBuilder b = new StringBuilder();
-        for (DbnLearner.Learned l : m.dbns()) {
-            Dbn d = l.dbn();
-            b.append("- **").append(d.action()).append("**: ");
-            List<String> parts = new ArrayList<>();
-            for (int i = 0; i < d.sliceSize(); i++) {
-                Cpt c = d.cptOf(i);
-                List<String> ps = new ArrayList<>();
-                for (int p : c.parents()) {
-                    ps.add(d.nodes().get(p).name());
-                }
-                parts.add(d.nodes().get(c.node()).name() + " depends on "
-                        + (ps.isEmpty() ? "nothing" : String.join(", ", ps)));
-            }
-            b.append(String.join("; ", parts)).append(".\n");
-        }
-        return b.toString();
+        return ModelReport.structures(m);
     }
 
     private static String j(Returns r) {
-        return String.format(Locale.ROOT, "%.3f ± %.3f", r.mean(), r.standardError());
+        return r.episodes() > 1 ? String.format(Locale.ROOT, "%.3f ± %.3f", r.mean(), r.standardError())
+                : String.format(Locale.ROOT, "%.3f ± –", r.mean());
     }
 }

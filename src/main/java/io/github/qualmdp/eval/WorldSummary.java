@@ -123,7 +123,7 @@ public record WorldSummary(String label, int worlds, List<Row> rows) {
         for (Row r : rows) {
             b.append("| ").append(r.model())
                     .append(" | ").append(ComparisonTable.num(r.scoreMean(), 3)).append(" ± ")
-                    .append(ComparisonTable.num(r.scoreSe(), 3))
+                    .append(r.worlds() > 1 ? ComparisonTable.num(r.scoreSe(), 3) : "–")
                     .append(" | ").append(ComparisonTable.num(r.scoreMedian(), 3))
                     .append(" | ").append(ComparisonTable.num(r.scoreMin(), 3))
                     .append(" | ").append(Double.isNaN(r.gridDiffMean()) ? "–"

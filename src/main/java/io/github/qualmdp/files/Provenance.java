@@ -6,26 +6,41 @@ import com.fasterxml.jackson.annotation.JsonInclude;
 
 /**
  * Where a learned model comes from (its {@code "provenance"} block in {@code model.json}): the
- * data's digest and size, the exploration seed (null when unknown), the learning options and the
- * versions of the programs that wrote it. Holds no times, so equal inputs give equal bytes.
+ * data's digest and size, the exploration seed (null when unknown), the scenario it was explored in
+ * (null for a log), the learning options and the versions of the programs that wrote it. Holds no
+ * times, so equal inputs give equal bytes.
  *
  * @param data     the transition data
  * @param seed     the exploration seed, or null
+ * @param scenario the scenario the data was explored in, or null (a log)
  * @param options  the learning options
  * @param versions the versions
  */
 @JsonInclude(JsonInclude.Include.ALWAYS)
-public record Provenance(Data data, Long seed, Options options, Versions versions) {
+public record Provenance(Data data, Long seed, Scenario scenario, Options options, Versions versions) {
+    /** Provenance of a model learned from a log (no scenario). */
+    public Provenance(Data data, Long seed, Options options, Versions versions) {
+        this(data, seed, null, options, versions);
+    }
+
     /** The data a model was learned from: SHA-256 of the log file (or written ARFF) and its rows. */
     public record Data(String sha256, int rows) {
     }
 
     /**
-     * The learning options: reward variables, reward classes, J48's Weka options, discretizers,
-     * K2's options, the CPT prior and the solver's settings, as text.
+     * The scenario a model's data was explored in: its name and the SHA-256 of its canonical text
+     * (what {@code evaluate} checks a scenario file against).
      */
-    public record Options(List<String> rewardVariables, int maxRewardClasses, String j48, List<String> discretize,
-                          String k2, String cptPrior, String solver) {
+    public record Scenario(String name, String sha256) {
+    }
+
+    /**
+     * The learning options: which state the rewards belong to ({@code t} or {@code t1}), reward
+     * variables, reward classes, J48's Weka options, discretizers, K2's options, the CPT prior and the
+     * solver's settings, as text.
+     */
+    public record Options(String rewardOf, List<String> rewardVariables, int maxRewardClasses, String j48,
+                          List<String> discretize, String k2, String cptPrior, String solver) {
     }
 
     /** Versions of qualmdp, Java (specification) and Weka. */

@@ -70,6 +70,10 @@ public final class RunFolder {
     public static final String ORACLE = "oracle.bin";
     /** The run's report. */
     public static final String REPORT = "report.md";
+    /** The data's diagnostics (samples per q-state and action, unseen configurations, coverage). */
+    public static final String DIAGNOSTICS = "diagnostics.json";
+    /** The data's coverage of the plane of the area figures. */
+    public static final String COVERAGE_PNG = "coverage.png";
     /** Step 1's input for the Weka GUI. */
     public static final String REWARD_ARFF = "reward.arff";
     /** Step 4's qualified data. */
@@ -196,10 +200,24 @@ public final class RunFolder {
 
     /**
      * The figures of a run folder, in the viewer's order: with the grid baseline's, the oracle's and
-     * the refined model's when the folder holds them.
+     * the refined model's when the folder holds them (and the area and the data's coverage).
      */
     public static List<String> runFigures(boolean grid, boolean oracle, boolean refined) {
-        List<String> f = new ArrayList<>(List.of(AREA_PNG, REWARD_TREE_PNG, PARTITION_PNG, POLICY_PNG));
+        return runFigures(true, grid, oracle, refined, true);
+    }
+
+    /**
+     * The figures of a folder in the viewer's order: {@code area} (a scenario's, fig. 4) and
+     * {@code coverage} (the data's) when asked for, the models' and the oracle's when the folder
+     * holds them.
+     */
+    public static List<String> runFigures(boolean area, boolean grid, boolean oracle, boolean refined,
+                                          boolean coverage) {
+        List<String> f = new ArrayList<>();
+        if (area) {
+            f.add(AREA_PNG);
+        }
+        f.addAll(List.of(REWARD_TREE_PNG, PARTITION_PNG, POLICY_PNG));
         if (grid) {
             f.add(POLICY_GRID_PNG);
         }
@@ -215,6 +233,9 @@ public final class RunFolder {
         }
         if (grid) {
             f.add(PARTITION_GRID_PNG);
+        }
+        if (coverage) {
+            f.add(COVERAGE_PNG);
         }
         if (refined) {
             f.addAll(List.of(PARTITION_REFINED_PNG, POLICY_REFINED_PNG, VALUES_REFINED_PNG));

@@ -45,10 +45,25 @@ public final class Learner {
      *         the q-states)
      */
     public static LearnedModel qualitative(TransitionDataset data, LearnOptions o) {
+        return qualitative(data, data, o, Stages.NONE);
+    }
+
+    /**
+     * The qualitative MDP of {@code data} whose reward function is learned from
+     * {@code rewardSamples} (the rows whose state at t is the state each reward belongs to:
+     * {@link RewardTime#rewardSamples}), each stage reported to {@code stages}.
+     *
+     * @throws InvalidInputException as {@link #qualitative(TransitionDataset, LearnOptions)}
+     */
+    public static LearnedModel qualitative(TransitionDataset data, TransitionDataset rewardSamples, LearnOptions o,
+                                           Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
-        RewardTree rt = RewardTree.learn(data, o.rewardVariables(), o.maxRewardClasses(), o.j48(), o.domain());
-        return fromQTree(ModelKind.QUALITATIVE, data, rt.qtree(), rt, o, t0);
+        RewardTree rt;
+        try (Stages.Stage st = stages.begin("reward tree (J48)", 0)) {
+            rt = RewardTree.learn(rewardSamples, o.rewardVariables(), o.maxRewardClasses(), o.j48(), o.domain());
+        }
+        return fromQTree(ModelKind.QUALITATIVE, data, rt.qtree(), rt, o, t0, stages);
     }
 
     /**
@@ -58,6 +73,15 @@ public final class Learner {
      *         cells than the q-state limit (checked before it is built)
      */
     public static LearnedModel grid(TransitionDataset data, double cell, LearnOptions o) {
+        return grid(data, data, cell, o, Stages.NONE);
+    }
+
+    /**
+     * The grid baseline of {@code data}, its cells' rewards from {@code rewardSamples} (see
+     * {@link #qualitative(TransitionDataset, TransitionDataset, LearnOptions, Stages)}).
+     */
+    public static LearnedModel grid(TransitionDataset data, TransitionDataset rewardSamples, double cell,
+                                    LearnOptions o, Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
         List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
@@ -65,8 +89,8 @@ public final class Learner {
                 : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
         checkGrid(vars, dom, cell, o.limits());
         requireGridFeasible(gridCells(dom.lo(), dom.hi(), cell), data.schema().actions().size(), cell);
-        QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cell).withStatistics(data);
-        return fromQTree(ModelKind.GRID, data, g, null, o, t0);
+        QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cell).withStatistics(rewardSamples);
+        return fromQTree(ModelKind.GRID, data, g, null, o, t0, stages);
     }
 
     /**
@@ -111,15 +135,29 @@ public final class Learner {
     /** Steps 3–7 and the solution on a given partition; {@code t0} is when learning started. */
     public static LearnedModel fromQTree(ModelKind kind, TransitionDataset data, QTree qtree, RewardTree rt,
                                          LearnOptions o, long t0) {
+        return fromQTree(kind, data, qtree, rt, o, t0, Stages.NONE);
+    }
+
+    /** {@link #fromQTree(ModelKind, TransitionDataset, QTree, RewardTree, LearnOptions, long)}, K2 and the solve reported to {@code stages}. */
+    public static LearnedModel fromQTree(ModelKind kind, TransitionDataset data, QTree qtree, RewardTree rt,
+                                         LearnOptions o, long t0, Stages stages) {
         Abstraction ab = Abstraction.build(data, qtree, o.discretize());
         checkAbstraction(ab, o.limits());
         QualifiedDataset qd = ab.qualify(data);
         DbnLearner learner = new DbnLearner(o.k2(), o.prior());
         List<String> actions = data.schema().actions();
         List<DbnLearner.Learned> dbns;
-        try {
+        try (Stages.Stage st = stages.begin("K2 (" + kind.label() + ", " + actions.size() + " actions)",
+                actions.size())) {
+            java.util.concurrent.atomic.AtomicInteger done = new java.util.concurrent.atomic.AtomicInteger();
             dbns = IntStream.range(0, actions.size()).parallel()
-                    .mapToObj(a -> learner.learnDetailed(actions.get(a), qd.forAction(a))).toList();
+                    .mapToObj(a -> {
+                        DbnLearner.Learned l = learner.learnDetailed(actions.get(a), qd.forAction(a));
+                        synchronized (st) {
+                            st.progress(done.incrementAndGet());
+                        }
+                        return l;
+                    }).toList();
         } catch (IllegalArgumentException e) {
             Throwable root = e;
             while (root.getCause() != null) {
@@ -144,8 +182,12 @@ public final class Learner {
         FactoredMdp mdp = full.restrictedToReachable(observed(full, qd));
         long learnNanos = System.nanoTime() - t0;
         long s0 = System.nanoTime();
-        FlatMdp flat = FlatMdp.fromFactored(mdp);
-        Solution sol = ValueIteration.solve(flat, o.solver());
+        FlatMdp flat;
+        Solution sol;
+        try (Stages.Stage st = stages.begin("solve (" + kind.label() + ", " + mdp.includedCount() + " states)", 0)) {
+            flat = FlatMdp.fromFactored(mdp);
+            sol = ValueIteration.solve(flat, o.solver());
+        }
         long solveNanos = System.nanoTime() - s0;
         CompiledPolicy policy = new CompiledPolicy(ab, actions, sol.policy());
         return new LearnedModel(kind, ab, rt, dbns, mdp, flat.nonZeros(), sol, policy, o, learnNanos, solveNanos);

@@ -13,17 +13,15 @@ import java.util.Objects;
  * factored solver run on the calling thread).
  */
 public record ValueIterationOptions(double gamma, double epsilon, int maxIterations, Sweep sweep, int threads) {
-    /** Default discount (the scenarios' usual value). */
-    public static final double DEFAULT_GAMMA = 0.9;
+    /** Default discount: {@link Discount#DEFAULT}. */
+    public static final double DEFAULT_GAMMA = Discount.DEFAULT;
     /** Default ε of the ε-optimal policy. */
     public static final double DEFAULT_EPSILON = 1e-6;
     /** Default sweep cap. */
     public static final int DEFAULT_MAX_ITERATIONS = 1_000_000;
 
     public ValueIterationOptions {
-        if (!(gamma > 0 && gamma < 1)) {
-            throw new IllegalArgumentException("gamma must be in (0, 1): " + gamma);
-        }
+        Discount.check("discount", gamma);
         if (!(epsilon > 0) || Double.isInfinite(epsilon)) {
             throw new IllegalArgumentException("epsilon must be positive and finite: " + epsilon);
         }

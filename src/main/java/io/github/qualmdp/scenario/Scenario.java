@@ -27,9 +27,15 @@ public record Scenario(String name, String description, Area area, double step, 
     /** Move length (m) when the file gives none. */
     public static final double DEFAULT_STEP = 0.5;
     /** Discount factor when the file gives none. */
-    public static final double DEFAULT_DISCOUNT = 0.9;
+    public static final double DEFAULT_DISCOUNT = io.github.qualmdp.mdp.Discount.DEFAULT;
     /** Points per axis of the grid on which free space is checked. */
     public static final int FREE_GRID = 400;
+
+    /** This scenario with discount {@code gamma} (checked as the file's {@code discount}). */
+    public Scenario withDiscount(double gamma) {
+        return new Scenario(name, description, area, step, noise, start, defaultReward, regions, obstacles,
+                boundSensors, gamma, exploration);
+    }
 
     public Scenario {
         Objects.requireNonNull(name, "name");
@@ -60,9 +66,7 @@ public record Scenario(String name, String description, Area area, double step, 
                     + step + " m): noise larger than a move drowns the actions");
         }
         Checks.finite("defaultReward", defaultReward);
-        if (!(discount > 0 && discount < 1)) {
-            throw new IllegalArgumentException("discount = " + discount + " must be in (0, 1)");
-        }
+        io.github.qualmdp.mdp.Discount.check("discount", discount);
         for (int i = 0; i < regions.size(); i++) {
             Region r = regions.get(i);
             if (!r.shape().within(area)) {

@@ -18,20 +18,26 @@ public final class HoverInfo {
 
     /** One line about {@code (x, y)} for {@code model} of {@code run} (null: the qualitative model); "" outside the area. */
     public static String describe(RunData run, ModelView model, double x, double y) {
-        var a = run.scenario().area();
+        var a = run.plane().area();
         if (!(x >= a.xMin() && x <= a.xMax() && y >= a.yMin() && y <= a.yMax())) {
             return "";
         }
         ModelView m = model == null ? run.qualitative() : model;
         World w = run.world();
-        StringBuilder b = new StringBuilder(String.format(Locale.ROOT, "x %.2f m, y %.2f m", x, y));
-        if (!w.isFree(x, y)) {
+        StringBuilder b = new StringBuilder(w != null ? String.format(Locale.ROOT, "x %.2f m, y %.2f m", x, y)
+                : String.format(Locale.ROOT, "%s %s, %s %s", run.plane().x(), AreaCharts.number(x), run.plane().y(),
+                AreaCharts.number(y)));
+        if (w != null && !w.isFree(x, y)) {
             return b.append("  |  obstacle").toString();
         }
-        b.append(String.format(Locale.ROOT, "  |  reward %s", AreaCharts.rewardLabel(w.reward(x, y))));
-        if (w.hasBoundSensors()) {
-            b.append("  |  boundX ").append(World.BOUND_VALUES.get(w.boundX(x)))
-                    .append(", boundY ").append(World.BOUND_VALUES.get(w.boundY(y)));
+        if (w != null) {
+            b.append(String.format(Locale.ROOT, "  |  reward %s", AreaCharts.rewardLabel(w.reward(x, y))));
+            if (w.hasBoundSensors()) {
+                b.append("  |  boundX ").append(World.BOUND_VALUES.get(w.boundX(x)))
+                        .append(", boundY ").append(World.BOUND_VALUES.get(w.boundY(y)));
+            }
+        } else if (!run.plane().fixed().isEmpty()) {
+            b.append("  |  ").append(run.plane().fixed());
         }
         double[] s = run.observe(x, y);
         b.append("  |  ").append(m.kind()).append(": ").append(AreaCharts.qstateAt(run, m, x, y))

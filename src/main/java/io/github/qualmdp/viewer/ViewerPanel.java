@@ -83,6 +83,7 @@ public final class ViewerPanel extends JPanel {
         for (String n : Scenarios.bundledNames()) {
             scenarios.addItem(n);
         }
+        scenarios.setSelectedIndex(-1);
         scenarios.addActionListener(e -> {
             if (!updatingPicker) {
                 pick((String) scenarios.getSelectedItem());
@@ -235,9 +236,28 @@ public final class ViewerPanel extends JPanel {
         figures.clear();
         figures.addAll(l.figures());
         current = l.run();
-        if (current != null) {
-            updatingPicker = true;
-            String name = current.scenario().name();
+        if (current != null && current.scenario() != null) {
+            select(current.scenario().name());
+            seed.setValue(current.scenario().exploration().seed());
+            transitions.setValue(current.scenario().exploration().transitions());
+        } else if (current != null) {
+            select(null);
+        }
+        for (Figure f : l.figures()) {
+            tabs.addTab(f.label(), component(f));
+        }
+        status.setText(l.dir() + (current == null ? "" : "  —  hover over a figure for the point's q-state, "
+                + "sensors, action and value"));
+    }
+
+    /** Shows {@code name} in the scenario picker (added when not bundled; null: none) without opening it. */
+    private void select(String name) {
+        updatingPicker = true;
+        try {
+            if (name == null) {
+                scenarios.setSelectedIndex(-1);
+                return;
+            }
             boolean found = false;
             for (int i = 0; i < scenarios.getItemCount(); i++) {
                 found |= scenarios.getItemAt(i).equals(name);
@@ -246,15 +266,14 @@ public final class ViewerPanel extends JPanel {
                 scenarios.addItem(name);
             }
             scenarios.setSelectedItem(name);
+        } finally {
             updatingPicker = false;
-            seed.setValue(current.scenario().exploration().seed());
-            transitions.setValue(current.scenario().exploration().transitions());
         }
-        for (Figure f : l.figures()) {
-            tabs.addTab(f.label(), component(f));
-        }
-        status.setText(l.dir() + (current == null ? "" : "  —  hover over a figure for the point's q-state, "
-                + "sensors, action and value"));
+    }
+
+    /** The scenario the picker shows, or null. */
+    public String pickedScenario() {
+        return (String) scenarios.getSelectedItem();
     }
 
     private JComponent component(Figure f) {
@@ -318,6 +337,7 @@ public final class ViewerPanel extends JPanel {
             errors.show("Cannot load scenario", e.getMessage());
             return;
         }
+        select(s.name());
         seed.setValue(s.exploration().seed());
         transitions.setValue(s.exploration().transitions());
         Path dir = defaultOut(s.name());
@@ -363,12 +383,16 @@ public final class ViewerPanel extends JPanel {
     /** The request the run panel's fields describe, for the picked scenario. */
     public RunRequest request() {
         String name = (String) scenarios.getSelectedItem();
+        if (name == null) {
+            throw new IllegalStateException("pick a scenario first (a log's folder has none: learn it again with "
+                    + "'qualmdp learn')");
+        }
         String scenario = name;
-        if (current != null && current.scenario().name().equals(name)
-                && !Scenarios.bundledNames().contains(name)) {
+        boolean same = current != null && current.scenario() != null && current.scenario().name().equals(name);
+        if (same && !Scenarios.bundledNames().contains(name)) {
             scenario = current.dir().resolve(RunFolder.SCENARIO).toString();
         }
-        Path out = current != null && current.scenario().name().equals(name) ? current.dir() : defaultOut(name);
+        Path out = same ? current.dir() : defaultOut(name);
         boolean force = false;
         if (Files.isDirectory(out) && !RunFolder.status(out).ours()) {
             try (var s = Files.list(out)) {

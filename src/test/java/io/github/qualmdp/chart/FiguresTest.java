@@ -38,7 +38,7 @@ class FiguresTest {
     @BeforeAll
     static void runPipeline() {
         dir = tmp.resolve("run");
-        int code = Main.run("run", "goals-and-pits", "--out", dir.toString(), "--episodes", "200", "--repeat", "1",
+        int code = Main.run("run", "goals-and-pits", "--out", dir.toString(), "--eval-episodes", "200", "--repeat", "1",
                 "--oracle-cell", "0.1", "--oracle-samples", "16");
         assertEquals(0, code);
         run = RunData.load(dir);

@@ -14,7 +14,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 class CompareGeneratedTest {
     /** Tiny runs: few transitions, a coarse oracle, few episodes, one timed solve. */
-    static final String[] TINY = {"--transitions", "1500", "--episodes", "100", "--repeat", "1", "--oracle-cell", "0.25",
+    static final String[] TINY = {"--transitions", "1500", "--eval-episodes", "100", "--repeat", "1", "--oracle-cell", "0.25",
         "--oracle-samples", "8", "--refine-budget", "30"};
 
     static CliHarness.Result compare(Path out, String... args) {

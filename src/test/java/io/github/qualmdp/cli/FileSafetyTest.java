@@ -30,7 +30,7 @@ import org.junit.jupiter.api.io.TempDir;
  * runs.
  */
 class FileSafetyTest {
-    static final String[] FAST = {"--transitions", "2000", "--episodes", "100", "--repeat", "1", "--oracle-cell",
+    static final String[] FAST = {"--transitions", "2000", "--eval-episodes", "100", "--repeat", "1", "--oracle-cell",
         "0.25", "--oracle-samples", "8"};
 
     @TempDir
@@ -111,7 +111,7 @@ class FileSafetyTest {
         assertTrue(r.err().contains("qtree.txt: changed since qualmdp wrote it"), r.err());
 
         Path c = tmp.resolve("compare");
-        String[] cmp = {"compare", "one-goal", "--seeds", "1", "--transitions", "1500", "--repeat", "1", "--episodes",
+        String[] cmp = {"compare", "one-goal", "--seeds", "1", "--transitions", "1500", "--repeat", "1", "--eval-episodes",
             "50", "--oracle-cell", "0.5", "--oracle-samples", "4", "--no-refine", "--out", c.toString()};
         for (int i = 0; i < 2; i++) {
             r = CliHarness.run(cmp);
@@ -202,13 +202,13 @@ class FileSafetyTest {
         assertEquals(0, run(d).status());
         byte[] before = Files.readAllBytes(d.resolve(RunFolder.ORACLE));
         CliHarness.Result r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(), "--scenario",
-                "mixed", "--episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
+                "mixed", "--eval-episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
         assertEquals(0, r.status(), r.err());
         assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));
         assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
         // the same scenario and settings read the cache (and leave it too)
         r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(), "--scenario", "one-goal",
-                "--episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
+                "--eval-episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
         assertEquals(0, r.status(), r.err());
         assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));
         // zeroed actions: the rerun notices and recomputes; scores are numbers again

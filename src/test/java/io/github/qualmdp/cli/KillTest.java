@@ -40,7 +40,7 @@ import org.junit.jupiter.api.io.TempDir;
 class KillTest {
     static final int KILLS = 20;
     static final List<String> JVM = List.of("-Xmx512m");
-    static final String[] FAST = {"--transitions", "1500", "--episodes", "60", "--repeat", "1", "--oracle-cell",
+    static final String[] FAST = {"--transitions", "1500", "--eval-episodes", "60", "--repeat", "1", "--oracle-cell",
         "0.5", "--oracle-samples", "4"};
 
     @TempDir

@@ -23,7 +23,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 class RunCommandTest {
-    static final String[] FAST = {"--episodes", "200", "--repeat", "1", "--oracle-cell", "0.1", "--oracle-samples", "16"};
+    static final String[] FAST = {"--eval-episodes", "200", "--repeat", "1", "--oracle-cell", "0.1", "--oracle-samples", "16"};
 
     @TempDir
     static Path tmp;
@@ -94,9 +94,13 @@ class RunCommandTest {
             ((ObjectNode) b).remove("provenance");
             assertEquals(a, b, f);
         }
-        assertEquals(ModelJson.readTree(first.resolve("model.json")).get("provenance"),
-                ModelJson.readTree(learned.resolve("model.json")).get("provenance"),
-                "same data digest, seed, options and versions");
+        ObjectNode ran = (ObjectNode) ModelJson.readTree(first.resolve("model.json")).get("provenance");
+        ObjectNode fromLog = (ObjectNode) ModelJson.readTree(learned.resolve("model.json")).get("provenance");
+        assertEquals("one-goal", ran.get("scenario").get("name").asText(), "run records its scenario");
+        assertTrue(fromLog.get("scenario").isNull(), "a log has no scenario");
+        ran.remove("scenario");
+        fromLog.remove("scenario");
+        assertEquals(ran, fromLog, "same data digest, seed, options and versions");
     }
 
     @Test
@@ -168,7 +172,7 @@ class RunCommandTest {
     @Test
     void evaluateScoresAModelFile() {
         CliHarness.Result r = CliHarness.run("evaluate", "--model", first.resolve("model.json").toString(),
-                "--scenario", "one-goal", "--episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
+                "--scenario", "one-goal", "--eval-episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("normalized score") && r.out().contains("oracle J"), r.out());
     }

@@ -23,7 +23,7 @@ class RunRefineTest {
     @Test
     void runRefineWritesTheRefinedModelAndReportsIt() throws IOException {
         Path dir = tmp.resolve("r");
-        CliHarness.Result r = CliHarness.run("run", "one-goal", "--out=" + dir, "--episodes", "100", "--repeat", "1",
+        CliHarness.Result r = CliHarness.run("run", "one-goal", "--out=" + dir, "--eval-episodes", "100", "--repeat", "1",
                 "--oracle-cell", "0.25", "--oracle-samples", "8", "--refine", "reward-size", "--ablation");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("refined"), r.out());

@@ -34,7 +34,7 @@ class ViewerPanelTest {
     @BeforeAll
     static void runPipeline() {
         dir = tmp.resolve("run");
-        assertEquals(0, Main.run("run", "one-goal", "--out", dir.toString(), "--episodes", "200", "--repeat", "1",
+        assertEquals(0, Main.run("run", "one-goal", "--out", dir.toString(), "--eval-episodes", "200", "--repeat", "1",
                 "--oracle-cell", "0.1", "--oracle-samples", "16"));
     }
 

@@ -1,0 +1,36 @@
+package io.github.qualmdp.cli;
+
+import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.mdp.Discount;
+import io.github.qualmdp.scenario.Scenario;
+
+import picocli.CommandLine.Option;
+
+/**
+ * The words every command uses for a scenario: a scenario is always the positional
+ * {@code SCENARIO} (a file or a bundled name, described by {@link #SCENARIO}), and
+ * {@code --discount} overrides its discount (one name, one default, one range check:
+ * {@link Discount}). A mixin of run, compare and evaluate.
+ */
+final class ScenarioFlags {
+    /** The description of a positional SCENARIO. */
+    static final String SCENARIO = "Scenario file or bundled name (one-goal, multi-goal, goals-and-pits, mixed, u-trap, "
+            + "many-goals, walls-with-gaps)";
+
+    @Option(names = "--discount", paramLabel = "GAMMA",
+            description = "Discount factor in (0, 1) (default: the scenario's discount, " + Discount.DEFAULT
+                    + " when its file gives none).")
+    Double discount;
+
+    /** {@code s} with the discount of {@code --discount}, checked; {@code s} itself without it. */
+    Scenario apply(Scenario s) {
+        if (discount == null) {
+            return s;
+        }
+        try {
+            return s.withDiscount(Discount.check("--discount", discount));
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException(e.getMessage());
+        }
+    }
+}
