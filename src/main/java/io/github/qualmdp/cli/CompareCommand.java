@@ -68,7 +68,8 @@ public final class CompareCommand implements Callable<Integer> {
     /** Most scenarios in a table whose comparison figures are drawn (one group of bars each). */
     static final int MAX_FIGURE_SCENARIOS = 12;
 
-    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = "Scenario files or bundled names (default, without --generated: the paper's four; the bundled harder ones are u-trap, many-goals, walls-with-gaps).")
+    @Parameters(arity = "0..*", paramLabel = "SCENARIO", description = ScenarioFlags.SCENARIO
+            + "; repeatable (default, without --generated: the paper's four, one-goal to mixed).")
     List<String> scenarios = new ArrayList<>();
 
     @Option(names = "--generated", paramLabel = "FAMILY:SEEDS", converter = GeneratedWorlds.Converter.class,
@@ -120,6 +121,21 @@ public final class CompareCommand implements Callable<Integer> {
     @Mixin
     RefineFlags refineFlags = new RefineFlags();
 
+    @Mixin
+    ScenarioFlags scenarioFlags = new ScenarioFlags();
+
+    @Mixin
+    OutputFlags output = new OutputFlags();
+
+    /**
+     * What {@code compare --json} prints: the folder, its record ({@code compare.json}), every
+     * scenario and seed measured, the table's rows, the summaries of generated sets and the ablations.
+     */
+    record Json(String folder, io.github.qualmdp.files.RunRecord record, List<ScenarioResult> runs,
+                List<ComparisonTable.Row> table, List<WorldSummary> summaries,
+                Map<String, List<List<Ablation.Row>>> ablations) {
+    }
+
     @Option(names = "--no-refine", description = "Leave out the refined row (refinement is on by default; --refine CRITERION picks the criteria).")
     boolean noRefine;
 
@@ -133,11 +149,13 @@ public final class CompareCommand implements Callable<Integer> {
         List<String> names = scenarios.isEmpty() && generated.isEmpty() ? Scenarios.paperNames() : scenarios;
         List<Job> jobs = new ArrayList<>();
         for (String n : names) {
-            jobs.add(new Job(Scenarios.load(n), seeds != null ? seeds.seeds() : DEFAULT_SEEDS, null));
+            jobs.add(new Job(scenarioFlags.apply(Scenarios.load(n)), seeds != null ? seeds.seeds() : DEFAULT_SEEDS,
+                    null));
         }
         for (GeneratedWorlds g : generated) {
             for (Scenario s : g.worlds()) {
-                jobs.add(new Job(s, seeds != null ? seeds.seeds() : List.of(s.exploration().seed()), g.label()));
+                jobs.add(new Job(scenarioFlags.apply(s), seeds != null ? seeds.seeds() : List.of(s.exploration().seed()),
+                        g.label()));
             }
         }
         Set<String> seen = new HashSet<>();
@@ -172,7 +190,11 @@ public final class CompareCommand implements Callable<Integer> {
         Set<Long> usedSeeds = new LinkedHashSet<>();
         ComparisonTable t;
         List<WorldSummary> summaries = new ArrayList<>();
+        Progress progress = output.progress(spec);
+        PrintWriter text = output.json ? new PrintWriter(java.io.Writer.nullWriter()) : w;
+        io.github.qualmdp.files.RunRecord record;
         try (RunFolder.Session folder = RunFolder.open(out, "compare", RunFolder.COMPARE_RECORD, files, force)) {
+            progress.live();
             for (Job job : jobs) {
                 Scenario s = job.scenario();
                 for (long seed : job.seeds()) {
@@ -189,23 +211,24 @@ public final class CompareCommand implements Callable<Integer> {
                     long t0 = System.nanoTime();
                     Path cache = oracleCache != null ? oracleCache.resolve(RunFolder.compareOracle(s.name()))
                             : folder.file(RunFolder.compareOracle(s.name()));
-                    Experiment.Outcome o = Experiment.run(s, st, cache, x -> { });
+                    progress.note(s.name() + " seed " + seed);
+                    Experiment.Outcome o = Experiment.run(s, st, cache, progress);
                     results.add(o.result());
                     o.timingsMillis().forEach((k, v) -> stageMillis.merge(k, v, Long::sum));
                     if (job.set() != null) {
                         bySet.get(job.set()).add(o.result());
-                        w.println(worldLine(o.result(), (System.nanoTime() - t0) / 1e9));
+                        text.println(worldLine(o.result(), (System.nanoTime() - t0) / 1e9));
                     } else {
                         named.add(o.result());
-                        w.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
-                        RunCommand.print(w, o.result());
+                        text.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
+                        RunCommand.print(text, o.result());
                     }
                     List<Ablation.Row> ab = refineFlags.ablation(o, st);
                     if (ab != null) {
                         ablations.computeIfAbsent(s.name(), k -> new ArrayList<>()).add(ab);
-                        w.print(Ablation.markdown(ab));
+                        text.print(Ablation.markdown(ab));
                     }
-                    w.flush();
+                    text.flush();
                 }
             }
             t = ComparisonTable.of(results);
@@ -222,11 +245,17 @@ public final class CompareCommand implements Callable<Integer> {
                 OutputFiles.writeString(folder.file(RunFolder.ABLATION_MD), true, Ablation.summary(ablations));
             }
             if (jobs.size() <= MAX_FIGURE_SCENARIOS) {
-                folder.wrote(Figures.writeComparisonFigures(folder.file(RunFolder.TABLE_CSV), out));
+                try (io.github.qualmdp.learn.Stages.Stage x = progress.begin("figures", 0)) {
+                    folder.wrote(Figures.writeComparisonFigures(folder.file(RunFolder.TABLE_CSV), out));
+                }
             }
-            folder.commit(RunRecords.compare(jobs.stream().map(Job::scenario).toList(), List.copyOf(usedSeeds),
+            record = folder.commit(RunRecords.compare(jobs.stream().map(Job::scenario).toList(), List.copyOf(usedSeeds),
                     transitions, gridCell, repeat != null ? repeat : DEFAULT_REPEAT,
                     refine == null ? null : refine.toString()));
+        }
+        if (output.json) {
+            OutputFlags.printJson(spec, new Json(out.toString(), record, results, t.rows(), summaries, ablations));
+            return 0;
         }
         if (!named.isEmpty()) {
             w.println();

@@ -19,6 +19,7 @@ import picocli.CommandLine.Command;
             CompareCommand.class,
             GenerateCommand.class,
             ViewCommand.class,
+            FiguresCommand.class,
             BenchCommand.class,
         })
 public final class QualmdpCommand implements Runnable {

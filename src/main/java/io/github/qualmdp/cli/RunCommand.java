@@ -106,9 +106,9 @@ public final class RunCommand implements Callable<Integer> {
         Path dir = out != null ? out : RunFolder.defaultFolder(s.name());
         Experiment.Settings st = settings(s).withRefine(refineFlags.options());
         Oracle.requireFeasible(s, st.oracle());
+        checkLimits(s, st);
         Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
                 new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
-        checkLimits(s, st);
         boolean refined = st.refine() != null;
         List<String> files = new ArrayList<>(List.of(RunFolder.EXPLORATION, RunFolder.SCENARIO, RunFolder.ORACLE,
                 RunFolder.REPORT));

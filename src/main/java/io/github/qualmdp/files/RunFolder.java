@@ -735,6 +735,75 @@ public final class RunFolder {
         }
     }
 
+    /**
+     * Rewrites some files of a finished run in place ({@code qualmdp figures}): under the folder's
+     * lock and its in-progress marker (a kill leaves the folder marked incomplete), {@code writer}
+     * writes files whose names are among {@code names} and returns them; the files of {@code names}
+     * that the record lists and the writer did not write are deleted; the record keeps everything
+     * else and lists the new files with their digests.
+     *
+     * @return the record written
+     * @throws InvalidInputException when the folder is not a finished qualmdp run whose files match
+     *         its record (unless {@code force}: then only a missing record refuses)
+     */
+    public static RunRecord amend(Path dir, String command, Collection<String> names, boolean force,
+                                  java.util.function.Supplier<List<Path>> writer) {
+        Status st0 = status(dir);
+        if (st0.state() != State.COMPLETE && !(force && st0.state() == State.MODIFIED)) {
+            throw new InvalidInputException(st0.detail() + (st0.state() == State.MODIFIED
+                    ? "; pass --force to redraw anyway" : ""));
+        }
+        try (FolderLock lock = FolderLock.acquire(dir, command)) {
+            Status st = status(dir);
+            if (st.state() != State.COMPLETE && !(force && st.state() == State.MODIFIED)) {
+                throw new InvalidInputException(st.detail());
+            }
+            String recordName = Files.exists(dir.resolve(RECORD)) && readRecord(dir.resolve(RECORD)) != null ? RECORD
+                    : COMPARE_RECORD;
+            RunRecord r = st.record();
+            Set<String> all = new TreeSet<>(names);
+            r.files().forEach(f -> all.add(f.name()));
+            InProgress marker = new InProgress(InProgress.FORMAT, command, r.runId(), ProcessHandle.current().pid(),
+                    Instant.now().toString(), List.copyOf(all));
+            writeJson(dir.resolve(IN_PROGRESS), marker);
+            Set<String> written = new TreeSet<>();
+            for (Path p : writer.get()) {
+                String n = p.getFileName().toString();
+                if (!names.contains(n) || !Objects.equals(p.toAbsolutePath().getParent(), dir.toAbsolutePath())) {
+                    throw new IllegalStateException(p + " is not one of the files to rewrite in " + dir);
+                }
+                written.add(n);
+            }
+            List<RunRecord.FileEntry> manifest = new ArrayList<>();
+            try {
+                for (RunRecord.FileEntry f : r.files()) {
+                    if (!names.contains(f.name())) {
+                        manifest.add(f);
+                    } else if (!written.contains(f.name())) {
+                        Files.deleteIfExists(dir.resolve(f.name()));
+                    }
+                }
+                for (String n : written) {
+                    Path p = dir.resolve(n);
+                    manifest.add(new RunRecord.FileEntry(n, Files.size(p), Hashes.sha256(p)));
+                }
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot update " + dir + ": " + OutputFiles.reason(e), e);
+            }
+            manifest.sort(java.util.Comparator.comparing(RunRecord.FileEntry::name));
+            RunRecord done = new RunRecord(r.format(), r.command(), r.runId(), r.started(), r.finished(), r.inputs(),
+                    r.seed(), r.settings(), r.versions(), r.timingsMillis(), r.results(), manifest);
+            writeJson(dir.resolve(recordName), done);
+            try {
+                Files.deleteIfExists(dir.resolve(IN_PROGRESS));
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot remove " + dir.resolve(IN_PROGRESS) + ": "
+                        + OutputFiles.reason(e), e);
+            }
+            return done;
+        }
+    }
+
     private static final java.util.Queue<Session> UNCLOSED = new java.util.concurrent.ConcurrentLinkedQueue<>();
 
     /**

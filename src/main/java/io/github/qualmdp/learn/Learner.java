@@ -304,7 +304,7 @@ public final class Learner {
             cells = saturatedProduct(cells, gridCells(domain.lo(v), domain.hi(v), cell));
         }
         if (cells > limits.qStates()) {
-            throw Limits.exceeded("a grid of cell " + cell + " over " + vars + " has " + count(cells) + " cells",
+            throw Limits.exceeded("a grid of --grid-cell " + cell + " over " + vars + " has " + count(cells) + " cells",
                     limits.qStates(), "q-states", "qstates");
         }
     }

@@ -83,7 +83,7 @@ class ActCommandTest {
         Files.writeString(bad, Files.readString(model).replaceFirst("\"policy\" : \\[", "\"policy\" : 7, \"x\" : ["));
         assertOneLine(CliHarness.run("act", "--model", bad.toString(), "--state", STATE), "bad-policy.json",
                 "$.policy", "expected an array");
-        assertOneLine(CliHarness.run("evaluate", "--model", bad.toString(), "--scenario", "one-goal"),
+        assertOneLine(CliHarness.run("evaluate", "--model", bad.toString(), "one-goal"),
                 "bad-policy.json", "$.policy");
         assertOneLine(CliHarness.run("act", "--model", tmp.toString(), "--state", STATE), "is not a file");
     }

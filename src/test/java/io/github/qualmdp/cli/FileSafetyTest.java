@@ -201,13 +201,13 @@ class FileSafetyTest {
         Path d = tmp.resolve("cache");
         assertEquals(0, run(d).status());
         byte[] before = Files.readAllBytes(d.resolve(RunFolder.ORACLE));
-        CliHarness.Result r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(), "--scenario",
+        CliHarness.Result r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(), 
                 "mixed", "--eval-episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
         assertEquals(0, r.status(), r.err());
         assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));
         assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
         // the same scenario and settings read the cache (and leave it too)
-        r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(), "--scenario", "one-goal",
+        r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(),  "one-goal",
                 "--eval-episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
         assertEquals(0, r.status(), r.err());
         assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));

@@ -172,7 +172,7 @@ class RunCommandTest {
     @Test
     void evaluateScoresAModelFile() {
         CliHarness.Result r = CliHarness.run("evaluate", "--model", first.resolve("model.json").toString(),
-                "--scenario", "one-goal", "--eval-episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
+                 "one-goal", "--eval-episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("normalized score") && r.out().contains("oracle J"), r.out());
     }
