@@ -27,7 +27,7 @@ public final class AbstractionFlags {
     @Option(names = "--discretize", paramLabel = "VAR=CUTS",
             description = "Discretizer of a numeric variable outside the reward tree: VAR=c1,c2,... (cut points; "
                     + "bins x<=c1, c1<x<=c2, ...) or VAR=#N (N equal-width bins over the observed range). "
-                    + "Repeatable; default #" + Abstraction.DEFAULT_BINS + ".")
+                    + "Repeatable; a variable without one gets #" + Abstraction.DEFAULT_BINS + ".")
     List<String> discretize = new ArrayList<>();
 
     @Option(names = "--j48-min-leaf", paramLabel = "M",
@@ -42,7 +42,7 @@ public final class AbstractionFlags {
     boolean pruned;
 
     @Option(names = "--j48-confidence", paramLabel = "C",
-            description = "J48 -C: pruning confidence (implies pruning; default 0.25).")
+            description = "J48 -C: pruning confidence; giving it prunes (" + J48Options.DEFAULT_CONFIDENCE + " when pruned without it).")
     Double confidence;
 
     @Option(names = "--j48-mdl", negatable = true, defaultValue = "false", fallbackValue = "true",
@@ -53,7 +53,7 @@ public final class AbstractionFlags {
     boolean noMdl;
 
     @Option(names = "--j48-split-at-data-value",
-            description = "Move split points to a data value as J48 does by default (default: midpoints).")
+            description = "Move split points to a data value as J48 does by default (without it: midpoints between data values).")
     boolean splitAtDataValue;
 
     @Option(names = "--reward-classes", paramLabel = "N",
@@ -61,9 +61,9 @@ public final class AbstractionFlags {
     int rewardClasses = RewardTree.DEFAULT_MAX_CLASSES;
 
     @Option(names = "--limit", paramLabel = "NAME=N", mapFallbackValue = "",
-            description = "Raises (or lowers) a limit on the model's size, checked before the work: qstates (default "
-                    + Limits.DEFAULT_QSTATES + "), factored-states (" + Limits.DEFAULT_FACTORED_STATES + "), values "
-                    + "(nominal values or bins of one variable, " + Limits.DEFAULT_VALUES + "), reward-classes "
+            description = "Raises (or lowers) a limit on the model's size, checked before the work: qstates ("
+                    + Limits.DEFAULT_QSTATES + " unless changed), factored-states (" + Limits.DEFAULT_FACTORED_STATES
+                    + "), values (nominal values or bins of one variable, " + Limits.DEFAULT_VALUES + "), reward-classes "
                     + "(largest --reward-classes, " + Limits.DEFAULT_REWARD_CLASSES + "). Repeatable.")
     Map<String, String> limit = new LinkedHashMap<>();
 
@@ -87,7 +87,7 @@ public final class AbstractionFlags {
         boolean u = unpruned && !pruned && confidence == null;
         boolean useMdl = mdl && !noMdl;
         try {
-            return new J48Options(u, confidence == null ? 0.25 : confidence, minLeaf, useMdl, splitAtDataValue);
+            return new J48Options(u, confidence == null ? J48Options.DEFAULT_CONFIDENCE : confidence, minLeaf, useMdl, splitAtDataValue);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("J48 options: " + e.getMessage());
         }

@@ -48,7 +48,7 @@ public final class BenchActCommand implements Callable<Integer> {
     @Option(names = "--rows", paramLabel = "N", defaultValue = "100000", description = "States to answer (default: ${DEFAULT-VALUE}).")
     int rows;
 
-    @Option(names = "--repetitions", paramLabel = "N", defaultValue = "5",
+    @Option(names = "--repeat", paramLabel = "N", defaultValue = "5",
             description = "Warm runs after the cold one (default: ${DEFAULT-VALUE}).")
     int repetitions;
 
@@ -58,7 +58,7 @@ public final class BenchActCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         if (rows < 1 || repetitions < 1) {
-            throw new InvalidInputException("--rows and --repetitions must be at least 1");
+            throw new InvalidInputException("--rows and --repeat must be at least 1");
         }
         PrintWriter out = spec.commandLine().getOut();
         long t0 = System.nanoTime();

@@ -32,14 +32,14 @@ public final class BenchExploreCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = "mixed",
-            description = "Scenario file or bundled name (default: ${DEFAULT-VALUE}).")
+            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
     String scenario;
 
     @Option(names = "--transitions", paramLabel = "N", defaultValue = "1000000",
             description = "Transitions per run (default: ${DEFAULT-VALUE}).")
     int transitions;
 
-    @Option(names = "--repetitions", paramLabel = "N", defaultValue = "5",
+    @Option(names = "--repeat", paramLabel = "N", defaultValue = "5",
             description = "Timed runs after the warm-up (default: ${DEFAULT-VALUE}).")
     int repetitions;
 

@@ -22,7 +22,7 @@ import java.util.concurrent.Callable;
 
 /**
  * {@code qualmdp bench k2}: our K2 against Weka's K2 (BayesNet + K2 -N -P u, class index 0,
- * SimpleEstimator) on synthetic qualified-like data (or, with {@code --scenario}, the pipeline's qualified data of a
+ * SimpleEstimator) on synthetic qualified-like data (or, given a SCENARIO, the pipeline's qualified data of a
  * scenario's exploration) of each size, in one run: checks the parent
  * sets are identical and prints both times and their ratio. Our time covers the search and the
  * CPTs of every node, as Weka's {@code buildClassifier} does; building the input tables is not
@@ -31,25 +31,25 @@ import java.util.concurrent.Callable;
 @Command(name = "k2", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Time the in-house K2 against Weka's K2 on qualified data; check identical structures.")
 public final class BenchK2Command implements Callable<Integer> {
-    @Option(names = "--rows", split = ",", description = "Data set sizes (default: ${DEFAULT-VALUE}).",
+    @Option(names = "--rows", split = ",", paramLabel = "N,…", description = "Data set sizes (default: ${DEFAULT-VALUE}).",
             defaultValue = "100000,1000000")
     int[] sizes;
 
-    @Option(names = "--max-parents", description = "K2's u (default: ${DEFAULT-VALUE}).", defaultValue = "3")
+    @Option(names = "--max-parents", paramLabel = "U", description = "K2's u (default: ${DEFAULT-VALUE}).", defaultValue = "3")
     int maxParents;
 
-    @Option(names = "--q-states", description = "Values of Q, a multiple of 5 (default: ${DEFAULT-VALUE}).",
+    @Option(names = "--q-states", paramLabel = "N", description = "Values of Q, a multiple of 5 (default: ${DEFAULT-VALUE}).",
             defaultValue = "20")
     int qStates;
 
-    @Option(names = "--seed", description = "Seed of the synthetic data (default: ${DEFAULT-VALUE}).", defaultValue = "1")
+    @Option(names = "--seed", paramLabel = "N", description = "Seed of the synthetic data (default: ${DEFAULT-VALUE}).", defaultValue = "1")
     long seed;
 
-    @Option(names = "--repeats", description = "Timed runs of ours per size, best kept (default: ${DEFAULT-VALUE}).",
+    @Option(names = "--repeat", paramLabel = "N", description = "Timed runs of ours per size, best kept (default: ${DEFAULT-VALUE}).",
             defaultValue = "3")
     int repeats;
 
-    @Option(names = "--scenario", paramLabel = "SCENARIO",
+    @picocli.CommandLine.Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
             description = "Use the qualified data (Q_t, bound sensors, Q_t1, …; all actions) of this scenario's "
                     + "exploration instead of synthetic data.")
     String scenario;

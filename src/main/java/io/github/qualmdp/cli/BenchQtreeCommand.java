@@ -33,7 +33,7 @@ import picocli.CommandLine.Model.CommandSpec;
 /**
  * {@code qualmdp bench qtree}: time and peak heap of making the log, J48 (step 1), the Q-tree
  * conversion with its statistics (step 2) and qualification (steps 3–6). The log comes from the
- * simulator's random exploration of a scenario ({@code --scenario}, the scenario's episode length,
+ * simulator's random exploration of a scenario (its SCENARIO, the scenario's episode length,
  * {@code --seed} or the scenario's exploration seed; the Q-tree's domain is the scenario's area),
  * or with {@code --synthetic} from a simple generator of the robot world's shape (independent
  * uniform positions, a goal and a pit; domain from the data).
@@ -52,8 +52,8 @@ public final class BenchQtreeCommand implements Callable<Integer> {
             description = "Random seed (default: the scenario's exploration seed; 1 with --synthetic).")
     Long seed;
 
-    @Option(names = "--scenario", paramLabel = "SCENARIO",
-            description = "Scenario JSON file or bundled scenario name to explore (default: ${DEFAULT-VALUE}).")
+    @picocli.CommandLine.Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
+            description = ScenarioFlags.SCENARIO + ", explored (default: ${DEFAULT-VALUE}).")
     String scenario = Scenarios.DEFAULT;
 
     @Option(names = "--synthetic", description = "Use the synthetic generator instead of the simulator.")

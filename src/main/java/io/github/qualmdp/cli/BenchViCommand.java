@@ -41,21 +41,21 @@ public final class BenchViCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--grid", defaultValue = "1000", description = "Grid side N (N×N states; default ${DEFAULT-VALUE}).")
+    @Option(names = "--grid-side", paramLabel = "N", defaultValue = "1000", description = "Grid side N (N×N states; default: ${DEFAULT-VALUE}).")
     int side;
 
-    @Option(names = "--repetitions", defaultValue = "1000",
-            description = "Repetitions of each small-model solve (default ${DEFAULT-VALUE}).")
+    @Option(names = "--repeat", paramLabel = "N", defaultValue = "1000",
+            description = "Repetitions of each small-model solve (default: ${DEFAULT-VALUE}).")
     int repetitions;
 
-    @Option(names = "--max-seconds", defaultValue = "10",
-            description = "Time cap of each small-model measurement; fewer repetitions are run past it (default ${DEFAULT-VALUE}).")
+    @Option(names = "--max-seconds", paramLabel = "S", defaultValue = "10",
+            description = "Time cap of each small-model measurement; fewer repetitions are run past it (default: ${DEFAULT-VALUE}).")
     double maxSeconds;
 
-    @Option(names = "--gamma", defaultValue = "0.9", description = "Discount (default ${DEFAULT-VALUE}).")
+    @Option(names = "--discount", paramLabel = "GAMMA", defaultValue = "0.9", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
     double gamma;
 
-    @Option(names = "--seed", defaultValue = "1", description = "Seed of the small models (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed of the small models (default: ${DEFAULT-VALUE}).")
     long seed;
 
     static final List<String> ACTIONS = List.of("right", "left", "up", "down");
@@ -64,10 +64,10 @@ public final class BenchViCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         if (side < 2 || (long) side * side > 50_000_000L) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--grid must be in [2, 7071]: " + side);
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--grid-side must be in [2, 7071]: " + side);
         }
         if (repetitions < 1) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--repetitions must be >= 1");
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--repeat must be >= 1");
         }
         ValueIterationOptions base = new ValueIterationOptions(gamma, 1e-6, 100_000, Sweep.JACOBI, 1);
         out.printf("bench vi: gamma %s, epsilon %s (stop at residual < %.3g), %d cores, max heap %d MiB%n",

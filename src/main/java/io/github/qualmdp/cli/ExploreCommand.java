@@ -38,7 +38,7 @@ public final class ExploreCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = Scenarios.DEFAULT,
-            description = "A scenario JSON file or the name of a bundled scenario (default: ${DEFAULT-VALUE}).")
+            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
     String scenario;
 
     @Option(names = "--out", paramLabel = "FILE",

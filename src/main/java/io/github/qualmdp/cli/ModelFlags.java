@@ -32,21 +32,21 @@ public final class ModelFlags {
     String score = "ch";
 
     @Option(names = "--alpha", paramLabel = "A",
-            description = "Pseudo-count of the dirichlet score (default 1) or equivalent sample size of bdeu (default 1).")
+            description = "Pseudo-count of the dirichlet score, or equivalent sample size of bdeu (1 when not given).")
     Double alpha;
 
     @Option(names = "--cpt-prior", paramLabel = "PRIOR",
-            description = "CPT estimation: <seen|all>:<alpha>[:<stay|marginal>] (default: seen:0.5:stay: "
-                    + "pseudo-counts only on the values seen after a parent configuration; an unseen configuration "
-                    + "keeps the node's value).")
-    String cptPrior;
+            description = "CPT estimation: <seen|all>:<alpha>[:<stay|marginal>]; seen puts pseudo-counts only on the "
+                    + "values seen after a parent configuration, stay keeps an unseen configuration's node value "
+                    + "(default: ${DEFAULT-VALUE}).")
+    String cptPrior = CptPrior.defaults().label();
 
     @Option(names = "--epsilon", paramLabel = "EPS",
             description = "Value iteration: the greedy policy is EPS-optimal (default: ${DEFAULT-VALUE}).")
     double epsilon = ValueIterationOptions.DEFAULT_EPSILON;
 
     @Option(names = "--sweep", paramLabel = "SWEEP",
-            description = "Value iteration sweep: jacobi or gauss-seidel (default: gauss-seidel).")
+            description = "Value iteration sweep: jacobi or gauss-seidel (default: ${DEFAULT-VALUE}).")
     String sweep = "gauss-seidel";
 
     /** The learning options with discount {@code gamma}. */
@@ -60,7 +60,7 @@ public final class ModelFlags {
         }
         CptPrior prior;
         try {
-            prior = cptPrior == null ? CptPrior.defaults() : CptPrior.parse(cptPrior);
+            prior = CptPrior.parse(cptPrior);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--cpt-prior: " + e.getMessage());
         }

@@ -21,19 +21,19 @@ public final class RefineFlags {
     String refine;
 
     @Option(names = "--refine-budget", paramLabel = "N",
-            description = "Refinement: most q-states (default: " + RefineOptions.DEFAULT_MAX_Q_STATES + ").")
-    Integer budget;
+            description = "Refinement: most q-states (default: ${DEFAULT-VALUE}).")
+    Integer budget = RefineOptions.defaults().maxQStates();
 
     @Option(names = "--refine-min-samples", paramLabel = "N",
-            description = "Refinement: fewest samples on each side of a split (default: 30).")
-    Integer minSamples;
+            description = "Refinement: fewest samples on each side of a split (default: ${DEFAULT-VALUE}).")
+    Integer minSamples = RefineOptions.defaults().minSamples();
 
     @Option(names = "--refine-min-gain", paramLabel = "G",
-            description = "Refinement: smallest gain of a data-driven split (default: 0.001).")
-    Double minGain;
+            description = "Refinement: smallest gain of a data-driven split (default: ${DEFAULT-VALUE}).")
+    Double minGain = RefineOptions.defaults().minGain();
 
-    @Option(names = "--refine-rounds", paramLabel = "N", description = "Refinement: most rounds (default: 40).")
-    Integer rounds;
+    @Option(names = "--refine-rounds", paramLabel = "N", description = "Refinement: most rounds (default: ${DEFAULT-VALUE}).")
+    Integer rounds = RefineOptions.defaults().maxRounds();
 
     @Option(names = "--ablation", description = "With refinement: also refine with each criterion alone and report the ablation table.")
     boolean ablation;

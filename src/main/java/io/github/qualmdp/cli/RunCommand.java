@@ -57,7 +57,7 @@ public final class RunCommand implements Callable<Integer> {
             description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
     String scenario = Scenarios.DEFAULT;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/<scenario>).")
+    @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/NAME, NAME the scenario's name).")
     Path out;
 
     @Option(names = "--seed", paramLabel = "N", description = "Exploration seed (default: the scenario's).")

@@ -38,7 +38,9 @@ import weka.classifiers.trees.J48;
 public record J48Options(boolean unpruned, double confidence, int minLeaf, boolean mdlCorrection,
                          boolean splitAtDataValue) {
     /** Region-recovering defaults: unpruned, M = 2, no MDL correction, midpoint thresholds. */
-    public static final J48Options DEFAULTS = new J48Options(true, 0.25, 2, false, false);
+    /** J48's pruning confidence when pruning is asked for without one. */
+    public static final double DEFAULT_CONFIDENCE = 0.25;
+    public static final J48Options DEFAULTS = new J48Options(true, DEFAULT_CONFIDENCE, 2, false, false);
 
     public J48Options {
         if (!(confidence > 0 && confidence < 1)) {

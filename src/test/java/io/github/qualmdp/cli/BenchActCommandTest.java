@@ -17,7 +17,7 @@ class BenchActCommandTest {
         assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", dir.resolve("m").toString(),
                 "--no-grid").status());
         CliHarness.Result r = CliHarness.run("bench", "act", "--model", dir.resolve("m/model.json").toString(),
-                "--rows", "2000", "--repetitions", "1");
+                "--rows", "2000", "--repeat", "1");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("answer 2,000 states") && r.out().contains("answering / reading"), r.out());
     }

@@ -15,7 +15,7 @@ class BenchK2CommandTest {
         var cl = Cli.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out));
-        int code = cl.execute("bench", "k2", "--rows", "5000", "--repeats", "1");
+        int code = cl.execute("bench", "k2", "--rows", "5000", "--repeat", "1");
         assertEquals(0, code, out.toString());
         assertTrue(out.toString().contains("identical"), out.toString());
         assertTrue(out.toString().contains("Q_t1 <- Q_t"), out.toString());

@@ -10,7 +10,7 @@ class BenchQtreeCommandTest {
     @Test
     void smallBenchRunsOnTheSimulatorAndOnTheSyntheticLog() {
         CliHarness.Result sim = CliHarness.run("bench", "qtree", "--transitions", "3000",
-                "--scenario", "one-goal");
+                "one-goal");
         assertEquals(0, sim.status(), sim.err());
         assertTrue(sim.out().contains("explored in one-goal, seed 1"), sim.out());
         assertTrue(sim.out().contains("explore (simulator)") && sim.out().contains("split by action"), sim.out());
@@ -23,7 +23,7 @@ class BenchQtreeCommandTest {
 
     @Test
     void unknownScenarioIsBadInput() {
-        CliHarness.Result r = CliHarness.run("bench", "qtree", "--scenario", "no-such-world");
+        CliHarness.Result r = CliHarness.run("bench", "qtree", "no-such-world");
         assertEquals(Cli.BAD_INPUT, r.status(), r.out());
         assertTrue(r.err().contains("no-such-world"), r.err());
     }

@@ -18,7 +18,7 @@ class BenchViCommandTest {
         CommandLine cl = Cli.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out));
-        int rc = cl.execute("bench", "vi", "--grid", "20", "--repetitions", "3", "--max-seconds", "1");
+        int rc = cl.execute("bench", "vi", "--grid-side", "20", "--repeat", "3", "--max-seconds", "1");
         assertEquals(0, rc, out.toString());
         String s = out.toString();
         assertTrue(s.contains("grid 20x20: 400 states"), s);
@@ -29,7 +29,7 @@ class BenchViCommandTest {
 
     @Test
     void badGridIsBadInput() {
-        assertEquals(Cli.BAD_INPUT, Cli.commandLine().execute("bench", "vi", "--grid", "1"));
+        assertEquals(Cli.BAD_INPUT, Cli.commandLine().execute("bench", "vi", "--grid-side", "1"));
     }
 
     @Test
