@@ -17,7 +17,9 @@ import java.util.Set;
  * (names and values XML-escaped); a t+1 node's DEFINITION lists its parents as GIVEN in the CPT's
  * parent order and its TABLE row by row in the CPT's row order (last parent fastest, which is
  * Weka's order too), probabilities in Java's shortest round-trip decimal form. The t nodes, which
- * the DBN conditions on, get a uniform table. Layout positions put slice t left and t+1 right.
+ * the DBN conditions on, get a uniform table. Layout ({@link #positions}): every node on one circle,
+ * slice t down its left half and slice t+1 down its right half, so that no arc (a chord of the
+ * circle) passes through a node.
  * Names must be non-empty, unique, free of control characters and of leading or trailing blanks
  * (Weka trims some of them), else {@link IllegalArgumentException}.
  */
@@ -78,10 +80,9 @@ public final class BifWriter {
             for (String value : var.values()) {
                 out.append("<OUTCOME>").append(escape(value)).append("</OUTCOME>\n");
             }
-            int x = v < n ? 60 : 320;
-            int y = 60 + 90 * (v % n);
-            out.append("<PROPERTY>position = (").append(Integer.toString(x)).append(", ")
-                    .append(Integer.toString(y)).append(")</PROPERTY>\n</VARIABLE>\n");
+            int[] xy = positions(n)[v];
+            out.append("<PROPERTY>position = (").append(Integer.toString(xy[0])).append(", ")
+                    .append(Integer.toString(xy[1])).append(")</PROPERTY>\n</VARIABLE>\n");
         }
         for (int v = 0; v < n; v++) {
             int r = nodes.get(v).cardinality();
@@ -108,6 +109,31 @@ public final class BifWriter {
             out.append("</TABLE>\n</DEFINITION>\n");
         }
         out.append("</NETWORK>\n</BIF>\n");
+    }
+
+    /** Clearance (pixels) kept between a node's position and any arc that does not end at it. */
+    public static final int CLEARANCE = 45;
+
+    /**
+     * The editor positions of a DBN of {@code n} nodes a slice: all 2n on a circle (slice t from top
+     * to bottom on the left half, t+1 on the right half, node i of each slice at the same height),
+     * its radius large enough that every chord keeps {@value #CLEARANCE} pixels from the nodes it
+     * does not join (the nearest node to a chord is the middle one of three neighbours: at
+     * R(1 - cos θ) for the angle θ between neighbours).
+     */
+    public static int[][] positions(int n) {
+        int total = 2 * n;
+        double step = Math.PI / n;
+        double r = Math.max(160, CLEARANCE / (1 - Math.cos(Math.min(step, Math.PI / 2))) + 10);
+        double c = r + 60;
+        int[][] out = new int[total][];
+        for (int i = 0; i < n; i++) {
+            double left = Math.PI / 2 + (i + 0.5) * step;
+            double right = Math.PI / 2 - (i + 0.5) * step;
+            out[i] = new int[] {(int) Math.round(c + r * Math.cos(left)), (int) Math.round(c - r * Math.sin(left))};
+            out[n + i] = new int[] {(int) Math.round(c + r * Math.cos(right)), (int) Math.round(c - r * Math.sin(right))};
+        }
+        return out;
     }
 
     private static void checkNames(List<DiscreteVariable> nodes) {
