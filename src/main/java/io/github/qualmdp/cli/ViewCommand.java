@@ -31,12 +31,34 @@ public final class ViewCommand implements Callable<Integer> {
             description = "A run folder, or a scenario file or bundled name (default: none picked).")
     String target;
 
+    /** Null when a window can be opened, else the display named in {@code DISPLAY} (or "(none)"). */
+    static String reachable() {
+        try {
+            java.awt.GraphicsDevice[] screens = GraphicsEnvironment.getLocalGraphicsEnvironment().getScreenDevices();
+            java.awt.Toolkit.getDefaultToolkit().getScreenSize();
+            return screens.length > 0 ? null : display();
+        } catch (java.awt.AWTError | java.awt.HeadlessException | InternalError | UnsatisfiedLinkError e) {
+            return display();
+        }
+    }
+
+    private static String display() {
+        String d = System.getenv("DISPLAY");
+        return d == null || d.isEmpty() ? "(none)" : "'" + d + "'";
+    }
+
     @Override
     public Integer call() throws InterruptedException {
         if (GraphicsEnvironment.isHeadless()) {
             spec.commandLine().getErr().println("qualmdp view: no display (headless Java): set DISPLAY, or run "
                     + "under Xvfb (scripts/view-under-xvfb.sh); 'qualmdp run' writes every figure as PNG into the run "
                     + "folder without a display");
+            return Cli.BAD_INPUT;
+        }
+        String display = reachable();
+        if (display != null) {
+            spec.commandLine().getErr().println("qualmdp view: cannot open the display " + display
+                    + " (is an X server running there?); under Xvfb: scripts/view-under-xvfb.sh");
             return Cli.BAD_INPUT;
         }
         Path dir = null;
