@@ -22,7 +22,7 @@ import java.util.concurrent.Callable;
 
 /**
  * {@code qualmdp bench k2}: our K2 against Weka's K2 (BayesNet + K2 -N -P u, class index 0,
- * SimpleEstimator) on synthetic qualified-like data (or, with {@code --scenario}, the pipeline's
+ * SimpleEstimator) on synthetic qualified-like data (or, given a SCENARIO, the pipeline's
  * qualified data of a scenario's exploration) of each size, in one run: checks the parent sets are
  * identical and prints, for the same warm-ups and the same number of timed runs on both sides
  * (alternated), the search alone (ours {@code K2.search}, Weka's {@code buildStructure}), search +
@@ -33,29 +33,30 @@ import java.util.concurrent.Callable;
 @Command(name = "k2", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = "Time the in-house K2 against Weka's K2 on qualified data; check identical structures.")
 public final class BenchK2Command implements Callable<Integer> {
-    @Option(names = "--rows", split = ",", description = "Data set sizes (default: ${DEFAULT-VALUE}).",
+    @Option(names = "--rows", split = ",", paramLabel = "N,…", description = "Data set sizes (default: ${DEFAULT-VALUE}).",
             defaultValue = "100000,1000000")
     int[] sizes;
 
-    @Option(names = "--max-parents", description = "K2's u (default: ${DEFAULT-VALUE}).", defaultValue = "3")
+    @Option(names = "--max-parents", paramLabel = "U", description = "K2's u (default: ${DEFAULT-VALUE}).", defaultValue = "3")
     int maxParents;
 
-    @Option(names = "--q-states", description = "Values of Q, a multiple of 5 (default: ${DEFAULT-VALUE}).",
+    @Option(names = "--q-states", paramLabel = "N", description = "Values of Q, a multiple of 5 (default: ${DEFAULT-VALUE}).",
             defaultValue = "20")
     int qStates;
 
-    @Option(names = "--seed", description = "Seed of the synthetic data (default: ${DEFAULT-VALUE}).", defaultValue = "1")
+    @Option(names = "--seed", paramLabel = "N", description = "Seed of the synthetic data (default: ${DEFAULT-VALUE}).", defaultValue = "1")
     long seed;
 
-    @Option(names = "--repeats", description = "Timed runs of every path on both sides per size (default: ${DEFAULT-VALUE}).",
+    @Option(names = "--repeat", paramLabel = "N",
+            description = "Timed runs of every path on both sides per size (default: ${DEFAULT-VALUE}).",
             defaultValue = "3")
     int repeats;
 
-    @Option(names = "--warmups", description = "Untimed runs of every path on both sides first, on 20,000 rows "
-            + "(default: ${DEFAULT-VALUE}).", defaultValue = "3")
+    @Option(names = "--warmups", paramLabel = "N", description = "Untimed runs of every path on both sides first, "
+            + "on 20,000 rows (default: ${DEFAULT-VALUE}).", defaultValue = "3")
     int warmups;
 
-    @Option(names = "--scenario", paramLabel = "SCENARIO",
+    @picocli.CommandLine.Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
             description = "Use the qualified data (Q_t, bound sensors, Q_t1, …; all actions) of this scenario's "
                     + "exploration instead of synthetic data.")
     String scenario;
@@ -82,7 +83,7 @@ public final class BenchK2Command implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         if (repeats < 1 || warmups < 0) {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--repeats must be >= 1 and --warmups >= 0");
+                    "--repeat must be >= 1 and --warmups >= 0");
         }
         WekaSupport.init();
         SplittableRandom root = new SplittableRandom(seed);

@@ -54,33 +54,33 @@ public final class BenchViCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--grid", defaultValue = "1000", description = "Grid side N (N×N states; default ${DEFAULT-VALUE}).")
+    @Option(names = "--grid-side", paramLabel = "N", defaultValue = "1000", description = "Grid side N (N×N states; default: ${DEFAULT-VALUE}).")
     int side;
 
-    @Option(names = "--repetitions", defaultValue = "1000",
-            description = "Repetitions of each small-model solve (default ${DEFAULT-VALUE}).")
+    @Option(names = "--repeat", paramLabel = "N", defaultValue = "1000",
+            description = "Repetitions of each small-model solve (default: ${DEFAULT-VALUE}).")
     int repetitions;
 
-    @Option(names = "--max-seconds", defaultValue = "10",
-            description = "Time cap of each small-model measurement; fewer repetitions are run past it (default ${DEFAULT-VALUE}).")
+    @Option(names = "--max-seconds", paramLabel = "S", defaultValue = "10",
+            description = "Time cap of each small-model measurement; fewer repetitions are run past it (default: ${DEFAULT-VALUE}).")
     double maxSeconds;
 
-    @Option(names = "--gamma", defaultValue = "0.9", description = "Discount (default ${DEFAULT-VALUE}).")
+    @Option(names = "--discount", paramLabel = "GAMMA", defaultValue = "0.9", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
     double gamma;
 
-    @Option(names = "--seed", defaultValue = "1", description = "Seed of the small models (default ${DEFAULT-VALUE}).")
+    @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed of the small models (default: ${DEFAULT-VALUE}).")
     long seed;
 
-    @Option(names = "--threads", split = ",", defaultValue = "1,2",
-            description = "Thread counts of the grid's sweeps and of the bandwidth probes (default ${DEFAULT-VALUE}).")
+    @Option(names = "--threads", split = ",", paramLabel = "N,…", defaultValue = "1,2",
+            description = "Thread counts of the grid's sweeps and of the bandwidth probes (default: ${DEFAULT-VALUE}).")
     int[] threadCounts;
 
-    @Option(names = "--probe-mb", defaultValue = "800",
-            description = "Array size of the bandwidth probe in MiB, well past every cache (default ${DEFAULT-VALUE}; "
+    @Option(names = "--probe-mb", paramLabel = "MIB", defaultValue = "800",
+            description = "Array size of the bandwidth probe in MiB, well past every cache (default: ${DEFAULT-VALUE}; "
                     + "at most a third of the heap).")
     int probeMb;
 
-    @Option(names = "--probe-passes", defaultValue = "8", description = "Passes of each bandwidth probe (default ${DEFAULT-VALUE}).")
+    @Option(names = "--probe-passes", paramLabel = "N", defaultValue = "8", description = "Passes of each bandwidth probe (default: ${DEFAULT-VALUE}).")
     int probePasses;
 
     @Option(names = "--export-csr", paramLabel = "DIR",
@@ -97,9 +97,9 @@ public final class BenchViCommand implements Callable<Integer> {
                     + "stop threshold and threads.")
     Path peerCsr;
 
-    @Option(names = "--rounds", defaultValue = "3",
+    @Option(names = "--rounds", paramLabel = "N", defaultValue = "3",
             description = "Solves of the grid per thread count, Java and the C kernel alternated; the best of each is "
-                    + "compared (default ${DEFAULT-VALUE}).")
+                    + "compared (default: ${DEFAULT-VALUE}).")
     int rounds;
 
     @Option(names = "--force", description = "Overwrite the files of --export-csr.")
@@ -111,10 +111,10 @@ public final class BenchViCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         if (side < 2 || (long) side * side > 50_000_000L) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--grid must be in [2, 7071]: " + side);
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--grid-side must be in [2, 7071]: " + side);
         }
         if (repetitions < 1) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--repetitions must be >= 1");
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), "--repeat must be >= 1");
         }
         if (probeMb < 1 || probePasses < 1 || rounds < 1 || threadCounts.length == 0 || Arrays.stream(threadCounts).anyMatch(t -> t < 1)) {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),

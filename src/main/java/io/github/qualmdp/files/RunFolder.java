@@ -70,6 +70,10 @@ public final class RunFolder {
     public static final String ORACLE = "oracle.bin";
     /** The run's report. */
     public static final String REPORT = "report.md";
+    /** The data's diagnostics (samples per q-state and action, unseen configurations, coverage). */
+    public static final String DIAGNOSTICS = "diagnostics.json";
+    /** The data's coverage of the plane of the area figures. */
+    public static final String COVERAGE_PNG = "coverage.png";
     /** Step 1's input for the Weka GUI. */
     public static final String REWARD_ARFF = "reward.arff";
     /** Step 4's qualified data. */
@@ -196,10 +200,24 @@ public final class RunFolder {
 
     /**
      * The figures of a run folder, in the viewer's order: with the grid baseline's, the oracle's and
-     * the refined model's when the folder holds them.
+     * the refined model's when the folder holds them (and the area and the data's coverage).
      */
     public static List<String> runFigures(boolean grid, boolean oracle, boolean refined) {
-        List<String> f = new ArrayList<>(List.of(AREA_PNG, REWARD_TREE_PNG, PARTITION_PNG, POLICY_PNG));
+        return runFigures(true, grid, oracle, refined, true);
+    }
+
+    /**
+     * The figures of a folder in the viewer's order: {@code area} (a scenario's, fig. 4) and
+     * {@code coverage} (the data's) when asked for, the models' and the oracle's when the folder
+     * holds them.
+     */
+    public static List<String> runFigures(boolean area, boolean grid, boolean oracle, boolean refined,
+                                          boolean coverage) {
+        List<String> f = new ArrayList<>();
+        if (area) {
+            f.add(AREA_PNG);
+        }
+        f.addAll(List.of(REWARD_TREE_PNG, PARTITION_PNG, POLICY_PNG));
         if (grid) {
             f.add(POLICY_GRID_PNG);
         }
@@ -215,6 +233,9 @@ public final class RunFolder {
         }
         if (grid) {
             f.add(PARTITION_GRID_PNG);
+        }
+        if (coverage) {
+            f.add(COVERAGE_PNG);
         }
         if (refined) {
             f.addAll(List.of(PARTITION_REFINED_PNG, POLICY_REFINED_PNG, VALUES_REFINED_PNG));
@@ -711,6 +732,75 @@ public final class RunFolder {
                     removeIfEmpty(dir, created);
                 }
             }
+        }
+    }
+
+    /**
+     * Rewrites some files of a finished run in place ({@code qualmdp figures}): under the folder's
+     * lock and its in-progress marker (a kill leaves the folder marked incomplete), {@code writer}
+     * writes files whose names are among {@code names} and returns them; the files of {@code names}
+     * that the record lists and the writer did not write are deleted; the record keeps everything
+     * else and lists the new files with their digests.
+     *
+     * @return the record written
+     * @throws InvalidInputException when the folder is not a finished qualmdp run whose files match
+     *         its record (unless {@code force}: then only a missing record refuses)
+     */
+    public static RunRecord amend(Path dir, String command, Collection<String> names, boolean force,
+                                  java.util.function.Supplier<List<Path>> writer) {
+        Status st0 = status(dir);
+        if (st0.state() != State.COMPLETE && !(force && st0.state() == State.MODIFIED)) {
+            throw new InvalidInputException(st0.detail() + (st0.state() == State.MODIFIED
+                    ? "; pass --force to redraw anyway" : ""));
+        }
+        try (FolderLock lock = FolderLock.acquire(dir, command)) {
+            Status st = status(dir);
+            if (st.state() != State.COMPLETE && !(force && st.state() == State.MODIFIED)) {
+                throw new InvalidInputException(st.detail());
+            }
+            String recordName = Files.exists(dir.resolve(RECORD)) && readRecord(dir.resolve(RECORD)) != null ? RECORD
+                    : COMPARE_RECORD;
+            RunRecord r = st.record();
+            Set<String> all = new TreeSet<>(names);
+            r.files().forEach(f -> all.add(f.name()));
+            InProgress marker = new InProgress(InProgress.FORMAT, command, r.runId(), ProcessHandle.current().pid(),
+                    Instant.now().toString(), List.copyOf(all));
+            writeJson(dir.resolve(IN_PROGRESS), marker);
+            Set<String> written = new TreeSet<>();
+            for (Path p : writer.get()) {
+                String n = p.getFileName().toString();
+                if (!names.contains(n) || !Objects.equals(p.toAbsolutePath().getParent(), dir.toAbsolutePath())) {
+                    throw new IllegalStateException(p + " is not one of the files to rewrite in " + dir);
+                }
+                written.add(n);
+            }
+            List<RunRecord.FileEntry> manifest = new ArrayList<>();
+            try {
+                for (RunRecord.FileEntry f : r.files()) {
+                    if (!names.contains(f.name())) {
+                        manifest.add(f);
+                    } else if (!written.contains(f.name())) {
+                        Files.deleteIfExists(dir.resolve(f.name()));
+                    }
+                }
+                for (String n : written) {
+                    Path p = dir.resolve(n);
+                    manifest.add(new RunRecord.FileEntry(n, Files.size(p), Hashes.sha256(p)));
+                }
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot update " + dir + ": " + OutputFiles.reason(e), e);
+            }
+            manifest.sort(java.util.Comparator.comparing(RunRecord.FileEntry::name));
+            RunRecord done = new RunRecord(r.format(), r.command(), r.runId(), r.started(), r.finished(), r.inputs(),
+                    r.seed(), r.settings(), r.versions(), r.timingsMillis(), r.results(), manifest);
+            writeJson(dir.resolve(recordName), done);
+            try {
+                Files.deleteIfExists(dir.resolve(IN_PROGRESS));
+            } catch (IOException e) {
+                throw new UncheckedIOException("cannot remove " + dir.resolve(IN_PROGRESS) + ": "
+                        + OutputFiles.reason(e), e);
+            }
+            return done;
         }
     }
 

@@ -28,7 +28,7 @@ class BenchViCommandTest {
         CommandLine cl = Cli.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out));
-        int rc = cl.execute("bench", "vi", "--grid", "20", "--repetitions", "3", "--max-seconds", "1", "--probe-mb", "2",
+        int rc = cl.execute("bench", "vi", "--grid-side", "20", "--repeat", "3", "--max-seconds", "1", "--probe-mb", "2",
                 "--probe-passes", "2", "--rounds", "1");
         assertEquals(0, rc, out.toString());
         String s = out.toString();
@@ -47,7 +47,7 @@ class BenchViCommandTest {
         StringWriter out = new StringWriter();
         CommandLine cl = Cli.commandLine();
         cl.setOut(new PrintWriter(out));
-        int rc = cl.execute("bench", "vi", "--grid", "3", "--repetitions", "1", "--max-seconds", "1", "--probe-mb", "1",
+        int rc = cl.execute("bench", "vi", "--grid-side", "3", "--repeat", "1", "--max-seconds", "1", "--probe-mb", "1",
                 "--probe-passes", "1", "--rounds", "2", "--threads", "1", "--export-csr", dir.toString(),
                 "--peer-stream", stream.toString(), "--peer-csr", csr.toString());
         assertEquals(0, rc, out.toString());
@@ -72,9 +72,11 @@ class BenchViCommandTest {
                 assertEquals(g.reward(st), r[row], 0.0);
             }
         }
-        // the files exist now: not overwritten without --force
-        assertEquals(Cli.BAD_INPUT, Cli.commandLine().execute("bench", "vi", "--grid", "3", "--probe-mb", "1",
-                "--export-csr", dir.toString()));
+        // the files exist now: not overwritten without --force (refused for that reason, naming a file)
+        CliHarness.Result again = CliHarness.run("bench", "vi", "--grid-side", "3", "--probe-mb", "1",
+                "--export-csr", dir.toString());
+        assertEquals(Cli.BAD_INPUT, again.status(), again.err());
+        assertTrue(again.err().contains("indptr.i32") && again.err().contains("--force"), again.err());
     }
 
     @Test
@@ -82,9 +84,10 @@ class BenchViCommandTest {
         StringWriter err = new StringWriter();
         CommandLine cl = Cli.commandLine();
         cl.setErr(new PrintWriter(err));
-        int rc = cl.execute("bench", "vi", "--grid", "3", "--probe-mb", "1", "--probe-passes", "1",
+        int rc = cl.execute("bench", "vi", "--grid-side", "3", "--probe-mb", "1", "--probe-passes", "1",
                 "--peer-stream", tmp.resolve("missing").toString());
         assertEquals(Cli.BAD_INPUT, rc);
+        assertTrue(err.toString().contains("missing") && err.toString().contains("cannot run"), err.toString());
     }
 
     private static Path script(Path file, String line) throws IOException {
@@ -102,7 +105,7 @@ class BenchViCommandTest {
 
     @Test
     void badGridIsBadInput() {
-        assertEquals(Cli.BAD_INPUT, Cli.commandLine().execute("bench", "vi", "--grid", "1"));
+        assertEquals(Cli.BAD_INPUT, Cli.commandLine().execute("bench", "vi", "--grid-side", "1"));
     }
 
     @Test
