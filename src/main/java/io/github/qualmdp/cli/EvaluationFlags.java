@@ -20,10 +20,11 @@ public final class EvaluationFlags {
     Double oracleCell;
 
     @Option(names = "--oracle-samples", paramLabel = "N",
-            description = "Sampled moves per oracle cell and action (default: ${DEFAULT-VALUE}).")
+            description = "Sampled moves per oracle cell and move direction where a move can meet an obstacle "
+                    + "(elsewhere the transitions are computed exactly; default: ${DEFAULT-VALUE}).")
     int oracleSamples = 64;
 
-    @Option(names = "--episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--eval-episodes", paramLabel = "N", description = "Evaluation episodes (default: ${DEFAULT-VALUE}).")
     int episodes = Evaluator.Options.defaults().episodes();
 
     @Option(names = "--eval-seed", paramLabel = "N",
@@ -44,7 +45,7 @@ public final class EvaluationFlags {
         try {
             return new Evaluator.Options(episodes, evalSeed);
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--episodes: " + e.getMessage());
+            throw new InvalidInputException("--eval-episodes: " + e.getMessage());
         }
     }
 }

@@ -5,6 +5,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.refine.RefineOptions;
@@ -20,6 +21,10 @@ import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import java.util.function.LongConsumer;
 
 /**
@@ -98,48 +103,118 @@ public final class Experiment {
         }
     }
 
-    /** Runs every stage; the oracle comes from {@code oracleCache} when it holds it (null: no cache). */
+    /**
+     * Runs every stage as {@link #run(Scenario, Settings, Path, Stages)} does, reporting the
+     * exploration's progress to {@code exploreProgress} alone.
+     */
     public static Outcome run(Scenario scenario, Settings st, Path oracleCache, LongConsumer exploreProgress) {
+        return run(scenario, st, oracleCache, (name, total) -> name.equals(EXPLORE) ? new Stages.Stage() {
+            @Override
+            public void progress(long done) {
+                exploreProgress.accept(done);
+            }
+
+            @Override
+            public void close() {
+            }
+        } : Stages.Stage.NONE);
+    }
+
+    /** The name of the exploration stage reported to {@link Stages}. */
+    public static final String EXPLORE = "explore";
+
+    /**
+     * Runs every stage, each reported to {@code stages}; the oracle comes from {@code oracleCache}
+     * when it holds it (null: no cache). The oracle depends on the scenario alone: it is solved on its
+     * own thread while the models are learned (its timing is its own duration), and joined before the
+     * evaluation (the stage {@code "wait for the oracle"}); stages are reported from the calling
+     * thread only.
+     */
+    public static Outcome run(Scenario scenario, Settings st, Path oracleCache, Stages stages) {
         Map<String, Long> ms = new LinkedHashMap<>();
         World world = new World(scenario);
+        ExecutorService side = Executors.newSingleThreadExecutor(r -> {
+            Thread th = new Thread(r, "oracle");
+            th.setDaemon(true);
+            return th;
+        });
+        Future<Timed<Oracle>> pending;
+        try {
+            pending = side.submit(() -> {
+                long t0 = System.nanoTime();
+                Oracle o;
+                if (oracleCache == null) {
+                    Oracle.requireFeasible(scenario, st.oracle());
+                    o = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
+                } else {
+                    o = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
+                }
+                return new Timed<>(o, millis(t0));
+            });
+        } finally {
+            side.shutdown();
+        }
+        // a failure while learning cancels the oracle, so no solve outlives its run
+        boolean joined = false;
         long t = System.nanoTime();
-        TransitionDataset data = Explorer.explore(world, st.transitions(), st.episodeLength(), st.seed(),
-                exploreProgress);
-        ms.put("explore", millis(t));
-        LearnOptions lo = st.learn().withSolver(st.learn().solver().withGamma(scenario.discount()));
-        if (lo.domain() == null) {
-            Area a = scenario.area();
-            lo = lo.withDomain(Box.domain(new double[] {a.xMin(), a.yMin()}, new double[] {a.xMax(), a.yMax()}));
-        }
-        LearnedModel q = Learner.qualitative(data, lo.withMotion(null));
-        ms.put("learnQualitative", q.learnNanos() / 1_000_000);
-        LearnedModel g = Learner.grid(data, st.gridCell(), lo);
-        ms.put("learnGrid", g.learnNanos() / 1_000_000);
+        TransitionDataset data;
+        LearnedModel q;
+        LearnedModel g;
         Refinement rf = null;
-        if (st.refine() != null) {
-            rf = Refiner.refine(q, data, st.refine(), lo);
-            ms.put("refine", rf.nanos() / 1_000_000);
+        Timed<Oracle> solved;
+        try {
+            try (Stages.Stage s = stages.begin(EXPLORE, st.transitions())) {
+                data = Explorer.explore(world, st.transitions(), st.episodeLength(), st.seed(), s::progress);
+            }
+            ms.put("explore", millis(t));
+            LearnOptions lo = st.learn().withSolver(st.learn().solver().withGamma(scenario.discount()));
+            if (lo.domain() == null) {
+                Area a = scenario.area();
+                lo = lo.withDomain(Box.domain(new double[] {a.xMin(), a.yMin()}, new double[] {a.xMax(), a.yMax()}));
+            }
+            // the paper's model keeps the paper's K2 DBNs; the grid and the refined model get the motion prior
+            q = Learner.qualitative(data, data, lo.withMotion(null), stages);
+            ms.put("learnQualitative", q.learnNanos() / 1_000_000);
+            g = Learner.grid(data, data, st.gridCell(), lo, stages);
+            ms.put("learnGrid", g.learnNanos() / 1_000_000);
+            if (st.refine() != null) {
+                try (Stages.Stage s = stages.begin("refine", 0)) {
+                    rf = Refiner.refine(q, data, st.refine(), lo);
+                }
+                ms.put("refine", rf.nanos() / 1_000_000);
+            }
+            // the oracle was solved on its own thread meanwhile: the stage is the wait for it, its timing
+            // is the oracle's own duration
+            try (Stages.Stage s = stages.begin("wait for the oracle", 0)) {
+                solved = join(pending);
+            }
+            joined = true;
+        } finally {
+            if (!joined) {
+                pending.cancel(true);
+            }
         }
-        t = System.nanoTime();
-        Oracle oracle;
-        if (oracleCache == null) {
-            Oracle.requireFeasible(scenario, st.oracle());
-            oracle = Oracle.solve(scenario, world, scenario.discount(), st.oracle());
-        } else {
-            oracle = OracleCache.solve(scenario, world, scenario.discount(), st.oracle(), oracleCache, true);
-        }
-        ms.put("oracle", millis(t));
+        Oracle oracle = solved.value();
+        ms.put("oracle", solved.millis());
         t = System.nanoTime();
         Evaluator ev = new Evaluator(world, scenario.discount(), st.evaluation());
-        Returns jo = ev.evaluate(oracle);
-        Returns jr = ev.evaluateRandom();
         List<ModelScore> scores = new ArrayList<>();
-        for (LearnedModel m : List.of(q, g)) {
-            scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
-        }
-        if (rf != null) {
-            LearnedModel m = rf.model();
-            scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+        Returns jo;
+        Returns jr;
+        try (Stages.Stage s = stages.begin("evaluate", rf == null ? 4 : 5)) {
+            jo = ev.evaluate(oracle);
+            s.progress(1);
+            jr = ev.evaluateRandom();
+            s.progress(2);
+            for (LearnedModel m : List.of(q, g)) {
+                scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+                s.progress(scores.size() + 2);
+            }
+            if (rf != null) {
+                LearnedModel m = rf.model();
+                scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+                s.progress(5);
+            }
         }
         ms.put("evaluate", millis(t));
         ScenarioResult r = new ScenarioResult(scenario.name(), st.seed(), data.size(), oracle.states(), jo, jr, scores);
@@ -166,6 +241,28 @@ public final class Experiment {
         double solve = solves[repeats / 2] / 1e9;
         return new ModelScore(label, m.qStates(), m.states(), m.nonZeros(), m.learnNanos() / 1e9, solve, j,
                 Returns.normalizedScore(j.mean(), random.mean(), oracle.mean()));
+    }
+
+    /** A result and the milliseconds it took. */
+    private record Timed<T>(T value, long millis) {
+    }
+
+    /** The task's result; its exception as thrown (unchecked ones unwrapped). */
+    private static <T> T join(Future<T> f) {
+        try {
+            return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while solving the oracle", e);
+        } catch (ExecutionException e) {
+            if (e.getCause() instanceof RuntimeException re) {
+                throw re;
+            }
+            if (e.getCause() instanceof Error err) {
+                throw err;
+            }
+            throw new IllegalStateException(e.getCause());
+        }
     }
 
     private static long millis(long t0) {

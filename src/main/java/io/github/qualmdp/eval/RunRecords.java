@@ -32,6 +32,12 @@ public final class RunRecords {
 
     /** The record of {@code run}: scenario and exploration, settings, scores of every model, timings. */
     public static RunRecord run(Experiment.Outcome o, Experiment.Settings st, String explorationSha256) {
+        return run(o, st, explorationSha256, o.timingsMillis());
+    }
+
+    /** As {@link #run(Experiment.Outcome, Experiment.Settings, String)} with the run's timings of every stage. */
+    public static RunRecord run(Experiment.Outcome o, Experiment.Settings st, String explorationSha256,
+                                Map<String, Long> timingsMillis) {
         List<LearnedModel> models = new ArrayList<>(List.of(o.qualitative(), o.grid()));
         if (o.refined() != null) {
             models.add(o.refined());
@@ -49,7 +55,7 @@ public final class RunRecords {
                 st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
                 Provenances.options(o.qualitative().options()));
         return RunRecord.of("run", List.of(scenario(o.scenario()), data("exploration.arff", explorationSha256,
-                o.data().size())), st.seed(), settings, Provenances.versions(), o.timingsMillis(),
+                o.data().size())), st.seed(), settings, Provenances.versions(), timingsMillis,
                 new RunRecord.Results(r.oracle().mean(), r.random().mean(), rows));
     }
 
@@ -59,6 +65,14 @@ public final class RunRecords {
      */
     public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
                                   LearnOptions options, List<LearnedModel> models) {
+        return learn(log, logSha256, rows, seed, discount, gridCell, options, io.github.qualmdp.learn.RewardTime.T,
+                models);
+    }
+
+    /** The record of {@code learn} from a log whose rewards belong to the states at {@code rewardOf}. */
+    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
+                                  LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
+                                  List<LearnedModel> models) {
         Map<String, RunRecord.ModelResult> out = new LinkedHashMap<>();
         Map<String, Long> timings = new LinkedHashMap<>();
         for (LearnedModel m : models) {
@@ -70,7 +84,7 @@ public final class RunRecords {
             timings.put("solve" + cap, m.solveNanos() / 1_000_000);
         }
         RunRecord.Settings settings = new RunRecord.Settings(null, null, null, discount, gridCell, null, null, null,
-                null, Provenances.options(options));
+                null, Provenances.options(options, rewardOf));
         return RunRecord.of("learn", List.of(data(log, logSha256, rows)), seed, settings, Provenances.versions(),
                 timings, new RunRecord.Results(null, null, out));
     }

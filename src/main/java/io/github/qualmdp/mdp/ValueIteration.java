@@ -137,32 +137,176 @@ public final class ValueIteration {
     }
 
     /**
-     * One sweep over states [lo, hi): out[s] = R(s) + γ max_a Σ P·in. In place when
-     * {@code in == out} (Gauss–Seidel). Returns max |out[s] − in[s]| over the chunk.
+     * One sweep over states [lo, hi): out[s] = R(s) + γ max_a Σ P·in. In place, in increasing state
+     * order, when {@code in == out} (Gauss–Seidel). Returns max |out[s] − in[s]| over the chunk.
+     *
+     * <p>A Jacobi sweep walks the four quarters of the chunk side by side (states lo + i,
+     * lo + q + i, lo + 2q + i, lo + 3q + i): four independent streams through the matrix keep more
+     * cache misses in flight than one. Each state is computed exactly as in the in-place order (the same sums in the same
+     * order), so the values do not depend on the walk.
      */
     static double sweep(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob, double[] reward,
                         double gamma, double[] in, double[] out) {
+        if (in == out) {
+            return sweepInPlace(lo, hi, actions, rowPtr, col, prob, reward, gamma, in);
+        }
         double res = 0;
-        int k = rowPtr[lo * actions];
-        for (int s = lo; s < hi; s++) {
-            int row = s * actions;
-            double best = Double.NEGATIVE_INFINITY;
-            for (int a = 1; a <= actions; a++) {
-                int end = rowPtr[row + a];
-                double sum = 0;
-                for (; k < end; k++) {
-                    sum += prob[k] * in[col[k]];
+        int q = (hi - lo) / 4;
+        for (int i = 0; i < q; i++) {
+            int s0 = lo + i;
+            int s1 = s0 + q;
+            int s2 = s1 + q;
+            int s3 = s2 + q;
+            int r0 = s0 * actions;
+            int r1 = s1 * actions;
+            int r2 = s2 * actions;
+            int r3 = s3 * actions;
+            double b0 = Double.NEGATIVE_INFINITY;
+            double b1 = Double.NEGATIVE_INFINITY;
+            double b2 = Double.NEGATIVE_INFINITY;
+            double b3 = Double.NEGATIVE_INFINITY;
+            for (int a = 0; a < actions; a++) {
+                double x0 = rowSum(rowPtr[r0 + a], rowPtr[r0 + a + 1], col, prob, in);
+                double x1 = rowSum(rowPtr[r1 + a], rowPtr[r1 + a + 1], col, prob, in);
+                double x2 = rowSum(rowPtr[r2 + a], rowPtr[r2 + a + 1], col, prob, in);
+                double x3 = rowSum(rowPtr[r3 + a], rowPtr[r3 + a + 1], col, prob, in);
+                if (x0 > b0) {
+                    b0 = x0;
                 }
-                if (sum > best) {
-                    best = sum;
+                if (x1 > b1) {
+                    b1 = x1;
+                }
+                if (x2 > b2) {
+                    b2 = x2;
+                }
+                if (x3 > b3) {
+                    b3 = x3;
+                }
+            }
+            double n0 = reward[s0] + gamma * b0;
+            double n1 = reward[s1] + gamma * b1;
+            double n2 = reward[s2] + gamma * b2;
+            double n3 = reward[s3] + gamma * b3;
+            res = Math.max(res, Math.max(Math.max(Math.abs(n0 - in[s0]), Math.abs(n1 - in[s1])),
+                    Math.max(Math.abs(n2 - in[s2]), Math.abs(n3 - in[s3]))));
+            out[s0] = n0;
+            out[s1] = n1;
+            out[s2] = n2;
+            out[s3] = n3;
+        }
+        for (int s = lo + 4 * q; s < hi; s++) {
+            int rs = s * actions;
+            double bs = Double.NEGATIVE_INFINITY;
+            for (int a = 0; a < actions; a++) {
+                double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, in);
+                if (x > bs) {
+                    bs = x;
+                }
+            }
+            double ns = reward[s] + gamma * bs;
+            res = Math.max(res, Math.abs(ns - in[s]));
+            out[s] = ns;
+        }
+        return res;
+    }
+
+    /**
+     * Σ prob[k] · v[col[k]] over k in [from, to), summed in increasing k from 0. Rows of one to
+     * three successors (most of a grid's) are summed without a loop: the compiled loop's set-up
+     * costs more than such a row.
+     */
+    private static double rowSum(int from, int to, int[] col, double[] prob, double[] v) {
+        switch (to - from) {
+            case 1:
+                return 0.0 + prob[from] * v[col[from]];
+            case 2: {
+                double sum = 0.0 + prob[from] * v[col[from]];
+                return sum + prob[from + 1] * v[col[from + 1]];
+            }
+            case 3: {
+                double sum = 0.0 + prob[from] * v[col[from]];
+                sum += prob[from + 1] * v[col[from + 1]];
+                return sum + prob[from + 2] * v[col[from + 2]];
+            }
+            default: {
+                double sum = 0;
+                for (int k = from; k < to; k++) {
+                    sum += prob[k] * v[col[k]];
+                }
+                return sum;
+            }
+        }
+    }
+
+    /**
+     * max over the four rows rs … rs + 3 of their sums, the rows summed side by side (four
+     * independent chains of additions) but each in increasing k from 0, as {@link #rowSum} does.
+     */
+    private static double bestOfFour(int[] rowPtr, int rs, int[] col, double[] prob, double[] v) {
+        int k0 = rowPtr[rs];
+        int e0 = rowPtr[rs + 1];
+        int k1 = e0;
+        int e1 = rowPtr[rs + 2];
+        int k2 = e1;
+        int e2 = rowPtr[rs + 3];
+        int k3 = e2;
+        int e3 = rowPtr[rs + 4];
+        int n = Math.min(Math.min(e0 - k0, e1 - k1), Math.min(e2 - k2, e3 - k3));
+        double s0 = 0;
+        double s1 = 0;
+        double s2 = 0;
+        double s3 = 0;
+        for (int j = 0; j < n; j++) {
+            s0 += prob[k0 + j] * v[col[k0 + j]];
+            s1 += prob[k1 + j] * v[col[k1 + j]];
+            s2 += prob[k2 + j] * v[col[k2 + j]];
+            s3 += prob[k3 + j] * v[col[k3 + j]];
+        }
+        for (int k = k0 + n; k < e0; k++) {
+            s0 += prob[k] * v[col[k]];
+        }
+        for (int k = k1 + n; k < e1; k++) {
+            s1 += prob[k] * v[col[k]];
+        }
+        for (int k = k2 + n; k < e2; k++) {
+            s2 += prob[k] * v[col[k]];
+        }
+        for (int k = k3 + n; k < e3; k++) {
+            s3 += prob[k] * v[col[k]];
+        }
+        double best = s0;
+        if (s1 > best) {
+            best = s1;
+        }
+        if (s2 > best) {
+            best = s2;
+        }
+        if (s3 > best) {
+            best = s3;
+        }
+        return best;
+    }
+
+    private static double sweepInPlace(int lo, int hi, int actions, int[] rowPtr, int[] col, double[] prob,
+                                       double[] reward, double gamma, double[] v) {
+        double res = 0;
+        for (int s = lo; s < hi; s++) {
+            int rs = s * actions;
+            double best;
+            if (actions == 4) {
+                best = bestOfFour(rowPtr, rs, col, prob, v);
+            } else {
+                best = Double.NEGATIVE_INFINITY;
+                for (int a = 0; a < actions; a++) {
+                    double x = rowSum(rowPtr[rs + a], rowPtr[rs + a + 1], col, prob, v);
+                    if (x > best) {
+                        best = x;
+                    }
                 }
             }
             double nv = reward[s] + gamma * best;
-            double d = Math.abs(nv - in[s]);
-            if (d > res) {
-                res = d;
-            }
-            out[s] = nv;
+            res = Math.max(res, Math.abs(nv - v[s]));
+            v[s] = nv;
         }
         return res;
     }

@@ -38,7 +38,7 @@ class FiguresTest {
     @BeforeAll
     static void runPipeline() {
         dir = tmp.resolve("run");
-        int code = Main.run("run", "goals-and-pits", "--out", dir.toString(), "--episodes", "200", "--repeat", "1",
+        int code = Main.run("run", "goals-and-pits", "--out", dir.toString(), "--eval-episodes", "200", "--repeat", "1",
                 "--oracle-cell", "0.1", "--oracle-samples", "16");
         assertEquals(0, code);
         run = RunData.load(dir);
@@ -79,6 +79,20 @@ class FiguresTest {
         List<Path> again = Figures.writeRunFigures(dir);
         assertTrue(again.size() >= 9);
         assertFalse(Files.list(dir).anyMatch(p -> p.getFileName().toString().endsWith(".tmp")));
+    }
+
+    @Test
+    void theRunsParallelFiguresFromMemoryAreTheFiguresOfTheFolderDrawnOneByOne() throws IOException {
+        // run drew its figures from the models in memory, several at a time; draw them again from the
+        // files it wrote, one after the other, and compare the encoded bytes
+        List<Figure> figures = Figures.runFigures(RunData.load(dir));
+        assertTrue(figures.size() >= 10);
+        for (Figure f : figures) {
+            java.io.ByteArrayOutputStream png = new java.io.ByteArrayOutputStream();
+            assertTrue(ImageIO.write(f.render(Figures.SIZE).image(), "png", png));
+            byte[] written = Files.readAllBytes(dir.resolve(f.file()));
+            assertTrue(java.util.Arrays.equals(png.toByteArray(), written), f.file() + " differs");
+        }
     }
 
     @Test

@@ -135,7 +135,11 @@ class AbstractCommandTest {
         }
         assertBad(run("learn", "--data", data.toString(), "--grid-cell", "1e-5", "--out", out.toString()),
                 "cells, more than the limit of 4096 q-states");
-        assertBad(run("run", "one-goal", "--grid-cell", "1e-5", "--out", out.toString()), "--limit qstates=N");
+        // a grid past the q-state limit is refused by that limit (checked before the grid's memory since
+        // cli's b390ad6), and the line names both flags that fix it
+        CliHarness.Result grid = run("run", "one-goal", "--grid-cell", "1e-5", "--out", out.toString());
+        assertBad(grid, "--limit qstates=N");
+        assertTrue(grid.err().contains("--grid-cell 1.0E-5"), grid.err());
         assertBad(run("run", "one-goal", "--discretize", "foo=1", "--out", out.toString()), "'foo'");
         assertTrue(!Files.exists(out));
     }

@@ -23,7 +23,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 class RunCommandTest {
-    static final String[] FAST = {"--episodes", "200", "--repeat", "1", "--oracle-cell", "0.1", "--oracle-samples", "16"};
+    static final String[] FAST = {"--eval-episodes", "200", "--repeat", "1", "--oracle-cell", "0.1", "--oracle-samples", "16"};
 
     @TempDir
     static Path tmp;
@@ -53,6 +53,17 @@ class RunCommandTest {
                 "dbn-down.xml", "model.json", "grid-model.json", "report.md", "run.json", "oracle.bin")) {
             assertTrue(Files.isRegularFile(first.resolve(f)), f);
         }
+    }
+
+    @Test
+    void runJsonTimesEveryStageFiguresAndExportsIncluded() throws IOException {
+        com.fasterxml.jackson.databind.JsonNode t = new com.fasterxml.jackson.databind.ObjectMapper()
+                .readTree(first.resolve("run.json").toFile()).get("timingsMillis");
+        for (String stage : List.of("explore", "learnQualitative", "learnGrid", "oracle", "evaluate", "exports",
+                "report", "figures")) {
+            assertTrue(t.has(stage) && t.get(stage).isIntegralNumber() && t.get(stage).asLong() >= 0, stage + " in " + t);
+        }
+        assertTrue(t.get("figures").asLong() > 0, "drawing ten figures takes time: " + t);
     }
 
     @Test
@@ -94,9 +105,13 @@ class RunCommandTest {
             ((ObjectNode) b).remove("provenance");
             assertEquals(a, b, f);
         }
-        assertEquals(ModelJson.readTree(first.resolve("model.json")).get("provenance"),
-                ModelJson.readTree(learned.resolve("model.json")).get("provenance"),
-                "same data digest, seed, options and versions");
+        ObjectNode ran = (ObjectNode) ModelJson.readTree(first.resolve("model.json")).get("provenance");
+        ObjectNode fromLog = (ObjectNode) ModelJson.readTree(learned.resolve("model.json")).get("provenance");
+        assertEquals("one-goal", ran.get("scenario").get("name").asText(), "run records its scenario");
+        assertTrue(fromLog.get("scenario").isNull(), "a log has no scenario");
+        ran.remove("scenario");
+        fromLog.remove("scenario");
+        assertEquals(ran, fromLog, "same data digest, seed, options and versions");
     }
 
     @Test
@@ -168,7 +183,7 @@ class RunCommandTest {
     @Test
     void evaluateScoresAModelFile() {
         CliHarness.Result r = CliHarness.run("evaluate", "--model", first.resolve("model.json").toString(),
-                "--scenario", "one-goal", "--episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
+                 "one-goal", "--eval-episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("normalized score") && r.out().contains("oracle J"), r.out());
     }
