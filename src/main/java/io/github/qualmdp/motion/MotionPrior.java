@@ -53,12 +53,15 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
         }
     }
 
-    /** κ = 2, 6 visits a cell, 32 positions, 64 displacements. */
+    /**
+     * κ = 2, 3 visits a cell, 32 positions, 64 displacements: of κ ∈ {1, 2, 4} and 2–6 visits a
+     * cell, the best mean score of the 50 cm grid on the tuning worlds ({@code docs/refinement.md}).
+     */
     public static MotionPrior defaults() {
-        return new MotionPrior(2, 6, 32, 64);
+        return new MotionPrior(2, 3, 32, 64);
     }
 
-    /** The settings as text, e.g. {@code kappa=2,visitsPerCell=6,positions=32,displacements=64}. */
+    /** The settings as text, e.g. {@code kappa=2,visitsPerCell=3,positions=32,displacements=64}. */
     public String label() {
         return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",positions=" + positions
                 + ",displacements=" + displacements;

@@ -48,11 +48,12 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     public static final int MIN_DERIVED_SAMPLES = 5;
 
     /**
-     * The criteria of the default refinement: goals halved, walls, a size cap, then value-gradient
-     * halvings.
+     * The criteria of the default refinement: walls (faces and ends found in the blocked moves), then
+     * the splits that keep most of a finer reference model's policy. Of the combinations measured on
+     * the tuning worlds ({@code docs/refinement.md}) it scored highest at 20,000 transitions.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.REWARD_SIZE, Criterion.WALL, Criterion.SIZE_CAP, Criterion.GRADIENT));
+            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.REFERENCE));
 
     /**
      * The default budget: 96 q-states, 864 factored states with the 9 bound-sensor combinations,
@@ -101,10 +102,11 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * The default refinement: {@link #DEFAULT_CRITERIA}, {@value #DEFAULT_MAX_Q_STATES} q-states, the
      * fewest samples a side from the data (0.8 of a step square's), 4 splits a round after the
      * first solution, a size cap of 3 steps, goals halved to 1.5 steps, no side under a step, the
-     * base tree's slivers under half a step undone.
+     * base tree's slivers under a step undone, the reference cell from the data's density, and half
+     * the budget for the walls.
      */
     public static RefineOptions defaults() {
-        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 0.5, 0.5, 0.5);
+        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 1, 0, 0.5);
     }
 
     /** These settings with other criteria. */

@@ -172,4 +172,17 @@ class CriteriaTest {
         boolean nextToGoal = base.states().stream().anyMatch(q -> q.reward() > 5 && Gradient.adjacent(b, q.box()));
         assertTrue(nextToGoal, "the halved box " + b + " touches the goal");
     }
+
+    /**
+     * Goals at both ends: a finer model goes left on the left half and right on the right, so the
+     * split that keeps most of its policy halves the middle q-state near x = 5.
+     */
+    @Test
+    void referenceSplitsWhereTheFinerModelsPolicyTurns() {
+        Run r = learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
+                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.REFERENCE, r.base().qStates() + 1);
+        Split s = out.splits().get(0);
+        assertTrue(s.variable().equals("x") && s.threshold() > 4 && s.threshold() < 6, s.toString());
+    }
 }

@@ -79,9 +79,30 @@ class RefinerTest {
     }
 
     @Test
-    void everySideKeepsTheMinimumOfSamplesAndRewardedBoxesAreSmall() {
+    void theDefaultSplitsForWallsAndTheReferenceAndEveryBoxKeepsSamples() {
         QTree t = refined.model().abstraction().qtree();
-        int min = RefineOptions.defaults().minSamples();
+        for (QState s : t.states()) {
+            assertTrue(s.count() >= ReferencePolicy.MIN_SAMPLES, s + " has " + s.count() + " samples");
+        }
+        assertTrue(refined.splits().stream().allMatch(s -> RefineOptions.DEFAULT_CRITERIA.contains(s.criterion())),
+                refined.splits().toString());
+        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.REFERENCE));
+        // one-goal has no wall: no wall split; the refinement stops when no split keeps more of the
+        // reference's policy, under the budget
+        assertTrue(refined.splits().stream().noneMatch(s -> s.criterion() == Criterion.WALL));
+        assertTrue(t.size() <= RefineOptions.defaults().maxQStates(), t.size() + " q-states");
+        assertTrue(refined.stopReason().startsWith("no split") || refined.stopReason().startsWith("q-state budget"),
+                refined.stopReason());
+    }
+
+    @Test
+    void theGeometricCriteriaKeepTheMinimumOfSamplesAndHalveTheGoal() {
+        RefineOptions d = RefineOptions.defaults().withCriteria(
+                Set.of(Criterion.REWARD_SIZE, Criterion.WALL, Criterion.SIZE_CAP, Criterion.GRADIENT));
+        Refinement geometric = Refiner.refine(base, data, d);
+        QTree t = geometric.model().abstraction().qtree();
+        QTree bt = base.abstraction().qtree();
+        int min = d.minSamplesFor(data.size(), bt.domain().volume(), new Samples(data, bt).step(), 2);
         for (QState s : t.states()) {
             assertTrue(s.count() >= min, s + " has " + s.count() + " samples");
             if (s.reward() > 5) {
@@ -91,12 +112,12 @@ class RefinerTest {
                 }
             }
         }
-        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.REWARD_SIZE));
-        assertTrue(refined.splits().stream().anyMatch(s -> s.criterion() == Criterion.GRADIENT));
+        assertTrue(geometric.splits().stream().anyMatch(s -> s.criterion() == Criterion.REWARD_SIZE));
+        assertTrue(geometric.splits().stream().anyMatch(s -> s.criterion() == Criterion.GRADIENT));
         // the geometric rounds leave room for a data round
-        RefineOptions d = RefineOptions.defaults();
-        long geometric = refined.splits().stream().filter(s -> s.criterion().phase() == Criterion.Phase.STRUCTURE).count();
-        assertTrue(base.qStates() + geometric <= d.maxQStates() - d.splitsPerRound(), geometric + " geometric splits");
+        long structure = geometric.splits().stream().filter(s -> s.criterion().phase() == Criterion.Phase.STRUCTURE)
+                .count();
+        assertTrue(base.qStates() + structure <= d.maxQStates() - d.splitsPerRound(), structure + " geometric splits");
     }
 
     @Test
