@@ -16,8 +16,11 @@ import picocli.CommandLine.Option;
  */
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
-            description = {"Refine the q-states after the first solution: default, or reward-size, wall, size-cap,",
-                "value, policy, blocked, gradient, or a comma-separated list (default when given without a value)."})
+            description = {"Refine the q-states: default (wall,reference: walls, then the splits that keep most of",
+                "the policy of a finer grid learned from the same samples; on data too sparse for a grid finer than",
+                "3/4 of a step, reward-size,size-cap,gradient take the reference's place), or reward-size, wall,",
+                "size-cap, reference, value, policy, blocked, gradient, or a comma-separated list (default when",
+                "given without a value)."})
     String refine;
 
     @Option(names = "--refine-budget", paramLabel = "N",

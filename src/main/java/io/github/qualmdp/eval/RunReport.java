@@ -95,7 +95,9 @@ public final class RunReport {
                         .append(s.criterion().label()).append(" | ")
                         .append(String.format(Locale.ROOT, "%.4g", s.gain())).append(" |\n");
             }
-            b.append("\nGain: value and blocked, the fraction of the remaining squared error removed; reward-size "
+            b.append("\nGain: reference, the reference model's Q-value kept per sample of the log; wall, the Gini "
+                    + "impurity of blocked moves removed per sample; value and blocked, the fraction of the remaining "
+                    + "squared error removed; reward-size "
                     + "and size-cap, the length of the halved side (m); gradient, the largest value difference to a "
                     + "neighbouring q-state times the halved side (value x m).\n\n");
             b.append("### Refined Q-tree\n\n```\n").append(QTreeText.format(rf.model().abstraction().qtree()))
