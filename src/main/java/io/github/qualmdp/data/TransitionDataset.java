@@ -25,6 +25,35 @@ public final class TransitionDataset {
         this.reward = reward;
     }
 
+    /**
+     * A data set over the given columns, which it keeps (not copied): one column per variable at t
+     * and at t+1, the action indices and the rewards, all of one length.
+     */
+    static TransitionDataset ofColumns(TransitionSchema schema, double[][] atT, double[][] atT1, int[] action,
+                                       double[] reward) {
+        int k = schema.size();
+        if (atT.length != k || atT1.length != k) {
+            throw new IllegalArgumentException(atT.length + "/" + atT1.length + " columns, schema has " + k);
+        }
+        int n = reward.length;
+        for (int v = 0; v < k; v++) {
+            if (atT[v].length != n || atT1[v].length != n) {
+                throw new IllegalArgumentException("variable " + schema.variable(v).name() + " has "
+                        + atT[v].length + "/" + atT1[v].length + " rows, expected " + n);
+            }
+        }
+        if (action.length != n) {
+            throw new IllegalArgumentException(action.length + " actions for " + n + " rows");
+        }
+        int na = schema.actions().size();
+        for (int a : action) {
+            if (a < 0 || a >= na) {
+                throw new IllegalArgumentException("action index " + a + " out of range");
+            }
+        }
+        return new TransitionDataset(schema, atT, atT1, action, reward);
+    }
+
     public TransitionSchema schema() {
         return schema;
     }
@@ -95,6 +124,8 @@ public final class TransitionDataset {
         private int[] action;
         private double[] reward;
         private int n;
+        /** The arrays belong to a built data set: copy them before the next row. */
+        private boolean shared;
 
         public Builder(TransitionSchema schema, int expectedRows) {
             this.schema = Objects.requireNonNull(schema, "schema");
@@ -132,6 +163,13 @@ public final class TransitionDataset {
         }
 
         private void ensure(int need) {
+            if (shared) {
+                atT = copy(atT, reward.length);
+                atT1 = copy(atT1, reward.length);
+                action = action.clone();
+                reward = reward.clone();
+                shared = false;
+            }
             if (need <= reward.length) {
                 return;
             }
@@ -144,15 +182,26 @@ public final class TransitionDataset {
             reward = Arrays.copyOf(reward, cap);
         }
 
-        /** The rows so far, trimmed, as an immutable data set. */
+        /**
+         * The rows so far, trimmed, as an immutable data set. When the builder is exactly full (the
+         * expected rows were given) its arrays are handed over without a copy, and the builder starts
+         * afresh on its next row.
+         */
         public TransitionDataset build() {
-            double[][] t = new double[atT.length][];
-            double[][] t1 = new double[atT1.length][];
-            for (int v = 0; v < t.length; v++) {
-                t[v] = Arrays.copyOf(atT[v], n);
-                t1[v] = Arrays.copyOf(atT1[v], n);
+            if (n == reward.length) {
+                shared = true;
+                return new TransitionDataset(schema, atT, atT1, action, reward);
             }
-            return new TransitionDataset(schema, t, t1, Arrays.copyOf(action, n), Arrays.copyOf(reward, n));
+            return new TransitionDataset(schema, copy(atT, n), copy(atT1, n), Arrays.copyOf(action, n),
+                    Arrays.copyOf(reward, n));
+        }
+
+        private static double[][] copy(double[][] cols, int n) {
+            double[][] c = new double[cols.length][];
+            for (int v = 0; v < c.length; v++) {
+                c[v] = Arrays.copyOf(cols[v], n);
+            }
+            return c;
         }
     }
 }

@@ -3,43 +3,38 @@ package io.github.qualmdp.data;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 
-import java.io.BufferedReader;
 import java.io.IOException;
-import java.io.UncheckedIOException;
+import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 
 import weka.core.Attribute;
 import weka.core.DenseInstance;
-import weka.core.Instance;
 import weka.core.Instances;
-import weka.core.converters.ArffLoader;
-import weka.core.converters.ArffSaver;
 
 /**
- * Reads and writes transition logs (DESIGN.md §3). Writing produces the exploration ARFF through
- * Weka's {@link ArffSaver} with enough decimal places ({@value #MAX_DECIMAL_PLACES}) that every number
- * reads back exactly (the shortest decimal that does, never padded).
- * Reading accepts ARFF or CSV ({@code .csv}) of the exploration shape with any variable names:
- * state variables as pairs {@code name_t} / {@code name_t1}, a nominal attribute {@code action}
- * and a numeric attribute {@code reward}; attributes may come in any order. In CSV a column is
- * nominal when any of its values is not a number; its values are ordered by first appearance.
- * Every problem is an {@link InvalidInputException} naming the file (and line for CSV).
+ * Reads and writes transition logs (DESIGN.md §3).
+ *
+ * <p>Writing: the exploration ARFF through {@link ArffWriter} (Weka's ArffSaver layout, every
+ * number the shortest decimal that reads back exactly), or CSV ({@link #writeCsv}) with the same
+ * header names and numbers.
+ *
+ * <p>Reading: ARFF ({@link ArffLogReader}) or CSV ({@link CsvLogReader}), in one pass straight
+ * into the columns of a {@link TransitionDataset}, of the exploration shape with any variable
+ * names: state variables as pairs {@code name_t} / {@code name_t1}, a nominal action column and a
+ * numeric reward column, named by a {@link LogFormat} (default {@code action} and {@code reward}),
+ * in any order, and columns to ignore. A file ending in {@code .csv}, {@code .tsv} or {@code .txt}
+ * is CSV, {@code .arff} is ARFF, any other is ARFF when its first line that is not blank starts
+ * with {@code @} or {@code %}. Missing values are errors; numbers are strict
+ * ({@link StrictNumbers}). Every problem is an {@link InvalidInputException} naming the file (and
+ * line and column where there is one); so is a log that cannot fit in the heap, estimated before it
+ * is read whole.
  */
 public final class TransitionIO {
-    /**
-     * Decimal places for ArffSaver. Weka formats with a DecimalFormat that starts from the shortest
-     * decimal that reads back as the same double and only cuts it at this many places: 17 cut
-     * values below 0.1 (0.012345678901234567 has 18 places), so allow as many as a double can have.
-     */
-    static final int MAX_DECIMAL_PLACES = 340;
-
     private TransitionIO() {
     }
 
@@ -71,331 +66,102 @@ public final class TransitionIO {
         return inst;
     }
 
+    /** The data set's columns in file order ({@code v_t…, action, v_t1…, reward}), for the writers. */
+    static List<ArffWriter.Column> columns(TransitionDataset data) {
+        TransitionSchema s = data.schema();
+        List<ArffWriter.Column> cols = new ArrayList<>();
+        for (int v = 0; v < s.size(); v++) {
+            cols.add(column(s.variable(v), s.variable(v).atT(), data.columnT(v)));
+        }
+        cols.add(ArffWriter.Column.nominal(s.actionName(), s.actions(), data.actions()));
+        for (int v = 0; v < s.size(); v++) {
+            cols.add(column(s.variable(v), s.variable(v).atT1(), data.columnT1(v)));
+        }
+        cols.add(ArffWriter.Column.numeric(s.rewardName(), data.rewards()));
+        return cols;
+    }
+
+    private static ArffWriter.Column column(StateVariable v, String name, double[] values) {
+        return v.isNumeric() ? ArffWriter.Column.numeric(name, values) : ArffWriter.Column.nominal(name, v.values(), values);
+    }
+
     /** Writes the exploration ARFF atomically; refuses an existing file unless {@code force}. */
     public static void writeArff(TransitionDataset data, String relation, Path file, boolean force) {
-        writeArff(toInstances(data, relation), file, force);
+        ArffWriter.write(file, force, relation, columns(data));
     }
 
-    /** Writes any instances as ARFF with full precision, atomically. */
+    /** Writes any numeric and nominal instances as ARFF with full precision, atomically. */
     public static void writeArff(Instances instances, Path file, boolean force) {
-        WekaSupport.init();
-        OutputFiles.write(file, force, out -> {
-            ArffSaver saver = new ArffSaver();
-            saver.setMaxDecimalPlaces(MAX_DECIMAL_PLACES);
-            saver.setInstances(instances);
-            saver.setDestination(out);
-            saver.writeBatch();
-        });
+        ArffWriter.write(file, force, instances);
     }
 
-    /** Reads a log, ARFF or CSV by its extension ({@code .csv} is CSV, anything else ARFF). */
+    /** Writes the log as CSV: a header of the ARFF's attribute names, then one row per transition. */
+    public static void writeCsv(TransitionDataset data, Path file, boolean force) {
+        CsvWriter.write(file, force, columns(data));
+    }
+
+    /** Writes the log as CSV when {@code file} ends in {@code .csv}, else as ARFF of relation {@code relation}. */
+    public static void write(TransitionDataset data, String relation, Path file, boolean force) {
+        if (isCsvName(file)) {
+            writeCsv(data, file, force);
+        } else {
+            writeArff(data, relation, file, force);
+        }
+    }
+
+    private static boolean isCsvName(Path file) {
+        String name = file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".csv") || name.endsWith(".tsv") || name.endsWith(".txt");
+    }
+
+    /** Reads a log with the default {@link LogFormat}. */
     public static TransitionDataset read(Path file) {
-        if (!Files.isRegularFile(file)) {
+        return read(file, LogFormat.DEFAULT);
+    }
+
+    /** Reads a log, ARFF or CSV (see the class comment for which). */
+    public static TransitionDataset read(Path file, LogFormat format) {
+        if (Files.isDirectory(file)) {
+            throw InvalidInputException.at(file, "is a folder, expected a log file (ARFF or CSV)");
+        }
+        if (!Files.exists(file)) {
             throw InvalidInputException.at(file, "no such file");
         }
+        if (!Files.isRegularFile(file)) {
+            throw InvalidInputException.at(file, "is not a regular file, expected a log file (ARFF or CSV)");
+        }
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
-        return name.endsWith(".csv") ? readCsv(file) : readArff(file);
+        if (isCsvName(file)) {
+            return CsvLogReader.read(file, format);
+        }
+        if (name.endsWith(".arff") || looksLikeArff(file)) {
+            return ArffLogReader.read(file, format);
+        }
+        return CsvLogReader.read(file, format);
     }
 
-    /** Reads an ARFF log through Weka's {@link ArffLoader}. */
+    /** Reads an ARFF log. */
     public static TransitionDataset readArff(Path file) {
-        WekaSupport.init();
-        Instances inst;
-        try {
-            ArffLoader loader = new ArffLoader();
-            loader.setFile(file.toFile());
-            inst = loader.getDataSet();
-        } catch (IOException | RuntimeException e) {
-            String msg = e.getMessage() == null ? e.toString() : e.getMessage().replace('\n', ' ');
-            throw InvalidInputException.at(file, "not a readable ARFF file: " + msg);
-        }
-        return fromInstances(inst, file.toString());
+        return ArffLogReader.read(file, LogFormat.DEFAULT);
     }
 
-    /** Converts Weka instances of the exploration shape; {@code source} names them in errors. */
-    public static TransitionDataset fromInstances(Instances inst, String source) {
-        List<String> names = new ArrayList<>();
-        List<Boolean> nominal = new ArrayList<>();
-        List<List<String>> values = new ArrayList<>();
-        for (int a = 0; a < inst.numAttributes(); a++) {
-            Attribute att = inst.attribute(a);
-            names.add(att.name());
-            if (att.isNominal()) {
-                nominal.add(true);
-                List<String> vs = new ArrayList<>();
-                for (int i = 0; i < att.numValues(); i++) {
-                    vs.add(att.value(i));
-                }
-                values.add(vs);
-            } else if (att.isNumeric()) {
-                nominal.add(false);
-                values.add(List.of());
-            } else {
-                throw new InvalidInputException(source + ": attribute " + att.name()
-                        + " is neither numeric nor nominal");
-            }
-        }
-        Layout layout = Layout.of(names, nominal, values, source);
-        if (inst.numInstances() == 0) {
-            throw new InvalidInputException(source + ": holds no data rows");
-        }
-        TransitionDataset.Builder b = new TransitionDataset.Builder(layout.schema, inst.numInstances());
-        int k = layout.schema.size();
-        double[] t = new double[k];
-        double[] t1 = new double[k];
-        for (int r = 0; r < inst.numInstances(); r++) {
-            Instance row = inst.instance(r);
-            for (int a = 0; a < inst.numAttributes(); a++) {
-                if (row.isMissing(a)) {
-                    throw new InvalidInputException(source + ": data row " + (r + 1) + ": missing value for "
-                            + names.get(a));
-                }
-            }
-            for (int v = 0; v < k; v++) {
-                t[v] = layout.remapT(v, row.value(layout.colT[v]));
-                t1[v] = layout.remapT1(v, row.value(layout.colT1[v]));
-            }
-            b.add(t, (int) row.value(layout.colAction), t1, row.value(layout.colReward));
-        }
-        return b.build();
-    }
-
-    /** Reads a CSV log: a header line, then one transition per line, comma-separated. */
+    /** Reads a CSV log. */
     public static TransitionDataset readCsv(Path file) {
-        List<String[]> rows = new ArrayList<>();
-        List<Long> lines = new ArrayList<>();
-        String[] header;
-        try (BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
-            String line = in.readLine();
-            if (line == null || line.isBlank()) {
-                throw InvalidInputException.at(file, 1, "empty file, expected a header line");
+        return CsvLogReader.read(file, LogFormat.DEFAULT);
+    }
+
+    /** True when the first line that is not blank starts with '@' or '%' (after a UTF-8 byte-order mark). */
+    private static boolean looksLikeArff(Path file) {
+        try (InputStream in = Files.newInputStream(file)) {
+            byte[] b = in.readNBytes(1 << 16);
+            String s = new String(b, StandardCharsets.ISO_8859_1);
+            if (s.startsWith("\u00EF\u00BB\u00BF")) {
+                s = s.substring(3);
             }
-            header = splitCsv(stripBom(line));
-            long lineNo = 1;
-            while ((line = in.readLine()) != null) {
-                lineNo++;
-                if (line.isBlank()) {
-                    continue;
-                }
-                String[] f = splitCsv(line);
-                if (f.length != header.length) {
-                    throw InvalidInputException.at(file, lineNo, f.length + " fields, header has " + header.length);
-                }
-                for (int i = 0; i < f.length; i++) {
-                    if (f[i].isEmpty() || f[i].equals("?")) {
-                        throw InvalidInputException.at(file, lineNo, "missing value for " + header[i]);
-                    }
-                }
-                rows.add(f);
-                lines.add(lineNo);
-            }
+            s = s.stripLeading();
+            return s.startsWith("@") || s.startsWith("%");
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + file + ": " + e.getMessage(), e);
-        }
-        int w = header.length;
-        List<String> names = List.of(header);
-        List<Boolean> nominal = new ArrayList<>();
-        List<List<String>> values = new ArrayList<>();
-        for (int c = 0; c < w; c++) {
-            boolean isNominal = names.get(c).equals(TransitionSchema.ACTION);
-            if (!isNominal) {
-                for (int i = 0; i < rows.size(); i++) {
-                    if (!isNumber(rows.get(i)[c])) {
-                        if (names.get(c).equals(TransitionSchema.REWARD)) {
-                            throw InvalidInputException.at(file, lines.get(i), "reward '" + rows.get(i)[c]
-                                    + "' is not a number");
-                        }
-                        isNominal = true;
-                        break;
-                    }
-                }
-            }
-            nominal.add(isNominal);
-            if (isNominal) {
-                LinkedHashMap<String, Integer> seen = new LinkedHashMap<>();
-                for (String[] r : rows) {
-                    seen.putIfAbsent(r[c], seen.size());
-                }
-                values.add(new ArrayList<>(seen.keySet()));
-            } else {
-                values.add(List.of());
-            }
-        }
-        if (rows.isEmpty()) {
-            // before the layout: with no rows the action column has no values, and a schema needs one
-            throw InvalidInputException.at(file, "holds no data rows");
-        }
-        Layout layout = Layout.of(names, nominal, values, file.toString());
-        List<Map<String, Integer>> index = new ArrayList<>();
-        for (int c = 0; c < w; c++) {
-            Map<String, Integer> m = new LinkedHashMap<>();
-            List<String> vs = values.get(c);
-            for (int i = 0; i < vs.size(); i++) {
-                m.put(vs.get(i), i);
-            }
-            index.add(m);
-        }
-        int k = layout.schema.size();
-        TransitionDataset.Builder b = new TransitionDataset.Builder(layout.schema, rows.size());
-        double[] t = new double[k];
-        double[] t1 = new double[k];
-        for (String[] r : rows) {
-            for (int v = 0; v < k; v++) {
-                t[v] = layout.remapT(v, cell(r, layout.colT[v], nominal, index));
-                t1[v] = layout.remapT1(v, cell(r, layout.colT1[v], nominal, index));
-            }
-            b.add(t, (int) cell(r, layout.colAction, nominal, index), t1, cell(r, layout.colReward, nominal, index));
-        }
-        return b.build();
-    }
-
-    private static double cell(String[] r, int c, List<Boolean> nominal, List<Map<String, Integer>> index) {
-        return nominal.get(c) ? index.get(c).get(r[c]) : Double.parseDouble(r[c]);
-    }
-
-    private static String stripBom(String s) {
-        return !s.isEmpty() && s.charAt(0) == '\uFEFF' ? s.substring(1) : s;
-    }
-
-    /** Splits one CSV line on commas, trimming fields and removing surrounding double quotes. */
-    static String[] splitCsv(String line) {
-        List<String> out = new ArrayList<>();
-        StringBuilder cur = new StringBuilder();
-        boolean quoted = false;
-        for (int i = 0; i < line.length(); i++) {
-            char ch = line.charAt(i);
-            if (ch == '"') {
-                if (quoted && i + 1 < line.length() && line.charAt(i + 1) == '"') {
-                    cur.append('"');
-                    i++;
-                } else {
-                    quoted = !quoted;
-                }
-            } else if (ch == ',' && !quoted) {
-                out.add(cur.toString().trim());
-                cur.setLength(0);
-            } else {
-                cur.append(ch);
-            }
-        }
-        out.add(cur.toString().trim());
-        return out.toArray(new String[0]);
-    }
-
-    /** True when {@code s} parses as a finite or infinite double. */
-    static boolean isNumber(String s) {
-        try {
-            double d = Double.parseDouble(s);
-            return !Double.isNaN(d);
-        } catch (NumberFormatException e) {
-            return false;
-        }
-    }
-
-    /** Where each part of the schema sits among a file's columns, and how nominal codes remap. */
-    private static final class Layout {
-        TransitionSchema schema;
-        int[] colT;
-        int[] colT1;
-        int colAction;
-        int colReward;
-        int[][] mapT;
-        int[][] mapT1;
-
-        static Layout of(List<String> names, List<Boolean> nominal, List<List<String>> values, String source) {
-            Layout l = new Layout();
-            l.colAction = names.indexOf(TransitionSchema.ACTION);
-            l.colReward = names.indexOf(TransitionSchema.REWARD);
-            if (l.colReward < 0) {
-                throw new InvalidInputException(source + ": no '" + TransitionSchema.REWARD
-                        + "' attribute (expected a numeric reward column)");
-            }
-            if (nominal.get(l.colReward)) {
-                throw new InvalidInputException(source + ": attribute '" + TransitionSchema.REWARD
-                        + "' is not numeric");
-            }
-            if (l.colAction < 0) {
-                throw new InvalidInputException(source + ": no '" + TransitionSchema.ACTION
-                        + "' attribute (expected a nominal action column)");
-            }
-            if (!nominal.get(l.colAction)) {
-                throw new InvalidInputException(source + ": attribute '" + TransitionSchema.ACTION
-                        + "' is not nominal");
-            }
-            List<Integer> ts = new ArrayList<>();
-            List<Integer> t1s = new ArrayList<>();
-            for (int c = 0; c < names.size(); c++) {
-                String n = names.get(c);
-                if (n.endsWith(StateVariable.AT_T)) {
-                    ts.add(c);
-                    String twin = n + "1";
-                    int c1 = names.indexOf(twin);
-                    if (c1 < 0) {
-                        throw new InvalidInputException(source + ": attribute " + n + " has no partner " + twin);
-                    }
-                    t1s.add(c1);
-                } else if (n.endsWith(StateVariable.AT_T1)) {
-                    String twin = n.substring(0, n.length() - 1);
-                    if (!names.contains(twin)) {
-                        throw new InvalidInputException(source + ": attribute " + n + " has no partner " + twin);
-                    }
-                } else if (c != l.colAction && c != l.colReward) {
-                    throw new InvalidInputException(source + ": attribute " + n
-                            + " is neither a state variable (name_t / name_t1) nor action nor reward");
-                }
-            }
-            if (ts.isEmpty()) {
-                throw new InvalidInputException(source + ": no state variables (attributes named name_t and name_t1)");
-            }
-            int k = ts.size();
-            l.colT = new int[k];
-            l.colT1 = new int[k];
-            l.mapT = new int[k][];
-            l.mapT1 = new int[k][];
-            List<StateVariable> vars = new ArrayList<>();
-            for (int v = 0; v < k; v++) {
-                int ct = ts.get(v);
-                int c1 = t1s.get(v);
-                l.colT[v] = ct;
-                l.colT1[v] = c1;
-                String base = names.get(ct).substring(0, names.get(ct).length() - StateVariable.AT_T.length());
-                if (nominal.get(ct) != nominal.get(c1)) {
-                    throw new InvalidInputException(source + ": " + names.get(ct) + " and " + names.get(c1)
-                            + " must both be numeric or both nominal");
-                }
-                if (nominal.get(ct)) {
-                    List<String> union = new ArrayList<>(values.get(ct));
-                    for (String s : values.get(c1)) {
-                        if (!union.contains(s)) {
-                            union.add(s);
-                        }
-                    }
-                    l.mapT[v] = remap(values.get(ct), union);
-                    l.mapT1[v] = remap(values.get(c1), union);
-                    vars.add(StateVariable.nominal(base, union));
-                } else {
-                    vars.add(StateVariable.numeric(base));
-                }
-            }
-            l.schema = new TransitionSchema(vars, TransitionSchema.ACTION, values.get(l.colAction),
-                    TransitionSchema.REWARD);
-            return l;
-        }
-
-        private static int[] remap(List<String> from, List<String> to) {
-            int[] m = new int[from.size()];
-            for (int i = 0; i < m.length; i++) {
-                m[i] = to.indexOf(from.get(i));
-            }
-            return m;
-        }
-
-        double remapT(int v, double value) {
-            return mapT[v] == null ? value : mapT[v][(int) value];
-        }
-
-        double remapT1(int v, double value) {
-            return mapT1[v] == null ? value : mapT1[v][(int) value];
+            throw InvalidInputException.at(file, "cannot read it: " + e.getMessage());
         }
     }
 }

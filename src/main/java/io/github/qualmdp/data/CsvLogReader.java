@@ -1,0 +1,325 @@
+package io.github.qualmdp.data;
+
+import io.github.qualmdp.files.InvalidInputException;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * Reads a CSV transition log in one pass into a {@link LogTable}: a header line of column names,
+ * then one transition per line. The delimiter is given ({@link LogFormat#delimiter()}) or detected
+ * as the most frequent of {@code , ; TAB |} in the header; fields are trimmed and may be quoted
+ * ({@code "a,b"}, {@code ""} for a quote, on one line). The action column is nominal, the reward
+ * numeric; a state variable's column is nominal when one of its values is not a number (its values
+ * in order of first appearance), numeric otherwise — a column that held more than
+ * {@link LogTable#UNDECIDED_LIMIT} distinct numbers is numeric from then on, and a later word in it
+ * is an error. Every error names the file, the line and the column; an empty field or {@code ?} is a
+ * missing value, which is an error.
+ */
+final class CsvLogReader {
+    private final LogInput in;
+    private final byte[] b;
+    private char delimiter;
+    private final byte[] tok = new byte[LogInput.MAX_TOKEN];
+    /** The current field: in {@code src[off..off+len)}. */
+    private byte[] src;
+    private int off;
+    private int len;
+    private int p;
+
+    private CsvLogReader(LogInput in) {
+        this.in = in;
+        this.b = in.buf;
+    }
+
+    static TransitionDataset read(Path file, LogFormat format) {
+        try (LogInput in = new LogInput(file)) {
+            return new CsvLogReader(in).read(format);
+        }
+    }
+
+    private TransitionDataset read(LogFormat format) {
+        boolean header = false;
+        while (in.nextLine()) {
+            if (in.truncated) {
+                throw in.error("the header line is longer than " + LogInput.MAX_LINE + " bytes");
+            }
+            if (!in.blank()) {
+                header = true;
+                break;
+            }
+        }
+        if (!header) {
+            throw InvalidInputException.at(in.file(), 1, "empty file, expected a header line of column names");
+        }
+        delimiter = format.delimiter() != null ? format.delimiter() : detect();
+        List<String> names = new ArrayList<>();
+        p = in.pos;
+        String[] problem = new String[1];
+        while (true) {
+            if (names.size() == LogTable.MAX_COLUMNS) {
+                throw in.error("more than " + LogTable.MAX_COLUMNS + " columns");
+            }
+            boolean more = field(names.size(), null);
+            String name = LogInput.text(src, off, len, problem);
+            if (name == null) {
+                throw in.error("the name of column " + (names.size() + 1) + ", " + LogInput.quote(src, off, len)
+                        + ", holds " + problem[0]);
+            }
+            if (name.isEmpty()) {
+                throw in.error("column " + (names.size() + 1) + " has no name");
+            }
+            names.add(name);
+            if (!more) {
+                break;
+            }
+        }
+        if (names.size() == 1) {
+            throw in.error("the header holds one column, " + LogInput.quote(names.get(0))
+                    + (format.delimiter() == null ? ": no delimiter (, ; tab |) found; give it with --delimiter"
+                    : ": no delimiter " + shownDelimiter() + " in it"));
+        }
+        LogTable t = new LogTable(in, names, null, format, "column");
+        t.headerDone();
+        try {
+            rows(t);
+        } catch (OutOfMemoryError e) {
+            throw t.outOfMemory();
+        }
+        return t.build();
+    }
+
+    /** The most frequent candidate outside quotes in the header line (the first on a tie). */
+    private char detect() {
+        String cands = LogFormat.DETECTED_DELIMITERS;
+        int[] count = new int[cands.length()];
+        boolean quoted = false;
+        for (int i = in.pos; i < in.end; i++) {
+            byte c = b[i];
+            if (c == '"') {
+                quoted = !quoted;
+            } else if (!quoted) {
+                int k = cands.indexOf(c);
+                if (k >= 0) {
+                    count[k]++;
+                }
+            }
+        }
+        int best = 0;
+        for (int k = 1; k < count.length; k++) {
+            if (count[k] > count[best]) {
+                best = k;
+            }
+        }
+        return cands.charAt(best);
+    }
+
+    private String shownDelimiter() {
+        return delimiter == '\t' ? "(tab)" : "'" + delimiter + "'";
+    }
+
+    private void rows(LogTable t) {
+        int w = t.width();
+        String[] problem = new String[1];
+        while (in.nextLine()) {
+            if (in.blank()) {
+                continue;
+            }
+            p = in.pos;
+            for (int c = 0; c < w; c++) {
+                boolean more = field(c, t);
+                if (!more && c < w - 1) {
+                    if (in.truncated) {
+                        throw in.lineTooLong();
+                    }
+                    throw in.error((c + 1) + (c == 0 ? " field" : " fields") + ", the header has " + w
+                            + (c == 0 ? " (is the delimiter " + shownDelimiter() + " right? --delimiter sets it)" : ""));
+                }
+                if (more && c == w - 1) {
+                    throw in.error("more than " + w + " fields, the header has " + w);
+                }
+                if (!more && in.truncated) {
+                    throw in.lineTooLong();
+                }
+                cell(t, c, problem);
+            }
+            if (in.truncated) {
+                throw in.lineTooLong();
+            }
+            t.commit();
+        }
+    }
+
+    private void cell(LogTable t, int c, String[] problem) {
+        LogTable.Kind k = t.kind[c];
+        if (k == LogTable.Kind.SKIPPED) {
+            return;
+        }
+        if (len == 0 || len == 1 && src[off] == '?') {
+            throw t.error(c, len == 0 ? "missing value (an empty field; a transition needs every value)"
+                    : "missing value '?' (a transition needs every value)");
+        }
+        switch (k) {
+            case NUMERIC -> t.rowNum[c] = number(t, c);
+            case NOMINAL -> t.rowCode[c] = intern(t, c, problem);
+            case UNDECIDED -> {
+                double v = StrictNumbers.parse(src, off, len);
+                if (Double.isInfinite(v)) {
+                    throw t.error(c, LogInput.quote(src, off, len) + " is beyond the range of a double");
+                }
+                if (Double.isNaN(v)) {
+                    t.kind[c] = LogTable.Kind.NOMINAL;
+                    t.firstTextLine[c] = in.line;
+                    t.rowCode[c] = intern(t, c, problem);
+                    t.firstText[c] = t.dict[c].text(t.rowCode[c]);
+                    return;
+                }
+                Interner d = t.dict[c];
+                int code = d.find(src, off, len);
+                if (code < 0) {
+                    if (d.size() == LogTable.UNDECIDED_LIMIT) {
+                        t.makeNumeric(c);
+                        t.rowNum[c] = v;
+                        return;
+                    }
+                    code = d.add(src, off, len, new String(src, off, len, java.nio.charset.StandardCharsets.ISO_8859_1));
+                }
+                t.rowCode[c] = code;
+            }
+            default -> {
+            }
+        }
+    }
+
+    private double number(LogTable t, int c) {
+        double v = StrictNumbers.parse(src, off, len);
+        if (Double.isNaN(v)) {
+            String hint = "";
+            if (t.dict[c] == null && t.role[c] != LogTable.Role.REWARD && t.rows() >= LogTable.UNDECIDED_LIMIT) {
+                hint = " (the column held more than " + LogTable.UNDECIDED_LIMIT
+                        + " distinct numbers before this line, so it is numeric)";
+            }
+            if (delimiter != ',' && decimalComma()) {
+                hint = " (a decimal comma? numbers need a '.')";
+            }
+            throw t.error(c, LogInput.quote(src, off, len) + " is not a number" + hint);
+        }
+        if (Double.isInfinite(v)) {
+            throw t.error(c, LogInput.quote(src, off, len) + " is beyond the range of a double");
+        }
+        return v;
+    }
+
+    private boolean decimalComma() {
+        boolean comma = false;
+        for (int i = off; i < off + len; i++) {
+            byte x = src[i];
+            if (x == ',') {
+                comma = true;
+            } else if (!(x >= '0' && x <= '9' || x == '-' || x == '+')) {
+                return false;
+            }
+        }
+        return comma;
+    }
+
+    private int intern(LogTable t, int c, String[] problem) {
+        Interner d = t.dict[c];
+        int code = d.find(src, off, len);
+        if (code >= 0) {
+            return code;
+        }
+        String text = LogInput.text(src, off, len, problem);
+        if (text == null) {
+            throw t.error(c, "the value " + LogInput.quote(src, off, len) + " holds " + problem[0]);
+        }
+        if (d.size() == LogTable.MAX_NOMINAL_VALUES) {
+            throw t.error(c, "more than " + LogTable.MAX_NOMINAL_VALUES + " distinct values (an id or a timestamp? "
+                    + "skip it with --ignore-cols " + t.names[c] + ")");
+        }
+        return d.add(src, off, len, text);
+    }
+
+    /**
+     * Reads field {@code c} from {@code p} into {@code src/off/len}, trimmed and unquoted.
+     *
+     * @return true when a delimiter follows (more fields on the line)
+     */
+    private boolean field(int c, LogTable t) {
+        int e = in.end;
+        byte d = (byte) delimiter;
+        while (p < e && (b[p] == ' ' || b[p] == '\t' && d != '\t')) {
+            p++;
+        }
+        if (p < e && b[p] == '"') {
+            int from = p;
+            p++;
+            int n = 0;
+            while (true) {
+                if (p >= e) {
+                    if (in.truncated) {
+                        throw tooLongOrLine(c, t, n);
+                    }
+                    throw fieldError(c, t, "the quote " + LogInput.quote(b, from, e - from) + " is not closed on its line");
+                }
+                byte x = b[p++];
+                if (x == '"') {
+                    if (p < e && b[p] == '"') {
+                        p++;
+                    } else {
+                        break;
+                    }
+                }
+                if (n == tok.length) {
+                    throw fieldError(c, t, "a field longer than " + LogInput.MAX_TOKEN + " bytes: "
+                            + LogInput.quote(tok, 0, n));
+                }
+                tok[n++] = x;
+            }
+            src = tok;
+            off = 0;
+            len = n;
+            while (p < e && (b[p] == ' ' || b[p] == '\t' && d != '\t')) {
+                p++;
+            }
+            if (p < e && b[p] != d) {
+                throw fieldError(c, t, "text after the closing quote: " + LogInput.quote(b, p, e - p));
+            }
+        } else {
+            int from = p;
+            while (p < e && b[p] != d) {
+                p++;
+            }
+            int to = p;
+            while (to > from && (b[to - 1] == ' ' || b[to - 1] == '\t' && d != '\t')) {
+                to--;
+            }
+            src = b;
+            off = from;
+            len = to - from;
+            if (len > LogInput.MAX_TOKEN) {
+                throw fieldError(c, t, "a field longer than " + LogInput.MAX_TOKEN + " bytes: " + LogInput.quote(b, from, len));
+            }
+        }
+        if (p < e) {
+            p++; // the delimiter
+            return true;
+        }
+        return false;
+    }
+
+    private InvalidInputException tooLongOrLine(int c, LogTable t, int n) {
+        if (n >= LogInput.MAX_TOKEN) {
+            return fieldError(c, t, "a field longer than " + LogInput.MAX_TOKEN + " bytes");
+        }
+        return in.lineTooLong();
+    }
+
+    private InvalidInputException fieldError(int c, LogTable t, String message) {
+        if (t != null && c < t.width()) {
+            return t.error(c, message);
+        }
+        return in.error((t == null ? "header, column " + (c + 1) : "field " + (c + 1)) + ": " + message);
+    }
+}

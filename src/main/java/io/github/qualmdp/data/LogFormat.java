@@ -1,0 +1,93 @@
+package io.github.qualmdp.data;
+
+import java.util.HashSet;
+import java.util.List;
+import java.util.Objects;
+import java.util.Set;
+
+/**
+ * How to read a transition log: the name of the action column, the name of the reward column,
+ * the CSV delimiter (null: detected from the header line among {@code , ; TAB |}) and the columns
+ * to ignore (timestamps, ids, anything that is not a state variable, the action or the reward).
+ * {@link #DEFAULT}: {@code action}, {@code reward}, detected, none.
+ *
+ * @param actionColumn   the nominal action column
+ * @param rewardColumn   the numeric reward column
+ * @param delimiter      the CSV field delimiter, or null to detect it (ARFF ignores it)
+ * @param ignoredColumns columns read past and dropped; each must exist in the log
+ */
+public record LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns) {
+    /** {@code action}, {@code reward}, delimiter detected, nothing ignored. */
+    public static final LogFormat DEFAULT = new LogFormat(TransitionSchema.ACTION, TransitionSchema.REWARD, null,
+            List.of());
+
+    /** Delimiters tried, in this order of preference, when none is given. */
+    public static final String DETECTED_DELIMITERS = ",;\t|";
+
+    public LogFormat {
+        checkName("action column", actionColumn);
+        checkName("reward column", rewardColumn);
+        ignoredColumns = List.copyOf(ignoredColumns);
+        if (actionColumn.equals(rewardColumn)) {
+            throw new IllegalArgumentException("the action and the reward column are both named '" + actionColumn + "'");
+        }
+        Set<String> seen = new HashSet<>();
+        for (String c : ignoredColumns) {
+            checkName("ignored column", c);
+            if (!seen.add(c)) {
+                throw new IllegalArgumentException("column '" + c + "' is ignored twice");
+            }
+            if (c.equals(actionColumn) || c.equals(rewardColumn)) {
+                throw new IllegalArgumentException("column '" + c + "' cannot be ignored: it is the "
+                        + (c.equals(actionColumn) ? "action" : "reward") + " column");
+            }
+        }
+        if (delimiter != null) {
+            char d = delimiter;
+            if (d == '"' || d == '\n' || d == '\r' || d == '.' || d == '-' || d == '+' || Character.isLetterOrDigit(d)
+                    || d == ' ') {
+                throw new IllegalArgumentException("'" + d + "' cannot be a CSV delimiter");
+            }
+        }
+    }
+
+    private static void checkName(String what, String name) {
+        Objects.requireNonNull(name, what);
+        if (name.isBlank()) {
+            throw new IllegalArgumentException("the " + what + " name is blank");
+        }
+    }
+
+    /** This format with another delimiter (null: detect). */
+    public LogFormat withDelimiter(Character d) {
+        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns);
+    }
+
+    /** This format with the given columns ignored. */
+    public LogFormat withIgnored(List<String> columns) {
+        return new LogFormat(actionColumn, rewardColumn, delimiter, columns);
+    }
+
+    /**
+     * A delimiter as a user writes it: a single character, or {@code tab}, {@code comma},
+     * {@code semicolon}, {@code pipe}, {@code \t}; {@code auto} is null (detect).
+     *
+     * @throws IllegalArgumentException for anything else
+     */
+    public static Character parseDelimiter(String s) {
+        return switch (s) {
+            case "auto" -> null;
+            case "tab", "\\t", "\t" -> '\t';
+            case "comma" -> ',';
+            case "semicolon" -> ';';
+            case "pipe" -> '|';
+            default -> {
+                if (s.length() != 1) {
+                    throw new IllegalArgumentException("'" + s + "': expected one character, tab, comma, semicolon, "
+                            + "pipe or auto");
+                }
+                yield s.charAt(0);
+            }
+        };
+    }
+}

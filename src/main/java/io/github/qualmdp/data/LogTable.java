@@ -1,0 +1,429 @@
+package io.github.qualmdp.data;
+
+import io.github.qualmdp.files.InvalidInputException;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+
+/**
+ * The columns of a log being read, shared by the ARFF and the CSV reader: what each column is
+ * (a state variable at t or t+1, the action, the reward, or ignored; {@link LogFormat}), its values
+ * stored straight into primitive chunks as each row is read, and at the end the
+ * {@link TransitionDataset}. A row is filled into a scratch row and committed whole. Before the
+ * bulk of a file is stored, the memory it needs is estimated from the file's size and the rows read
+ * so far, and a log that cannot fit is refused with the remedy.
+ */
+final class LogTable {
+    /** What a column holds. */
+    enum Role { IGNORED, STATE_T, STATE_T1, ACTION, REWARD }
+
+    /** How a column's values are stored. */
+    enum Kind {
+        /** Doubles. */
+        NUMERIC,
+        /** Codes of a dictionary of values. */
+        NOMINAL,
+        /** CSV only: numbers so far, kept as codes of their text until they are too many or one is not a number. */
+        UNDECIDED,
+        /** Not stored. */
+        SKIPPED
+    }
+
+    /** Most distinct values of a nominal column. */
+    static final int MAX_NOMINAL_VALUES = 100_000;
+    /** Most distinct numbers a CSV column holds as text before it is taken as numeric. */
+    static final int UNDECIDED_LIMIT = 1024;
+    /** Most columns of a log. */
+    static final int MAX_COLUMNS = 10_000;
+    /** Rows read before the memory of the whole file is estimated. */
+    static final int ESTIMATE_AFTER = 2048;
+
+    final LogInput in;
+    final String[] names;
+    final Role[] role;
+    final int[] var;
+    final Kind[] kind;
+    final Interner[] dict;
+    private final Chunks.Doubles[] num;
+    private final Chunks.Ints[] codes;
+    private final List<String> bases = new ArrayList<>();
+    private final int[] colT;
+    private final int[] colT1;
+    private final int colAction;
+    private final int colReward;
+    private final LogFormat format;
+    /** The scratch row. */
+    final double[] rowNum;
+    final int[] rowCode;
+    /** CSV: where a column first held a value that is not a number (line 0: never). */
+    final long[] firstTextLine;
+    final String[] firstText;
+    private long rows;
+    private long headerBytes;
+    private final String kindOfColumn;
+
+    /**
+     * Assigns the columns' roles.
+     *
+     * @param names        column names, file order
+     * @param declared     ARFF: each column's kind from the header; null for CSV (action nominal,
+     *                     reward numeric, state variables undecided)
+     * @param kindOfColumn "attribute" or "column", for messages
+     */
+    LogTable(LogInput in, List<String> names, Kind[] declared, LogFormat format, String kindOfColumn) {
+        this.in = in;
+        this.format = format;
+        this.kindOfColumn = kindOfColumn;
+        int w = names.size();
+        this.names = names.toArray(new String[0]);
+        Map<String, Integer> index = new HashMap<>();
+        for (int c = 0; c < w; c++) {
+            Integer before = index.put(this.names[c], c);
+            if (before != null) {
+                throw InvalidInputException.at(in.file(), kindOfColumn + "s " + (before + 1) + " and " + (c + 1)
+                        + " are both named " + LogInput.quote(this.names[c]));
+            }
+        }
+        Path file = in.file();
+        Integer a = index.get(format.actionColumn());
+        Integer r = index.get(format.rewardColumn());
+        if (a == null) {
+            throw InvalidInputException.at(file, "no " + kindOfColumn + " named " + LogInput.quote(format.actionColumn())
+                    + " for the action (" + listed() + "; name it with --action-col)");
+        }
+        if (r == null) {
+            throw InvalidInputException.at(file, "no " + kindOfColumn + " named " + LogInput.quote(format.rewardColumn())
+                    + " for the reward (" + listed() + "; name it with --reward-col"
+                    + (declared == null ? ", or give the delimiter with --delimiter" : "") + ")");
+        }
+        colAction = a;
+        colReward = r;
+        for (String ig : format.ignoredColumns()) {
+            if (!index.containsKey(ig)) {
+                throw InvalidInputException.at(file, "--ignore-cols: no " + kindOfColumn + " named " + LogInput.quote(ig)
+                        + " (" + listed() + ")");
+            }
+        }
+        role = new Role[w];
+        var = new int[w];
+        kind = new Kind[w];
+        List<Integer> ts = new ArrayList<>();
+        List<Integer> t1s = new ArrayList<>();
+        for (int c = 0; c < w; c++) {
+            String n = this.names[c];
+            var[c] = -1;
+            if (c == colAction) {
+                role[c] = Role.ACTION;
+            } else if (c == colReward) {
+                role[c] = Role.REWARD;
+            } else if (format.ignoredColumns().contains(n)) {
+                role[c] = Role.IGNORED;
+            } else if (n.endsWith(StateVariable.AT_T)) {
+                role[c] = Role.STATE_T;
+                String twin = n + "1";
+                Integer c1 = index.get(twin);
+                if (c1 == null || format.ignoredColumns().contains(twin)) {
+                    throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n) + " has no partner "
+                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
+                }
+                String base = n.substring(0, n.length() - StateVariable.AT_T.length());
+                if (base.isBlank()) {
+                    throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n)
+                            + " has no variable name before _t");
+                }
+                var[c] = bases.size();
+                bases.add(base);
+                ts.add(c);
+                t1s.add(c1);
+            } else if (n.endsWith(StateVariable.AT_T1)) {
+                role[c] = Role.STATE_T1;
+                String twin = n.substring(0, n.length() - 1);
+                if (!index.containsKey(twin) || format.ignoredColumns().contains(twin)) {
+                    throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n) + " has no partner "
+                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
+                }
+            } else {
+                throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n)
+                        + " is neither a state variable (name_t / name_t1) nor the action "
+                        + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
+                        + "; skip it with --ignore-cols " + n);
+            }
+        }
+        for (int c = 0; c < w; c++) {
+            if (role[c] == Role.STATE_T1) {
+                var[c] = var[index.get(names.get(c).substring(0, names.get(c).length() - 1))];
+            }
+        }
+        if (bases.isEmpty()) {
+            throw InvalidInputException.at(file, "no state variables (" + kindOfColumn
+                    + "s named name_t and name_t1; " + listed() + ")");
+        }
+        colT = ts.stream().mapToInt(Integer::intValue).toArray();
+        colT1 = t1s.stream().mapToInt(Integer::intValue).toArray();
+        dict = new Interner[w];
+        num = new Chunks.Doubles[w];
+        codes = new Chunks.Ints[w];
+        for (int c = 0; c < w; c++) {
+            Kind k;
+            if (role[c] == Role.IGNORED) {
+                k = Kind.SKIPPED;
+            } else if (declared != null) {
+                k = declared[c];
+            } else {
+                k = role[c] == Role.ACTION ? Kind.NOMINAL : role[c] == Role.REWARD ? Kind.NUMERIC : Kind.UNDECIDED;
+            }
+            if (role[c] == Role.ACTION && k != Kind.NOMINAL) {
+                throw InvalidInputException.at(file, "the action " + kindOfColumn + " " + LogInput.quote(names.get(c))
+                        + " is not nominal");
+            }
+            if (role[c] == Role.REWARD && k != Kind.NUMERIC) {
+                throw InvalidInputException.at(file, "the reward " + kindOfColumn + " " + LogInput.quote(names.get(c))
+                        + " is not numeric");
+            }
+            kind[c] = k;
+            if (k == Kind.NUMERIC) {
+                num[c] = new Chunks.Doubles();
+            } else if (k == Kind.NOMINAL || k == Kind.UNDECIDED) {
+                codes[c] = new Chunks.Ints();
+                dict[c] = new Interner();
+            }
+        }
+        if (declared != null) {
+            for (int v = 0; v < colT.length; v++) {
+                if (kind[colT[v]] != kind[colT1[v]]) {
+                    throw InvalidInputException.at(file, kindOfColumn + "s " + LogInput.quote(names.get(colT[v])) + " and "
+                            + LogInput.quote(names.get(colT1[v])) + " must both be numeric or both nominal");
+                }
+            }
+        }
+        rowNum = new double[w];
+        rowCode = new int[w];
+        firstTextLine = new long[w];
+        firstText = new String[w];
+    }
+
+    private String listed() {
+        StringBuilder b = new StringBuilder("the " + kindOfColumn + "s are ");
+        for (int c = 0; c < names.length && b.length() < 200; c++) {
+            b.append(c == 0 ? "" : ", ").append(names[c]);
+        }
+        if (b.length() >= 200) {
+            b.append(", …");
+        }
+        return b.toString();
+    }
+
+    /** The header ends here: what the memory estimate leaves out. */
+    void headerDone() {
+        headerBytes = in.bytesRead();
+    }
+
+    int width() {
+        return names.length;
+    }
+
+    /** {@code file:line: attribute 'name': message}. */
+    InvalidInputException error(int c, String message) {
+        return in.error(kindOfColumn + " " + LogInput.quote(names[c]) + ": " + message);
+    }
+
+    /**
+     * Turns an undecided CSV column into a numeric one (too many distinct numbers for a nominal
+     * variable): its dictionary's numbers are parsed once and the stored codes become doubles.
+     */
+    void makeNumeric(int c) {
+        Interner d = dict[c];
+        double[] map = new double[d.size()];
+        for (int i = 0; i < map.length; i++) {
+            byte[] b = d.bytes(i);
+            map[i] = StrictNumbers.parse(b, 0, b.length);
+        }
+        num[c] = codes[c].mapToDoubles(map);
+        codes[c] = null;
+        dict[c] = null;
+        kind[c] = Kind.NUMERIC;
+    }
+
+    /** Stores the scratch row. */
+    void commit() {
+        for (int c = 0; c < names.length; c++) {
+            switch (kind[c]) {
+                case NUMERIC -> num[c].add(rowNum[c]);
+                case NOMINAL, UNDECIDED -> codes[c].add(rowCode[c]);
+                default -> {
+                }
+            }
+        }
+        rows++;
+        if (rows == ESTIMATE_AFTER) {
+            checkMemory();
+        }
+    }
+
+    long rows() {
+        return rows;
+    }
+
+    /** Bytes a row takes in the finished data set, plus the largest column while it is copied out. */
+    private long bytesPerRow() {
+        return 16L * bases.size() + 12 + 8;
+    }
+
+    /**
+     * Estimates the rows of the whole file from its size and the rows so far, and refuses one that
+     * cannot be held.
+     */
+    void checkMemory() {
+        long size;
+        try {
+            size = Files.size(in.file());
+        } catch (java.io.IOException e) {
+            return;
+        }
+        long dataBytes = Math.max(1, in.bytesRead() - headerBytes);
+        double perRow = (double) dataBytes / Math.max(1, rows);
+        long estimate = (long) ((size - headerBytes) / perRow);
+        refuseIfTooLarge(estimate, size);
+    }
+
+    private void refuseIfTooLarge(long estimatedRows, long fileBytes) {
+        if (estimatedRows > Integer.MAX_VALUE - 16) {
+            throw InvalidInputException.at(in.file(), String.format(Locale.ROOT,
+                    "holds about %,d rows (%s); at most %,d rows can be learned from at once",
+                    estimatedRows, megabytes(fileBytes), Integer.MAX_VALUE - 16));
+        }
+        long need = estimatedRows * bytesPerRow();
+        Runtime rt = Runtime.getRuntime();
+        long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
+        if (need > free) {
+            throw InvalidInputException.at(in.file(), String.format(Locale.ROOT,
+                    "about %,d rows (%s) need about %s of memory to hold, but only %s are free; "
+                            + "give Java more memory, e.g. java -Xmx%dg -jar qualmdp.jar …",
+                    estimatedRows, megabytes(fileBytes), megabytes(need), megabytes(free), suggestedGigabytes(need)));
+        }
+    }
+
+    /** A heap that holds a log of {@code need} bytes and what learning builds on it (about twice as much again). */
+    static long suggestedGigabytes(long need) {
+        return Math.max(1, (long) Math.ceil(3.0 * need / (1L << 30)));
+    }
+
+    static String megabytes(long bytes) {
+        if (bytes >= 10L << 30) {
+            return String.format(Locale.ROOT, "%.0f GB", bytes / (double) (1L << 30));
+        }
+        if (bytes >= 1L << 30) {
+            return String.format(Locale.ROOT, "%.1f GB", bytes / (double) (1L << 30));
+        }
+        return String.format(Locale.ROOT, "%.0f MB", bytes / (double) (1L << 20));
+    }
+
+    /** The refusal when the heap ran out while reading anyway. */
+    InvalidInputException outOfMemory() {
+        long fileBytes;
+        try {
+            fileBytes = Files.size(in.file());
+        } catch (java.io.IOException e) {
+            fileBytes = 0;
+        }
+        long need = Math.max(1, rows) * bytesPerRow() * Math.max(1, fileBytes) / Math.max(1, in.bytesRead());
+        return InvalidInputException.at(in.file(), String.format(Locale.ROOT,
+                "ran out of memory after %,d rows (%s file); give Java more memory, e.g. java -Xmx%dg -jar qualmdp.jar …",
+                rows, megabytes(fileBytes), suggestedGigabytes(need)));
+    }
+
+    /**
+     * The data set: nominal variables get the values of their t column, then those only seen at t+1;
+     * an undecided CSV column is numeric.
+     *
+     * @param actionLabels the action's values in index order (ARFF: declared; CSV: first seen)
+     */
+    TransitionDataset build() {
+        Path file = in.file();
+        if (rows == 0) {
+            throw InvalidInputException.at(file, "holds no data rows");
+        }
+        int k = bases.size();
+        for (int v = 0; v < k; v++) {
+            int ct = colT[v];
+            int c1 = colT1[v];
+            for (int c : new int[] {ct, c1}) {
+                if (kind[c] == Kind.UNDECIDED) {
+                    makeNumeric(c);
+                }
+            }
+            if (kind[ct] != kind[c1]) {
+                int text = kind[ct] == Kind.NOMINAL ? ct : c1;
+                int number = text == ct ? c1 : ct;
+                throw InvalidInputException.at(file, firstTextLine[text], kindOfColumn + " " + LogInput.quote(names[text])
+                        + " holds " + LogInput.quote(firstText[text]) + ", not a number, while "
+                        + LogInput.quote(names[number]) + " is numeric: both must be numeric or both nominal");
+            }
+        }
+        List<StateVariable> vars = new ArrayList<>();
+        double[][] mapT = new double[k][];
+        double[][] mapT1 = new double[k][];
+        for (int v = 0; v < k; v++) {
+            int ct = colT[v];
+            int c1 = colT1[v];
+            if (kind[ct] == Kind.NUMERIC) {
+                vars.add(StateVariable.numeric(bases.get(v)));
+                continue;
+            }
+            List<String> union = new ArrayList<>(dict[ct].texts());
+            Map<String, Integer> at = new HashMap<>();
+            for (int i = 0; i < union.size(); i++) {
+                at.put(union.get(i), i);
+            }
+            for (String s : dict[c1].texts()) {
+                if (!at.containsKey(s)) {
+                    at.put(s, union.size());
+                    union.add(s);
+                }
+            }
+            if (union.size() > MAX_NOMINAL_VALUES) {
+                throw InvalidInputException.at(file, "state variable " + LogInput.quote(bases.get(v)) + " has "
+                        + union.size() + " values, more than " + MAX_NOMINAL_VALUES);
+            }
+            mapT[v] = map(dict[ct].texts(), at);
+            mapT1[v] = map(dict[c1].texts(), at);
+            vars.add(StateVariable.nominal(bases.get(v), union));
+        }
+        List<String> actions = dict[colAction].texts();
+        TransitionSchema schema;
+        try {
+            schema = new TransitionSchema(vars, format.actionColumn(), actions, format.rewardColumn());
+        } catch (IllegalArgumentException e) {
+            throw InvalidInputException.at(file, e.getMessage());
+        }
+        double[][] t = new double[k][];
+        double[][] t1 = new double[k][];
+        for (int v = 0; v < k; v++) {
+            t[v] = column(colT[v], mapT[v]);
+            t1[v] = column(colT1[v], mapT1[v]);
+        }
+        int[] action = codes[colAction].toArray();
+        double[] reward = num[colReward].toArray();
+        return TransitionDataset.ofColumns(schema, t, t1, action, reward);
+    }
+
+    private double[] column(int c, double[] map) {
+        double[] out = map == null ? num[c].toArray() : codes[c].toDoubles(map);
+        num[c] = null;
+        codes[c] = null;
+        return out;
+    }
+
+    private static double[] map(List<String> from, Map<String, Integer> to) {
+        double[] m = new double[from.size()];
+        for (int i = 0; i < m.length; i++) {
+            m[i] = to.get(from.get(i));
+        }
+        return m;
+    }
+}
