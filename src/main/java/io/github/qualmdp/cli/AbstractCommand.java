@@ -53,6 +53,9 @@ public final class AbstractCommand implements Callable<Integer> {
     @Mixin
     AbstractionFlags flags = new AbstractionFlags();
 
+    @Mixin
+    LogFlags logFlags = new LogFlags();
+
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     Path out;
 
@@ -69,7 +72,7 @@ public final class AbstractCommand implements Callable<Integer> {
         List<Discretizer.Spec> specs = flags.discretizers();
         Limits limits = flags.limits();
         OutputFiles.checkFolder(out);
-        TransitionDataset log = TransitionIO.read(data);
+        TransitionDataset log = TransitionIO.read(data, logFlags.format());
         RewardTree tree;
         Abstraction abs;
         try {

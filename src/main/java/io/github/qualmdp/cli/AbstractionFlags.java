@@ -56,6 +56,11 @@ public final class AbstractionFlags {
             description = "Move split points to a data value as J48 does by default (without it: midpoints between data values).")
     boolean splitAtDataValue;
 
+    @Option(names = "--j48-sample", paramLabel = "N",
+            description = "J48 learns from a stratified, weighted sample of N rows of a larger log; 0: every row "
+                    + "(default: ${DEFAULT-VALUE}).")
+    int j48Sample = J48Options.DEFAULT_SAMPLE_LIMIT;
+
     @Option(names = "--reward-classes", paramLabel = "N",
             description = "Most reward classes before binning distinct rewards by 1-D k-means (default: ${DEFAULT-VALUE}).")
     int rewardClasses = RewardTree.DEFAULT_MAX_CLASSES;
@@ -87,7 +92,8 @@ public final class AbstractionFlags {
         boolean u = unpruned && !pruned && confidence == null;
         boolean useMdl = mdl && !noMdl;
         try {
-            return new J48Options(u, confidence == null ? J48Options.DEFAULT_CONFIDENCE : confidence, minLeaf, useMdl, splitAtDataValue);
+            return new J48Options(u, confidence == null ? J48Options.DEFAULT_CONFIDENCE : confidence, minLeaf, useMdl,
+                    splitAtDataValue, j48Sample);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("J48 options: " + e.getMessage());
         }

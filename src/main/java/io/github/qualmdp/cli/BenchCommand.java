@@ -13,6 +13,7 @@ import picocli.CommandLine.Command;
             BenchActCommand.class,
             BenchExploreCommand.class,
             BenchK2Command.class,
+            BenchLearnCommand.class,
             BenchQtreeCommand.class,
             BenchViCommand.class,
         })

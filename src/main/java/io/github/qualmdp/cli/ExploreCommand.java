@@ -27,7 +27,7 @@ import picocli.CommandLine.Model.CommandSpec;
         sortOptions = false,
         description = {
             "Explores a scenario's simulated world at random and writes the transitions as an ARFF file "
-                + "(x_t, y_t, boundX_t, boundY_t, action, x_t1, y_t1, boundX_t1, boundY_t1, reward), "
+                + "(or CSV, for an --out name ending in .csv) (x_t, y_t, boundX_t, boundY_t, action, x_t1, y_t1, boundX_t1, boundY_t1, reward), "
                 + "the input of 'qualmdp learn'. Episodes start at uniformly drawn free positions and take "
                 + "uniformly random actions; the same scenario and seed give a byte-identical file.",
             ""},
@@ -42,7 +42,7 @@ public final class ExploreCommand implements Callable<Integer> {
     String scenario;
 
     @Option(names = "--out", paramLabel = "FILE",
-            description = "Output ARFF file (default: output/<scenario name>/exploration.arff).")
+            description = "Output file: CSV when it ends in .csv, else ARFF (default: output/<scenario name>/exploration.arff).")
     Path out;
 
     @Option(names = "--seed", paramLabel = "N",
@@ -96,7 +96,7 @@ public final class ExploreCommand implements Callable<Integer> {
                     .begin("explore " + s.name(), n)) {
                 data = Explorer.explore(w, n, len, sd, p::progress);
             }
-            TransitionIO.writeArff(data, s.name(), file, force);
+            TransitionIO.write(data, s.name(), file, force);
             done = true;
         } finally {
             if (created && !done) {

@@ -86,6 +86,12 @@ public final class LearnCommand implements Callable<Integer> {
     @Mixin
     OutputFlags output = new OutputFlags();
 
+    @Mixin
+    LogFlags logFlags = new LogFlags();
+
+    @Mixin
+    ExportFlags exportFlags = new ExportFlags();
+
     /** {@code t} or {@code t1}. */
     static final class RewardOfConverter implements picocli.CommandLine.ITypeConverter<RewardTime> {
         @Override
@@ -118,7 +124,7 @@ public final class LearnCommand implements Callable<Integer> {
         OutputFiles.checkFolder(out);
         TransitionDataset log;
         try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
-            log = TransitionIO.read(data);
+            log = TransitionIO.read(data, logFlags.format());
         }
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
@@ -155,7 +161,8 @@ public final class LearnCommand implements Callable<Integer> {
                 spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + fit.warning());
                 spec.commandLine().getErr().flush();
             }
-            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, lo, rewardOf));
+            RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, lo, rewardOf),
+                    exportFlags.exports());
             if (grid) {
                 LearnedModel g = Learner.grid(log, rewards, gridCell, lo, progress);
                 models.add(g);
@@ -177,6 +184,9 @@ public final class LearnCommand implements Callable<Integer> {
         }
         for (LearnedModel m : models) {
             report(w, m);
+        }
+        if (models.get(0).rewardTree() != null) {
+            w.println(models.get(0).rewardTree().summary());
         }
         w.printf("wrote %s%n", out);
         w.flush();

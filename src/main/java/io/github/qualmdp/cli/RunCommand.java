@@ -94,6 +94,9 @@ public final class RunCommand implements Callable<Integer> {
     @Mixin
     OutputFlags output = new OutputFlags();
 
+    @Mixin
+    ExportFlags exportFlags = new ExportFlags();
+
     /** What {@code run --json} prints: the folder written and its record ({@code run.json}). */
     record Json(String folder, io.github.qualmdp.files.RunRecord record) {
     }
@@ -129,7 +132,7 @@ public final class RunCommand implements Callable<Integer> {
                 sha = Hashes.sha256(arff);
                 int rows = o.data().size();
                 RunFiles.writeQualitative(folder, o.data(), o.qualitative(),
-                        Provenances.of(sha, rows, st.seed(), o.qualitative().options(), s));
+                        Provenances.of(sha, rows, st.seed(), o.qualitative().options(), s), exportFlags.exports());
                 RunFiles.writeGrid(folder, o.grid(), Provenances.of(sha, rows, st.seed(), o.grid().options(), s));
                 if (o.refinement() != null) {
                     RunFiles.writeRefined(folder, o.refinement(),

@@ -26,11 +26,27 @@ final class RunFiles {
 
     /** Writes the qualitative model's exports, Q-tree, DBNs and model file. */
     static void writeQualitative(RunFolder.Session s, TransitionDataset data, LearnedModel m, Provenance provenance) {
-        QualifiedDataset qd = m.abstraction().qualify(data);
-        WekaExports.writeReward(m.rewardTree(), s.file(RunFolder.REWARD_ARFF), true);
-        WekaExports.writeQualified(qd, s.file(RunFolder.QUALIFIED_ARFF), true);
-        qd.actions().forEach(a -> s.file(RunFolder.qualified(a)));
-        WekaExports.writePerAction(qd, s.dir(), true);
+        writeQualitative(s, data, m, provenance, true);
+    }
+
+    /**
+     * As {@link #writeQualitative(RunFolder.Session, TransitionDataset, LearnedModel, Provenance)}, the
+     * Weka GUI exports only when {@code exports}; the model's provenance gets its reward tree's sample
+     * and agreement.
+     */
+    static void writeQualitative(RunFolder.Session s, TransitionDataset data, LearnedModel m, Provenance provenance,
+                                 boolean exports) {
+        if (exports) {
+            QualifiedDataset qd = m.abstraction().qualify(data);
+            WekaExports.writeReward(m.rewardTree(), s.file(RunFolder.REWARD_ARFF), true);
+            WekaExports.writeQualified(qd, s.file(RunFolder.QUALIFIED_ARFF), true);
+            qd.actions().forEach(a -> s.file(RunFolder.qualified(a)));
+            WekaExports.writePerAction(qd, s.dir(), true);
+        }
+        if (m.rewardTree() != null) {
+            provenance = provenance.withRewardTree(new Provenance.RewardTree(data.size(), m.rewardTree().sampleRows(),
+                    m.rewardTree().agreement()));
+        }
         OutputFiles.writeString(s.file(RunFolder.QTREE_TXT), true, QTreeText.format(m.abstraction().qtree()));
         QTreeJson.write(m.abstraction().qtree(), s.file(RunFolder.QTREE_JSON), true);
         for (DbnLearner.Learned l : m.dbns()) {

@@ -78,7 +78,7 @@ final class CsvLogReader {
         if (names.size() == 1) {
             throw in.error("the header holds one column, " + LogInput.quote(names.get(0))
                     + (format.delimiter() == null ? ": no delimiter (, ; tab |) found; give it with --delimiter"
-                    : ": no delimiter " + shownDelimiter() + " in it"));
+                    : ": no delimiter " + shownDelimiter() + " in it; --delimiter sets another or auto"));
         }
         LogTable t = new LogTable(in, names, null, format, "column");
         t.headerDone();

@@ -24,7 +24,9 @@ final class LogInput implements Closeable {
 
     private final Path file;
     private final InputStream in;
-    final byte[] buf = new byte[MAX_LINE + 1];
+    final byte[] buf;
+    /** Usable bytes of {@link #buf}: {@link #MAX_LINE}, or less for a smaller file (no line is longer than it). */
+    private final int cap;
     /** Start of the current line's unread part, and the end of the current line (before '\r'? '\n'). */
     int pos;
     int end;
@@ -41,6 +43,14 @@ final class LogInput implements Closeable {
 
     LogInput(Path file) {
         this.file = file;
+        long size;
+        try {
+            size = Files.size(file);
+        } catch (IOException e) {
+            size = MAX_LINE;
+        }
+        this.cap = (int) Math.min(MAX_LINE, Math.max(size + 1, 1 << 12));
+        this.buf = new byte[cap + 1];
         try {
             this.in = Files.newInputStream(file);
         } catch (AccessDeniedException e) {
@@ -127,8 +137,8 @@ final class LogInput implements Closeable {
 
     private void fill() {
         try {
-            while (lim < MAX_LINE && !eof) {
-                int n = in.read(buf, lim, MAX_LINE - lim);
+            while (lim < cap && !eof) {
+                int n = in.read(buf, lim, cap - lim);
                 if (n < 0) {
                     eof = true;
                 } else {

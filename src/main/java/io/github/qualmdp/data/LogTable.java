@@ -362,7 +362,8 @@ final class LogTable {
                 int number = text == ct ? c1 : ct;
                 throw InvalidInputException.at(file, firstTextLine[text], kindOfColumn + " " + LogInput.quote(names[text])
                         + " holds " + LogInput.quote(firstText[text]) + ", not a number, while "
-                        + LogInput.quote(names[number]) + " is numeric: both must be numeric or both nominal");
+                        + LogInput.quote(names[number]) + " is numeric: both must be numeric or both nominal"
+                        + (firstText[text].matches("[+-]?[0-9]+,[0-9]+") ? " (a decimal comma? numbers need a '.')" : ""));
             }
         }
         List<StateVariable> vars = new ArrayList<>();

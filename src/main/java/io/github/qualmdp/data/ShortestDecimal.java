@@ -58,6 +58,16 @@ final class ShortestDecimal {
         return g;
     }
 
+    /** High 63 bits of the 126-bit approximation of 10^-k, for k in [-324, 292]. */
+    static long g1(int k) {
+        return G[2 * (k - K_MIN)];
+    }
+
+    /** Low 63 bits of the 126-bit approximation of 10^-k (see {@link #g1}). */
+    static long g0(int k) {
+        return G[2 * (k - K_MIN) + 1];
+    }
+
     /** floor(e log10 2), for |e| <= 5456721. */
     static int flog10pow2(int e) {
         return (int) (e * 661_971_961_083L >> 41);

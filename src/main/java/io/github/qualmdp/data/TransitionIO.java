@@ -102,7 +102,8 @@ public final class TransitionIO {
 
     /** Writes the log as CSV when {@code file} ends in {@code .csv}, else as ARFF of relation {@code relation}. */
     public static void write(TransitionDataset data, String relation, Path file, boolean force) {
-        if (isCsvName(file)) {
+        String name = file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
+        if (name.endsWith(".csv")) {
             writeCsv(data, file, force);
         } else {
             writeArff(data, relation, file, force);

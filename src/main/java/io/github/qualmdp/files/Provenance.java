@@ -13,11 +13,19 @@ import com.fasterxml.jackson.annotation.JsonInclude;
  * @param data     the transition data
  * @param seed     the exploration seed, or null
  * @param scenario the scenario the data was explored in, or null (a log)
- * @param options  the learning options
- * @param versions the versions
+ * @param options    the learning options
+ * @param versions   the versions
+ * @param rewardTree what the qualitative model's reward tree learned from and how well it fits every row
+ *                   (null for other models)
  */
 @JsonInclude(JsonInclude.Include.ALWAYS)
-public record Provenance(Data data, Long seed, Scenario scenario, Options options, Versions versions) {
+public record Provenance(Data data, Long seed, Scenario scenario, Options options, Versions versions,
+                         @JsonInclude(JsonInclude.Include.NON_NULL) RewardTree rewardTree) {
+    /** Provenance of a model without a reward tree's record. */
+    public Provenance(Data data, Long seed, Scenario scenario, Options options, Versions versions) {
+        this(data, seed, scenario, options, versions, null);
+    }
+
     /** Provenance of a model learned from a log (no scenario). */
     public Provenance(Data data, Long seed, Options options, Versions versions) {
         this(data, seed, null, options, versions);
@@ -37,10 +45,22 @@ public record Provenance(Data data, Long seed, Scenario scenario, Options option
     /**
      * The learning options: which state the rewards belong to ({@code t} or {@code t1}), reward
      * variables, reward classes, J48's Weka options, discretizers, K2's options, the CPT prior and the
-     * solver's settings, as text.
+     * solver's settings, as text, and the most rows J48 learns from (0: all).
      */
     public record Options(String rewardOf, List<String> rewardVariables, int maxRewardClasses, String j48,
-                          List<String> discretize, String k2, String cptPrior, String solver) {
+                          List<String> discretize, String k2, String cptPrior, String solver, int j48Sample) {
+    }
+
+    /** This provenance with {@code r}. */
+    public Provenance withRewardTree(RewardTree r) {
+        return new Provenance(data, seed, scenario, options, versions, r);
+    }
+
+    /**
+     * The reward tree's data: the log's rows, the rows J48 learned from (fewer on a large log: a
+     * stratified sample) and the share of all rows whose reward class the tree gives.
+     */
+    public record RewardTree(int rows, int sampleRows, double agreement) {
     }
 
     /** Versions of qualmdp, Java (specification) and Weka. */

@@ -38,7 +38,7 @@ public final class Provenances {
     public static Provenance.Options options(LearnOptions o, RewardTime rewardOf) {
         return new Provenance.Options(rewardOf.label(), o.rewardVariables(), o.maxRewardClasses(), o.j48().wekaOptions(),
                 o.discretize().stream().map(Object::toString).toList(), o.k2().toString(), o.prior().label(),
-                o.solver().toString());
+                o.solver().toString(), o.j48().sampleLimit());
     }
 
     /** This program's versions: qualmdp (from the jar, {@code dev} from classes), Java's specification, Weka. */

@@ -27,6 +27,9 @@ import weka.classifiers.trees.J48;
  *     bit for bit either way, so its lookups agree with J48's {@code classifyInstance}.</li>
  * <li>{@code confidence = 0.25} ({@code -C}): used only when pruning; J48 refuses a confidence
  *     other than 0.25 for an unpruned tree, so it is not passed then.</li>
+ * <li>{@code sampleLimit = }{@value #DEFAULT_SAMPLE_LIMIT} (not a Weka option): a log with more
+ *     rows gives J48 a stratified, weighted sample of that many (see {@link RewardTree}); 0 gives it
+ *     every row. The default is measured in {@code docs/logs.md}.</li>
  * </ul>
  *
  * @param unpruned         build an unpruned tree ({@code -U})
@@ -34,15 +37,35 @@ import weka.classifiers.trees.J48;
  * @param minLeaf          minimum instances per leaf ({@code -M}), at least 1
  * @param mdlCorrection    apply the MDL correction to numeric splits (J48's default; {@code -J} turns it off)
  * @param splitAtDataValue move split points to a data value (J48's default)
+ * @param sampleLimit      most rows J48 learns from (a stratified sample of a larger log); 0: all
  */
 public record J48Options(boolean unpruned, double confidence, int minLeaf, boolean mdlCorrection,
-                         boolean splitAtDataValue) {
-    /** Region-recovering defaults: unpruned, M = 2, no MDL correction, midpoint thresholds. */
+                         boolean splitAtDataValue, int sampleLimit) {
     /** J48's pruning confidence when pruning is asked for without one. */
     public static final double DEFAULT_CONFIDENCE = 0.25;
+    /** Most rows J48 learns from by default. */
+    public static final int DEFAULT_SAMPLE_LIMIT = 200_000;
+    /** Region-recovering defaults: unpruned, M = 2, no MDL correction, midpoint thresholds, sample limit. */
     public static final J48Options DEFAULTS = new J48Options(true, DEFAULT_CONFIDENCE, 2, false, false);
 
+    /** Options with the default sample limit. */
+    public J48Options(boolean unpruned, double confidence, int minLeaf, boolean mdlCorrection,
+                      boolean splitAtDataValue) {
+        this(unpruned, confidence, minLeaf, mdlCorrection, splitAtDataValue, DEFAULT_SAMPLE_LIMIT);
+    }
+
+    /** These options with sample limit {@code n} (0: every row). */
+    public J48Options withSampleLimit(int n) {
+        return new J48Options(unpruned, confidence, minLeaf, mdlCorrection, splitAtDataValue, n);
+    }
+
     public J48Options {
+        if (sampleLimit < 0) {
+            throw new IllegalArgumentException("sample limit must be >= 0 (0: every row), got " + sampleLimit);
+        }
+        if (sampleLimit > 0 && sampleLimit < 100) {
+            throw new IllegalArgumentException("a sample limit below 100 rows leaves J48 too little, got " + sampleLimit);
+        }
         if (!(confidence > 0 && confidence < 1)) {
             throw new IllegalArgumentException("confidence must lie in (0, 1), got " + confidence);
         }

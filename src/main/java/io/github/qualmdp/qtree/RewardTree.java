@@ -27,10 +27,19 @@ import weka.core.Instances;
  *
  * <p>A log with a single reward class gives a one-leaf tree without calling J48 (J48 cannot
  * learn a unary class).
+ *
+ * <p>A log of more rows than {@link J48Options#sampleLimit()} gives J48 a deterministic sample
+ * stratified by reward class: every row of a class smaller than its share, and an equal share of
+ * each larger class drawn without replacement in row order (seed {@value #SAMPLE_SEED}), each
+ * sampled row weighted by its class's rows over its sampled rows, so that J48 counts every class as
+ * in the whole log (its minimum leaf and split sizes included) while small reward regions keep all
+ * their samples. The Q-tree's statistics and {@link #agreement()} are over every row.
  */
 public final class RewardTree {
     /** Default limit on distinct reward classes before binning. */
     public static final int DEFAULT_MAX_CLASSES = 16;
+    /** Seed of the sample J48 learns from on a large log. */
+    public static final long SAMPLE_SEED = 1;
 
     private final List<String> variables;
     private final int[] schemaIndex;
@@ -41,6 +50,8 @@ public final class RewardTree {
     private final TransitionDataset data;
     private final QTree qtree;
     private final int[] leafClass;
+    private final int sampleRows;
+    private final double agreement;
 
     /** J48 with its tree in view. */
     static final class ExposedJ48 extends J48 {
@@ -52,7 +63,7 @@ public final class RewardTree {
     }
 
     private RewardTree(List<String> variables, int[] schemaIndex, RewardClasses classes, J48Options options,
-                       Instances instances, ExposedJ48 j48, TransitionDataset data, Box domain) {
+                       Instances instances, ExposedJ48 j48, TransitionDataset data, Box domain, int[] rowClass) {
         this.variables = List.copyOf(variables);
         this.schemaIndex = schemaIndex;
         this.classes = classes;
@@ -67,6 +78,18 @@ public final class RewardTree {
         }
         this.leafClass = cls.stream().mapToInt(Integer::intValue).toArray();
         this.qtree = QTree.of(this.variables, domain, shape).withStatistics(data);
+        this.sampleRows = instances.numInstances();
+        double[][] cols = new double[schemaIndex.length][];
+        for (int v = 0; v < cols.length; v++) {
+            cols[v] = data.columnT(schemaIndex[v]);
+        }
+        long agree = 0;
+        for (int r = 0; r < rowClass.length; r++) {
+            if (leafClass[qtree.lookupColumns(cols, r)] == rowClass[r]) {
+                agree++;
+            }
+        }
+        this.agreement = rowClass.length == 0 ? 1 : agree / (double) rowClass.length;
     }
 
     /**
@@ -90,7 +113,12 @@ public final class RewardTree {
         List<String> vars = resolveVariables(data.schema(), rewardVariables);
         int[] idx = vars.stream().mapToInt(data.schema()::indexOf).toArray();
         RewardClasses classes = RewardClasses.of(data.rewards(), maxClasses);
-        Instances inst = instances(data, vars, idx, classes);
+        double[] rw = data.rewards();
+        int[] rowClass = new int[rw.length];
+        for (int r = 0; r < rw.length; r++) {
+            rowClass[r] = classes.classOf(rw[r]);
+        }
+        Instances inst = instances(data, vars, idx, classes, rowClass, options.sampleLimit());
         Box dom = domain != null ? domain : dataDomain(data, idx);
         if (dom.dimensions() != vars.size()) {
             throw new IllegalArgumentException("domain has " + dom.dimensions() + " dimensions for reward variables "
@@ -106,7 +134,7 @@ public final class RewardTree {
                 throw new IllegalStateException("J48 failed: " + e.getMessage(), e);
             }
         }
-        return new RewardTree(vars, idx, classes, options, inst, j48, data, dom);
+        return new RewardTree(vars, idx, classes, options, inst, j48, data, dom, rowClass);
     }
 
     /** The reward variables: the given names checked, or every numeric state variable. */
@@ -160,26 +188,93 @@ public final class RewardTree {
         return Box.domain(lo, hi);
     }
 
-    /** J48's training set: the reward variables at t and the nominal reward class (last, class index set). */
-    static Instances instances(TransitionDataset data, List<String> vars, int[] idx, RewardClasses classes) {
+    /**
+     * J48's training set: the reward variables at t and the nominal reward class (last, class index
+     * set), of every row or of the weighted stratified sample when the log has more than {@code limit}
+     * rows ({@code limit} 0: every row).
+     */
+    static Instances instances(TransitionDataset data, List<String> vars, int[] idx, RewardClasses classes,
+                               int[] rowClass, int limit) {
         WekaSupport.init();
         ArrayList<Attribute> atts = new ArrayList<>();
         for (String v : vars) {
             atts.add(new Attribute(v + StateVariable.AT_T));
         }
         atts.add(new Attribute(data.schema().rewardName(), new ArrayList<>(classes.names())));
-        Instances inst = new Instances("reward", atts, data.size());
+        int n = data.size();
+        int k = classes.size();
+        long[] count = new long[k];
+        for (int c : rowClass) {
+            count[c]++;
+        }
+        long[] take = limit == 0 || n <= limit ? count : shares(count, limit);
+        long total = 0;
+        for (long t : take) {
+            total += t;
+        }
+        Instances inst = new Instances("reward", atts, (int) total);
         inst.setClassIndex(vars.size());
-        double[] r = data.rewards();
-        for (int row = 0; row < data.size(); row++) {
+        double[] weight = new double[k];
+        for (int c = 0; c < k; c++) {
+            weight[c] = take[c] == count[c] ? 1.0 : count[c] / (double) take[c];
+        }
+        long[] seen = new long[k];
+        long[] taken = new long[k];
+        java.util.SplittableRandom rnd = new java.util.SplittableRandom(SAMPLE_SEED);
+        for (int row = 0; row < n; row++) {
+            int c = rowClass[row];
+            long left = count[c] - seen[c]++;
+            long need = take[c] - taken[c];
+            // selection sampling: each row of class c is taken with probability need / left
+            if (need == 0 || need < left && rnd.nextLong(left) >= need) {
+                continue;
+            }
+            taken[c]++;
             double[] vals = new double[vars.size() + 1];
             for (int v = 0; v < idx.length; v++) {
                 vals[v] = data.valueT(idx[v], row);
             }
-            vals[vars.size()] = classes.classOf(r[row]);
-            inst.add(new DenseInstance(1.0, vals));
+            vals[vars.size()] = c;
+            inst.add(new DenseInstance(weight[c], vals));
         }
         return inst;
+    }
+
+    /**
+     * Rows to take of each class, {@code limit} in all: a class smaller than an equal share of
+     * what is left is taken whole, the larger ones share the rest equally (the first classes in
+     * index order get the remainder).
+     */
+    static long[] shares(long[] count, int limit) {
+        int k = count.length;
+        Integer[] order = new Integer[k];
+        for (int c = 0; c < k; c++) {
+            order[c] = c;
+        }
+        java.util.Arrays.sort(order, (a, b) -> count[a] != count[b] ? Long.compare(count[a], count[b]) : a - b);
+        long[] take = new long[k];
+        long left = limit;
+        int i = 0;
+        for (; i < k; i++) {
+            int c = order[i];
+            if (count[c] * (k - i) > left) {
+                break;
+            }
+            take[c] = count[c];
+            left -= count[c];
+        }
+        int big = k - i;
+        if (big > 0) {
+            int[] rest = new int[big];
+            for (int j = 0; j < big; j++) {
+                rest[j] = order[i + j];
+            }
+            java.util.Arrays.sort(rest);
+            for (int j = 0; j < big; j++) {
+                take[rest[j]] = left / big + (j < left % big ? 1 : 0);
+            }
+        }
+        return take;
     }
 
     private static QNode convert(ClassifierTree tree, List<Integer> cls) {
@@ -234,9 +329,34 @@ public final class RewardTree {
         return leafClass[id];
     }
 
-    /** J48's training set (reward variables at t, nominal reward class): the content of {@code reward.arff}. */
+    /**
+     * J48's training set (reward variables at t, nominal reward class; on a large log the weighted
+     * sample): the content of {@code reward.arff}.
+     */
     public Instances instances() {
         return instances;
+    }
+
+    /** Rows J48 learned from (all of the log's, or the sample's). */
+    public int sampleRows() {
+        return sampleRows;
+    }
+
+    /** True when J48 learned from a sample of the log. */
+    public boolean sampled() {
+        return sampleRows < data.size();
+    }
+
+    /** Share of all the log's rows whose reward class is the one the tree gives their position at t. */
+    public double agreement() {
+        return agreement;
+    }
+
+    /** One line: the rows J48 learned from and the tree's agreement with every row. */
+    public String summary() {
+        return String.format(java.util.Locale.ROOT, "reward tree: J48 on %s, agrees with %.4f%% of all %,d rows",
+                sampled() ? String.format(java.util.Locale.ROOT, "a stratified sample of %,d rows", sampleRows)
+                        : "every row", 100 * agreement, data.size());
     }
 
     /** The trained J48, or null when the log held a single reward class. */
