@@ -22,11 +22,16 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
-/** {@code qualmdp bench explore}: speed of random exploration and of writing its ARFF. */
+/**
+ * {@code qualmdp bench explore}: speed of random exploration and of writing its ARFF in this JVM;
+ * with {@code --baseline-jar}, the whole {@code explore} command in child JVMs, this build and the
+ * baseline alternately, measured from outside ({@link ChildRun}: CPU time of every thread).
+ */
 @Command(name = "explore", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Times the random exploration of a scenario (default 1,000,000 transitions): warm-up,",
             "then repetitions; prints the median time and rows/s, then the time to write the ARFF",
-            "(to a temporary file, deleted afterwards)."})
+            "(to a temporary file, deleted afterwards). With --baseline-jar, also runs 'explore' to an ARFF",
+            "in child JVMs, this build and the baseline alternately, and prints their CPU time and ratio."})
 public final class BenchExploreCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -45,6 +50,14 @@ public final class BenchExploreCommand implements Callable<Integer> {
 
     @Option(names = "--no-write", description = "Skip timing the ARFF writing.")
     boolean noWrite;
+
+    @Option(names = "--baseline-jar", paramLabel = "JAR",
+            description = "Another build whose 'explore' command is timed against this build's in child JVMs.")
+    Path baseline;
+
+    @Option(names = "--work", paramLabel = "DIR", defaultValue = "output/bench-explore",
+            description = "Folder for the child runs' files (default: ${DEFAULT-VALUE}).")
+    Path work;
 
     @Override
     public Integer call() {
@@ -89,6 +102,48 @@ public final class BenchExploreCommand implements Callable<Integer> {
             out.println();
         }
         out.flush();
+        if (baseline != null) {
+            return children(s, out);
+        }
         return 0;
+    }
+
+    /** {@code explore} to an ARFF in child JVMs, alternately this build and the baseline. */
+    private int children(Scenario s, PrintWriter out) {
+        if (!Files.isRegularFile(baseline)) {
+            throw io.github.qualmdp.files.InvalidInputException.at(baseline, "no such jar");
+        }
+        int reps = Math.max(1, repetitions);
+        double[][] cpu = new double[2][reps];
+        boolean failed = false;
+        for (int rep = 0; rep < reps; rep++) {
+            for (int k = 0; k < 2; k++) {
+                int side = rep % 2 == 0 ? k : 1 - k;
+                Path file = work.resolve(side == 0 ? "this.arff" : "baseline.arff");
+                java.util.List<String> args = java.util.List.of("explore", scenario, "--transitions",
+                        Integer.toString(transitions), "--out", file.toString(), "--force");
+                ChildRun.Result r = ChildRun.run(side == 0 ? ChildRun.self(java.util.List.of(), args)
+                        : ChildRun.jar(baseline, java.util.List.of(), args), work);
+                cpu[side][rep] = r.cpuSeconds();
+                failed |= r.status() != 0;
+                out.printf(Locale.ROOT, "explore %-8s run %d: %s%n", side == 0 ? "this" : "baseline", rep + 1, r.figures());
+                out.flush();
+            }
+        }
+        double mine = ChildRun.median(cpu[0]);
+        double theirs = ChildRun.median(cpu[1]);
+        boolean same;
+        try {
+            same = Arrays.equals(Files.readAllBytes(work.resolve("this.arff")), Files.readAllBytes(work.resolve("baseline.arff")));
+            Files.deleteIfExists(work.resolve("this.arff"));
+            Files.deleteIfExists(work.resolve("baseline.arff"));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        out.printf(Locale.ROOT, "explore %s %,d transitions to ARFF: this build median cpu %.2f s, baseline %.2f s: "
+                + "%.2fx less CPU (%.1f%%); the two files are %s%n", s.name(), transitions, mine, theirs, theirs / mine,
+                100 * mine / theirs, same ? "byte-identical" : "different");
+        out.flush();
+        return failed ? 1 : 0;
     }
 }

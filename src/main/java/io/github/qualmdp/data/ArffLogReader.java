@@ -271,6 +271,9 @@ final class ArffLogReader {
     }
 
     private void value(LogTable t, int c) {
+        if (t.kind[c] == LogTable.Kind.SKIPPED) {
+            return;
+        }
         byte[] src = type == QUOTED ? tok : b;
         int off = type == QUOTED ? 0 : start;
         int len = type == QUOTED ? tokLen : stop - start;

@@ -54,31 +54,35 @@ final class CsvLogReader {
             throw InvalidInputException.at(in.file(), 1, "empty file, expected a header line of column names");
         }
         delimiter = format.delimiter() != null ? format.delimiter() : detect();
-        List<String> names = new ArrayList<>();
+        List<byte[]> raw = new ArrayList<>();
         p = in.pos;
-        String[] problem = new String[1];
         while (true) {
-            if (names.size() == LogTable.MAX_COLUMNS) {
+            if (raw.size() == LogTable.MAX_COLUMNS) {
                 throw in.error("more than " + LogTable.MAX_COLUMNS + " columns");
             }
-            boolean more = field(names.size(), null);
-            String name = LogInput.text(src, off, len, problem);
+            boolean more = field(raw.size(), null);
+            raw.add(java.util.Arrays.copyOfRange(src, off, off + len));
+            if (!more) {
+                break;
+            }
+        }
+        if (raw.size() == 1) {
+            throw in.error("the header holds one column, " + LogInput.quote(raw.get(0), 0, raw.get(0).length)
+                    + (format.delimiter() == null ? ": no delimiter (, ; tab |) found; give it with --delimiter"
+                    : ": no delimiter " + shownDelimiter() + " in it; --delimiter sets another or auto"));
+        }
+        List<String> names = new ArrayList<>();
+        String[] problem = new String[1];
+        for (byte[] f : raw) {
+            String name = LogInput.text(f, 0, f.length, problem);
             if (name == null) {
-                throw in.error("the name of column " + (names.size() + 1) + ", " + LogInput.quote(src, off, len)
+                throw in.error("the name of column " + (names.size() + 1) + ", " + LogInput.quote(f, 0, f.length)
                         + ", holds " + problem[0]);
             }
             if (name.isEmpty()) {
                 throw in.error("column " + (names.size() + 1) + " has no name");
             }
             names.add(name);
-            if (!more) {
-                break;
-            }
-        }
-        if (names.size() == 1) {
-            throw in.error("the header holds one column, " + LogInput.quote(names.get(0))
-                    + (format.delimiter() == null ? ": no delimiter (, ; tab |) found; give it with --delimiter"
-                    : ": no delimiter " + shownDelimiter() + " in it; --delimiter sets another or auto"));
         }
         LogTable t = new LogTable(in, names, null, format, "column");
         t.headerDone();

@@ -40,7 +40,7 @@ import net.jqwik.api.lifecycle.BeforeContainer;
  * the file, never in another exception. The variants that are certainly invalid must end in the
  * exception. Over a thousand inputs per reader per run, from fixed seeds.
  */
-class LogReaderFuzzTest {
+public class LogReaderFuzzTest {
     private static Path dir;
     private static byte[] arff;
     private static byte[] csv;
@@ -72,7 +72,7 @@ class LogReaderFuzzTest {
         {'"'}, {'\''}, {','}, {';'}, {'\t'}, {'\n'}, {'\r'}, {'%'}, {'{'}, {'}'}, {'?'}, {'\\'}, {' '}, {'@'}, {'e'}};
 
     /** One malformed variant of {@code base}: 1 to 3 random edits. */
-    static byte[] mutate(byte[] base, long seed, boolean isCsv) {
+    public static byte[] mutate(byte[] base, long seed, boolean isCsv) {
         SplittableRandom r = new SplittableRandom(seed);
         byte[] b = base;
         int edits = 1 + r.nextInt(3);

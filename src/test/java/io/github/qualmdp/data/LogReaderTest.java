@@ -210,8 +210,8 @@ class LogReaderTest {
         assertTrue(m.contains("'nope'"), m);
         Path arff = file("own.arff", "@relation r\n@attribute stamp date 'yyyy-MM-dd HH:mm'\n@attribute note string\n"
                 + "@attribute pos_t real\n@attribute cmd {fwd,back}\n@attribute pos_t1 integer\n@attribute r numeric\n"
-                + "@data\n'2024-01-01 10:00','a, b',1,fwd,2,0.5\n");
-        assertEquals(1, TransitionIO.read(arff, lf.withIgnored(List.of("stamp", "note"))).size());
+                + "@data\n'2024-01-01 10:00','a, b',1,fwd,2,0.5\n?,?,2,back,3,0\n");
+        assertEquals(2, TransitionIO.read(arff, lf.withIgnored(List.of("stamp", "note"))).size());
         m = error(arff, lf);
         assertTrue(m.contains("'note'") && m.contains("--ignore-cols"), m);
     }

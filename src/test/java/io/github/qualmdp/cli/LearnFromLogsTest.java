@@ -1,0 +1,211 @@
+package io.github.qualmdp.cli;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.WekaSupport;
+
+import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.SplittableRandom;
+import java.util.stream.Stream;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import weka.core.Instances;
+import weka.core.converters.ArffLoader;
+import weka.core.converters.ArffSaver;
+
+/** learn and abstract on logs from outside: named columns, delimiters, ignored columns, bad input, exports. */
+class LearnFromLogsTest {
+    @TempDir
+    Path dir;
+
+    /** A random walk logged as a robot might: timestamp, id, its own names, semicolons, reward of the position at t. */
+    private Path robotLog(String name, char delimiter, int rows) throws IOException {
+        SplittableRandom r = new SplittableRandom(3);
+        StringBuilder s = new StringBuilder(String.join(String.valueOf(delimiter), "stamp", "px_t", "py_t", "cmd",
+                "px_t1", "py_t1", "run id", "r") + "\n");
+        double x = 5;
+        double y = 5;
+        String[] cmds = {"fwd", "back", "left", "right"};
+        for (int i = 0; i < rows; i++) {
+            int a = r.nextInt(4);
+            double nx = Math.min(10, Math.max(0, x + (a == 0 ? 0.5 : a == 1 ? -0.5 : 0) + r.nextGaussian() * 0.05));
+            double ny = Math.min(10, Math.max(0, y + (a == 3 ? 0.5 : a == 2 ? -0.5 : 0) + r.nextGaussian() * 0.05));
+            double reward = x > 8 && y > 8 ? 10 : 0;
+            s.append(String.format(Locale.ROOT, "2024-05-01 10:%02d:%02d", (i / 60) % 60, i % 60)).append(delimiter)
+                    .append(x).append(delimiter).append(y).append(delimiter).append(cmds[a]).append(delimiter)
+                    .append(nx).append(delimiter).append(ny).append(delimiter).append("\"run ").append(i / 100)
+                    .append('"').append(delimiter).append(reward).append('\n');
+            x = nx;
+            y = ny;
+            if (i % 50 == 49) {
+                x = r.nextDouble(10);
+                y = r.nextDouble(10);
+            }
+        }
+        Path f = dir.resolve(name);
+        Files.writeString(f, s.toString());
+        return f;
+    }
+
+    private static void assertOneLineError(CliHarness.Result r, String... parts) {
+        assertEquals(Cli.BAD_INPUT, r.status(), r.out() + r.err());
+        String e = r.err().strip();
+        assertFalse(e.contains("\n"), e);
+        assertTrue(e.startsWith("qualmdp: "), e);
+        for (String p : parts) {
+            assertTrue(e.contains(p), p + " not in: " + e);
+        }
+    }
+
+    @Test
+    void learnsFromARobotsCsvWithItsOwnColumnNames() throws IOException {
+        Path log = robotLog("robot.csv", ';', 3000);
+        Path out = dir.resolve("out");
+        CliHarness.Result bad = CliHarness.run("learn", "--data", log.toString(), "--out", out.toString());
+        assertOneLineError(bad, "robot.csv", "'action'", "--action-col");
+        CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--action-col",
+                "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id", "--no-grid");
+        assertEquals(0, r.status(), r.err());
+        assertTrue(r.out().contains("reward tree: J48 on every row, agrees with"), r.out());
+        JsonNode model = new ObjectMapper().readTree(out.resolve("model.json").toFile());
+        JsonNode rt = model.path("provenance").path("rewardTree");
+        assertEquals(3000, rt.path("rows").asInt(), model.path("provenance").toString());
+        assertEquals(3000, rt.path("sampleRows").asInt());
+        assertTrue(rt.path("agreement").asDouble() > 0.99, rt.toString());
+        assertTrue(Files.isRegularFile(out.resolve("reward.arff")));
+        // the same log, tab-separated, detected; and abstract takes the same flags
+        Path tab = robotLog("robot.tsv", '\t', 3000);
+        Path out2 = dir.resolve("out2");
+        CliHarness.Result a = CliHarness.run("abstract", "--data", tab.toString(), "--out", out2.toString(),
+                "--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id");
+        assertEquals(0, a.status(), a.err());
+        assertEquals(Files.readString(out.resolve("qtree.json")), Files.readString(out2.resolve("qtree.json")));
+        CliHarness.Result wrong = CliHarness.run("abstract", "--data", tab.toString(), "--out", dir.resolve("o3").toString(),
+                "--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id", "--delimiter", ";");
+        assertOneLineError(wrong, "robot.tsv", "--delimiter");
+    }
+
+    @Test
+    void inputFaultsAreExitTwoWithLineAndColumn() throws IOException {
+        Path out = dir.resolve("o");
+        assertOneLineError(CliHarness.run("learn", "--data", dir.toString(), "--out", out.toString()), "is a folder");
+        Path cell = dir.resolve("cell.csv");
+        StringBuilder s = new StringBuilder("x_t,action,x_t1,reward\n");
+        for (int i = 0; i < 2000; i++) {
+            s.append(i % 10).append(".25,go,").append(i % 10 + 1).append(".5,").append(i % 10 > 7 ? 1 : 0).append('\n');
+        }
+        s.append("3,go,x,0\n");
+        Files.writeString(cell, s.toString());
+        assertOneLineError(CliHarness.run("learn", "--data", cell.toString(), "--out", out.toString()),
+                "cell.csv:2002:", "'x_t1'", "'x'");
+        Path trunc = dir.resolve("trunc.arff");
+        Files.writeString(trunc, "@relation r\n@attribute action {right,");
+        assertOneLineError(CliHarness.run("learn", "--data", trunc.toString(), "--out", out.toString()), "trunc.arff:2:");
+        assertOneLineError(CliHarness.run("learn", "--data", cell.toString(), "--out", out.toString(), "--delimiter",
+                "ab"), "--delimiter");
+        assertOneLineError(CliHarness.run("learn", "--data", cell.toString(), "--out", out.toString(), "--j48-sample",
+                "-1"), "sample");
+        assertFalse(Files.exists(out.resolve("model.json")));
+    }
+
+    @Test
+    void exploreWritesCsvThatLearnReadsToTheSameModelAsTheArff() throws IOException {
+        Path csv = dir.resolve("e.csv");
+        Path arff = dir.resolve("e.arff");
+        for (Path p : List.of(csv, arff)) {
+            CliHarness.Result r = CliHarness.run("explore", "one-goal", "--transitions", "3000", "--out", p.toString());
+            assertEquals(0, r.status(), r.err());
+        }
+        assertTrue(Files.readString(csv).startsWith("x_t,y_t,boundX_t,boundY_t,action,x_t1,y_t1,boundX_t1,boundY_t1,reward\n"));
+        assertTrue(Files.readString(arff).startsWith("@relation one-goal"));
+        Path a = dir.resolve("la");
+        Path c = dir.resolve("lc");
+        assertEquals(0, CliHarness.run("learn", "--data", arff.toString(), "--out", a.toString(), "--no-exports").status());
+        CliHarness.Result rc = CliHarness.run("learn", "--data", csv.toString(), "--out", c.toString());
+        assertEquals(0, rc.status(), rc.err());
+        assertEquals(Files.readString(a.resolve("qtree.json")), Files.readString(c.resolve("qtree.json")));
+        assertFalse(Files.exists(a.resolve("reward.arff")) || Files.exists(a.resolve("qualified.arff")));
+        assertTrue(Files.exists(c.resolve("reward.arff")) && Files.exists(c.resolve("qualified.arff")));
+    }
+
+    @Test
+    void everyArffThatLearnWritesIsWhatWekasSaverWritesAndReadsBack() throws Exception {
+        Path arff = dir.resolve("e.arff");
+        assertEquals(0, CliHarness.run("explore", "mixed", "--transitions", "2000", "--out", arff.toString()).status());
+        Path out = dir.resolve("l");
+        CliHarness.Result r = CliHarness.run("learn", "--data", arff.toString(), "--out", out.toString());
+        assertEquals(0, r.status(), r.err());
+        List<Path> files = new ArrayList<>(List.of(arff));
+        try (Stream<Path> s = Files.list(out)) {
+            s.filter(p -> p.toString().endsWith(".arff")).forEach(files::add);
+        }
+        assertTrue(files.size() >= 7, files.toString()); // exploration, reward, qualified and four per action
+        WekaSupport.init();
+        for (Path f : files) {
+            byte[] ours = Files.readAllBytes(f);
+            Instances read = load(ours);
+            ArffSaver saver = new ArffSaver();
+            saver.setMaxDecimalPlaces(340);
+            saver.setInstances(read);
+            ByteArrayOutputStream theirs = new ByteArrayOutputStream();
+            saver.setDestination(theirs);
+            saver.writeBatch();
+            Instances again = load(theirs.toByteArray());
+            assertTrue(read.equalHeaders(again), f + ": " + read.equalHeadersMsg(again));
+            assertEquals(read.numInstances(), again.numInstances(), f.toString());
+            for (int i = 0; i < read.numInstances(); i++) {
+                assertArrayEquals(read.instance(i).toDoubleArray(), again.instance(i).toDoubleArray(), f + " row " + i);
+                assertEquals(read.instance(i).weight(), again.instance(i).weight());
+            }
+            // the saver's text and ours differ at most in numbers that Java 17 prints one digit longer
+            String[] a = new String(ours, StandardCharsets.UTF_8).split("\n");
+            String[] b = theirs.toString(StandardCharsets.UTF_8).split("\n");
+            assertEquals(b.length, a.length, f.toString());
+            int differ = 0;
+            for (int i = 0; i < a.length; i++) {
+                differ += a[i].equals(b[i]) ? 0 : 1;
+            }
+            assertTrue(differ <= a.length / 100, f + ": " + differ + " lines differ");
+        }
+    }
+
+    @Test
+    void aLogTooLargeForTheHeapIsRefusedBeforeItIsReadNamingSizeAndRemedy() throws Exception {
+        Path big = dir.resolve("big.csv");
+        try (var w = Files.newBufferedWriter(big)) {
+            w.write("x_t,action,x_t1,reward\n");
+            for (int i = 0; i < 1_000_000; i++) {
+                w.write(i % 1000 / 100.0 + ",go," + (i % 1000 + 1) / 100.0 + ",0\n");
+            }
+        }
+        List<String> cmd = ChildRun.self(List.of("-Xmx32m"), List.of("learn", "--data", big.toString(), "--out",
+                dir.resolve("o").toString()));
+        ChildRun.Result r = ChildRun.run(cmd, dir.resolve("child"));
+        assertEquals(Cli.BAD_INPUT, r.status(), r.out() + r.err());
+        String e = r.err().strip();
+        assertFalse(e.contains("\n") || e.contains("OutOfMemoryError"), e);
+        assertTrue(e.contains("big.csv") && e.contains(" rows (") && e.contains("-Xmx") && e.contains("MB"), e);
+    }
+
+    private static Instances load(byte[] arff) throws IOException {
+        ArffLoader l = new ArffLoader();
+        l.setSource(new ByteArrayInputStream(arff));
+        return l.getDataSet();
+    }
+}
