@@ -71,6 +71,10 @@ public final class BenchLearnCommand implements Callable<Integer> {
             description = "Extra arguments for learn on both sides (space-separated), e.g. \"--no-grid\".")
     List<String> learnArgs = new ArrayList<>();
 
+    @Option(names = "--this-args", split = " ", paramLabel = "ARGS",
+            description = "Extra arguments for learn on this build only (space-separated), e.g. \"--j48-sample 0\".")
+    List<String> thisArgs = new ArrayList<>();
+
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
@@ -99,6 +103,9 @@ public final class BenchLearnCommand implements Callable<Integer> {
                 deleteTree(dir);
                 List<String> args = new ArrayList<>(List.of("learn", "--data", log.toString(), "--out", dir.toString()));
                 args.addAll(learnArgs);
+                if (side == 0) {
+                    args.addAll(thisArgs);
+                }
                 List<String> cmd = side == 0 ? ChildRun.self(jvm, args) : ChildRun.jar(baseline, jvm, args);
                 ChildRun.Result r = ChildRun.run(cmd, work);
                 cpu[side][rep] = r.cpuSeconds();

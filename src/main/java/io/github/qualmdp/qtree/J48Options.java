@@ -44,7 +44,7 @@ public record J48Options(boolean unpruned, double confidence, int minLeaf, boole
     /** J48's pruning confidence when pruning is asked for without one. */
     public static final double DEFAULT_CONFIDENCE = 0.25;
     /** Most rows J48 learns from by default. */
-    public static final int DEFAULT_SAMPLE_LIMIT = 200_000;
+    public static final int DEFAULT_SAMPLE_LIMIT = 100_000;
     /** Region-recovering defaults: unpruned, M = 2, no MDL correction, midpoint thresholds, sample limit. */
     public static final J48Options DEFAULTS = new J48Options(true, DEFAULT_CONFIDENCE, 2, false, false);
 
