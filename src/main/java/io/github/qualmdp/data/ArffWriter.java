@@ -191,6 +191,7 @@ public final class ArffWriter {
         private final OutputStream out;
         private final byte[] buf = new byte[BUFFER];
         private int n;
+        private final ShortestDecimal.Cache cache = new ShortestDecimal.Cache();
 
         Sink(OutputStream out) {
             this.out = out;
@@ -229,7 +230,7 @@ public final class ArffWriter {
             if (buf.length - n < ShortestDecimal.MAX_CHARS) {
                 flush();
             }
-            n = ShortestDecimal.write(v, buf, n);
+            n = cache.write(v, buf, n);
         }
 
         void flush() throws IOException {

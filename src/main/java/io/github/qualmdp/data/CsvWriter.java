@@ -44,6 +44,7 @@ final class CsvWriter {
         out.write(head.toString().getBytes(StandardCharsets.UTF_8));
         byte[] buf = new byte[1 << 16];
         int n = 0;
+        ShortestDecimal.Cache cache = new ShortestDecimal.Cache();
         for (int r = 0; r < rows; r++) {
             for (int c = 0; c < w; c++) {
                 if (buf.length - n < ShortestDecimal.MAX_CHARS + 2) {
@@ -55,7 +56,7 @@ final class CsvWriter {
                 }
                 ArffWriter.Column col = columns.get(c);
                 if (labels[c] == null) {
-                    n = ShortestDecimal.write(col.numbers()[r], buf, n);
+                    n = cache.write(col.numbers()[r], buf, n);
                 } else {
                     byte[] l = labels[c][col.codes() != null ? col.codes()[r] : (int) col.numbers()[r]];
                     if (l.length > buf.length - n) {

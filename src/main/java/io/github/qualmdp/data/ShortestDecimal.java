@@ -117,6 +117,37 @@ final class ShortestDecimal {
         return pos;
     }
 
+    /**
+     * The last numbers written, by their bits (direct-mapped, 512 entries of up to 32 characters):
+     * a log repeats most of its numbers soon (a row's state at t+1 is the next row's state at t),
+     * and copying the digits is cheaper than finding them again. Not thread-safe.
+     */
+    static final class Cache {
+        private static final int SLOTS = 512;
+        private static final int WIDTH = 32;
+        private final long[] key = new long[SLOTS];
+        private final int[] len = new int[SLOTS];
+        private final byte[] text = new byte[SLOTS * WIDTH];
+
+        /** As {@link ShortestDecimal#write}, through the cache. */
+        int write(double v, byte[] buf, int pos) {
+            long bits = Double.doubleToRawLongBits(v);
+            int h = (int) (bits ^ bits >>> 21 ^ bits >>> 42) & (SLOTS - 1);
+            int n = len[h];
+            if (n > 0 && key[h] == bits) {
+                System.arraycopy(text, h * WIDTH, buf, pos, n);
+                return pos + n;
+            }
+            int end = ShortestDecimal.write(v, buf, pos);
+            if (end - pos <= WIDTH) {
+                key[h] = bits;
+                len[h] = end - pos;
+                System.arraycopy(buf, pos, text, h * WIDTH, end - pos);
+            }
+            return end;
+        }
+    }
+
     /** {@code v} as a string (for messages and tests). */
     static String toString(double v) {
         byte[] b = new byte[MAX_CHARS];
@@ -177,8 +208,9 @@ final class ShortestDecimal {
 
     /** Writes f 10^e in plain notation, f > 0. */
     private static int chars(long f, int e, byte[] buf, int pos) {
-        while (f % 10 == 0) {
-            f /= 10;
+        long q;
+        while (f == (q = f / 10) * 10) {
+            f = q;
             e++;
         }
         int n = digits(f);
@@ -206,22 +238,58 @@ final class ShortestDecimal {
         return putDigits(f, n, buf, pos);
     }
 
+    /** "00" "01" … "99". */
+    private static final byte[] PAIRS = new byte[200];
+    /** 10^i. */
+    private static final long[] POW10 = new long[19];
+
+    static {
+        for (int i = 0; i < 100; i++) {
+            PAIRS[2 * i] = (byte) ('0' + i / 10);
+            PAIRS[2 * i + 1] = (byte) ('0' + i % 10);
+        }
+        POW10[0] = 1;
+        for (int i = 1; i < POW10.length; i++) {
+            POW10[i] = POW10[i - 1] * 10;
+        }
+    }
+
+    /** The n digits of f at buf[pos..pos+n), two at a time, the low eight in int arithmetic. */
     private static int putDigits(long f, int n, byte[] buf, int pos) {
         int end = pos + n;
-        for (int i = end - 1; i >= pos; i--) {
-            buf[i] = (byte) ('0' + f % 10);
-            f /= 10;
+        int i = end;
+        while (f > Integer.MAX_VALUE) {
+            long q = f / 100_000_000;
+            int low = (int) (f - q * 100_000_000);
+            for (int k = 0; k < 4; k++) {
+                int q2 = low / 100;
+                int r = low - q2 * 100;
+                buf[--i] = PAIRS[2 * r + 1];
+                buf[--i] = PAIRS[2 * r];
+                low = q2;
+            }
+            f = q;
+        }
+        int v = (int) f;
+        while (v >= 100) {
+            int q2 = v / 100;
+            int r = v - q2 * 100;
+            buf[--i] = PAIRS[2 * r + 1];
+            buf[--i] = PAIRS[2 * r];
+            v = q2;
+        }
+        if (v >= 10) {
+            buf[--i] = PAIRS[2 * v + 1];
+            buf[--i] = PAIRS[2 * v];
+        } else {
+            buf[--i] = (byte) ('0' + v);
         }
         return end;
     }
 
+    /** Number of decimal digits of f > 0. */
     private static int digits(long f) {
-        int n = 1;
-        long p = 10;
-        while (n < 19 && f >= p) {
-            n++;
-            p *= 10;
-        }
-        return n;
+        int n = ((64 - Long.numberOfLeadingZeros(f)) * 1233) >>> 12; // about log10(f)
+        return n < POW10.length && f >= POW10[n] ? n + 1 : Math.max(1, n);
     }
 }

@@ -109,6 +109,27 @@ class ShortestDecimalTest {
     }
 
     @Test
+    void theCacheWritesWhatTheFormatterWrites() {
+        ShortestDecimal.Cache cache = new ShortestDecimal.Cache();
+        SplittableRandom r = new SplittableRandom(3);
+        double[] recent = new double[50];
+        byte[] a = new byte[ShortestDecimal.MAX_CHARS];
+        byte[] b = new byte[ShortestDecimal.MAX_CHARS];
+        for (int i = 0; i < 200_000; i++) {
+            double v = r.nextInt(3) == 0 ? recent[r.nextInt(recent.length)]
+                    : r.nextBoolean() ? r.nextDouble() * 10 : Double.longBitsToDouble(r.nextLong() & 0x7fefffffffffffffL);
+            recent[i % recent.length] = v;
+            int n = ShortestDecimal.write(v, a, 0);
+            int m = cache.write(v, b, 0);
+            assertEquals(new String(a, 0, n, java.nio.charset.StandardCharsets.US_ASCII),
+                    new String(b, 0, m, java.nio.charset.StandardCharsets.US_ASCII));
+        }
+        // -0.0 and 0.0 have other bits, so other texts
+        assertEquals(2, cache.write(-0.0, b, 0));
+        assertEquals(1, cache.write(0.0, b, 0));
+    }
+
+    @Test
     void writesIntoABufferAtAnOffset() {
         byte[] b = new byte[ShortestDecimal.MAX_CHARS + 3];
         b[0] = 'x';
