@@ -335,6 +335,15 @@ final class ArffLogReader {
         return c == ' ' || c == '\t' || c == ',' || c == '\r';
     }
 
+    /** Bytes that end a word: separators, comment, braces, quotes. */
+    private static final boolean[] STOP = new boolean[256];
+
+    static {
+        for (char c : " \t,\r%{}'\"".toCharArray()) {
+            STOP[c] = true;
+        }
+    }
+
     /** Reads the next token of the current line; returns its type. */
     private int next() {
         int e = in.end;
@@ -359,11 +368,8 @@ final class ArffLogReader {
             return type = QUOTED;
         }
         start = p;
-        while (p < e) {
-            byte x = b[p];
-            if (separator(x) || x == '%' || x == '{' || x == '}' || x == '\'' || x == '"') {
-                break;
-            }
+        boolean[] stopAt = STOP;
+        while (p < e && !stopAt[b[p] & 0xff]) {
             p++;
         }
         stop = p;

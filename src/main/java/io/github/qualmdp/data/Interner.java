@@ -31,10 +31,22 @@ final class Interner {
             if (c < 0) {
                 return -1;
             }
-            if (length[c] == len && Arrays.equals(arena, start[c], start[c] + len, b, off, off + len)) {
+            if (length[c] == len && same(start[c], b, off, len)) {
                 return c;
             }
         }
+    }
+
+    private boolean same(int at, byte[] b, int off, int len) {
+        if (len > 16) {
+            return Arrays.equals(arena, at, at + len, b, off, off + len);
+        }
+        for (int i = 0; i < len; i++) {
+            if (arena[at + i] != b[off + i]) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Adds a new entry (not present: check with {@link #find} first) with its text; returns its code. */

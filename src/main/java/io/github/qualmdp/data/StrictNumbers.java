@@ -42,32 +42,28 @@ final class StrictNumbers {
         int digits = 0;
         int exp10 = 0;
         boolean overflow = false;
-        for (; i < end && isDigit(b[i]); i++) {
+        int d;
+        for (; i < end && (d = b[i] - '0') >= 0 && d <= 9; i++) {
             digits++;
-            if (mantissa != 0 || b[i] != '0') {
-                if (significant < 18) {
-                    mantissa = mantissa * 10 + (b[i] - '0');
-                } else {
-                    exp10++;
-                    overflow |= b[i] != '0';
-                }
-                significant++;
+            if (significant < 18) {
+                // leading zeros leave the mantissa 0 and are not significant
+                mantissa = mantissa * 10 + d;
+                significant += mantissa == 0 ? 0 : 1;
+            } else {
+                exp10++;
+                overflow |= d != 0;
             }
         }
         if (i < end && b[i] == '.') {
             i++;
-            for (; i < end && isDigit(b[i]); i++) {
+            for (; i < end && (d = b[i] - '0') >= 0 && d <= 9; i++) {
                 digits++;
-                if (mantissa != 0 || b[i] != '0') {
-                    if (significant < 18) {
-                        mantissa = mantissa * 10 + (b[i] - '0');
-                        exp10--;
-                    } else {
-                        overflow |= b[i] != '0';
-                    }
-                    significant++;
-                } else {
+                if (significant < 18) {
+                    mantissa = mantissa * 10 + d;
+                    significant += mantissa == 0 ? 0 : 1;
                     exp10--;
+                } else {
+                    overflow |= d != 0;
                 }
             }
         }
