@@ -49,7 +49,7 @@ class LearnFuzzTest {
         }
     }
 
-    @Property(tries = 80, seed = "21")
+    @Property(tries = 200, seed = "21")
     void learnOnAMalformedLogExitsZeroOrTwoWithOneLine(@ForAll long seed) throws IOException {
         boolean isCsv = (seed & 1) == 0;
         Path f = dir.resolve(isCsv ? "v.csv" : "v.arff");
