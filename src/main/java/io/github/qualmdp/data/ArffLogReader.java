@@ -322,7 +322,7 @@ final class ArffLogReader {
                 c++;
             } while (next() != EOL);
         } catch (TokenTooLong e) {
-            return e;
+            return c > t.width() ? in.error("more than " + t.width() + " values") : e;
         } catch (InvalidInputException e) {
             // a quote cut off by the end of the buffer: the line is the problem
         }
@@ -374,7 +374,7 @@ final class ArffLogReader {
         }
         stop = p;
         if (stop - start > LogInput.MAX_TOKEN) {
-            throw tooLong(LogInput.quote(b, start, stop - start));
+            throw tooLong(LogInput.start(b, start, stop - start));
         }
         return type = WORD;
     }
@@ -416,7 +416,7 @@ final class ArffLogReader {
                 }
             }
             if (tokLen == tok.length) {
-                throw tooLong(LogInput.quote(tok, 0, tokLen));
+                throw tooLong(LogInput.start(tok, 0, tokLen));
             }
             tok[tokLen++] = c;
         }

@@ -277,7 +277,7 @@ final class CsvLogReader {
                 }
                 if (n == tok.length) {
                     throw fieldError(c, t, "a field longer than " + LogInput.MAX_TOKEN + " bytes: "
-                            + LogInput.quote(tok, 0, n));
+                            + LogInput.start(tok, 0, n));
                 }
                 tok[n++] = x;
             }
@@ -303,7 +303,7 @@ final class CsvLogReader {
             off = from;
             len = to - from;
             if (len > LogInput.MAX_TOKEN) {
-                throw fieldError(c, t, "a field longer than " + LogInput.MAX_TOKEN + " bytes: " + LogInput.quote(b, from, len));
+                throw fieldError(c, t, "a field longer than " + LogInput.MAX_TOKEN + " bytes: " + LogInput.start(b, from, len));
             }
         }
         if (p < e) {

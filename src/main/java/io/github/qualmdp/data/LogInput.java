@@ -226,6 +226,12 @@ final class LogInput implements Closeable {
         return true;
     }
 
+    /** The start of a value too long to show, in quotes, with "…" and no length (it may be cut off). */
+    static String start(byte[] b, int off, int len) {
+        String q = quote(b, off, Math.min(len, QUOTE_CHARS));
+        return q + "…";
+    }
+
     /** {@code s} for a message, as {@link #quote(byte[], int, int)}. */
     static String quote(String s) {
         byte[] b = s.getBytes(java.nio.charset.StandardCharsets.UTF_8);
