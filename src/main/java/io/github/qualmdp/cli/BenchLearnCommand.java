@@ -39,7 +39,7 @@ public final class BenchLearnCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = Scenarios.DEFAULT,
-            description = "Scenario explored for the log (default: ${DEFAULT-VALUE}).")
+            description = ScenarioFlags.SCENARIO + ", explored for the log (default: ${DEFAULT-VALUE}).")
     String scenario;
 
     @Option(names = "--transitions", paramLabel = "N", defaultValue = "1000000",
@@ -53,14 +53,15 @@ public final class BenchLearnCommand implements Callable<Integer> {
     @Option(names = "--data", paramLabel = "LOG", description = "Use this log instead of exploring one.")
     Path data;
 
-    @Option(names = "--repetitions", paramLabel = "N", defaultValue = "3",
+    @Option(names = "--repeat", paramLabel = "N", defaultValue = "3",
             description = "Runs of each build (default: ${DEFAULT-VALUE}).")
     int repetitions;
 
     @Option(names = "--baseline-jar", paramLabel = "JAR", description = "Another build to run alternately with this one.")
     Path baseline;
 
-    @Option(names = "--xmx", paramLabel = "SIZE", description = "Heap limit of the child JVMs, e.g. 2g (default: Java's).")
+    @Option(names = "--xmx", paramLabel = "SIZE",
+            description = "Heap limit of the child JVMs, e.g. 2g; without it, Java's own.")
     String xmx;
 
     @Option(names = "--work", paramLabel = "DIR", defaultValue = "output/bench-learn",
@@ -82,7 +83,7 @@ public final class BenchLearnCommand implements Callable<Integer> {
             throw new InvalidInputException("--format: '" + format + "', expected arff or csv");
         }
         if (repetitions < 1) {
-            throw new InvalidInputException("--repetitions must be >= 1, got " + repetitions);
+            throw new InvalidInputException("--repeat must be >= 1, got " + repetitions);
         }
         if (baseline != null && !Files.isRegularFile(baseline)) {
             throw InvalidInputException.at(baseline, "no such jar");

@@ -28,7 +28,7 @@ public final class LogFlags {
     String delimiter = "auto";
 
     @Option(names = "--ignore-cols", split = ",", paramLabel = "NAME",
-            description = "Columns of the log to skip (timestamps, ids, …), comma-separated (default: none).")
+            description = "Columns of the log to skip (timestamps, ids, …), comma-separated.")
     List<String> ignore = new ArrayList<>();
 
     /** The log format the flags describe. */

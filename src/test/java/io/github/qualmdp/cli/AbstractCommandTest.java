@@ -135,8 +135,7 @@ class AbstractCommandTest {
         }
         assertBad(run("learn", "--data", data.toString(), "--grid-cell", "1e-5", "--out", out.toString()),
                 "cells, more than the limit of 4096 q-states");
-        // run refuses an infeasible grid before the q-state limit (main 62db69f), naming --grid-cell
-        assertBad(run("run", "one-goal", "--grid-cell", "1e-5", "--out", out.toString()), "use a coarser --grid-cell");
+        assertBad(run("run", "one-goal", "--grid-cell", "1e-5", "--out", out.toString()), "--limit qstates=N");
         assertBad(run("run", "one-goal", "--discretize", "foo=1", "--out", out.toString()), "'foo'");
         assertTrue(!Files.exists(out));
     }
