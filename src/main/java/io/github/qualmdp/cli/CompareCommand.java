@@ -4,6 +4,7 @@ import io.github.qualmdp.chart.Figures;
 import io.github.qualmdp.eval.Ablation;
 import io.github.qualmdp.eval.ComparisonTable;
 import io.github.qualmdp.eval.Experiment;
+import io.github.qualmdp.eval.ModelLegend;
 import io.github.qualmdp.eval.ModelScore;
 import io.github.qualmdp.eval.Oracle;
 import io.github.qualmdp.eval.RunRecords;
@@ -169,6 +170,7 @@ public final class CompareCommand implements Callable<Integer> {
             throw new InvalidInputException(oracleCache + ": is a file, expected a folder (--oracle-cache)");
         }
         RefineOptions refine = noRefine ? null : refineFlags.optionsOrDefault();
+        String legend = ModelLegend.markdown(model.options(0.9), gridCell, refine);
         List<String> files = new ArrayList<>(List.of(RunFolder.TABLE_MD, RunFolder.TABLE_CSV, RunFolder.ABLATION_MD,
                 RunFolder.SUMMARY_MD, RunFolder.SUMMARY_CSV));
         files.addAll(RunFolder.comparisonFigures());
@@ -232,12 +234,13 @@ public final class CompareCommand implements Callable<Integer> {
                 }
             }
             t = ComparisonTable.of(results);
-            OutputFiles.writeString(folder.file(RunFolder.TABLE_MD), true, t.markdown());
+            OutputFiles.writeString(folder.file(RunFolder.TABLE_MD), true, t.markdown() + "\n" + legend);
             OutputFiles.writeString(folder.file(RunFolder.TABLE_CSV), true, t.csv());
             bySet.forEach((label, rs) -> summaries.add(WorldSummary.of(label, rs)));
             if (!summaries.isEmpty()) {
                 OutputFiles.writeString(folder.file(RunFolder.SUMMARY_MD), true,
-                        summaries.stream().map(WorldSummary::markdown).collect(Collectors.joining("\n")));
+                        summaries.stream().map(WorldSummary::markdown).collect(Collectors.joining("\n"))
+                                + "\n" + legend);
                 OutputFiles.writeString(folder.file(RunFolder.SUMMARY_CSV), true, WorldSummary.csvHeader()
                         + summaries.stream().map(WorldSummary::csvRows).collect(Collectors.joining()));
             }
@@ -269,6 +272,8 @@ public final class CompareCommand implements Callable<Integer> {
             w.println();
             w.print(Ablation.summary(ablations));
         }
+        w.println();
+        w.print(legend);
         if (!summaries.isEmpty()) {
             w.println();
             w.println("time per stage over all runs (s): " + stageMillis.entrySet().stream()

@@ -151,7 +151,9 @@ public final class RunCommand implements Callable<Integer> {
                 timings.put("exports", millisSince(t0));
                 t0 = System.nanoTime();
                 OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
-                        RunReport.markdown(o, refineFlags.ablation(o, st), diagnostics));
+                        RunReport.markdown(o, refineFlags.ablation(o, st), diagnostics,
+                                io.github.qualmdp.eval.ModelLegend.markdown(o.grid().options(), st.gridCell(),
+                                        o.refinement() == null ? null : o.refinement().options())));
                 timings.put("report", millisSince(t0));
             }
             try (io.github.qualmdp.learn.Stages.Stage x = progress.begin("figures", 0)) {

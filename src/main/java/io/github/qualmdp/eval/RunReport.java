@@ -37,6 +37,14 @@ public final class RunReport {
      * qualitative policy in words and the data diagnostics {@code d} (null: none).
      */
     public static String markdown(Experiment.Outcome o, List<Ablation.Row> ablation, Diagnostics d) {
+        return markdown(o, ablation, d, null);
+    }
+
+    /**
+     * The report as {@link #markdown(Experiment.Outcome, List, Diagnostics)}, with {@code legend}
+     * ({@link ModelLegend}; null: none) under the comparison.
+     */
+    public static String markdown(Experiment.Outcome o, List<Ablation.Row> ablation, Diagnostics d, String legend) {
         ScenarioResult r = o.result();
         StringBuilder b = new StringBuilder();
         b.append("# qualmdp run: ").append(o.scenario().name()).append("\n\n");
@@ -57,6 +65,9 @@ public final class RunReport {
                 .append(" | 1 |\n");
         b.append("| random | | | | ").append(j(r.random())).append(" | 0 |\n\n");
         b.append("Normalized score = (J − J_random) / (J_oracle − J_random).\n\n");
+        if (legend != null) {
+            b.append(legend).append('\n');
+        }
         b.append(ModelReport.qtree(o.qualitative()));
         b.append("## Policy (qualitative model)\n\n").append(ModelReport.policy(o.qualitative())).append('\n');
         if (d != null) {

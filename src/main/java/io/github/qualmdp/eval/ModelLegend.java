@@ -1,0 +1,43 @@
+package io.github.qualmdp.eval;
+
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.refine.RefineOptions;
+
+import java.util.Locale;
+
+/**
+ * What each row of a comparison is: the abstraction and how its transitions were estimated, so that
+ * no table reads as if the three models differed only in their states. The paper's model never has
+ * the motion prior; the grid and the refined model have it unless it was turned off.
+ */
+public final class ModelLegend {
+    private ModelLegend() {
+    }
+
+    /**
+     * The legend, as Markdown bullets, of models learned with {@code learn} on a grid of {@code gridCell}
+     * metres, refined with {@code refine} (null: no refined row).
+     */
+    public static String markdown(LearnOptions learn, double gridCell, RefineOptions refine) {
+        String k2 = "one K2 DBN per action (CPT prior " + learn.prior().label() + ")";
+        String motion = learn.motion() == null ? ", no motion prior"
+                : " with the motion prior (" + learn.motion().label() + ")";
+        StringBuilder b = new StringBuilder("Models:\n\n");
+        b.append("- **qualitative**: the paper's model: one q-state per leaf of J48's reward tree, ").append(k2)
+                .append(", no motion prior.\n");
+        b.append("- **grid**: the baseline: a uniform ").append(String.format(Locale.ROOT, "%s", gridCell))
+                .append(" m grid over the reward variables, ").append(k2).append(motion).append(".\n");
+        if (refine != null) {
+            b.append("- **refined**: the paper's q-states split by ")
+                    .append(RefineOptions.label(refine.criteria()))
+                    .append(refine.criteria().contains(io.github.qualmdp.refine.Criterion.REFERENCE)
+                            ? " (on data too sparse for a reference finer than "
+                            + RefineOptions.SPARSE_REFERENCE_STEPS + " steps, "
+                            + RefineOptions.label(RefineOptions.SPARSE_CRITERIA) + " take the reference's place)"
+                            : "")
+                    .append(", at most ").append(refine.maxQStates()).append(" q-states, ").append(k2).append(motion)
+                    .append(".\n");
+        }
+        return b.toString();
+    }
+}
