@@ -21,6 +21,12 @@ import java.util.List;
  * different actions, so it spends the budget where one action per box would cost value: inside a
  * goal (move to the other half and stay), where the way round an obstacle turns. Gain: the loss
  * removed, in value units per sample of the log.
+ *
+ * <p>Once every box keeps the reference's policy, the splits follow the reference's values
+ * ({@code max_a Q}): the threshold that most reduces their squared error in a box, so that the rest
+ * of the budget goes where the value changes fastest (the refined model's own solution then sees
+ * the dynamics there in finer boxes). On the tuning worlds this scored 0.914 against 0.909 for
+ * stopping there (docs/refinement.md).
  */
 final class ReferencePolicy implements SplitCriterion {
     /**
@@ -82,15 +88,25 @@ final class ReferencePolicy implements SplitCriterion {
     public List<Candidate> propose(Round round) {
         List<Candidate> out = new ArrayList<>();
         for (int s = 0; s < round.qtree().size(); s++) {
-            Candidate c = best(round, s);
+            Candidate c = best(round, s, false);
             if (c != null) {
                 out.add(c);
+            }
+        }
+        if (out.isEmpty()) {
+            // every box keeps the reference's policy: the rest of the budget follows its values
+            for (int s = 0; s < round.qtree().size(); s++) {
+                Candidate c = best(round, s, true);
+                if (c != null) {
+                    out.add(c);
+                }
             }
         }
         return out;
     }
 
-    private Candidate best(Round round, int s) {
+
+    private Candidate best(Round round, int s, boolean values) {
         int[] rows = round.rows(s);
         int n = rows.length;
         int minSamples = MIN_SAMPLES;
@@ -106,6 +122,13 @@ final class ReferencePolicy implements SplitCriterion {
             }
         }
         double parent = max(all, null);
+        double vAll = 0;
+        if (values) {
+            for (int r : rows) {
+                vAll += v(r);
+            }
+            parent = vAll * vAll / n;
+        }
         var box = round.box(s);
         double bestGain = 1e-12;
         int bestVar = -1;
@@ -120,10 +143,14 @@ final class ReferencePolicy implements SplitCriterion {
             }
             Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
             Arrays.fill(left, 0);
+            double vLeft = 0;
             for (int i = 0; i < n - 1; i++) {
                 int r = order[i];
                 for (int a = 0; a < actions; a++) {
                     left[a] += q[r][a];
+                }
+                if (values) {
+                    vLeft += v(r);
                 }
                 int k = i + 1;
                 if (k < minSamples || n - k < minSamples) {
@@ -138,7 +165,9 @@ final class ReferencePolicy implements SplitCriterion {
                 if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
                     continue;
                 }
-                double gain = max(left, null) + max(all, left) - parent;
+                double gain = values
+                        ? vLeft * vLeft / k + (vAll - vLeft) * (vAll - vLeft) / (n - k) - parent
+                        : max(left, null) + max(all, left) - parent;
                 if (gain > bestGain) {
                     bestGain = gain;
                     bestVar = v;
@@ -147,6 +176,11 @@ final class ReferencePolicy implements SplitCriterion {
             }
         }
         return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, kind(), bestGain / q.length);
+    }
+
+    /** The reference's value of row {@code r}'s state. */
+    private double v(int r) {
+        return max(q[r], null);
     }
 
     /** The largest {@code x[a]} (or {@code x[a] - minus[a]} when {@code minus} is given). */
