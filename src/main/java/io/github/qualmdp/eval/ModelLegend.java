@@ -29,15 +29,21 @@ public final class ModelLegend {
                 .append(" m grid over the reward variables, ").append(k2).append(motion).append(".\n");
         if (refine != null) {
             b.append("- **refined**: the paper's q-states split by ")
-                    .append(RefineOptions.label(refine.criteria()))
+                    .append(criteria(refine.criteria()))
                     .append(refine.criteria().contains(io.github.qualmdp.refine.Criterion.REFERENCE)
                             ? " (on data too sparse for a reference finer than "
                             + RefineOptions.SPARSE_REFERENCE_STEPS + " steps, "
-                            + RefineOptions.label(RefineOptions.SPARSE_CRITERIA) + " take the reference's place)"
+                            + criteria(RefineOptions.SPARSE_CRITERIA) + " take the reference's place)"
                             : "")
                     .append(", at most ").append(refine.maxQStates()).append(" q-states, ").append(k2).append(motion)
                     .append(".\n");
         }
         return b.toString();
+    }
+
+    /** The criteria by name, in their order ({@code wall+reference}), the default set included. */
+    private static String criteria(java.util.Set<io.github.qualmdp.refine.Criterion> c) {
+        return java.util.EnumSet.copyOf(c).stream().map(io.github.qualmdp.refine.Criterion::label)
+                .collect(java.util.stream.Collectors.joining("+"));
     }
 }
