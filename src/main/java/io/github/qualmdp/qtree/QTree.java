@@ -288,8 +288,11 @@ public final class QTree {
     /**
      * This tree without the splits that leave a side narrower than {@code minWidth} on their
      * variable (within the node's box, clipped to the domain): such a node is replaced by its wider
-     * child's subtree, which then covers the node's whole box. Leaves keep their reward and count
-     * (call {@link #withStatistics} to recount); the tree itself when no split is that thin.
+     * child's subtree, which then covers the node's whole box, unless the narrow side holds a
+     * reward above the wider side's highest or below its lowest: a small goal or pit among the
+     * background is kept, a sliver whose rewards its sibling also holds (a step of the staircase
+     * J48 draws along a round region's edge) goes. Leaves keep their reward and count (call {@link #withStatistics} to recount);
+     * the tree itself when no split goes.
      */
     public QTree withoutThinSplits(double minWidth) {
         if (!(minWidth > 0)) {
@@ -301,6 +304,26 @@ public final class QTree {
         return pruned == root ? this : of(variables, domain, pruned);
     }
 
+    /** Whether every reward of {@code thin}'s leaves lies within the range of {@code kept}'s. */
+    private static boolean within(QNode thin, QNode kept) {
+        double[] t = rewardRange(thin);
+        double[] k = rewardRange(kept);
+        return t[0] >= k[0] && t[1] <= k[1];
+    }
+
+    /** The lowest and highest finite reward of the leaves under {@code node} (+inf, -inf when none). */
+    private static double[] rewardRange(QNode node) {
+        if (node instanceof QNode.Leaf l) {
+            double r = l.state().reward();
+            return Double.isFinite(r) ? new double[] {r, r}
+                    : new double[] {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        }
+        QNode.Split sp = (QNode.Split) node;
+        double[] a = rewardRange(sp.le());
+        double[] b = rewardRange(sp.gt());
+        return new double[] {Math.min(a[0], b[0]), Math.max(a[1], b[1])};
+    }
+
     private static QNode prune(QNode node, double[] lo, double[] hi, double minWidth) {
         if (node instanceof QNode.Leaf) {
             return node;
@@ -310,7 +333,8 @@ public final class QTree {
         double t = sp.threshold();
         double below = Math.min(t, hi[v]) - lo[v];
         double above = hi[v] - Math.max(t, lo[v]);
-        if (below < minWidth || above < minWidth) {
+        if ((below < minWidth || above < minWidth)
+                && within(below >= above ? sp.gt() : sp.le(), below >= above ? sp.le() : sp.gt())) {
             return prune(below >= above ? sp.le() : sp.gt(), lo, hi, minWidth);
         }
         double oldHi = hi[v];

@@ -173,4 +173,33 @@ class QTreeTest {
         assertThrows(IllegalArgumentException.class, () -> new QTree(GRID.variables(), GRID.domain(),
                 new QNode.Split(root.var(), root.threshold(), root.gt(), root.le())));
     }
+
+    /**
+     * A 0.4 m goal among 0 rewards is not a sliver: undoing its splits would spread its reward
+     * over a box three times its size. A 5 cm step along a goal's edge whose rewards its sibling
+     * also holds goes.
+     */
+    @Test
+    void thinSplitsGoUnlessTheirSideHoldsARewardTheOtherSideDoesNot() {
+        Box domain = Box.domain(new double[] {0, 0}, new double[] {10, 10});
+        // x <= 6 | 6 < x <= 6.4 (goal, 10) | x > 6.4 (0)
+        QNode smallGoal = new QNode.Split(0, 6, QTree.leaf(0, 100),
+                new QNode.Split(0, 6.4, QTree.leaf(10, 30), QTree.leaf(0, 200)));
+        QTree kept = QTree.of(List.of("x", "y"), domain, smallGoal).withoutThinSplits(0.5);
+        assertEquals(3, kept.size(), kept.toString());
+        assertEquals(10, kept.states().get(1).reward());
+        // a goal y <= 5 whose edge J48 drew at x = 6 with a 5 cm step: 6 < x <= 6.05 holds goal
+        // and background, and so does its sibling
+        QNode step = new QNode.Split(0, 6.05,
+                new QNode.Split(0, 6, new QNode.Split(1, 5, QTree.leaf(10, 300), QTree.leaf(0, 300)),
+                        new QNode.Split(1, 5.1, QTree.leaf(10, 3), QTree.leaf(0, 3))),
+                new QNode.Split(1, 5, QTree.leaf(10, 200), QTree.leaf(0, 200)));
+        QTree pruned = QTree.of(List.of("x", "y"), domain, step).withoutThinSplits(0.5);
+        // the step goes; the goal's own split on y stays
+        assertEquals(4, pruned.size(), pruned.toString());
+        for (QState q : pruned.states()) {
+            assertTrue(q.box().hi(0) == 6 || q.box().lo(0) == 6.05 || q.box().hi(0) == 6.05, q.toString());
+            assertTrue(q.box().hi(1) == 5 || q.box().lo(1) == 5, q.toString());
+        }
+    }
 }
