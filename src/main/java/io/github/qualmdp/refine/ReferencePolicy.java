@@ -8,7 +8,6 @@ import io.github.qualmdp.mdp.FlatMdp;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Comparator;
 import java.util.List;
 
 /**
@@ -86,96 +85,73 @@ final class ReferencePolicy implements SplitCriterion {
 
     @Override
     public List<Candidate> propose(Round round) {
+        List<Candidate> out = proposals(round, false);
+        // every box keeps the reference's policy: the rest of the budget follows its values
+        return out.isEmpty() ? proposals(round, true) : out;
+    }
+
+    /** The best split of every q-state by policy loss, or with {@code values} by the values' squared error. */
+    private List<Candidate> proposals(Round round, boolean values) {
         List<Candidate> out = new ArrayList<>();
         for (int s = 0; s < round.qtree().size(); s++) {
-            Candidate c = best(round, s, false);
+            Candidate c = best(round, s, values);
             if (c != null) {
                 out.add(c);
-            }
-        }
-        if (out.isEmpty()) {
-            // every box keeps the reference's policy: the rest of the budget follows its values
-            for (int s = 0; s < round.qtree().size(); s++) {
-                Candidate c = best(round, s, true);
-                if (c != null) {
-                    out.add(c);
-                }
             }
         }
         return out;
     }
 
-
     private Candidate best(Round round, int s, boolean values) {
         int[] rows = round.rows(s);
         int n = rows.length;
-        int minSamples = MIN_SAMPLES;
-        if (n < 2 * minSamples) {
+        if (n < 2 * MIN_SAMPLES) {
             return null;
         }
-        Samples smp = round.samples();
         int actions = q.length == 0 ? 0 : q[0].length;
         double[] all = new double[actions];
+        double vAllSum = 0;
         for (int r : rows) {
             for (int a = 0; a < actions; a++) {
                 all[a] += q[r][a];
             }
-        }
-        double parent = max(all, null);
-        double vAll = 0;
-        if (values) {
-            for (int r : rows) {
-                vAll += v(r);
+            if (values) {
+                vAllSum += v(r);
             }
-            parent = vAll * vAll / n;
         }
-        var box = round.box(s);
-        double bestGain = 1e-12;
-        int bestVar = -1;
-        double bestThr = Double.NaN;
+        double vAll = vAllSum;
+        double parent = values ? vAll * vAll / n : max(all, null);
         double[] left = new double[actions];
-        double[] right = new double[actions];
-        Integer[] order = new Integer[n];
-        for (int v = 0; v < smp.t.length; v++) {
-            double[] col = smp.t[v];
-            for (int i = 0; i < n; i++) {
-                order[i] = rows[i];
+        double[] vLeft = new double[1];
+        Thresholds.SideScore score = new Thresholds.SideScore() {
+            @Override
+            public boolean reset(int v) {
+                Arrays.fill(left, 0);
+                vLeft[0] = 0;
+                return true;
             }
-            Arrays.sort(order, Comparator.comparingDouble((Integer r) -> col[r]).thenComparingInt(r -> r));
-            Arrays.fill(left, 0);
-            double vLeft = 0;
-            for (int i = 0; i < n - 1; i++) {
-                int r = order[i];
+
+            @Override
+            public void add(int r) {
                 for (int a = 0; a < actions; a++) {
                     left[a] += q[r][a];
                 }
                 if (values) {
-                    vLeft += v(r);
-                }
-                int k = i + 1;
-                if (k < minSamples || n - k < minSamples) {
-                    continue;
-                }
-                double x0 = col[r];
-                double x1 = col[order[i + 1]];
-                if (!(x1 > x0)) {
-                    continue;
-                }
-                double thr = x0 + (x1 - x0) / 2;
-                if (!(thr > x0 && thr < x1) || thr - box.lo(v) < minSide || box.hi(v) - thr < minSide) {
-                    continue;
-                }
-                double gain = values
-                        ? vLeft * vLeft / k + (vAll - vLeft) * (vAll - vLeft) / (n - k) - parent
-                        : max(left, null) + max(all, left) - parent;
-                if (gain > bestGain) {
-                    bestGain = gain;
-                    bestVar = v;
-                    bestThr = thr;
+                    vLeft[0] += v(r);
                 }
             }
-        }
-        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, kind(), bestGain / q.length);
+
+            @Override
+            public double gain(int k) {
+                double l = vLeft[0];
+                double g = values ? l * l / k + (vAll - l) * (vAll - l) / (n - k) - parent
+                        : max(left, null) + max(all, left) - parent;
+                // below 1e-12 is the rounding of sides that keep the same action
+                return g > 1e-12 ? g : 0;
+            }
+        };
+        Candidate c = Thresholds.sweep(s, round.box(s), minSide, rows, round.samples(), MIN_SAMPLES, kind(), score);
+        return c == null ? null : new Candidate(s, c.var(), c.threshold(), kind(), c.gain() / q.length);
     }
 
     /** The reference's value of row {@code r}'s state. */
