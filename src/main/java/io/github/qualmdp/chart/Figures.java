@@ -5,7 +5,6 @@ import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.ModelView;
 
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -16,7 +15,6 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.function.Supplier;
 
-import javax.imageio.ImageIO;
 
 import org.jfree.chart.JFreeChart;
 
@@ -195,10 +193,6 @@ public final class Figures {
 
     /** Writes {@code image} as PNG to {@code file} atomically, replacing it. */
     public static void writePng(BufferedImage image, Path file) {
-        OutputFiles.write(file, true, out -> {
-            if (!ImageIO.write(image, "png", out)) {
-                throw new IOException("no PNG writer");
-            }
-        });
+        OutputFiles.write(file, true, out -> PngWriter.write(image, out));
     }
 }

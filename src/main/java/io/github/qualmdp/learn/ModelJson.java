@@ -222,7 +222,12 @@ public final class ModelJson {
                 if (k > 0) {
                     b.append(", ");
                 }
-                b.append(c.p(r, k));
+                double p = c.p(r, k);
+                if (Double.doubleToRawLongBits(p) == 0L) {
+                    b.append("0.0"); // Double.toString(+0.0), without its conversion: most entries of a grid's rows
+                } else {
+                    b.append(p);
+                }
             }
             b.append(" ]");
         }

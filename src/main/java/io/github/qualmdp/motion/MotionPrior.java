@@ -100,25 +100,7 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
                 return learned; // Q_t1 is first in its slice; a later-slice parent cannot occur
             }
         }
-        int n = qd.size();
-        int[] config = new int[n];
-        int[] perConfig = new int[rows];
-        for (int row = 0; row < n; row++) {
-            int j = 0;
-            for (int i = 0; i < parents.length; i++) {
-                j = j * pc[i] + qd.valueT(parents[i], row);
-            }
-            config[row] = j;
-            perConfig[j]++;
-        }
-        int[][] members = new int[rows][];
-        for (int j = 0; j < rows; j++) {
-            members[j] = new int[perConfig[j]];
-        }
-        int[] fill = new int[rows];
-        for (int row = 0; row < n; row++) {
-            members[config[row]][fill[config[row]]++] = row;
-        }
+        int[][] members = members(qd, parents, pc, rows);
         int qDigit = -1;
         for (int i = 0; i < parents.length; i++) {
             if (parents[i] == 0) {
@@ -151,23 +133,58 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
             if (p == null) {
                 continue;
             }
-            long nij = 0;
-            for (int k = 0; k < r; k++) {
-                nij += counts[j * r + k];
-            }
-            double sum = 0;
-            for (int k = 0; k < r; k++) {
-                double v = (counts[j * r + k] + kappa * p[k]) / (nij + kappa);
-                table[j * r + k] = v;
-                sum += v;
-            }
-            for (int k = 0; k < r; k++) {
-                table[j * r + k] /= sum;
-            }
+            mix(table, counts, j * r, r, p);
         }
         List<Cpt> cpts = new ArrayList<>(dbn.cpts());
         cpts.set(0, new Cpt(old.node(), parents, pc, r, table));
         return new DbnLearner.Learned(new Dbn(dbn.action(), dbn.nodes(), slice, cpts), learned.structure());
+    }
+
+    /*
+     * The loops over the log's rows and over a row's values live in small methods of their own: the
+     * compiler then compiles them alone, not smooth() with everything it calls inlined into one large
+     * on-stack-replacement compilation (which cost more CPU than the prior itself in a default run).
+     */
+
+    /** The rows of the log (indices into {@code qd}) of each configuration of {@code parents}. */
+    private static int[][] members(QualifiedDataset qd, int[] parents, int[] pc, int rows) {
+        int n = qd.size();
+        int[] config = new int[n];
+        int[] perConfig = new int[rows];
+        for (int row = 0; row < n; row++) {
+            int j = 0;
+            for (int i = 0; i < parents.length; i++) {
+                j = j * pc[i] + qd.valueT(parents[i], row);
+            }
+            config[row] = j;
+            perConfig[j]++;
+        }
+        int[][] members = new int[rows][];
+        for (int j = 0; j < rows; j++) {
+            members[j] = new int[perConfig[j]];
+        }
+        int[] fill = new int[rows];
+        for (int row = 0; row < n; row++) {
+            members[config[row]][fill[config[row]]++] = row;
+        }
+        return members;
+    }
+
+    /** Row {@code table[at … at+r)} := (N_k + κ p_k) / (N + κ), normalized, N_k from {@code counts}. */
+    private void mix(double[] table, int[] counts, int at, int r, double[] p) {
+        long nij = 0;
+        for (int k = 0; k < r; k++) {
+            nij += counts[at + k];
+        }
+        double sum = 0;
+        for (int k = 0; k < r; k++) {
+            double v = (counts[at + k] + kappa * p[k]) / (nij + kappa);
+            table[at + k] = v;
+            sum += v;
+        }
+        for (int k = 0; k < r; k++) {
+            table[at + k] /= sum;
+        }
     }
 
     /** The rows of each value of {@code Q_t} ({@code q} values), or all rows as one group when {@code q} is 0. */

@@ -84,12 +84,12 @@ class FiguresTest {
     @Test
     void theRunsParallelFiguresFromMemoryAreTheFiguresOfTheFolderDrawnOneByOne() throws IOException {
         // run drew its figures from the models in memory, several at a time; draw them again from the
-        // files it wrote, one after the other, and compare the encoded bytes
+        // files it wrote, one after the other, and compare the bytes that the product's encoder gives
         List<Figure> figures = Figures.runFigures(RunData.load(dir));
         assertTrue(figures.size() >= 10);
         for (Figure f : figures) {
             java.io.ByteArrayOutputStream png = new java.io.ByteArrayOutputStream();
-            assertTrue(ImageIO.write(f.render(Figures.SIZE).image(), "png", png));
+            PngWriter.write(f.render(Figures.SIZE).image(), png);
             byte[] written = Files.readAllBytes(dir.resolve(f.file()));
             assertTrue(java.util.Arrays.equals(png.toByteArray(), written), f.file() + " differs");
         }

@@ -19,7 +19,7 @@ class ModelJsonTest {
     void cptRowsTextIsJacksonsOutputForTheSameNumbers() throws Exception {
         ObjectMapper mapper = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
         SplittableRandom rnd = new SplittableRandom(3);
-        double[] special = {0.0, 1.0, 0.1, 1e-300, Double.MIN_VALUE, 0.30000000000000004, 2.0 / 3};
+        double[] special = {0.0, -0.0, 1.0, 0.1, 1e-300, Double.MIN_VALUE, 0.30000000000000004, 2.0 / 3};
         for (int trial = 0; trial < 30; trial++) {
             int card = 1 + rnd.nextInt(5);
             int parentCard = 1 + rnd.nextInt(4);
