@@ -120,8 +120,30 @@ final class SuccessorEnumerator {
         double[] table = tables[action][i];
         int base = row * c;
         int[] nz = nonZero[action][i];
+        int start = rowStart[action][i][row];
         int end = rowStart[action][i][row + 1];
-        for (int k = rowStart[action][i][row]; k < end; k++) {
+        if (i == n - 1) {
+            // the last factor: its successors directly, without a call per successor
+            if (count + end - start > outStates.length) {
+                int cap = Math.max(2 * outStates.length, count + end - start);
+                outStates = Arrays.copyOf(outStates, cap);
+                outProbs = Arrays.copyOf(outProbs, cap);
+            }
+            int m = count;
+            int head = index * c;
+            for (int k = start; k < end; k++) {
+                int v = nz[k];
+                double pq = p * table[base + v];
+                if (pq > 0) {
+                    outStates[m] = head + v;
+                    outProbs[m] = pq;
+                    m++;
+                }
+            }
+            count = m;
+            return;
+        }
+        for (int k = start; k < end; k++) {
             int v = nz[k];
             double pq = p * table[base + v];
             if (pq > 0) {
