@@ -97,6 +97,7 @@
           <release>17</release>
           <compilerArgs>
             <arg>-Xlint:all,-serial,-processing</arg>
+            <arg>-XDstringConcat=inline</arg>
           </compilerArgs>
           <parameters>true</parameters>
         </configuration>
