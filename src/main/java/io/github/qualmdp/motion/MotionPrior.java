@@ -274,15 +274,7 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
                 for (int v = 0; v < k; v++) {
                     from[v] = t[v][row];
                 }
-                for (double[] dv : d) {
-                    for (int v = 0; v < k; v++) {
-                        to[v] = Math.max(qt.domain().lo(v), Math.min(qt.domain().hi(v), from[v] + dv[v]));
-                    }
-                    int q = map.pathFree(from, to) ? qt.lookup(to) : qt.lookup(from);
-                    if (q < states) {
-                        hits[q]++;
-                    }
-                }
+                land(from, d, to, hits);
             }
             double total = (double) take * d.length;
             double[] p = new double[states];
@@ -290,6 +282,24 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
                 p[q] = hits[q] / total;
             }
             return p;
+        }
+
+        /**
+         * Adds to {@code hits} the q-state (below {@code hits.length}) where each displacement of
+         * {@code d} lands from {@code from}: in a method of its own, the loop the JIT compiles hot (and
+         * recompiles when a rare branch of {@code pathFree} is first taken) is this one alone.
+         */
+        private void land(double[] from, double[][] d, double[] to, long[] hits) {
+            int k = from.length;
+            for (double[] dv : d) {
+                for (int v = 0; v < k; v++) {
+                    to[v] = Math.max(qt.domain().lo(v), Math.min(qt.domain().hi(v), from[v] + dv[v]));
+                }
+                int q = map.pathFree(from, to) ? qt.lookup(to) : qt.lookup(from);
+                if (q < hits.length) {
+                    hits[q]++;
+                }
+            }
         }
     }
 }

@@ -298,6 +298,11 @@ public final class OccupancyMap {
         if (near != null && len <= reach && !near.get(index(domain, cell, count, a))) {
             return true;
         }
+        return walkFree(a, b, len);
+    }
+
+    /** {@link #pathFree}'s walk along the segment from {@code a} to {@code b}, of length {@code len}. */
+    private boolean walkFree(double[] a, double[] b, double len) {
         int steps = Math.max(1, (int) Math.ceil(len / (cell / 2)));
         double[] p = new double[a.length];
         for (int i = 1; i <= steps; i++) {
