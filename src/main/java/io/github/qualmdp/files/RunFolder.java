@@ -34,9 +34,12 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
  * <ul>
  * <li>A run {@linkplain #open opens} the folder: takes its {@linkplain FolderLock lock}, writes the
  * in-progress marker {@value #IN_PROGRESS} (run id, pid, start time and every file the run may
- * leave), then deletes the files of the earlier run (those its record's manifest lists with a
- * matching digest, or its marker names), their hidden temporaries included, and nothing else.
- * Verified caches ({@value #ORACLE}) are kept for the run to check and reuse.</li>
+ * leave, its record included), then deletes the files of the earlier run (those its record's
+ * manifest lists with a matching digest, or its marker names), their hidden temporaries included,
+ * and nothing else. Verified caches ({@value #ORACLE}) are kept for the run to check and reuse.
+ * The marker is written before anything is deleted, so a run killed before its marker is in place
+ * has changed nothing but may leave the marker's temporary ({@code ..qualmdp-in-progress.json.<digits>.tmp})
+ * beside a folder that still reads as the earlier run's: the next run removes it.</li>
  * <li>It {@linkplain Session#commit commits} last: deletes what the earlier run left that this one
  * did not write, writes its {@link RunRecord} with the manifest of its files, removes the marker.
  * A killed run leaves the marker: the folder says it is incomplete, and the next run clears it.</li>
@@ -589,6 +592,10 @@ public final class RunFolder {
             Set<String> leaves = new TreeSet<>(planned);
             leaves.removeAll(conflicts);
             leaves.addAll(ours);
+            if (!conflicts.contains(recordName)) {
+                // written last: a kill while it is written, or before the marker goes, leaves it
+                leaves.add(recordName);
+            }
             leaves.remove(IN_PROGRESS);
             this.old = ours;
             this.marker = new InProgress(InProgress.FORMAT, command, runId(), ProcessHandle.current().pid(),
@@ -763,6 +770,7 @@ public final class RunFolder {
             RunRecord r = st.record();
             Set<String> all = new TreeSet<>(names);
             r.files().forEach(f -> all.add(f.name()));
+            all.add(recordName);
             InProgress marker = new InProgress(InProgress.FORMAT, command, r.runId(), ProcessHandle.current().pid(),
                     Instant.now().toString(), List.copyOf(all));
             writeJson(dir.resolve(IN_PROGRESS), marker);

@@ -161,6 +161,73 @@ class RunFolderTest {
         assertNull(RunFolder.readRecord(dir.resolve(RunFolder.RECORD)));
     }
 
+    /**
+     * A run killed after it created its marker's temporary and before it moved it into place: the
+     * earlier run is untouched (the marker comes before any deletion), the folder still reads as
+     * finished, and the next run removes the temporary, while names that only look like it stay.
+     */
+    @Test
+    void aKillBeforeTheMarkerIsInPlaceLeavesTheEarlierRunWholeAndTheNextRunRemovesTheTemporary()
+            throws IOException {
+        Path dir = tmp.resolve("d");
+        RunRecord first = run(dir, List.of("model.json", "report.md"), "a", false);
+        String stray = OutputFiles.temporaryPrefix(RunFolder.IN_PROGRESS) + "8841297746183420011.tmp";
+        assertEquals("..qualmdp-in-progress.json.8841297746183420011.tmp", stray, "the name OutputFiles gives it");
+        Files.writeString(dir.resolve(stray), "{\n  \"format\" : \"qualmdp-in-progress/1\",\n  \"comm");
+        Set<String> lookAlikes = Set.of(".qualmdp-in-progress.json.1.tmp", "..qualmdp-in-progress.json.tmp",
+                "..qualmdp-in-progress.json.12a.tmp");
+        for (String n : lookAlikes) {
+            Files.writeString(dir.resolve(n), "a user's file");
+        }
+        RunFolder.Status st = RunFolder.status(dir);
+        assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+        assertEquals(first, st.record(), "nothing of the earlier run changed");
+
+        run(dir, List.of("model.json"), "b", false);
+        Set<String> expected = new TreeSet<>(lookAlikes);
+        expected.addAll(List.of("model.json", "run.json"));
+        assertEquals(expected, names(dir), "the killed start's temporary goes, nothing else that is not the run's");
+        for (String n : lookAlikes) {
+            assertEquals("a user's file", Files.readString(dir.resolve(n)));
+        }
+    }
+
+    /**
+     * The marker names the record the run writes last, also when no earlier record is there (a fresh
+     * folder, or one a killed run had already cleared): a kill while the record is written, or
+     * between the record and the marker's removal, leaves only files the marker names and their
+     * temporaries.
+     */
+    @Test
+    void theMarkerNamesTheRecordSoAKillWhileItIsWrittenLeavesOnlyNamedFiles() throws IOException {
+        Path fresh = tmp.resolve("fresh");
+        Path cleared = tmp.resolve("cleared");
+        Files.createDirectories(cleared);
+        RunFolder.InProgress killed = new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999,
+                "2026-01-01T00:00:00Z", List.of("model.json", "run.json"));
+        Files.writeString(cleared.resolve(RunFolder.IN_PROGRESS), RunFolder.json(killed));
+        for (Path dir : List.of(fresh, cleared)) {
+            try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
+                assertTrue(s.marker().files().contains(RunFolder.RECORD), dir + ": " + s.marker().files());
+                OutputFiles.writeString(s.file("model.json"), true, "b");
+                // what a kill while the record is written leaves: its temporary beside the marker
+                Path recordTemp = dir.resolve(OutputFiles.temporaryPrefix(RunFolder.RECORD) + "42.tmp");
+                Files.writeString(recordTemp, "{\n  \"format\" : \"qualmdp-ru");
+                RunFolder.Status st = RunFolder.status(dir);
+                assertEquals(RunFolder.State.INCOMPLETE, st.state(), st.detail());
+                for (String n : names(dir)) {
+                    assertTrue(n.equals(RunFolder.IN_PROGRESS) || st.marker().files().contains(n)
+                            || st.marker().files().stream().anyMatch(f -> OutputFiles.isTemporaryOf(n, f)),
+                            dir + ": " + n + " is not named by the marker " + st.marker().files());
+                }
+                Files.delete(recordTemp);
+                s.commit(record());
+            }
+            assertEquals(Set.of("model.json", "run.json"), names(dir));
+            assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        }
+    }
+
     @Test
     void cachesSurviveTheStartOfARunAndGoWhenTheRunDoesNotUseThem() throws IOException {
         Path dir = tmp.resolve("d");
