@@ -33,7 +33,8 @@ import org.junit.jupiter.api.io.TempDir;
  * Kills {@code run}, {@code run --refine}, {@code explore} and {@code learn} (SIGKILL, in a child
  * JVM) at {@value #KILLS} moments spread over their run time, each time into the folder the
  * previous one left, alternating two inputs. After every kill the folder is whole (its record's
- * manifest matches every file, and nothing else is there) or marked incomplete (and then holds
+ * manifest matches every file, and nothing else is there but the temporary of a marker the killed
+ * run had not yet moved into place) or marked incomplete (and then holds
  * nothing but the killed run's files: no two runs mixed); the next run, without {@code --force},
  * repairs it; a last run that is not killed leaves a whole folder.
  */
@@ -172,7 +173,7 @@ class KillTest {
             String at = "kill " + i + " (" + st.detail() + ")";
             if (st.state() == RunFolder.State.COMPLETE) {
                 complete++;
-                checkWhole(d, at);
+                checkWholeAfterKill(d, at);
             } else {
                 assertEquals(RunFolder.State.INCOMPLETE, st.state(), at);
                 incomplete++;
@@ -188,11 +189,37 @@ class KillTest {
 
     /** A finished run: every file listed with its digest, nothing else; the models' provenance is the record's. */
     static void checkWhole(Path d, String at) throws IOException {
+        checkWhole(d, at, names(d));
+    }
+
+    /**
+     * A folder that reads as finished right after a kill: whole, as {@link #checkWhole}, but for the
+     * temporary of the killed run's marker when the kill fell between its creation and its move (the
+     * marker comes before any deletion, so nothing else of the earlier run changed); its content must
+     * be the start of a qualmdp marker. The next run removes it: the last run's check is strict.
+     */
+    static void checkWholeAfterKill(Path d, String at) throws IOException {
+        Set<String> present = names(d);
+        String head = RunFolder.json(new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "", 0, "",
+                List.of()));
+        head = head.substring(0, head.indexOf(RunFolder.InProgress.FORMAT) + RunFolder.InProgress.FORMAT.length());
+        for (java.util.Iterator<String> it = present.iterator(); it.hasNext(); ) {
+            String n = it.next();
+            if (OutputFiles.isTemporaryOf(n, RunFolder.IN_PROGRESS)) {
+                String text = Files.readString(d.resolve(n));
+                String common = text.substring(0, Math.min(text.length(), head.length()));
+                assertTrue(head.startsWith(common), at + ": " + n + " does not hold a qualmdp marker: " + text);
+                it.remove();
+            }
+        }
+        checkWhole(d, at, present);
+    }
+
+    private static void checkWhole(Path d, String at, Set<String> present) throws IOException {
         RunFolder.Status st = RunFolder.status(d);
         assertEquals(RunFolder.State.COMPLETE, st.state(), at + ": " + st.detail());
         Set<String> listed = st.record().files().stream().map(RunRecord.FileEntry::name)
                 .collect(Collectors.toCollection(TreeSet::new));
-        Set<String> present = names(d);
         present.remove(RunFolder.RECORD);
         present.remove(RunFolder.LOCK); // a lock file a killed run left is stale, and nobody's data
         assertEquals(listed, present, at + ": files outside the manifest");
