@@ -142,6 +142,8 @@ public final class OutputFiles {
     /**
      * Deletes the temporaries that interrupted writes of {@code fileNames} left in {@code dir}
      * (nothing else): those that no write holds (a write locks its temporary until it is moved).
+     * It goes by name alone: for the caller to use only where a temporary of these names is provably
+     * its own ({@link RunFolder} proves its own by its marker or their content).
      *
      * @return the names deleted
      */
@@ -168,8 +170,8 @@ public final class OutputFiles {
         return gone;
     }
 
-    /** Deletes {@code tmp} unless a write (in this process or another) holds its lock. */
-    private static boolean deleteIfStale(Path tmp) throws IOException {
+    /** Deletes {@code tmp} unless a write (in this process or another) holds its lock; true when it is gone. */
+    static boolean deleteIfStale(Path tmp) throws IOException {
         if (!Files.isRegularFile(tmp, LinkOption.NOFOLLOW_LINKS)) {
             Files.deleteIfExists(tmp);
             return true;

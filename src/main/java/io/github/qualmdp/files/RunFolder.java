@@ -35,11 +35,18 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
  * <li>A run {@linkplain #open opens} the folder: takes its {@linkplain FolderLock lock}, writes the
  * in-progress marker {@value #IN_PROGRESS} (run id, pid, start time and every file the run may
  * leave, its record included), then deletes the files of the earlier run (those its record's
- * manifest lists with a matching digest, or its marker names), their hidden temporaries included,
- * and nothing else. Verified caches ({@value #ORACLE}) are kept for the run to check and reuse.
+ * manifest lists with a matching digest, or its marker names) and the hidden temporaries that are
+ * provably qualmdp's, and nothing else. A temporary ({@code .<name>.<digits>.tmp}) is qualmdp's
+ * when the folder's qualmdp marker names {@code <name>} (a write outlives its temporary only when
+ * killed, and a run writes nothing before its marker is in place), or when it is the marker's or a
+ * record's and its content begins as one, through the format tag (in a folder that is qualmdp's:
+ * is the start of that, possibly empty); a file merely named like a temporary stays, under
+ * {@code force} too.
+ * Verified caches ({@value #ORACLE}) are kept for the run to check and reuse.
  * The marker is written before anything is deleted, so a run killed before its marker is in place
  * has changed nothing but may leave the marker's temporary ({@code ..qualmdp-in-progress.json.<digits>.tmp})
- * beside a folder that still reads as the earlier run's: the next run removes it.</li>
+ * beside a folder that still reads as the earlier run's, or alone in a folder the run created
+ * (which then reads as {@linkplain State#INCOMPLETE incomplete}): the next run removes it.</li>
  * <li>It {@linkplain Session#commit commits} last: deletes what the earlier run left that this one
  * did not write, writes its {@link RunRecord} with the manifest of its files, removes the marker.
  * A killed run leaves the marker: the folder says it is incomplete, and the next run clears it.</li>
@@ -138,6 +145,12 @@ public final class RunFolder {
             .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(SerializationFeature.INDENT_OUTPUT)
             .build();
+    /** How every in-progress marker begins as written, through its format tag. */
+    private static final String MARKER_HEAD = head(new InProgress(InProgress.FORMAT, "", "", 0, "", List.of()),
+            InProgress.FORMAT);
+    /** How every run record begins as written, through its format tag. */
+    private static final String RECORD_HEAD = head(RunRecord.of("", List.of(), null, null, null, null, null),
+            RunRecord.FORMAT);
 
     private RunFolder() {
     }
@@ -280,7 +293,10 @@ public final class RunFolder {
         EMPTY,
         /** A finished run whose files all match its record's manifest. */
         COMPLETE,
-        /** A run that did not finish (its in-progress marker is there). */
+        /**
+         * A run that did not finish: its in-progress marker is there, or the folder holds nothing but
+         * the temporary of one (a first run stopped at its first write; {@link Status#marker} null).
+         */
         INCOMPLETE,
         /** A finished run's record, but a file it lists is missing or changed. */
         MODIFIED,
@@ -335,6 +351,10 @@ public final class RunFolder {
         names.remove(LOCK);
         if (names.isEmpty()) {
             return new Status(State.EMPTY, null, null, dir + ": empty");
+        }
+        if (names.stream().allMatch(n -> OutputFiles.isTemporaryOf(n, IN_PROGRESS) && isOwnTemporary(dir, n, Set.of(), false))) {
+            return new Status(State.INCOMPLETE, null, null, dir + ": a qualmdp run was stopped while it marked this"
+                    + " folder in progress; run it again to replace it");
         }
         return new Status(State.FOREIGN, null, null, dir + ": holds no qualmdp record (" + RECORD + ")");
     }
@@ -410,6 +430,42 @@ public final class RunFolder {
         } catch (IOException | RuntimeException e) {
             return null;
         }
+    }
+
+    /**
+     * True when {@code name} in {@code dir} is a temporary that qualmdp can prove it left: a regular
+     * file named as a temporary of {@link OutputFiles#write} and either of a name in {@code listed}
+     * (what the caller has proved qualmdp's: the names a qualmdp marker in the folder lists) or of
+     * the marker or a record with content that begins as one ({@link #MARKER_HEAD},
+     * {@link #RECORD_HEAD}: the JSON they are written with, through their format tag), or, in a
+     * folder that is {@code qualmdps}, with content that is the start of that (a write stopped
+     * before it reached the tag). Anything else named like a temporary may be a user's file.
+     */
+    static boolean isOwnTemporary(Path dir, String name, Set<String> listed, boolean qualmdps) {
+        boolean byName = listed.stream().anyMatch(f -> OutputFiles.isTemporaryOf(name, f));
+        String head = OutputFiles.isTemporaryOf(name, IN_PROGRESS) ? MARKER_HEAD
+                : RECORDS.stream().anyMatch(r -> OutputFiles.isTemporaryOf(name, r)) ? RECORD_HEAD : null;
+        Path p = dir.resolve(name);
+        if (!byName && head == null || !Files.isRegularFile(p, LinkOption.NOFOLLOW_LINKS)) {
+            return false;
+        }
+        if (byName) {
+            return true;
+        }
+        byte[] want = head.getBytes(StandardCharsets.UTF_8);
+        try (java.io.InputStream in = Files.newInputStream(p, LinkOption.NOFOLLOW_LINKS)) {
+            byte[] got = in.readNBytes(want.length);
+            return got.length == want.length ? java.util.Arrays.equals(got, want)
+                    : qualmdps && java.util.Arrays.equals(got, 0, got.length, want, 0, got.length);
+        } catch (IOException e) {
+            return false;
+        }
+    }
+
+    /** How {@code value}'s JSON begins, up to and including its format tag {@code format}. */
+    private static String head(Object value, String format) {
+        String text = json(value);
+        return text.substring(0, text.indexOf(format) + format.length());
     }
 
     private static boolean reserved(String name) {
@@ -563,16 +619,18 @@ public final class RunFolder {
                     }
                 }
             }
-            Set<String> named = new TreeSet<>(ours);
+            // a qualmdp temporary outlives its write only under a marker (a killed run's, naming every
+            // file it may leave) or as the marker's own (a run killed while writing it, proved by its
+            // content): a temporary of a name only a record lists was not left by qualmdp
+            Set<String> listed = earlier == null ? Set.of() : new TreeSet<>(earlier.files());
             ours.retainAll(entries);
             changed.keySet().removeAll(ours);
-            Set<String> names = new TreeSet<>(named);
-            names.addAll(planned);
-            names.add(IN_PROGRESS);
-            names.addAll(RECORDS);
+            List<String> strays = new ArrayList<>();
             List<String> others = new ArrayList<>();
             for (String e : entries) {
-                if (!ours.contains(e) && !e.equals(IN_PROGRESS) && names.stream().noneMatch(f -> OutputFiles.isTemporaryOf(e, f))) {
+                if (isOwnTemporary(dir, e, listed, qualmdps)) {
+                    strays.add(e);
+                } else if (!ours.contains(e) && !e.equals(IN_PROGRESS)) {
                     others.add(e);
                 }
             }
@@ -612,11 +670,9 @@ public final class RunFolder {
                         Files.deleteIfExists(dir.resolve(n));
                     }
                 }
-                Set<String> temps = new TreeSet<>(leaves);
-                temps.addAll(named);
-                temps.add(IN_PROGRESS);
-                temps.addAll(RECORDS);
-                OutputFiles.removeTemporaries(dir, temps);
+                for (String n : strays) {
+                    OutputFiles.deleteIfStale(dir.resolve(n));
+                }
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot clear the earlier run in " + dir + ": "
                         + OutputFiles.reason(e), e);

@@ -1,5 +1,6 @@
 package io.github.qualmdp.files;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
@@ -8,10 +9,13 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
+import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
@@ -322,6 +326,121 @@ class RunFolderTest {
         assertNull(RunFolder.readRecord(f));
         Files.writeString(f, RunFolder.json(record()));
         assertNotNull(RunFolder.readRecord(f));
+    }
+
+    /** A user's files named like qualmdp's temporaries, each with content that is not qualmdp's. */
+    static Map<String, byte[]> lookAlikeTemporaries(Path dir) throws IOException {
+        Map<String, byte[]> files = new TreeMap<>();
+        files.put(".model.json.123.tmp", new byte[] {0, 1, 2, (byte) 0xff, '\n'});
+        files.put(".report.md.7.tmp", "my draft".getBytes(StandardCharsets.UTF_8));
+        files.put("..qualmdp-in-progress.json.77.tmp", "{\"format\" : \"qualmdp-in-progress/1\"}"
+                .getBytes(StandardCharsets.UTF_8)); // not as qualmdp writes its marker
+        files.put("..qualmdp-in-progress.json.78.tmp", new byte[0]);
+        files.put(".run.json.5.tmp", "{\n  \"format\" : \"other-tool/1\"\n}\n"
+                .getBytes(StandardCharsets.UTF_8));
+        for (var f : files.entrySet()) {
+            Files.write(dir.resolve(f.getKey()), f.getValue());
+        }
+        return files;
+    }
+
+    static void assertUnchanged(Path dir, Map<String, byte[]> files, String at) throws IOException {
+        for (var f : files.entrySet()) {
+            Path p = dir.resolve(f.getKey());
+            assertTrue(Files.exists(p), at + ": " + f.getKey() + " was deleted");
+            assertArrayEquals(f.getValue(), Files.readAllBytes(p), at + ": " + f.getKey());
+        }
+    }
+
+    /**
+     * --force lets a run write its files into a folder that is not qualmdp's, never delete one that
+     * is not provably its own: files named like its temporaries stay byte-identical, through the
+     * forced run and the reruns after it (a temporary of a name that only a record lists was not
+     * left by qualmdp). A marker temporary whose content is a qualmdp marker's goes.
+     */
+    @Test
+    void aForcedRunIntoAForeignFolderLeavesFilesNamedLikeItsTemporaries() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        Files.writeString(dir.resolve("mine.txt"), "mine");
+        var users = lookAlikeTemporaries(dir);
+        String killedStart = "..qualmdp-in-progress.json.88.tmp";
+        Files.writeString(dir.resolve(killedStart), RunFolder.json(new RunFolder.InProgress(
+                RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999, "2026-01-01T00:00:00Z", List.of("model.json"))));
+        assertThrows(InvalidInputException.class, () -> run(dir, List.of("model.json"), "a", false));
+        assertUnchanged(dir, users, "refused");
+
+        run(dir, List.of("model.json", "report.md"), "forced", true);
+        assertUnchanged(dir, users, "forced run");
+        assertFalse(Files.exists(dir.resolve(killedStart)), "a temporary that holds a qualmdp marker is qualmdp's");
+        run(dir, List.of("model.json"), "again", false);
+        // in a folder that is now qualmdp's an empty marker temporary is what a run stopped at its
+        // creation leaves: it goes; every other look-alike stays
+        users.remove("..qualmdp-in-progress.json.78.tmp");
+        assertUnchanged(dir, users, "rerun");
+        Set<String> expected = new TreeSet<>(users.keySet());
+        expected.addAll(List.of("mine.txt", "model.json", "run.json"));
+        assertEquals(expected, names(dir));
+    }
+
+    /** A folder of nothing but files named like qualmdp's temporaries is not qualmdp's: it needs --force, which keeps them. */
+    @Test
+    void aFolderOfLookAlikeTemporariesIsNotQualmdpsAndKeepsThem() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        var users = lookAlikeTemporaries(dir);
+        assertEquals(RunFolder.State.FOREIGN, RunFolder.status(dir).state());
+        InvalidInputException e = assertThrows(InvalidInputException.class,
+                () -> run(dir, List.of("model.json", "report.md"), "a", false));
+        assertTrue(e.getMessage().contains("--force"), e.getMessage());
+        assertUnchanged(dir, users, "refused");
+        assertEquals(users.keySet(), allNames(dir), "no lock or marker left behind");
+
+        run(dir, List.of("model.json", "report.md"), "forced", true);
+        assertUnchanged(dir, users, "forced run");
+    }
+
+    /**
+     * A first run stopped at its first write (the marker's temporary, holding a qualmdp marker's
+     * start, beside the lock file in the folder it created) leaves a folder that reads as
+     * qualmdp's unfinished one; the next run clears it without --force. A marker temporary that
+     * does not begin as a marker proves nothing.
+     */
+    @Test
+    void aFirstRunStoppedWhileWritingItsMarkerLeavesAnIncompleteFolder() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        Files.writeString(dir.resolve(RunFolder.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
+        String marker = RunFolder.json(new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999,
+                "2026-01-01T00:00:00Z", List.of("model.json", "run.json")));
+        Path temp = dir.resolve(OutputFiles.temporaryPrefix(RunFolder.IN_PROGRESS) + "4711.tmp");
+        Files.writeString(temp, marker.substring(0, marker.indexOf("\"command\"")));
+        RunFolder.Status st = RunFolder.status(dir);
+        assertEquals(RunFolder.State.INCOMPLETE, st.state(), st.detail());
+        assertTrue(st.ours());
+
+        run(dir, List.of("model.json"), "next", false);
+        assertEquals(Set.of("model.json", "run.json"), names(dir));
+
+        Path other = tmp.resolve("other");
+        Files.createDirectories(other);
+        Files.writeString(other.resolve(temp.getFileName().toString()), marker.substring(0, 20));
+        assertEquals(RunFolder.State.FOREIGN, RunFolder.status(other).state(), "20 bytes do not reach the format tag");
+    }
+
+    /** The start of a run record in a record's temporary proves it qualmdp's in any folder; other content does not. */
+    @Test
+    void aRecordTemporaryIsQualmdpsByItsContent() throws IOException {
+        Path dir = tmp.resolve("d");
+        Files.createDirectories(dir);
+        Files.writeString(dir.resolve("mine.txt"), "mine");
+        String record = RunFolder.json(record());
+        String ours = OutputFiles.temporaryPrefix(RunFolder.RECORD) + "9.tmp";
+        String theirs = OutputFiles.temporaryPrefix(RunFolder.COMPARE_RECORD) + "9.tmp";
+        Files.writeString(dir.resolve(ours), record.substring(0, record.indexOf(RunRecord.FORMAT) + RunRecord.FORMAT.length()));
+        Files.writeString(dir.resolve(theirs), record.replace(RunRecord.FORMAT, "qualmdp-run/1"));
+        run(dir, List.of("model.json"), "forced", true);
+        assertEquals(Set.of("mine.txt", "model.json", "run.json", theirs), names(dir));
     }
 
     @Test
