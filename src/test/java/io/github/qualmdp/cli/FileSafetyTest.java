@@ -10,12 +10,15 @@ import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.files.RunRecord;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
+import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
@@ -94,6 +97,33 @@ class FileSafetyTest {
         assertEquals(0, r.status(), r.err());
         assertEquals("mine", Files.readString(d.resolve("notes.txt")));
         assertFalse(Files.exists(d.resolve("grid-model.json")), "the earlier learn's grid model goes");
+    }
+
+    /**
+     * --force writes into a user's folder, never deletes there what qualmdp cannot prove its own:
+     * files named like the temporaries of the files learn writes, or of its marker and record, stay
+     * byte-identical.
+     */
+    @Test
+    void forceKeepsAUsersFilesNamedLikeQualmdpsTemporaries() throws IOException {
+        Path d = tmp.resolve("forced-lookalikes");
+        Files.createDirectories(d);
+        Map<String, byte[]> users = new TreeMap<>(Map.of(
+                ".model.json.123.tmp", "my model draft".getBytes(StandardCharsets.UTF_8),
+                "..qualmdp-in-progress.json.123.tmp", "not a marker".getBytes(StandardCharsets.UTF_8),
+                ".run.json.123.tmp", new byte[] {1, 2, 3}));
+        for (var f : users.entrySet()) {
+            Files.write(d.resolve(f.getKey()), f.getValue());
+        }
+        CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", d.toString());
+        assertEquals(2, r.status(), "a folder of such files is not qualmdp's: " + r.err());
+        r = CliHarness.run("learn", "--data", log.toString(), "--out", d.toString(), "--force");
+        assertEquals(0, r.status(), r.err());
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+        for (var f : users.entrySet()) {
+            assertTrue(Files.exists(d.resolve(f.getKey())), f.getKey() + " was deleted");
+            assertArrayEquals(f.getValue(), Files.readAllBytes(d.resolve(f.getKey())), f.getKey());
+        }
     }
 
     /** abstract and compare folders carry the same record and manifest (compare's is compare.json). */
