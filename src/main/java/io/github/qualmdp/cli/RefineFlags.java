@@ -16,11 +16,12 @@ import picocli.CommandLine.Option;
  */
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
-            description = {"Refine the q-states: default (wall,reference: walls, then the splits that keep most of",
-                "the policy of a finer grid learned from the same samples; on data too sparse for a grid finer than",
-                "3/4 of a step, reward-size,size-cap,gradient take the reference's place), or reward-size, wall,",
-                "size-cap, reference, value, policy, blocked, gradient, or a comma-separated list (default when",
-                "given without a value)."})
+            description = {"Refine the q-states: default (wall,reference,regret: walls, then the splits that keep",
+                "most of the policy of a finer grid learned from the same samples, then rounds that split where the",
+                "refined model's own policy loses most by that grid's values; on data too sparse for a grid finer",
+                "than 3/4 of a step, reward-size,size-cap,gradient take the reference's place), or reward-size,",
+                "wall, size-cap, reference, regret, value, policy, blocked, gradient, or a comma-separated list",
+                "(default when given without a value)."})
     String refine;
 
     @Option(names = "--refine-budget", paramLabel = "N",
@@ -64,7 +65,7 @@ public final class RefineFlags {
                     minSamples != null ? minSamples : d.minSamples(), d.sideShare(),
                     minGain != null ? minGain : d.minGain(), rounds != null ? rounds : d.maxRounds(),
                     d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps(),
-                    d.referenceSteps(), d.structureShare());
+                    d.referenceSteps(), d.structureShare(), d.solutionRounds());
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--refine: " + e.getMessage());
         }

@@ -1,9 +1,7 @@
 package io.github.qualmdp.refine;
 
-import io.github.qualmdp.data.TransitionDataset;
-import io.github.qualmdp.learn.LearnOptions;
-
 import java.util.Locale;
+import java.util.function.Supplier;
 
 /**
  * Why a q-state is split: the names of the criteria a refinement can use, each implemented by one
@@ -19,6 +17,8 @@ public enum Criterion {
     SIZE_CAP("size-cap"),
     /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
     REFERENCE("reference"),
+    /** The refined model's own policy's regret by the reference's values ({@link ReferenceRegret}). */
+    REGRET("regret"),
     /** Value disagreement of the one-step lookahead targets ({@link ValueSplit}). */
     VALUE("value"),
     /** Policy disagreement of the one-step lookahead targets ({@link PolicySplit}). */
@@ -57,24 +57,23 @@ public enum Criterion {
         return switch (this) {
             case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
             case REFERENCE -> Phase.REFERENCE;
-            case VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
+            case REGRET, VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
         };
     }
 
     /**
-     * The criterion's implementation for a refinement with options {@code o} of {@code data}
-     * (learned with {@code learn}) over a domain of {@code volume}, whose move is {@code step}
-     * metres and whose background reward (the base Q-tree's q-state with most samples) is
-     * {@code background}.
+     * The criterion's implementation for a refinement with options {@code o} whose move is
+     * {@code step} metres and whose background reward (the base Q-tree's q-state with most samples) is
+     * {@code background}; {@code reference} gives the reference model that the reference criteria
+     * share (learned on first use).
      */
-    SplitCriterion instance(RefineOptions o, TransitionDataset data, LearnOptions learn, double volume, double step,
-                            double background) {
+    SplitCriterion instance(RefineOptions o, double step, double background, Supplier<ReferenceValues> reference) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
-            case REFERENCE -> ReferencePolicy.of(data, o.referenceCell(data.size(), step, volume), learn,
-                    o.minSideSteps() * step / 2);
+            case REFERENCE -> new ReferencePolicy(reference.get(), o.minSideSteps() * step / 2);
+            case REGRET -> new ReferenceRegret(reference.get(), o.minSideSteps() * step / 2);
             case VALUE -> new ValueSplit(o.minGain());
             case POLICY -> new PolicySplit(o.minGain());
             case BLOCKED -> new BlockedSplit(o.minGain());
@@ -91,6 +90,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, size-cap, reference, value, policy, blocked, gradient");
+                + "reward-size, wall, size-cap, reference, regret, value, policy, blocked, gradient");
     }
 }

@@ -31,7 +31,9 @@ import java.util.stream.Collectors;
  *     from the data: the side of a square that holds {@value #REFERENCE_SAMPLES} samples on average
  *     (a quarter of a step at 20,000 transitions over 100 m², half a step at 5,000);</li>
  * <li>{@code structureShare}: the share of the budget that the {@link Criterion.Phase#STRUCTURE}
- *     rounds may fill when {@link Criterion#REFERENCE} follows them.</li>
+ *     rounds may fill when {@link Criterion#REFERENCE} follows them;</li>
+ * <li>{@code solutionRounds}: the rounds of {@link Criterion.Phase#SOLUTION} splits
+ *     ({@code splitsPerRound} each) that the earlier phases leave budget for.</li>
  * </ul>
  *
  * <p>The defaults ({@link #defaults()}) were chosen on generated worlds {@code standard:1-100}
@@ -40,7 +42,8 @@ import java.util.stream.Collectors;
  */
 public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double sideShare,
                             double minGain, int maxRounds, int splitsPerRound, double capSteps, double rewardSteps,
-                            double minSideSteps, double minLeafSteps, double referenceSteps, double structureShare) {
+                            double minSideSteps, double minLeafSteps, double referenceSteps, double structureShare,
+                            int solutionRounds) {
     /** The mean samples of a reference cell when {@code referenceSteps} is derived from the data. */
     public static final int REFERENCE_SAMPLES = 12;
 
@@ -48,12 +51,14 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     public static final int MIN_DERIVED_SAMPLES = 5;
 
     /**
-     * The criteria of the default refinement: walls (faces and ends found in the blocked moves), then
-     * the splits that keep most of a finer reference model's policy. Of the combinations measured on
-     * the tuning worlds ({@code docs/refinement.md}) it scored highest at 20,000 transitions.
+     * The criteria of the default refinement: walls (faces and ends found in the blocked moves),
+     * the splits that keep most of a finer reference model's policy, then rounds on the refined
+     * model's own solution that split where its policy loses most by the reference's values. Of the
+     * combinations measured on the tuning worlds ({@code docs/refinement.md}) it scored highest at
+     * 20,000 transitions.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.REFERENCE));
+            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.REFERENCE, Criterion.REGRET));
 
     /**
      * What takes {@link Criterion#REFERENCE}'s place on sparse data ({@link #forData}): goals halved,
@@ -76,6 +81,13 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * under a quarter of the 50 cm grid's 3,600.
      */
     public static final int DEFAULT_MAX_Q_STATES = 96;
+
+    /**
+     * The default rounds left for the solution phase: 4 rounds of 4 splits, one re-learned and solved
+     * model each. With {@link Criterion#REGRET}, 4 scored higher than 2 and 8 on the tuning worlds
+     * (docs/refinement.md).
+     */
+    public static final int DEFAULT_SOLUTION_ROUNDS = 4;
 
     public RefineOptions {
         Objects.requireNonNull(criteria, "criteria");
@@ -105,6 +117,9 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         if (!(structureShare > 0 && structureShare <= 1)) {
             throw new IllegalArgumentException("structureShare must be in (0, 1], got " + structureShare);
         }
+        if (solutionRounds < 1) {
+            throw new IllegalArgumentException("solutionRounds must be >= 1, got " + solutionRounds);
+        }
     }
 
     private static void requireFinite(String name, double v, double min, boolean inclusive) {
@@ -122,28 +137,29 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * the budget for the walls.
      */
     public static RefineOptions defaults() {
-        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 1, 0, 0.5);
+        return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 1, 0, 0.5,
+                DEFAULT_SOLUTION_ROUNDS);
     }
 
     /** These settings with other criteria. */
     public RefineOptions withCriteria(Set<Criterion> c) {
         return new RefineOptions(c, maxQStates, minSamples, sideShare, minGain, maxRounds, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare, solutionRounds);
     }
 
     public RefineOptions withMaxQStates(int n) {
         return new RefineOptions(criteria, n, minSamples, sideShare, minGain, maxRounds, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare, solutionRounds);
     }
 
     public RefineOptions withMaxRounds(int n) {
         return new RefineOptions(criteria, maxQStates, minSamples, sideShare, minGain, n, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare, solutionRounds);
     }
 
     public RefineOptions withMinSamples(int n) {
         return new RefineOptions(criteria, maxQStates, n, sideShare, minGain, maxRounds, splitsPerRound, capSteps,
-                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare);
+                rewardSteps, minSideSteps, minLeafSteps, referenceSteps, structureShare, solutionRounds);
     }
 
     /**
@@ -179,7 +195,9 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * These settings as used on {@code rows} samples over a domain of {@code volume} with a move of
      * {@code step}: when {@link Criterion#REFERENCE} is asked for with a cell derived from the data
      * ({@code referenceSteps} 0) and that cell is coarser than {@value #SPARSE_REFERENCE_STEPS}
-     * steps, {@link #SPARSE_CRITERIA} take its place; otherwise these settings.
+     * steps, {@link #SPARSE_CRITERIA} take its place; otherwise these settings. {@link Criterion#REGRET}
+     * stays: its reference is then no finer than a step, but its values still show where the refined
+     * model's own policy errs (on the tuning worlds at 5,000 transitions it added +0.015 ± 0.005).
      */
     public RefineOptions forData(int rows, double step, double volume) {
         if (!criteria.contains(Criterion.REFERENCE) || referenceSteps > 0

@@ -16,6 +16,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
+import java.util.function.Supplier;
 
 /**
  * Refines the q-states of a learned model on its exploration data (no oracle, no simulator): a
@@ -28,9 +29,10 @@ import java.util.Set;
  * proposal of the first criterion in {@link Criterion}'s order of precedence (goals, walls, size
  * cap), and proposals are applied in that order, then by gain, up to
  * {@link RefineOptions#structureShare()} of the budget when {@link Criterion#REFERENCE} follows,
- * else the budget less one round of {@link Criterion.Phase#SOLUTION} splits when those follow.</li>
+ * else the budget less {@link RefineOptions#solutionRounds()} rounds of {@link Criterion.Phase#SOLUTION}
+ * splits when those follow.</li>
  * <li>One {@link Criterion.Phase#REFERENCE} round: the tree grows best split first (the reference
- * does not change), up to the budget less one round of solution splits when those follow.</li>
+ * does not change), up to the budget less those rounds of solution splits when they follow.</li>
  * <li>{@link Criterion.Phase#SOLUTION} rounds: the model is learned and solved on the current
  * Q-tree ({@link Learner#fromQTree}, {@link ModelKind#REFINED}); every such criterion ranks its
  * proposals by gain, and the {@link RefineOptions#splitsPerRound()} splits of the round are taken
@@ -84,9 +86,17 @@ public final class Refiner {
         for (Criterion.Phase p : Criterion.Phase.values()) {
             phases.put(p, new ArrayList<>());
         }
+        RefineOptions fo = o;
+        ReferenceValues[] ref = new ReferenceValues[1];
+        Supplier<ReferenceValues> referenceValues = () -> {
+            if (ref[0] == null) {
+                ref[0] = ReferenceValues.learn(data, fo.referenceCell(data.size(), step, base0.domain().volume()), learn);
+            }
+            return ref[0];
+        };
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, data, learn, base0.domain().volume(), step, background));
+                phases.get(c.phase()).add(c.instance(o, step, background, referenceValues));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
@@ -95,7 +105,8 @@ public final class Refiner {
         List<Split> splits = new ArrayList<>();
         int round = 0;
         String stop = "no criterion proposed a split";
-        int laterBudget = solved.isEmpty() ? o.maxQStates() : Math.max(1, o.maxQStates() - o.splitsPerRound());
+        int laterBudget = solved.isEmpty() ? o.maxQStates()
+                : Math.max(1, o.maxQStates() - o.solutionRounds() * o.splitsPerRound());
         int structureBudget = reference.isEmpty() ? laterBudget
                 : Math.max(1, (int) Math.floor(o.structureShare() * o.maxQStates()));
         while (!structure.isEmpty() && round < o.maxRounds()) {

@@ -1,5 +1,6 @@
 package io.github.qualmdp.refine;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -184,5 +185,41 @@ class CriteriaTest {
         Refinement out = alone(r, Criterion.REFERENCE, r.base().qStates() + 1);
         Split s = out.splits().get(0);
         assertTrue(s.variable().equals("x") && s.threshold() > 4 && s.threshold() < 6, s.toString());
+    }
+
+    /**
+     * Goals at both ends: the base model takes one action in the middle q-state, which the finer
+     * reference's values say is wrong on one half; the first regret split is of the q-state whose
+     * samples lose most under the base policy by the reference's Q-values, and it halves the
+     * middle near x = 5 where the reference's policy turns.
+     */
+    @Test
+    void regretSplitsTheQStateWhereTheModelsOwnPolicyLosesMost() {
+        Run r = learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
+                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.REGRET, r.base().qStates() + 1);
+        Split s = out.splits().get(0);
+        assertTrue(s.variable().equals("x") && s.threshold() > 4 && s.threshold() < 6, s.toString());
+        var qt = r.base().abstraction().qtree();
+        Samples smp = new Samples(r.data(), qt);
+        RefineOptions o = RefineOptions.defaults();
+        ReferenceValues ref = ReferenceValues.learn(r.data(), o.referenceCell(r.data().size(), smp.step(), 100),
+                r.base().options());
+        double[] regret = new double[qt.size()];
+        double[] state = new double[smp.schemaSize];
+        int[] at = smp.statesAtT(qt);
+        for (int row = 0; row < at.length; row++) {
+            smp.stateT(row, state);
+            int a = ref.actions().indexOf(r.base().policy().actionNames().get(r.base().policy().act(state)));
+            regret[at[row]] += ref.value(row) - ref.q(row, a);
+        }
+        int worst = 0;
+        for (int q = 1; q < regret.length; q++) {
+            if (regret[q] > regret[worst]) {
+                worst = q;
+            }
+        }
+        assertTrue(regret[worst] > 0, "the base policy loses nothing by the reference");
+        assertEquals(qt.state(worst).name(), s.state(), "regrets " + java.util.Arrays.toString(regret));
     }
 }

@@ -22,7 +22,7 @@ class RefineOptionsTest {
         assertEquals(STEP, d.referenceCell(1_000, STEP, AREA), 1e-12);
         RefineOptions fixed = new RefineOptions(d.criteria(), d.maxQStates(), d.minSamples(), d.sideShare(),
                 d.minGain(), d.maxRounds(), d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(),
-                d.minLeafSteps(), 0.5, d.structureShare());
+                d.minLeafSteps(), 0.5, d.structureShare(), d.solutionRounds());
         assertEquals(0.25, fixed.referenceCell(20_000, STEP, AREA), 1e-12);
     }
 
@@ -33,7 +33,7 @@ class RefineOptionsTest {
         // 10,000 samples: a cell of 0.35 m = 0.69 steps, still finer than 3/4 of a step
         assertSame(d, d.forData(10_000, STEP, AREA));
         Set<Criterion> sparse = d.forData(5_000, STEP, AREA).criteria();
-        EnumSet<Criterion> expected = EnumSet.of(Criterion.WALL);
+        EnumSet<Criterion> expected = EnumSet.of(Criterion.WALL, Criterion.REGRET);
         expected.addAll(RefineOptions.SPARSE_CRITERIA);
         assertEquals(expected, sparse);
         RefineOptions noReference = d.withCriteria(Set.of(Criterion.VALUE));
@@ -46,7 +46,7 @@ class RefineOptionsTest {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new RefineOptions(
                 d.criteria(), d.maxQStates(), d.minSamples(), d.sideShare(), d.minGain(), d.maxRounds(),
                 d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps(), -1,
-                d.structureShare()));
+                d.structureShare(), d.solutionRounds()));
         assertEquals(true, e.getMessage().startsWith("referenceSteps"), e.getMessage());
         assertThrows(IllegalArgumentException.class, () -> RefineOptions.parseCriteria("reference,nonsense"));
     }

@@ -166,16 +166,16 @@ class RefinerPropertyTest {
     void optionsAreValidatedAndCriteriaParsed() {
         RefineOptions d = RefineOptions.defaults();
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(Set.of(), 10, 1, 0.8, 0, 1, 1, 1, 1, 1, 0, 0.5, 0.5));
+                () -> new RefineOptions(Set.of(), 10, 1, 0.8, 0, 1, 1, 1, 1, 1, 0, 0.5, 0.5, 1));
         assertTrue(e.getMessage().contains("criteria"));
         e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(d.criteria(), 0, 1, 0.8, 0, 1, 1, 1, 1, 1, 0, 0.5, 0.5));
+                () -> new RefineOptions(d.criteria(), 0, 1, 0.8, 0, 1, 1, 1, 1, 1, 0, 0.5, 0.5, 1));
         assertTrue(e.getMessage().contains("maxQStates") && e.getMessage().contains("0"));
         e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(d.criteria(), 10, 1, 0.8, -1, 1, 1, 1, 1, 1, 0, 0.5, 0.5));
+                () -> new RefineOptions(d.criteria(), 10, 1, 0.8, -1, 1, 1, 1, 1, 1, 0, 0.5, 0.5, 1));
         assertTrue(e.getMessage().contains("minGain"));
         e = assertThrows(IllegalArgumentException.class,
-                () -> new RefineOptions(d.criteria(), 10, 1, 0.8, 0, -1, 1, 1, 1, 1, 0, 0.5, 0.5));
+                () -> new RefineOptions(d.criteria(), 10, 1, 0.8, 0, -1, 1, 1, 1, 1, 0, 0.5, 0.5, 1));
         assertTrue(e.getMessage().contains("maxRounds"));
         assertEquals(RefineOptions.DEFAULT_CRITERIA, RefineOptions.parseCriteria("default"));
         assertEquals(Set.of(Criterion.VALUE, Criterion.SIZE_CAP), RefineOptions.parseCriteria("value,size_cap"));

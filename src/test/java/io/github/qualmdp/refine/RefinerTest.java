@@ -82,7 +82,7 @@ class RefinerTest {
     void theDefaultSplitsForWallsAndTheReferenceAndEveryBoxKeepsSamples() {
         QTree t = refined.model().abstraction().qtree();
         for (QState s : t.states()) {
-            assertTrue(s.count() >= ReferencePolicy.MIN_SAMPLES, s + " has " + s.count() + " samples");
+            assertTrue(s.count() >= ReferenceValues.MIN_SAMPLES, s + " has " + s.count() + " samples");
         }
         assertTrue(refined.splits().stream().allMatch(s -> RefineOptions.DEFAULT_CRITERIA.contains(s.criterion())),
                 refined.splits().toString());

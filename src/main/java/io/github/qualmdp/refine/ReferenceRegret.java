@@ -1,0 +1,68 @@
+package io.github.qualmdp.refine;
+
+import io.github.qualmdp.learn.LearnedModel;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * {@link Criterion#REGRET}: q-states where the refined model's own policy loses value by the
+ * reference's Q-values ({@link ReferenceValues}). Every sample's regret is
+ * {@code max_a Q(s, a) − Q(s, π(s))}, {@code π} the current model's greedy action at the sample's
+ * state at t; a q-state's regret is the sum over its samples. The reference policy criterion cannot
+ * see these boxes: they may prefer one action throughout, and the coarse model picks another
+ * because its moves out of a large box are blurred. The split proposed is the one that most reduces
+ * the reference's policy loss, or when the sides keep one action the one that most reduces its
+ * values' squared error, so that the model sees finer moves where it errs. Gain: the q-state's
+ * regret per sample of the log.
+ */
+final class ReferenceRegret implements SplitCriterion {
+    private final ReferenceValues ref;
+    private final double minSide;
+
+    /** The criterion on {@code ref}, whose splits leave at least {@code minSide} metres on each side. */
+    ReferenceRegret(ReferenceValues ref, double minSide) {
+        this.ref = ref;
+        this.minSide = minSide;
+    }
+
+    @Override
+    public Criterion kind() {
+        return Criterion.REGRET;
+    }
+
+    @Override
+    public List<Candidate> propose(Round round) {
+        LearnedModel m = round.model();
+        Samples smp = round.samples();
+        List<String> names = m.policy().actionNames();
+        int[] toRef = new int[names.size()];
+        for (int a = 0; a < toRef.length; a++) {
+            toRef[a] = ref.actions().indexOf(names.get(a));
+        }
+        double[] state = new double[smp.schemaSize];
+        List<Candidate> out = new ArrayList<>();
+        for (int s = 0; s < round.qtree().size(); s++) {
+            double regret = 0;
+            for (int r : round.rows(s)) {
+                smp.stateT(r, state);
+                int a = m.policy().act(state);
+                int ra = a >= 0 && a < toRef.length ? toRef[a] : -1;
+                if (ra >= 0) {
+                    regret += ref.value(r) - ref.q(r, ra);
+                }
+            }
+            if (!(regret > 1e-12)) {
+                continue;
+            }
+            Candidate c = ref.split(round, s, minSide, false, kind());
+            if (c == null) {
+                c = ref.split(round, s, minSide, true, kind());
+            }
+            if (c != null) {
+                out.add(new Candidate(s, c.var(), c.threshold(), kind(), regret / ref.size()));
+            }
+        }
+        return out;
+    }
+}

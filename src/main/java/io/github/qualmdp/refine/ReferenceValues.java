@@ -1,0 +1,155 @@
+package io.github.qualmdp.refine;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.learn.LearnOptions;
+import io.github.qualmdp.learn.LearnedModel;
+import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.mdp.FlatMdp;
+
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * A finer reference model's Q-values {@code Q(s, a)} at every sample's state at t: a uniform grid
+ * of {@code cell} metres learned from the same data with the refinement's learning options and
+ * solved, once per refinement. Shared by the criteria that read it ({@link ReferencePolicy},
+ * {@link ReferenceRegret}), with the two split searches they use: the threshold that most reduces
+ * the loss of one action per side, and the one that most reduces the squared error of the values.
+ */
+final class ReferenceValues {
+    /**
+     * The fewest samples a side of a split on the reference keeps: the reference, not the box's own
+     * samples, says what the box should do, and the motion prior (or the counts) estimate a small
+     * box's moves. Larger minimums (20, the density rule's 40) kept less of the reference's policy on
+     * the tuning worlds (docs/refinement.md).
+     */
+    static final int MIN_SAMPLES = 5;
+
+    private final List<String> actions;
+    private final double[][] q;
+
+    private ReferenceValues(List<String> actions, double[][] q) {
+        this.actions = actions;
+        this.q = q;
+    }
+
+    /** The reference of a {@code cell}-metre grid learned from {@code data} with {@code learn}. */
+    static ReferenceValues learn(TransitionDataset data, double cell, LearnOptions learn) {
+        LearnedModel ref = Learner.grid(data, cell, learn);
+        FlatMdp flat = FlatMdp.fromFactored(ref.mdp());
+        double[] v = ref.solution().values();
+        double gamma = learn.solver().gamma();
+        int actions = flat.actionCount();
+        int n = data.size();
+        double[][] q = new double[n][actions];
+        double[] state = new double[data.schema().size()];
+        for (int r = 0; r < n; r++) {
+            for (int k = 0; k < state.length; k++) {
+                state[k] = data.valueT(k, r);
+            }
+            int s = ref.policy().stateOf(state);
+            if (!flat.isIncluded(s)) {
+                continue;
+            }
+            for (int a = 0; a < actions; a++) {
+                int[] succ = flat.successors(s, a);
+                double[] p = flat.probabilities(s, a);
+                double sum = flat.reward(s);
+                for (int i = 0; i < succ.length; i++) {
+                    sum += gamma * p[i] * v[succ[i]];
+                }
+                q[r][a] = sum;
+            }
+        }
+        return new ReferenceValues(ref.policy().actionNames(), q);
+    }
+
+    /** The names of the actions, in the order of {@link #q}. */
+    List<String> actions() {
+        return actions;
+    }
+
+    /** The number of samples. */
+    int size() {
+        return q.length;
+    }
+
+    /** The reference's {@code Q(s, a)} of row {@code r}'s state at t. */
+    double q(int r, int a) {
+        return q[r][a];
+    }
+
+    /** The reference's value {@code max_a Q(s, a)} of row {@code r}'s state at t. */
+    double value(int r) {
+        return max(q[r], null);
+    }
+
+    /**
+     * The best split of q-state {@code s} of {@code round}: with {@code values} false the threshold
+     * that most reduces the loss of one action per side ({@code Σ_s max_a Q(s, a) − Q(s, a_side)},
+     * zero unless the sides prefer different actions), with {@code values} true the one that most
+     * reduces the squared error of the values; at least {@link #MIN_SAMPLES} samples and
+     * {@code minSide} metres a side. Gain: the loss or error removed per sample of the log. Null when
+     * none gains.
+     */
+    Candidate split(Round round, int s, double minSide, boolean values, Criterion kind) {
+        int[] rows = round.rows(s);
+        int n = rows.length;
+        if (n < 2 * MIN_SAMPLES) {
+            return null;
+        }
+        int na = actions.size();
+        double[] all = new double[na];
+        double vAllSum = 0;
+        for (int r : rows) {
+            for (int a = 0; a < na; a++) {
+                all[a] += q[r][a];
+            }
+            if (values) {
+                vAllSum += value(r);
+            }
+        }
+        double vAll = vAllSum;
+        double parent = values ? vAll * vAll / n : max(all, null);
+        double[] left = new double[na];
+        double[] vLeft = new double[1];
+        Thresholds.SideScore score = new Thresholds.SideScore() {
+            @Override
+            public boolean reset(int v) {
+                Arrays.fill(left, 0);
+                vLeft[0] = 0;
+                return true;
+            }
+
+            @Override
+            public void add(int r) {
+                for (int a = 0; a < na; a++) {
+                    left[a] += q[r][a];
+                }
+                if (values) {
+                    vLeft[0] += value(r);
+                }
+            }
+
+            @Override
+            public double gain(int k) {
+                double l = vLeft[0];
+                double g = values ? l * l / k + (vAll - l) * (vAll - l) / (n - k) - parent
+                        : max(left, null) + max(all, left) - parent;
+                // below 1e-12 is the rounding of sides that keep the same action
+                return g > 1e-12 ? g : 0;
+            }
+        };
+        Candidate c = Thresholds.sweep(s, round.box(s), minSide, rows, round.samples(), MIN_SAMPLES, kind, score);
+        return c == null ? null : new Candidate(s, c.var(), c.threshold(), kind, c.gain() / q.length);
+    }
+
+    /** The largest {@code x[a]} (or {@code x[a] - minus[a]} when {@code minus} is given). */
+    private static double max(double[] x, double[] minus) {
+        double m = Double.NEGATIVE_INFINITY;
+        for (int a = 0; a < x.length; a++) {
+            m = Math.max(m, minus == null ? x[a] : x[a] - minus[a]);
+        }
+        return m;
+    }
+}
