@@ -13,6 +13,8 @@ public enum Criterion {
     REWARD_SIZE("reward-size"),
     /** Obstacle faces and ends found from blocked moves ({@link WallSplit}). */
     WALL("wall"),
+    /** Boxes that hold both sides of an obstacle, split at it after every split ({@link ObstacleGap}). */
+    GAP("gap"),
     /** A cap on a q-state's side ({@link SizeCap}). */
     SIZE_CAP("size-cap"),
     /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
@@ -49,13 +51,16 @@ public enum Criterion {
         /** Then the best single split, round after round, on a reference learned once. */
         REFERENCE,
         /** Last, on the current model's solution, re-learned after every round of splits. */
-        SOLUTION
+        SOLUTION,
+        /** After every application of splits in any phase, until no box proposes one. */
+        CLOSURE
     }
 
     /** The phase the criterion runs in. */
     public Phase phase() {
         return switch (this) {
             case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
+            case GAP -> Phase.CLOSURE;
             case REFERENCE -> Phase.REFERENCE;
             case REGRET, VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
         };
@@ -63,14 +68,16 @@ public enum Criterion {
 
     /**
      * The criterion's implementation for a refinement with options {@code o} whose move is
-     * {@code step} metres and whose background reward (the base Q-tree's q-state with most samples) is
+     * {@code step} metres with a noise of {@code noise} metres and whose background reward (the base Q-tree's q-state with most samples) is
      * {@code background}; {@code reference} gives the reference model that the reference criteria
      * share (learned on first use).
      */
-    SplitCriterion instance(RefineOptions o, double step, double background, Supplier<ReferenceValues> reference) {
+    SplitCriterion instance(RefineOptions o, double step, double noise, double background,
+                            Supplier<ReferenceValues> reference) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
+            case GAP -> new ObstacleGap(2 * noise);
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
             case REFERENCE -> new ReferencePolicy(reference.get(), o.minSideSteps() * step / 2);
             case REGRET -> new ReferenceRegret(reference.get(), o.minSideSteps() * step / 2);
@@ -90,6 +97,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, size-cap, reference, regret, value, policy, blocked, gradient");
+                + "reward-size, wall, gap, size-cap, reference, regret, value, policy, blocked, gradient");
     }
 }

@@ -53,12 +53,12 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     /**
      * The criteria of the default refinement: walls (faces and ends found in the blocked moves),
      * the splits that keep most of a finer reference model's policy, then rounds on the refined
-     * model's own solution that split where its policy loses most by the reference's values. Of the
-     * combinations measured on the tuning worlds ({@code docs/refinement.md}) it scored highest at
-     * 20,000 transitions.
+     * model's own solution that split where its policy loses most by the reference's values; after
+     * every split, boxes that hold both sides of an obstacle are split at it. Of the combinations
+     * measured on the tuning worlds ({@code docs/refinement.md}) it scored highest.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.REFERENCE, Criterion.REGRET));
+            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.GAP, Criterion.REFERENCE, Criterion.REGRET));
 
     /**
      * What takes {@link Criterion#REFERENCE}'s place on sparse data ({@link #forData}): goals halved,

@@ -38,6 +38,9 @@ import java.util.function.Supplier;
  * proposals by gain, and the {@link RefineOptions#splitsPerRound()} splits of the round are taken
  * from those rankings in turn (one per q-state).</li>
  * </ol>
+ * After every application of splits (and once on the base tree) the {@link Criterion.Phase#CLOSURE}
+ * criteria split the boxes they find at fault (a box that holds both sides of an obstacle) until
+ * none is left, within the phase's budget.
  * It stops when the budget is spent, no criterion proposes a split or after
  * {@link RefineOptions#maxRounds()} rounds. Every split keeps {@code minSamples} samples on each
  * side ({@link RefineOptions#minSamplesFor}). Only {@link QTree#split} and
@@ -96,12 +99,13 @@ public final class Refiner {
         };
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, step, background, referenceValues));
+                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, referenceValues));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
         List<SplitCriterion> reference = phases.get(Criterion.Phase.REFERENCE);
         List<SplitCriterion> solved = phases.get(Criterion.Phase.SOLUTION);
+        List<SplitCriterion> closure = phases.get(Criterion.Phase.CLOSURE);
         List<Split> splits = new ArrayList<>();
         int round = 0;
         String stop = "no criterion proposed a split";
@@ -109,6 +113,12 @@ public final class Refiner {
                 : Math.max(1, o.maxQStates() - o.solutionRounds() * o.splitsPerRound());
         int structureBudget = reference.isEmpty() ? laterBudget
                 : Math.max(1, (int) Math.floor(o.structureShare() * o.maxQStates()));
+        if (!closure.isEmpty() && round < o.maxRounds()) {
+            // the base tree's boxes too: the first round when it splits any
+            int before = splits.size();
+            qt = close(qt, closure, smp, structureBudget, 1, splits, data);
+            round = splits.size() > before ? 1 : 0;
+        }
         while (!structure.isEmpty() && round < o.maxRounds()) {
             if (qt.size() >= structureBudget) {
                 stop = "q-state budget (" + structureBudget + ")";
@@ -123,6 +133,7 @@ public final class Refiner {
             round++;
             qt = apply(qt, cs.subList(0, Math.min(cs.size(), structureBudget - qt.size())), round, splits)
                     .withStatistics(data);
+            qt = close(qt, closure, smp, structureBudget, round, splits, data);
         }
         if (!reference.isEmpty() && round < o.maxRounds()) {
             // one round: the tree grows best split first on the fixed reference
@@ -139,6 +150,7 @@ public final class Refiner {
                 }
                 cs.sort(Candidate.BY_GAIN);
                 qt = apply(qt, cs.subList(0, 1), round, splits).withStatistics(data);
+                qt = close(qt, closure, smp, laterBudget, round, splits, data);
             }
         }
         if (round >= o.maxRounds()) {
@@ -169,12 +181,34 @@ public final class Refiner {
                 }
                 round++;
                 qt = apply(qt, chosen, round, splits).withStatistics(data);
+                qt = close(qt, closure, smp, o.maxQStates(), round, splits, data);
                 cur = Learner.fromQTree(ModelKind.REFINED, data, qt, base.rewardTree(), learn, t0);
             }
         } else if (qt.size() >= o.maxQStates()) {
             stop = "q-state budget (" + o.maxQStates() + ")";
         }
         return new Refinement(cur, merged, splits, round, stop, System.nanoTime() - r0, o);
+    }
+
+    /**
+     * {@code qt} with the {@link Criterion.Phase#CLOSURE} criteria's splits applied (the first
+     * criterion's proposal per q-state, best gain first) until none proposes one or {@code budget}
+     * q-states are reached; recorded in {@code log} with {@code round}.
+     */
+    static QTree close(QTree qt, List<SplitCriterion> closure, Samples smp, int budget, int round, List<Split> log,
+                       TransitionDataset data) {
+        if (closure.isEmpty()) {
+            return qt;
+        }
+        while (qt.size() < budget) {
+            List<Candidate> cs = firstPerState(closure, Round.of(qt, null, smp, 1, 0));
+            if (cs.isEmpty()) {
+                break;
+            }
+            cs.sort(Candidate.BY_GAIN);
+            qt = apply(qt, cs.subList(0, Math.min(cs.size(), budget - qt.size())), round, log).withStatistics(data);
+        }
+        return qt;
     }
 
     /** Each q-state's proposal from the first of {@code criteria} (in their order) that makes one. */

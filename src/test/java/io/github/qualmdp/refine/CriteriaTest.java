@@ -222,4 +222,25 @@ class CriteriaTest {
         assertTrue(regret[worst] > 0, "the base policy loses nothing by the reference");
         assertEquals(qt.state(worst).name(), s.state(), "regrets " + java.util.Arrays.toString(regret));
     }
+
+    /**
+     * A wall across the whole area at x = 4.9..5.1: the base q-state that holds both sides has no
+     * sample inside the wall, and the gap split lies in it; in the open world nothing is split.
+     */
+    @Test
+    void gapSplitsABoxAtTheObstacleItHoldsAndNothingInTheOpen() {
+        Run r = learn(world("across", List.of(new Region("goal", new Rect(8, 10, 8, 10), 10)),
+                List.of(new Rect(4.9, 5.1, 0, 10))));
+        Refinement out = alone(r, Criterion.GAP, 64);
+        for (Split s : out.splits()) {
+            assertTrue(s.variable().equals("x") && s.threshold() > 4.9 && s.threshold() < 5.1, "in the wall: " + s);
+        }
+        for (QState q : out.model().abstraction().qtree().states()) {
+            assertFalse(q.box().lo(0) < 4.9 && q.box().hi(0) > 5.1, q + " holds both sides of the wall");
+        }
+        Run open = learn(world("open", List.of(new Region("goal", new Rect(8, 10, 8, 10), 10)), List.of()));
+        Refinement none = Refiner.refine(open.base(), open.data(),
+                RefineOptions.defaults().withCriteria(Set.of(Criterion.GAP)).withMaxQStates(64));
+        assertTrue(none.splits().isEmpty(), "splits in the open: " + none.splits());
+    }
 }

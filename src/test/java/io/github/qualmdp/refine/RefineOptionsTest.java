@@ -33,7 +33,7 @@ class RefineOptionsTest {
         // 10,000 samples: a cell of 0.35 m = 0.69 steps, still finer than 3/4 of a step
         assertSame(d, d.forData(10_000, STEP, AREA));
         Set<Criterion> sparse = d.forData(5_000, STEP, AREA).criteria();
-        EnumSet<Criterion> expected = EnumSet.of(Criterion.WALL, Criterion.REGRET);
+        EnumSet<Criterion> expected = EnumSet.of(Criterion.WALL, Criterion.GAP, Criterion.REGRET);
         expected.addAll(RefineOptions.SPARSE_CRITERIA);
         assertEquals(expected, sparse);
         RefineOptions noReference = d.withCriteria(Set.of(Criterion.VALUE));
