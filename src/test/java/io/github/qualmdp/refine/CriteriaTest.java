@@ -47,6 +47,12 @@ class CriteriaTest {
         return new Run(d, Learner.qualitative(d, LearnOptions.defaults(s.discount()).withDomain(DOMAIN)));
     }
 
+    /** Goals along both ends of the area, x <= 1 and x >= 9. */
+    private static Run ends() {
+        return learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
+                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+    }
+
     private static Refinement alone(Run r, Criterion c, int budget) {
         Refinement out = Refiner.refine(r.base(), r.data(), RefineOptions.defaults().withCriteria(Set.of(c))
                 .withMaxQStates(budget));
@@ -129,8 +135,7 @@ class CriteriaTest {
      */
     @Test
     void policySplitsWhereTheSidesPreferDifferentActions() {
-        Run r = learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
-                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Run r = ends();
         Refinement out = alone(r, Criterion.POLICY, r.base().qStates() + 1);
         Split s = out.splits().get(0);
         var qt = r.base().abstraction().qtree();
@@ -180,8 +185,7 @@ class CriteriaTest {
      */
     @Test
     void referenceSplitsWhereTheFinerModelsPolicyTurns() {
-        Run r = learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
-                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Run r = ends();
         Refinement out = alone(r, Criterion.REFERENCE, r.base().qStates() + 1);
         Split s = out.splits().get(0);
         assertTrue(s.variable().equals("x") && s.threshold() > 4 && s.threshold() < 6, s.toString());
@@ -195,8 +199,7 @@ class CriteriaTest {
      */
     @Test
     void regretSplitsTheQStateWhereTheModelsOwnPolicyLosesMost() {
-        Run r = learn(world("ends", List.of(new Region("left", new Rect(0, 1, 0, 10), 10),
-                new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Run r = ends();
         Refinement out = alone(r, Criterion.REGRET, r.base().qStates() + 1);
         Split s = out.splits().get(0);
         assertTrue(s.variable().equals("x") && s.threshold() > 4 && s.threshold() < 6, s.toString());
