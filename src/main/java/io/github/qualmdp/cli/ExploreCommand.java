@@ -90,7 +90,7 @@ public final class ExploreCommand implements Callable<Integer> {
         TransitionDataset data;
         boolean done = false;
         try {
-            OutputFiles.removeTemporaries(dir, List.of(file.getFileName().toString()));
+            warnOfStrayTemporaries(dir, file.getFileName().toString());
             World w = new World(s);
             try (io.github.qualmdp.learn.Stages.Stage p = Progress.of(spec.commandLine().getErr(), quiet).live()
                     .begin("explore " + s.name(), n)) {
@@ -111,6 +111,23 @@ public final class ExploreCommand implements Callable<Integer> {
                 + " transitions (episodes of " + len + ", seed " + sd + ") -> " + file);
         spec.commandLine().getOut().flush();
         return 0;
+    }
+
+    /**
+     * Names, in one warning line, the files next to the output named like its temporaries. They are
+     * left in place: this process's own write deletes its temporary itself when it fails, and a name
+     * alone does not prove a file a killed explore's rather than a user's.
+     */
+    private void warnOfStrayTemporaries(Path dir, String fileName) {
+        List<String> strays = OutputFiles.temporariesOf(dir, fileName);
+        if (strays.isEmpty()) {
+            return;
+        }
+        String names = String.join(", ", strays.stream().map(n -> dir.resolve(n).toString()).toList());
+        spec.commandLine().getErr().println("qualmdp: warning: " + names + (strays.size() == 1
+                ? ": a temporary a killed run may have left; delete it if it is not yours"
+                : ": temporaries a killed run may have left; delete them if they are not yours"));
+        spec.commandLine().getErr().flush();
     }
 
     /** {@code output/<scenario name>/exploration.arff}, the name reduced to letters, digits, '.', '_' and '-'. */

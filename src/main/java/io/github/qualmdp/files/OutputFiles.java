@@ -140,34 +140,29 @@ public final class OutputFiles {
     }
 
     /**
-     * Deletes the temporaries that interrupted writes of {@code fileNames} left in {@code dir}
-     * (nothing else): those that no write holds (a write locks its temporary until it is moved).
-     * It goes by name alone: for the caller to use only where a temporary of these names is provably
-     * its own ({@link RunFolder} proves its own by its marker or their content).
-     *
-     * @return the names deleted
+     * The names, sorted, of the files in {@code dir} named like temporaries of {@link #write} for the
+     * final name {@code fileName}: those a killed write may have left, or a user's files that happen
+     * to be named so. It deletes nothing: a name alone never proves a file qualmdp's (a write deletes
+     * its own temporary itself when it fails; {@link RunFolder} proves a killed run's by its marker or
+     * their content).
      */
-    public static List<String> removeTemporaries(Path dir, java.util.Collection<String> fileNames) {
-        List<String> gone = new ArrayList<>();
+    public static List<String> temporariesOf(Path dir, String fileName) {
+        List<String> found = new ArrayList<>();
         if (!Files.isDirectory(dir)) {
-            return gone;
+            return found;
         }
         try (DirectoryStream<Path> s = Files.newDirectoryStream(dir, ".*.tmp")) {
             for (Path p : s) {
                 String n = p.getFileName().toString();
-                for (String f : fileNames) {
-                    if (isTemporaryOf(n, f)) {
-                        if (deleteIfStale(p)) {
-                            gone.add(n);
-                        }
-                        break;
-                    }
+                if (isTemporaryOf(n, fileName)) {
+                    found.add(n);
                 }
             }
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot clear temporary files in " + dir + ": " + e.getMessage(), e);
+            throw new UncheckedIOException("cannot list " + dir + ": " + reason(e), e);
         }
-        return gone;
+        found.sort(null);
+        return found;
     }
 
     /** Deletes {@code tmp} unless a write (in this process or another) holds its lock; true when it is gone. */
@@ -223,7 +218,7 @@ public final class OutputFiles {
                 }
             }
             try (FileChannel c = ch) {
-                // locked until moved: removeTemporaries leaves a temporary alone while someone holds it
+                // locked until moved: deleteIfStale leaves a temporary alone while someone holds it
                 try {
                     c.lock();
                 } catch (IOException e) {

@@ -213,16 +213,33 @@ class FileSafetyTest {
         assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
     }
 
-    /** Item 3 for explore: a killed explore's hidden temporary is removed by the next explore into that file. */
+    /**
+     * Item 3 for explore, issue 13's rule that a file is qualmdp's only when qualmdp can prove it: a
+     * file named like a temporary of the output (a killed explore's, or a user's that happens to be
+     * named so) is kept byte-identical, and one warning line names it; a name alone proves nothing.
+     */
     @Test
-    void exploreRemovesTheTemporaryOfAnInterruptedExploreOfTheSameFile() throws IOException {
+    void exploreKeepsAFileNamedLikeItsTemporaryAndWarnsOfIt() throws IOException {
         Path d = Files.createDirectories(tmp.resolve("explore-tmp"));
-        Files.write(d.resolve(".x.arff.123.tmp"), new byte[1 << 20]);
+        byte[] mine = "@relation my-own-notes\n% a user's file that happens to have this name\n"
+                .getBytes(StandardCharsets.UTF_8);
+        Path lookAlike = d.resolve(".x.arff.123.tmp");
+        Files.write(lookAlike, mine);
         Files.writeString(d.resolve(".y.arff.123.tmp"), "another file's");
         CliHarness.Result r = CliHarness.run("explore", "one-goal", "--out", d.resolve("x.arff").toString(),
                 "--transitions", "100");
         assertEquals(0, r.status(), r.err());
-        assertEquals(Set.of(".y.arff.123.tmp", "x.arff"), names(d));
+        assertEquals(Set.of(".x.arff.123.tmp", ".y.arff.123.tmp", "x.arff"), names(d));
+        assertArrayEquals(mine, Files.readAllBytes(lookAlike), "the user's file is byte-identical");
+        List<String> warnings = r.err().lines().filter(l -> l.contains("warning")).toList();
+        assertEquals(List.of("qualmdp: warning: " + lookAlike.toAbsolutePath()
+                + ": a temporary a killed run may have left; delete it if it is not yours"), warnings, r.err());
+        CliHarness.Result again = CliHarness.run("explore", "one-goal", "--out", d.resolve("x.arff").toString(),
+                "--transitions", "100", "--force");
+        assertEquals(0, again.status(), again.err());
+        assertArrayEquals(mine, Files.readAllBytes(lookAlike), "--force keeps it too");
+        assertTrue(again.err().contains(lookAlike.toAbsolutePath() + ": a temporary a killed run may have left"),
+                again.err());
     }
 
     /** Item 5: evaluate on a model of another scenario never touches that run's oracle.bin; a damaged one is recomputed. */

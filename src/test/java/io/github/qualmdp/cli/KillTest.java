@@ -112,10 +112,22 @@ class KillTest {
                         "kill " + i + ": " + n);
             }
         }
+        Set<String> killedTemporaries = new java.util.TreeSet<>(names(d));
+        killedTemporaries.removeIf(n -> !OutputFiles.isTemporaryOf(n, "x.arff"));
         ChildJvm.Result r = ChildJvm.run(tmp.resolve("explore.log"), 120, JVM, explore(target, 0));
         assertEquals(0, r.status(), r.output());
         assertEquals(digests[0], Hashes.sha256(target));
-        assertEquals(Set.of("x.arff"), names(d), "the temporaries of the killed writes are gone");
+        // a name alone does not prove a temporary a killed explore's rather than a user's: kept, and named
+        Set<String> after = new java.util.TreeSet<>(names(d));
+        Set<String> expected = new java.util.TreeSet<>(killedTemporaries);
+        expected.add("x.arff");
+        assertEquals(expected, after, "the next explore keeps the killed writes' temporaries and adds none");
+        for (String n : killedTemporaries) {
+            assertTrue(r.output().contains(d.resolve(n).toAbsolutePath().toString()), n + " is named: " + r.output());
+        }
+        if (!killedTemporaries.isEmpty()) {
+            assertTrue(r.output().contains("a killed run may have left"), r.output());
+        }
     }
 
     static String[] explore(Path target, int k) {

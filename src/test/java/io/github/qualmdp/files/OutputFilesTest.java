@@ -107,15 +107,16 @@ class OutputFilesTest {
     }
 
     @Test
-    void removeTemporariesTakesOnlyTheTemporariesOfTheNamedFiles() throws IOException {
-        for (String n : List.of(".a.arff.1.tmp", ".a.arff.18446744073709551615.tmp", ".a.arff.x.tmp",
-                ".b.arff.1.tmp", "a.arff", ".a.arff.1.tmp.keep")) {
+    void temporariesOfListsOnlyTheTemporaryNamesOfTheFileAndDeletesNothing() throws IOException {
+        List<String> all = List.of(".a.arff.1.tmp", ".a.arff.18446744073709551615.tmp", ".a.arff.x.tmp",
+                ".b.arff.1.tmp", "a.arff", ".a.arff.1.tmp.keep");
+        for (String n : all) {
             Files.writeString(tmp.resolve(n), n);
         }
-        assertEquals(2, OutputFiles.removeTemporaries(tmp, List.of("a.arff")).size());
+        assertEquals(List.of(".a.arff.1.tmp", ".a.arff.18446744073709551615.tmp"),
+                OutputFiles.temporariesOf(tmp, "a.arff"));
         try (Stream<Path> s = Files.list(tmp)) {
-            assertEquals(Set.of(".a.arff.x.tmp", ".b.arff.1.tmp", "a.arff", ".a.arff.1.tmp.keep"),
-                    Set.copyOf(s.map(p -> p.getFileName().toString()).toList()));
+            assertEquals(Set.copyOf(all), Set.copyOf(s.map(p -> p.getFileName().toString()).toList()));
         }
     }
 
@@ -136,7 +137,10 @@ class OutputFilesTest {
         }));
         writer.start();
         started.await();
-        assertEquals(List.of(), OutputFiles.removeTemporaries(tmp, List.of("slow.arff")), "in use");
+        List<String> held = OutputFiles.temporariesOf(tmp, "slow.arff");
+        assertEquals(1, held.size());
+        assertFalse(OutputFiles.deleteIfStale(tmp.resolve(held.get(0))), "in use");
+        assertTrue(Files.exists(tmp.resolve(held.get(0))));
         go.countDown();
         writer.join();
         assertEquals(200, Files.size(f));
