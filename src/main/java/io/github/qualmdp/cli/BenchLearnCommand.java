@@ -9,15 +9,12 @@ import io.github.qualmdp.sim.World;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import java.util.stream.Stream;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -100,8 +97,8 @@ public final class BenchLearnCommand implements Callable<Integer> {
                 if (side == 1 && baseline == null) {
                     continue;
                 }
+                // learn clears its own earlier run there (a folder qualmdp cannot prove its own is refused)
                 Path dir = work.resolve("run-" + (side == 0 ? "this" : "baseline"));
-                deleteTree(dir);
                 List<String> args = new ArrayList<>(List.of("learn", "--data", log.toString(), "--out", dir.toString()));
                 args.addAll(learnArgs);
                 if (side == 0) {
@@ -153,19 +150,6 @@ public final class BenchLearnCommand implements Callable<Integer> {
             return Files.size(p);
         } catch (IOException e) {
             return -1;
-        }
-    }
-
-    private static void deleteTree(Path dir) {
-        if (!Files.exists(dir)) {
-            return;
-        }
-        try (Stream<Path> s = Files.walk(dir)) {
-            for (Path p : s.sorted(Comparator.reverseOrder()).toList()) {
-                Files.delete(p);
-            }
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot clear " + dir + ": " + e.getMessage(), e);
         }
     }
 }

@@ -26,4 +26,23 @@ class BenchLearnCommandTest {
         assertEquals(Cli.BAD_INPUT, again.status(), again.out());
         assertTrue(again.err().contains("none.jar"), again.err());
     }
+
+    /** The runs' folders are learn's: a rerun clears its own, a folder of the user's is never deleted. */
+    @Test
+    void aRerunReusesItsOwnRunFolderAndNeverDeletesAUsersFolder(@TempDir Path dir) throws Exception {
+        String[] bench = {"bench", "learn", "one-goal", "--transitions", "2000", "--format", "csv", "--repeat", "1",
+            "--work", dir.toString(), "--learn-args", "--no-grid"};
+        assertEquals(0, CliHarness.run(bench).status());
+        CliHarness.Result rerun = CliHarness.run(bench);
+        assertEquals(0, rerun.status(), rerun.out() + rerun.err());
+        Path theirs = dir.resolve("run-this");
+        for (Path p : Files.list(theirs).toList()) {
+            Files.walk(p).sorted(java.util.Comparator.reverseOrder()).forEach(q -> q.toFile().delete());
+        }
+        Files.writeString(theirs.resolve("notes.txt"), "mine");
+        CliHarness.Result refused = CliHarness.run(bench);
+        assertTrue(refused.status() != 0, refused.out());
+        assertEquals("mine", Files.readString(theirs.resolve("notes.txt")));
+        assertTrue(refused.out().contains("not qualmdp's") || refused.out().contains("--force"), refused.out());
+    }
 }
