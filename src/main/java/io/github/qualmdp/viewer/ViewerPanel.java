@@ -393,23 +393,20 @@ public final class ViewerPanel extends JPanel {
             scenario = current.dir().resolve(RunFolder.SCENARIO).toString();
         }
         Path out = same ? current.dir() : defaultOut(name);
-        boolean force = false;
         if (Files.isDirectory(out) && !RunFolder.status(out).ours()) {
+            // a folder qualmdp cannot prove its own is never written into: a fresh one instead, or,
+            // when none can be made, the run refuses the folder and says why
             try (var s = Files.list(out)) {
                 if (s.findAny().isPresent()) {
-                    try {
-                        out = Files.createTempDirectory("qualmdp-" + name + "-");
-                    } catch (IOException e) {
-                        force = true;
-                    }
+                    out = Files.createTempDirectory("qualmdp-" + name + "-");
                 }
             } catch (IOException e) {
-                force = true;
+                // keep out: the run's own check names the folder and what it found
             }
         }
         return new RunRequest(scenario, out, ((Number) seed.getValue()).longValue(),
                 ((Number) transitions.getValue()).intValue(), ((Number) minLeaf.getValue()).intValue(),
-                ((Number) maxParents.getValue()).intValue(), (String) score.getSelectedItem(), force);
+                ((Number) maxParents.getValue()).intValue(), (String) score.getSelectedItem(), false);
     }
 
     private void startRun() {
