@@ -19,7 +19,7 @@ import java.util.List;
  * (positions are not spread evenly: moves of one step from the area's edge leave sparse bands
  * between the edge and a step from it, which moves cross). The split is at the gap's middle, with
  * at least {@value #MIN_SIDE_SAMPLES} samples a side and no minimum width (the obstacle takes the
- * width). Gain: {@code −log10} of that probability.
+ * width). Gain: {@code −log10} of that probability (the largest double when it is 0).
  */
 final class ObstacleGap implements SplitCriterion {
     /** The largest probability of a gap under evenly spread positions that is still taken for an obstacle. */
@@ -97,6 +97,11 @@ final class ObstacleGap implements SplitCriterion {
                 }
             }
         }
-        return bestVar < 0 ? null : new Candidate(s, bestVar, bestThr, Criterion.GAP, -best / Math.log(10));
+        if (bestVar < 0) {
+            return null;
+        }
+        // a gap as wide as the range (every sample on a side at one position) has probability 0
+        double gain = Double.isInfinite(best) ? Double.MAX_VALUE : -best / Math.log(10);
+        return new Candidate(s, bestVar, bestThr, Criterion.GAP, gain);
     }
 }
