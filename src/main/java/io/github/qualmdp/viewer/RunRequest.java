@@ -1,7 +1,6 @@
 package io.github.qualmdp.viewer;
 
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
 
@@ -15,10 +14,9 @@ import java.util.Objects;
  * @param minLeaf     J48's minimum instances per leaf (at least 1)
  * @param maxParents  K2's most parents per node (at least 0)
  * @param score       K2's score: {@code ch}, {@code dirichlet} or {@code bdeu}
- * @param force       whether to pass {@code --force} (the folder holds something that is not a run)
  */
 public record RunRequest(String scenario, Path out, long seed, int transitions, int minLeaf, int maxParents,
-                         String score, boolean force) {
+                         String score) {
     public RunRequest {
         Objects.requireNonNull(scenario, "scenario");
         Objects.requireNonNull(out, "out");
@@ -36,13 +34,9 @@ public record RunRequest(String scenario, Path out, long seed, int transitions, 
 
     /** The arguments of {@code qualmdp} for this run ({@code run SCENARIO --out DIR …}). */
     public List<String> args() {
-        List<String> a = new ArrayList<>(List.of("run", scenario, "--out", out.toString(),
+        return List.of("run", scenario, "--out", out.toString(),
                 "--seed", Long.toString(seed), "--transitions", Integer.toString(transitions),
                 "--j48-min-leaf", Integer.toString(minLeaf), "--max-parents", Integer.toString(maxParents),
-                "--score", score));
-        if (force) {
-            a.add("--force");
-        }
-        return a;
+                "--score", score);
     }
 }

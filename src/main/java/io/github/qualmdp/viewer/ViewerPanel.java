@@ -406,7 +406,7 @@ public final class ViewerPanel extends JPanel {
         }
         return new RunRequest(scenario, out, ((Number) seed.getValue()).longValue(),
                 ((Number) transitions.getValue()).intValue(), ((Number) minLeaf.getValue()).intValue(),
-                ((Number) maxParents.getValue()).intValue(), (String) score.getSelectedItem(), false);
+                ((Number) maxParents.getValue()).intValue(), (String) score.getSelectedItem());
     }
 
     private void startRun() {

@@ -108,7 +108,7 @@ class ViewerPanelTest {
 
     @Test
     void theRunPanelRunsTheSameCommandAsTheTerminal() {
-        RunRequest r = new RunRequest("one-goal", Path.of("out/x"), 7, 5000, 3, 2, "bdeu", false);
+        RunRequest r = new RunRequest("one-goal", Path.of("out/x"), 7, 5000, 3, 2, "bdeu");
         assertEquals(List.of("run", "one-goal", "--out", Path.of("out/x").toString(), "--seed", "7", "--transitions",
                 "5000", "--j48-min-leaf", "3", "--max-parents", "2", "--score", "bdeu"), r.args());
         List<String> c = PipelineRun.command(r);
