@@ -1,7 +1,6 @@
 package io.github.qualmdp.refine;
 
 import java.util.Locale;
-import java.util.function.Supplier;
 
 /**
  * Why a q-state is split: the names of the criteria a refinement can use, each implemented by one
@@ -70,22 +69,27 @@ public enum Criterion {
      * The criterion's implementation for a refinement with options {@code o} whose move is
      * {@code step} metres with a noise of {@code noise} metres and whose background reward (the base Q-tree's q-state with most samples) is
      * {@code background}; {@code reference} gives the reference model that the reference criteria
-     * share (learned on first use).
+     * share (null unless one of them {@link #readsReference() reads it}).
      */
     SplitCriterion instance(RefineOptions o, double step, double noise, double background,
-                            Supplier<ReferenceValues> reference) {
+                            ReferenceValues reference) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
             case GAP -> new ObstacleGap(2 * noise);
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
-            case REFERENCE -> new ReferencePolicy(reference.get(), o.minSideSteps() * step / 2);
-            case REGRET -> new ReferenceRegret(reference.get(), o.minSideSteps() * step / 2);
+            case REFERENCE -> new ReferencePolicy(reference, o.minSideSteps() * step / 2);
+            case REGRET -> new ReferenceRegret(reference, o.minSideSteps() * step / 2);
             case VALUE -> new ValueSplit(o.minGain());
             case POLICY -> new PolicySplit(o.minGain());
             case BLOCKED -> new BlockedSplit(o.minGain());
             case GRADIENT -> new Gradient();
         };
+    }
+
+    /** Whether the criterion reads the reference model ({@link ReferenceValues}). */
+    public boolean readsReference() {
+        return this == REFERENCE || this == REGRET;
     }
 
     /** The criterion of {@code label} (case-insensitive; {@code _} accepted for {@code -}). */

@@ -16,7 +16,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
-import java.util.function.Supplier;
 
 /**
  * Refines the q-states of a learned model on its exploration data (no oracle, no simulator): a
@@ -89,17 +88,13 @@ public final class Refiner {
         for (Criterion.Phase p : Criterion.Phase.values()) {
             phases.put(p, new ArrayList<>());
         }
-        RefineOptions fo = o;
-        ReferenceValues[] ref = new ReferenceValues[1];
-        Supplier<ReferenceValues> referenceValues = () -> {
-            if (ref[0] == null) {
-                ref[0] = ReferenceValues.learn(data, fo.referenceCell(data.size(), step, base0.domain().volume()), learn);
-            }
-            return ref[0];
-        };
+        // learned once, shared by the criteria that read it
+        ReferenceValues ref = o.criteria().stream().anyMatch(Criterion::readsReference)
+                ? ReferenceValues.learn(data, o.referenceCell(data.size(), step, base0.domain().volume()), learn)
+                : null;
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, referenceValues));
+                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, ref));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
