@@ -594,6 +594,12 @@ public final class RunFolder {
                 ours.addAll(earlier.files());
             }
             Map<String, String> changed = new LinkedHashMap<>();
+            // a marker is written whole (temporary, then move): a file of its name that does not parse
+            // as one is not qualmdp's, and is replaced only under force
+            boolean foreignMarker = earlier == null && Files.exists(dir.resolve(IN_PROGRESS), LinkOption.NOFOLLOW_LINKS);
+            if (foreignMarker) {
+                changed.put(IN_PROGRESS, "not a qualmdp in-progress marker (it does not parse as one)");
+            }
             String foreignRecord = null;
             for (String n : RECORDS) {
                 Path p = dir.resolve(n);
@@ -630,7 +636,7 @@ public final class RunFolder {
             for (String e : entries) {
                 if (isOwnTemporary(dir, e, listed, qualmdps)) {
                     strays.add(e);
-                } else if (!ours.contains(e) && !e.equals(IN_PROGRESS)) {
+                } else if (!ours.contains(e) && (foreignMarker || !e.equals(IN_PROGRESS))) {
                     others.add(e);
                 }
             }
@@ -641,6 +647,7 @@ public final class RunFolder {
             }
             Set<String> conflicts = new TreeSet<>(planned);
             conflicts.add(recordName);
+            conflicts.add(IN_PROGRESS);
             conflicts.retainAll(others);
             if (!conflicts.isEmpty() && !force) {
                 String f = conflicts.iterator().next();
@@ -820,6 +827,11 @@ public final class RunFolder {
             Status st = status(dir);
             if (st.state() != State.COMPLETE && !(force && st.state() == State.MODIFIED)) {
                 throw new InvalidInputException(st.detail());
+            }
+            if (!force && Files.exists(dir.resolve(IN_PROGRESS), LinkOption.NOFOLLOW_LINKS)) {
+                // status is COMPLETE or MODIFIED, so this file is no qualmdp marker
+                throw new InvalidInputException(dir.resolve(IN_PROGRESS) + ": not a qualmdp in-progress marker"
+                        + " (it does not parse as one); pass --force to overwrite it");
             }
             String recordName = Files.exists(dir.resolve(RECORD)) && readRecord(dir.resolve(RECORD)) != null ? RECORD
                     : COMPARE_RECORD;

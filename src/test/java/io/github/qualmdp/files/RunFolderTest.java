@@ -105,6 +105,38 @@ class RunFolderTest {
     }
 
     @Test
+    void aFileNamedLikeTheMarkerThatIsNotOneNeedsForce() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json", "report.md"), "a", false);
+        Path marker = dir.resolve(RunFolder.IN_PROGRESS);
+        Files.writeString(marker, "my notes on the run");
+        Map<String, byte[]> before = new TreeMap<>();
+        for (String n : names(dir)) {
+            before.put(n, Files.readAllBytes(dir.resolve(n)));
+        }
+        InvalidInputException e = assertThrows(InvalidInputException.class,
+                () -> run(dir, List.of("model.json"), "b", false));
+        assertTrue(e.getMessage().contains(RunFolder.IN_PROGRESS) && e.getMessage().contains("not a qualmdp")
+                && e.getMessage().contains("--force"), e.getMessage());
+        assertUnchanged(dir, before, "a refused run");
+        assertEquals(before.keySet(), names(dir), "a refused run adds nothing");
+        e = assertThrows(InvalidInputException.class, () -> RunFolder.amend(dir, "figures", List.of("report.md"),
+                false, () -> List.of()));
+        assertTrue(e.getMessage().contains("--force"), e.getMessage());
+        assertUnchanged(dir, before, "a refused amend");
+        assertEquals(before.keySet(), names(dir), "a refused amend adds nothing");
+
+        Path alone = tmp.resolve("alone");
+        Files.createDirectories(alone);
+        Files.writeString(alone.resolve(RunFolder.IN_PROGRESS), "{}");
+        assertThrows(InvalidInputException.class, () -> run(alone, List.of("model.json"), "c", false));
+        assertEquals("{}", Files.readString(alone.resolve(RunFolder.IN_PROGRESS)));
+
+        run(dir, List.of("model.json"), "forced", true);
+        assertEquals(Set.of("model.json", "run.json"), names(dir), "--force replaces it, and the run ends clean");
+    }
+
+    @Test
     void aFileChangedSinceTheRunNeedsForceAndIsNeverDeleted() throws IOException {
         Path dir = tmp.resolve("d");
         run(dir, List.of("model.json", "report.md", "refined-model.json"), "a", false);
