@@ -33,7 +33,7 @@ public final class ModelLegend {
                     .append(refine.criteria().contains(io.github.qualmdp.refine.Criterion.REFERENCE)
                             ? " (on data too sparse for a reference finer than "
                             + RefineOptions.SPARSE_REFERENCE_STEPS + " steps, "
-                            + criteria(RefineOptions.SPARSE_CRITERIA) + " take the reference's place)"
+                            + criteria(RefineOptions.SPARSE_CRITERIA) + " take the place of reference and spread)"
                             : "")
                     .append(", at most ").append(refine.maxQStates()).append(" q-states, ").append(k2).append(motion)
                     .append(".\n");

@@ -18,6 +18,8 @@ public enum Criterion {
     SIZE_CAP("size-cap"),
     /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
     REFERENCE("reference"),
+    /** The values of that reference kept where they spread inside a box ({@link ReferenceSpread}). */
+    SPREAD("spread"),
     /** The refined model's own policy's regret by the reference's values ({@link ReferenceRegret}). */
     REGRET("regret"),
     /** Value disagreement of the one-step lookahead targets ({@link ValueSplit}). */
@@ -47,7 +49,10 @@ public enum Criterion {
          * first criterion in {@link Criterion}'s order, the order of precedence).
          */
         STRUCTURE,
-        /** Then the best single split, round after round, on a reference learned once. */
+        /**
+         * Then single splits, one after another, on a reference learned once: the criteria in
+         * turn, each split the best of its criterion (or of the next when it has none).
+         */
         REFERENCE,
         /** Last, on the current model's solution, re-learned after every round of splits. */
         SOLUTION,
@@ -60,7 +65,7 @@ public enum Criterion {
         return switch (this) {
             case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
             case GAP -> Phase.CLOSURE;
-            case REFERENCE -> Phase.REFERENCE;
+            case REFERENCE, SPREAD -> Phase.REFERENCE;
             case REGRET, VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
         };
     }
@@ -79,6 +84,7 @@ public enum Criterion {
             case GAP -> new ObstacleGap(2 * noise);
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
             case REFERENCE -> new ReferencePolicy(reference, o.minSideSteps() * step / 2);
+            case SPREAD -> new ReferenceSpread(reference, o.minSideSteps() * step / 2);
             case REGRET -> new ReferenceRegret(reference, o.minSideSteps() * step / 2);
             case VALUE -> new ValueSplit(o.minGain());
             case POLICY -> new PolicySplit(o.minGain());
@@ -89,7 +95,7 @@ public enum Criterion {
 
     /** Whether the criterion reads the reference model ({@link ReferenceValues}). */
     public boolean readsReference() {
-        return this == REFERENCE || this == REGRET;
+        return this == REFERENCE || this == SPREAD || this == REGRET;
     }
 
     /** The criterion of {@code label} (case-insensitive; {@code _} accepted for {@code -}). */
@@ -101,6 +107,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, gap, size-cap, reference, regret, value, policy, blocked, gradient");
+                + "reward-size, wall, gap, size-cap, reference, spread, regret, value, policy, blocked, gradient");
     }
 }

@@ -6,6 +6,7 @@ import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.mdp.FlatMdp;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 
@@ -142,6 +143,18 @@ final class ReferenceValues {
         };
         Candidate c = Thresholds.sweep(s, round.box(s), minSide, rows, round.samples(), MIN_SAMPLES, kind, score);
         return c == null ? null : new Candidate(s, c.var(), c.threshold(), kind, c.gain() / q.length);
+    }
+
+    /** The best split of every q-state of {@code round} that has one ({@link #split}). */
+    List<Candidate> splits(Round round, double minSide, boolean values, Criterion kind) {
+        List<Candidate> out = new ArrayList<>();
+        for (int s = 0; s < round.qtree().size(); s++) {
+            Candidate c = split(round, s, minSide, values, kind);
+            if (c != null) {
+                out.add(c);
+            }
+        }
+        return out;
     }
 
     /** The largest {@code x[a]} (or {@code x[a] - minus[a]} when {@code minus} is given). */

@@ -52,13 +52,15 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
 
     /**
      * The criteria of the default refinement: walls (faces and ends found in the blocked moves),
-     * the splits that keep most of a finer reference model's policy, then rounds on the refined
+     * splits that keep most of a finer reference model's policy in turn with splits where its
+     * values spread most inside a box, then rounds on the refined
      * model's own solution that split where its policy loses most by the reference's values; after
      * every split, boxes that hold both sides of an obstacle are split at it. Of the combinations
      * measured on the tuning worlds ({@code docs/refinement.md}) it scored highest.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.GAP, Criterion.REFERENCE, Criterion.REGRET));
+            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.GAP, Criterion.REFERENCE, Criterion.SPREAD,
+                    Criterion.REGRET));
 
     /**
      * What takes {@link Criterion#REFERENCE}'s place on sparse data ({@link #forData}): goals halved,
@@ -195,7 +197,8 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * These settings as used on {@code rows} samples over a domain of {@code volume} with a move of
      * {@code step}: when {@link Criterion#REFERENCE} is asked for with a cell derived from the data
      * ({@code referenceSteps} 0) and that cell is coarser than {@value #SPARSE_REFERENCE_STEPS}
-     * steps, {@link #SPARSE_CRITERIA} take its place; otherwise these settings. {@link Criterion#REGRET}
+     * steps, {@link #SPARSE_CRITERIA} take its place and {@link Criterion#SPREAD}'s; otherwise these
+     * settings. {@link Criterion#REGRET}
      * stays: its reference is then no finer than a step, but its values still show where the refined
      * model's own policy errs (on the tuning worlds at 5,000 transitions it added +0.015 ± 0.005).
      */
@@ -206,6 +209,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         }
         EnumSet<Criterion> c = EnumSet.copyOf(criteria);
         c.remove(Criterion.REFERENCE);
+        c.remove(Criterion.SPREAD);
         c.addAll(SPARSE_CRITERIA);
         return withCriteria(c);
     }

@@ -30,8 +30,9 @@ import java.util.Set;
  * {@link RefineOptions#structureShare()} of the budget when {@link Criterion#REFERENCE} follows,
  * else the budget less {@link RefineOptions#solutionRounds()} rounds of {@link Criterion.Phase#SOLUTION}
  * splits when those follow.</li>
- * <li>One {@link Criterion.Phase#REFERENCE} round: the tree grows best split first (the reference
- * does not change), up to the budget less those rounds of solution splits when they follow.</li>
+ * <li>One {@link Criterion.Phase#REFERENCE} round: the tree grows a split at a time (the reference
+ * does not change), each the best of the phase's criteria in turn, up to the budget less those
+ * rounds of solution splits when they follow.</li>
  * <li>{@link Criterion.Phase#SOLUTION} rounds: the model is learned and solved on the current
  * Q-tree ({@link Learner#fromQTree}, {@link ModelKind#REFINED}); every such criterion ranks its
  * proposals by gain, and the {@link RefineOptions#splitsPerRound()} splits of the round are taken
@@ -131,20 +132,19 @@ public final class Refiner {
             qt = close(qt, closure, smp, structureBudget, round, splits, data);
         }
         if (!reference.isEmpty() && round < o.maxRounds()) {
-            // one round: the tree grows best split first on the fixed reference
+            // one round: the tree grows a split at a time on the fixed reference, its criteria in turn
             round++;
-            while (true) {
+            for (int turn = 0; ; turn++) {
                 if (qt.size() >= laterBudget) {
                     stop = "q-state budget (" + laterBudget + ")";
                     break;
                 }
-                List<Candidate> cs = firstPerState(reference, Round.of(qt, null, smp, minSamples, minSide));
-                if (cs.isEmpty()) {
-                    stop = "no split keeps more of the reference's policy";
+                Candidate best = bestInTurn(reference, turn, Round.of(qt, null, smp, minSamples, minSide));
+                if (best == null) {
+                    stop = "no split keeps more of the reference's policy or values";
                     break;
                 }
-                cs.sort(Candidate.BY_GAIN);
-                qt = apply(qt, cs.subList(0, 1), round, splits).withStatistics(data);
+                qt = apply(qt, List.of(best), round, splits).withStatistics(data);
                 qt = close(qt, closure, smp, laterBudget, round, splits, data);
             }
         }
@@ -207,6 +207,25 @@ public final class Refiner {
     }
 
     /** Each q-state's proposal from the first of {@code criteria} (in their order) that makes one. */
+    /**
+     * The best proposal of criterion {@code turn} modulo their number, or when it has none of the
+     * next one that has; null when none proposes a split.
+     */
+    static Candidate bestInTurn(List<SplitCriterion> criteria, int turn, Round round) {
+        for (int i = 0; i < criteria.size(); i++) {
+            Candidate best = null;
+            for (Candidate c : criteria.get((turn + i) % criteria.size()).propose(round)) {
+                if (best == null || Candidate.BY_GAIN.compare(c, best) < 0) {
+                    best = c;
+                }
+            }
+            if (best != null) {
+                return best;
+            }
+        }
+        return null;
+    }
+
     static List<Candidate> firstPerState(List<SplitCriterion> criteria, Round round) {
         Candidate[] best = new Candidate[round.qtree().size()];
         for (SplitCriterion c : criteria) {

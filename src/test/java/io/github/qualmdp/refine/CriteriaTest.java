@@ -227,6 +227,60 @@ class CriteriaTest {
     }
 
     /**
+     * One goal along the left edge (x <= 1): the reference's values fall with the distance to it,
+     * so the first spread split is of the base q-state whose samples' values spread most, at the
+     * threshold where their squared error about each side's mean falls most: recomputed here from
+     * the reference's values by trying every threshold between consecutive sample positions.
+     */
+    @Test
+    void spreadSplitsTheQStateWhoseReferenceValuesSpreadMostWhereTheirErrorFallsMost() {
+        Run r = learn(world("left", List.of(new Region("left", new Rect(0, 1, 0, 10), 10)), List.of()));
+        Refinement out = alone(r, Criterion.SPREAD, r.base().qStates() + 1);
+        Split s = out.splits().get(0);
+        var qt = r.base().abstraction().qtree();
+        Samples smp = new Samples(r.data(), qt);
+        ReferenceValues ref = ReferenceValues.learn(r.data(),
+                RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100), r.base().options());
+        int[] at = smp.statesAtT(qt);
+        double bestGain = 0;
+        String bestState = null;
+        double bestThreshold = Double.NaN;
+        for (int q = 0; q < qt.size(); q++) {
+            final int id = q;
+            int[] rows = java.util.stream.IntStream.range(0, at.length).filter(i -> at[i] == id).toArray();
+            double sum = 0;
+            for (int row : rows) {
+                sum += ref.value(row);
+            }
+            Integer[] byX = java.util.Arrays.stream(rows).boxed().toArray(Integer[]::new);
+            java.util.Arrays.sort(byX, java.util.Comparator.comparingDouble(row -> smp.t[0][row]));
+            double left = 0;
+            for (int k = 1; k < byX.length; k++) {
+                left += ref.value(byX[k - 1]);
+                double x0 = smp.t[0][byX[k - 1]];
+                double x1 = smp.t[0][byX[k]];
+                double t = (x0 + x1) / 2;
+                Box b = qt.state(q).box();
+                if (x1 == x0 || k < ReferenceValues.MIN_SAMPLES || byX.length - k < ReferenceValues.MIN_SAMPLES
+                        || t - b.lo(0) < 0.25 || b.hi(0) - t < 0.25) {
+                    continue;
+                }
+                double gain = left * left / k + (sum - left) * (sum - left) / (byX.length - k)
+                        - sum * sum / byX.length;
+                if (gain > bestGain) {
+                    bestGain = gain;
+                    bestState = qt.state(q).name();
+                    bestThreshold = t;
+                }
+            }
+        }
+        assertEquals("x", s.variable(), s.toString());
+        assertEquals(bestState, s.state(), s.toString());
+        assertEquals(bestThreshold, s.threshold(), 0.05, s.toString());
+        assertTrue(s.threshold() > 1 && s.threshold() < 6, "the values fall fastest near the goal: " + s);
+    }
+
+    /**
      * A wall across the whole area at x = 4.9..5.1: the base q-state that holds both sides has no
      * sample inside the wall, and the gap split lies in it; in the open world nothing is split.
      */
