@@ -30,11 +30,6 @@ public final class ModelLegend {
         if (refine != null) {
             b.append("- **refined**: the paper's q-states split by ")
                     .append(criteria(refine.criteria()))
-                    .append(refine.criteria().contains(io.github.qualmdp.refine.Criterion.REFERENCE)
-                            ? " (on data too sparse for a reference finer than "
-                            + RefineOptions.SPARSE_REFERENCE_STEPS + " steps, "
-                            + criteria(RefineOptions.SPARSE_CRITERIA) + " take the place of reference and spread)"
-                            : "")
                     .append(", at most ").append(refine.maxQStates()).append(" q-states, ").append(k2).append(motion)
                     .append(".\n");
         }

@@ -63,22 +63,6 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
                     Criterion.REGRET));
 
     /**
-     * What takes {@link Criterion#REFERENCE}'s place on sparse data ({@link #forData}): goals halved,
-     * a size cap, then value-gradient halvings. On the tuning worlds at 5,000 transitions these with
-     * the walls scored higher than the walls with the reference, at 20,000 lower.
-     */
-    public static final Set<Criterion> SPARSE_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.REWARD_SIZE, Criterion.SIZE_CAP, Criterion.GRADIENT));
-
-    /**
-     * The coarsest reference cell, in steps, that {@link Criterion#REFERENCE} is used with when the
-     * cell is derived from the data: a coarser reference is no finer than the 50 cm grid and gives
-     * the refinement nothing to keep (the cell is 0.5 steps at 20,000 transitions over 100 m²,
-     * 1 step at 5,000).
-     */
-    public static final double SPARSE_REFERENCE_STEPS = 0.75;
-
-    /**
      * The default budget: 96 q-states, 864 factored states with the 9 bound-sensor combinations,
      * under a quarter of the 50 cm grid's 3,600.
      */
@@ -191,27 +175,6 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         }
         double v = volume > 0 ? volume : 100 * step * step;
         return Math.min(step, Math.sqrt(REFERENCE_SAMPLES * v / Math.max(1, rows)));
-    }
-
-    /**
-     * These settings as used on {@code rows} samples over a domain of {@code volume} with a move of
-     * {@code step}: when {@link Criterion#REFERENCE} is asked for with a cell derived from the data
-     * ({@code referenceSteps} 0) and that cell is coarser than {@value #SPARSE_REFERENCE_STEPS}
-     * steps, {@link #SPARSE_CRITERIA} take its place and {@link Criterion#SPREAD}'s; otherwise these
-     * settings. {@link Criterion#REGRET}
-     * stays: its reference is then no finer than a step, but its values still show where the refined
-     * model's own policy errs (on the tuning worlds at 5,000 transitions it added +0.015 ± 0.005).
-     */
-    public RefineOptions forData(int rows, double step, double volume) {
-        if (!criteria.contains(Criterion.REFERENCE) || referenceSteps > 0
-                || referenceCell(rows, step, volume) <= SPARSE_REFERENCE_STEPS * step) {
-            return this;
-        }
-        EnumSet<Criterion> c = EnumSet.copyOf(criteria);
-        c.remove(Criterion.REFERENCE);
-        c.remove(Criterion.SPREAD);
-        c.addAll(SPARSE_CRITERIA);
-        return withCriteria(c);
     }
 
     /**

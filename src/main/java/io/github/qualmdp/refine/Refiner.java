@@ -70,7 +70,6 @@ public final class Refiner {
         QTree base0 = base.abstraction().qtree();
         Samples smp = new Samples(data, base0);
         double step = smp.step();
-        o = o.forData(data.size(), step, base0.domain().volume());
         QTree qt = o.maxRounds() == 0 ? base0 : base0.withoutThinSplits(o.minLeafSteps() * step);
         if (qt != base0) {
             qt = qt.withStatistics(data);
