@@ -15,6 +15,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Optional;
 import java.util.Set;
 
 /**
@@ -205,26 +206,22 @@ public final class Refiner {
         return qt;
     }
 
-    /** Each q-state's proposal from the first of {@code criteria} (in their order) that makes one. */
     /**
      * The best proposal of criterion {@code turn} modulo their number, or when it has none of the
      * next one that has; null when none proposes a split.
      */
     static Candidate bestInTurn(List<SplitCriterion> criteria, int turn, Round round) {
         for (int i = 0; i < criteria.size(); i++) {
-            Candidate best = null;
-            for (Candidate c : criteria.get((turn + i) % criteria.size()).propose(round)) {
-                if (best == null || Candidate.BY_GAIN.compare(c, best) < 0) {
-                    best = c;
-                }
-            }
-            if (best != null) {
-                return best;
+            Optional<Candidate> best = criteria.get((turn + i) % criteria.size()).propose(round).stream()
+                    .min(Candidate.BY_GAIN);
+            if (best.isPresent()) {
+                return best.get();
             }
         }
         return null;
     }
 
+    /** Each q-state's proposal from the first of {@code criteria} (in their order) that makes one. */
     static List<Candidate> firstPerState(List<SplitCriterion> criteria, Round round) {
         Candidate[] best = new Candidate[round.qtree().size()];
         for (SplitCriterion c : criteria) {
