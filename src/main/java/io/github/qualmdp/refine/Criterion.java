@@ -72,9 +72,10 @@ public enum Criterion {
 
     /**
      * The criterion's implementation for a refinement with options {@code o} whose move is
-     * {@code step} metres with a noise of {@code noise} metres and whose background reward (the base Q-tree's q-state with most samples) is
-     * {@code background}; {@code reference} gives the reference model that the reference criteria
-     * share (null unless one of them {@link #readsReference() reads it}).
+     * {@code step} metres with a noise of {@code noise} metres and whose background reward (that of
+     * the base Q-tree's q-state with most samples) is {@code background}; {@code reference} gives the
+     * reference model that the reference criteria share (null unless one of them
+     * {@link #readsReference() reads it}).
      */
     SplitCriterion instance(RefineOptions o, double step, double noise, double background,
                             ReferenceValues reference) {
