@@ -1,0 +1,220 @@
+package io.github.qualmdp.motion;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.qtree.Box;
+import io.github.qualmdp.scenario.Area;
+import io.github.qualmdp.scenario.Exploration;
+import io.github.qualmdp.scenario.Noise;
+import io.github.qualmdp.scenario.Point;
+import io.github.qualmdp.scenario.Rect;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Shape;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * The occupancy map on a hand-made log whose cells are known (a 20 x 20 grid of 0.1 m, holes of
+ * chosen sizes) and on a simulated world with a thin wall, against the world's own geometry.
+ */
+class OccupancyMapTest {
+    static final Box WORLD = Box.domain(new double[] {0, 0}, new double[] {10, 10});
+    /** A wall 0.2 m thin from y = 2 to y = 8 at x = 5. */
+    static final Rect WALL = new Rect(4.9, 5.1, 2, 8);
+
+    static Scenario scenario(List<Shape> obstacles) {
+        return new Scenario("test", "", new Area(0, 10, 0, 10), 0.5, new Noise(0.1, 0.05), new Point(0.01, 0.01), 0,
+                List.of(), obstacles, false, 0.9, Exploration.defaults());
+    }
+
+    static TransitionDataset explore(List<Shape> obstacles, int n) {
+        return Explorer.explore(new World(scenario(obstacles)), n, 40, 1L, null);
+    }
+
+    static OccupancyMap map(TransitionDataset d, double visitsPerCell) {
+        double[][] t = {d.columnT(0), d.columnT(1)};
+        double[][] t1 = {d.columnT1(0), d.columnT1(1)};
+        return OccupancyMap.of(WORLD, t, t1, d.actions(), visitsPerCell);
+    }
+
+    static boolean moved(TransitionDataset d, int r) {
+        return d.valueT(0, r) != d.valueT1(0, r) || d.valueT(1, r) != d.valueT1(1, r);
+    }
+
+    @Test
+    void aThinWallBlocksMovesAcrossItAndTheOpenSpaceAndTheLogsMovesStayFree() {
+        TransitionDataset d = explore(List.of(WALL), 20_000);
+        OccupancyMap plain = map(d, 3);
+        assertTrue(plain.cell() < WALL.xMax() - WALL.xMin(), "cells finer than the wall: " + plain.cell());
+        for (OccupancyMap m : List.of(plain, plain.withReach(0.8))) {
+            int blocked = 0;
+            for (int r = 0; r < d.size(); r++) {
+                double[] a = {d.valueT(0, r), d.valueT(1, r)};
+                double[] b = {d.valueT1(0, r), d.valueT1(1, r)};
+                assertTrue(m.isFree(a) && m.isFree(b), "a position of row " + r + " is in an obstacle cell");
+                if (moved(d, r)) {
+                    assertTrue(m.pathFree(a, b), "row " + r + "'s move travelled a blocked path");
+                } else {
+                    blocked++;
+                }
+            }
+            assertTrue(blocked > 100, "the wall blocks moves: " + blocked);
+            for (double y = 2.5; y <= 7.5; y += 0.5) {
+                assertFalse(m.isFree(new double[] {5, y}), "inside the wall at y = " + y);
+                assertFalse(m.pathFree(new double[] {4.6, y}, new double[] {5.4, y}), "right across at y = " + y);
+                assertFalse(m.pathFree(new double[] {5.4, y}, new double[] {4.6, y}), "left across at y = " + y);
+                assertTrue(m.pathFree(new double[] {1.7, y}, new double[] {2.3, y}), "open, left side, y = " + y);
+                assertTrue(m.pathFree(new double[] {7.7, y}, new double[] {8.3, y}), "open, right side, y = " + y);
+            }
+            // past the wall's ends
+            assertTrue(m.pathFree(new double[] {4.6, 9}, new double[] {5.4, 9}));
+            assertTrue(m.pathFree(new double[] {4.6, 1}, new double[] {5.4, 1}));
+        }
+        // the obstacle is the wall (1.2 m² of 100 m²), not the cells chance left empty in the open
+        double obstacle = (1 - plain.freeFraction()) * 100;
+        double wallArea = (WALL.xMax() - WALL.xMin()) * (WALL.yMax() - WALL.yMin());
+        assertTrue(obstacle > 0.4 * wallArea && obstacle < 1.6 * wallArea, "obstacle area " + obstacle);
+    }
+
+    @Test
+    void inTheOpenNothingIsAnObstacle() {
+        TransitionDataset d = explore(List.of(), 5_000);
+        for (int r = 0; r < d.size(); r++) {
+            if (!moved(d, r)) { // only a move clipped in a corner stays put
+                double x = d.valueT(0, r);
+                double y = d.valueT(1, r);
+                assertTrue((x == 0 || x == 10) && (y == 0 || y == 10), "row " + r + " stays put away from the corners");
+            }
+        }
+        // about exp(-3) of the cells are empty by chance, but no blocked move runs into them
+        OccupancyMap m = map(d, 3);
+        assertEquals(1.0, m.freeFraction());
+        assertTrue(m.pathFree(new double[] {0, 0}, new double[] {10, 10}));
+    }
+
+    /** Cell (i, j) of the hand-made grid: column i along x, row j along y. */
+    static double[] centre(int i, int j) {
+        return new double[] {(i + 0.5) * 0.1, (j + 0.5) * 0.1};
+    }
+
+    /**
+     * A 2 m x 2 m domain whose cells are 0.1 m (the visits per cell chosen for it): every cell is
+     * visited by moves right and left between the centres of neighbouring cells, except three holes
+     * in rows of their own: A ({@code MIN_OBSTACLE_CELLS - 1} cells) and B
+     * ({@code MIN_OBSTACLE_CELLS}) each with a blocked move into it, C ({@code MIN_OBSTACLE_CELLS})
+     * with none. Only B is an obstacle.
+     */
+    @Test
+    void onlyLargeEnoughUnvisitedRegionsThatBlockedMovesRunIntoAreObstacles() {
+        int n = 20;
+        int min = OccupancyMap.MIN_OBSTACLE_CELLS;
+        assertTrue(min >= 2 && min <= 12, "the holes below fit in a row of 20 cells");
+        boolean[][] hole = new boolean[n][n];
+        boolean[][] obstacle = new boolean[n][n];
+        for (int c = 0; c < min - 1; c++) {
+            hole[5][8 + c] = true; // A: row 5
+        }
+        for (int c = 0; c < min; c++) {
+            hole[14][6 + c] = true; // B: row 14
+            obstacle[14][6 + c] = true;
+            hole[2][3 + c] = true; // C: row 2
+        }
+        List<double[]> from = new ArrayList<>();
+        List<double[]> to = new ArrayList<>();
+        List<Integer> act = new ArrayList<>();
+        for (int j = 0; j < n; j++) {
+            for (int i = 0; i + 1 < n; i++) {
+                if (!hole[j][i] && !hole[j][i + 1]) {
+                    from.add(centre(i, j));
+                    to.add(centre(i + 1, j));
+                    act.add(World.RIGHT);
+                    from.add(centre(i + 1, j));
+                    to.add(centre(i, j));
+                    act.add(World.LEFT);
+                }
+            }
+        }
+        double length = 0;
+        for (int r = 0; r < from.size(); r++) {
+            length += Math.hypot(to.get(r)[0] - from.get(r)[0], to.get(r)[1] - from.get(r)[1]);
+        }
+        // blocked moves right from the cell just left of A and of B
+        for (double[] p : List.of(centre(7, 5), centre(5, 14))) {
+            from.add(p);
+            to.add(p.clone());
+            act.add(World.RIGHT);
+        }
+        int rows = from.size();
+        double[][] t = new double[2][rows];
+        double[][] t1 = new double[2][rows];
+        int[] action = new int[rows];
+        for (int r = 0; r < rows; r++) {
+            for (int v = 0; v < 2; v++) {
+                t[v][r] = from.get(r)[v];
+                t1[v][r] = to.get(r)[v];
+            }
+            action[r] = act.get(r);
+        }
+        Box dom = Box.domain(new double[] {0, 0}, new double[] {2, 2});
+        // a path of length L visits L / h cells of side h: h = 0.1 when visits per cell = 0.1 L / 4 m²
+        OccupancyMap m = OccupancyMap.of(dom, t, t1, action, 0.1 * length / 4);
+        assertEquals(0.1, m.cell(), 1e-12);
+        for (int j = 0; j < n; j++) {
+            for (int i = 0; i < n; i++) {
+                assertEquals(!obstacle[j][i], m.isFree(centre(i, j)), "cell (" + i + ", " + j + ")");
+            }
+        }
+        assertEquals(1 - (double) min / (n * n), m.freeFraction(), 1e-12);
+        assertFalse(m.pathFree(centre(5, 14), centre(6 + min, 14)), "across B");
+        assertTrue(m.pathFree(centre(7, 5), centre(8 + min, 5)), "across A");
+        assertTrue(m.pathFree(centre(2, 2), centre(3 + min, 2)), "across C");
+        assertTrue(m.pathFree(centre(5, 13), centre(6 + min, 13)), "along B, in the row below it");
+    }
+
+    /** {@link OccupancyMap#withReach}'s shortcut answers as the walk does, for segments up to the reach. */
+    @Test
+    void theReachShortcutAgreesWithTheWalk() {
+        TransitionDataset d = explore(List.of(WALL), 10_000);
+        OccupancyMap walk = map(d, 3);
+        double reach = 0.7;
+        OccupancyMap fast = walk.withReach(reach);
+        SplittableRandom rng = new SplittableRandom(5);
+        int blocked = 0;
+        for (int i = 0; i < 20_000; i++) {
+            // starts anywhere in the wall's band, so both near and far starts occur
+            double[] a = {3 + 4 * rng.nextDouble(), 10 * rng.nextDouble()};
+            double len = reach * rng.nextDouble();
+            double ang = 2 * Math.PI * rng.nextDouble();
+            double[] b = {a[0] + len * Math.cos(ang), a[1] + len * Math.sin(ang)};
+            boolean free = walk.pathFree(a, b);
+            assertEquals(free, fast.pathFree(a, b), "segment " + i);
+            blocked += free ? 0 : 1;
+        }
+        assertTrue(blocked > 500, "some segments meet the wall: " + blocked);
+    }
+
+    @Test
+    void rejectsBadArguments() {
+        double[][] t = {{1}, {1}};
+        double[][] t1 = {{2}, {1}};
+        int[] a = {0};
+        assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, new double[][] {{1}}, t1, a, 3));
+        for (double v : new double[] {0, -1, Double.NaN, Double.POSITIVE_INFINITY}) {
+            assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, t, t1, a, v));
+        }
+        OccupancyMap m = OccupancyMap.of(WORLD, t, t1, a, 3);
+        for (double r : new double[] {-1, Double.NaN, Double.POSITIVE_INFINITY}) {
+            assertThrows(IllegalArgumentException.class, () -> m.withReach(r));
+        }
+    }
+}
