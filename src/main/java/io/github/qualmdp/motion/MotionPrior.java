@@ -7,6 +7,7 @@ import io.github.qualmdp.bn.DbnLearner;
 import io.github.qualmdp.data.DiscreteDataset;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.qtree.Abstraction;
+import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.qtree.QualifiedDataset;
 
@@ -23,13 +24,16 @@ import java.util.List;
  * {@link OccupancyMap} that no position reached stays put, and the landing point, clipped to the
  * domain, falls in a q-state. A configuration that no row shows (a q-state with a discrete value
  * it cannot have, reachable only through the factored product) takes the positions of its
- * {@code Q_t} value alone. With those landing frequencies {@code p} and the row's counts
+ * {@code Q_t} value alone, and a q-state that no position lies in (a cell the robot never entered)
+ * takes points spread evenly over its box. With those landing frequencies {@code p} and the row's counts
  * {@code N_k} (total {@code N}): {@code P(k) = (N_k + κ p_k) / (N + κ)}.
  *
  * <p>Why: displacements are the same wherever the robot is, away from obstacles, so every sample
  * of an action tells how a move goes, while the counts of one cell or q-state are few (about 3 a
  * cell and action on a 50 cm grid from 5,000 transitions) and a configuration that the log never
- * shows would otherwise keep its value forever. Near a wall the counts show the blocked moves and
+ * shows would otherwise keep its value forever: a q-state never entered would be a trap that the
+ * policy has to walk around (from 5,000 transitions a 25 cm cell holds about 3 positions on average,
+ * so about one cell in twenty holds none). Near a wall the counts show the blocked moves and
  * the occupancy map stops the prior from leaking through it. {@code kappa} = 0 leaves K2's CPTs
  * unchanged. Defaults and their measurements: {@code docs/refinement.md}.
  *
@@ -54,14 +58,18 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
     }
 
     /**
-     * κ = 2, 3 visits a cell, 32 positions, 64 displacements: of κ ∈ {1, 2, 4} and 2–6 visits a
-     * cell, the best mean score of the 50 cm grid on the tuning worlds ({@code docs/refinement.md}).
+     * κ = 32, 3 visits a cell, 32 positions, 64 displacements. Away from obstacles the prior is the
+     * robot's own motion, known from every sample of the action, while a cell's counts are a handful,
+     * so it deserves far more weight than a few pseudo-samples: on the tuning worlds the 25 cm grid
+     * scored best with κ = 32 of {2, 8, 32, 128} (128 no better), and 32 against 2 also raised the
+     * 50 cm grid and the refined model; 3 visits a cell was among the best of 2–6 with κ = 2
+     * ({@code docs/refinement.md}).
      */
     public static MotionPrior defaults() {
-        return new MotionPrior(2, 3, 32, 64);
+        return new MotionPrior(32, 3, 32, 64);
     }
 
-    /** The settings as text, e.g. {@code kappa=2,visitsPerCell=3,positions=32,displacements=64}. */
+    /** The settings as text, e.g. {@code kappa=32.0,visitsPerCell=3.0,positions=32,displacements=64}. */
     public String label() {
         return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",positions=" + positions
                 + ",displacements=" + displacements;
@@ -120,7 +128,9 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
             } else {
                 int g = qDigit < 0 ? 0 : digits[qDigit];
                 if (byQLanding[g] == null) {
-                    byQLanding[g] = m.landing(action, byQ[g], positions, r);
+                    byQLanding[g] = byQ[g].length > 0 || qDigit < 0
+                            ? m.landing(action, byQ[g], positions, r)
+                            : m.landingFromBox(action, g, positions, r);
                 }
                 p = byQLanding[g];
             }
@@ -276,9 +286,40 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
                 }
                 land(from, d, to, hits);
             }
-            double total = (double) take * d.length;
-            double[] p = new double[states];
-            for (int q = 0; q < states; q++) {
+            return frequencies(hits, (double) take * d.length);
+        }
+
+        /**
+         * Landing frequencies over the q-states of moves of {@code action} from the points of an even
+         * lattice over q-state {@code q}'s box (as many a side as {@code most} allows, at least one:
+         * the box's centre), for a q-state that no position of the log lies in.
+         */
+        double[] landingFromBox(int action, int q, int most, int states) {
+            double[][] d = disp[action];
+            if (d.length == 0) {
+                return null;
+            }
+            Box box = qt.state(q).box();
+            int k = t.length;
+            int side = Math.max(1, (int) Math.floor(Math.pow(most, 1.0 / k) + 1e-9));
+            int points = (int) Math.pow(side, k);
+            double[] from = new double[k];
+            double[] to = new double[k];
+            long[] hits = new long[states];
+            for (int i = 0; i < points; i++) {
+                int rest = i;
+                for (int v = 0; v < k; v++) {
+                    from[v] = box.lo(v) + (rest % side + 0.5) * (box.hi(v) - box.lo(v)) / side;
+                    rest /= side;
+                }
+                land(from, d, to, hits);
+            }
+            return frequencies(hits, (double) points * d.length);
+        }
+
+        private static double[] frequencies(long[] hits, double total) {
+            double[] p = new double[hits.length];
+            for (int q = 0; q < hits.length; q++) {
                 p[q] = hits[q] / total;
             }
             return p;

@@ -311,6 +311,53 @@ class MotionPriorTest {
     }
 
     /**
+     * A log with no position in the middle cell (x and y in (4, 6]) but moves into it: without the
+     * prior its row keeps K2's value (stay forever, a trap); with it, the row is the landing
+     * frequencies of an even 5 x 5 lattice over the cell's box ({@code positions} = 25) moved by the
+     * action's exact 0.5 m: the lattice points within 0.5 m of the cell's edge along the move leave it.
+     */
+    @Test
+    void aQStateThatNoPositionLiesInTakesPointsSpreadOverItsBox() {
+        TransitionDataset all = exactLog(3_000, 17);
+        TransitionDataset.Builder b = new TransitionDataset.Builder(all.schema(), all.size());
+        for (int row = 0; row < all.size(); row++) {
+            double x = all.valueT(0, row);
+            double y = all.valueT(1, row);
+            if (!(x > 4 && x <= 6 && y > 4 && y <= 6)) {
+                b.add(new double[] {x, y}, all.action(row), new double[] {all.valueT1(0, row), all.valueT1(1, row)}, 0);
+            }
+        }
+        Fit f = fit(b.build());
+        int hole = qState(f.qt(), 2, 2);
+        for (int row = 0; row < f.qd().size(); row++) {
+            assertNotEquals(hole, f.qd().valueT(0, row), "the log has no position in the hole");
+        }
+        for (int a = 0; a < 4; a++) {
+            assertEquals(1, f.dbns().get(a).dbn().cptOf(0).p(hole, hole), 1e-12, "K2 alone: the hole is a trap");
+        }
+        int side = 5;
+        for (double kappa : new double[] {2, 32}) {
+            List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, side * side, ALL));
+            for (int a = 0; a < 4; a++) {
+                Cpt c = out.get(a).dbn().cptOf(0);
+                double[] u = World.unit(a);
+                double[] want = new double[c.cardinality()];
+                for (int i = 0; i < side; i++) {
+                    for (int j = 0; j < side; j++) {
+                        double x = 4 + (i + 0.5) * CELL / side + 0.5 * u[0];
+                        double y = 4 + (j + 0.5) * CELL / side + 0.5 * u[1];
+                        want[qState(f.qt(), cellOf(x), cellOf(y))] += 1.0 / (side * side);
+                    }
+                }
+                assertTrue(want[hole] < 1 && want[hole] > 0.5, "the lattice mostly stays: " + want[hole]);
+                for (int k = 0; k < c.cardinality(); k++) {
+                    assertEquals(want[k], c.p(hole, k), 1e-12, World.ACTIONS.get(a) + " from the hole to " + k);
+                }
+            }
+        }
+    }
+
+    /**
      * A wall 0.2 m thin across the whole area at x = 4, the border between grid columns 1 and 2:
      * the log shows no move right from column 1 into column 2 (or left back), and the prior, however
      * strong, adds none; without the wall the same prior does.
