@@ -28,8 +28,9 @@ import java.util.stream.Collectors;
  *     than this are undone (J48 fits a round region's edge with slivers of a few centimetres that
  *     no move can stay in and that would spend the budget); 0 keeps the base tree as it is;</li>
  * <li>{@code referenceSteps}: the cell of {@link Criterion#REFERENCE}'s reference grid; 0 derives it
- *     from the data: the side of a square that holds {@value #REFERENCE_SAMPLES} samples on average
- *     (a quarter of a step at 20,000 transitions over 100 m², half a step at 5,000);</li>
+ *     from the data: the side of a square that holds {@value #REFERENCE_SAMPLES} samples on average,
+ *     at most half a step (a quarter of a step at 20,000 transitions over 100 m², half a step at
+ *     5,000);</li>
  * <li>{@code structureShare}: the share of the budget that the {@link Criterion.Phase#STRUCTURE}
  *     rounds may fill when {@link Criterion#REFERENCE} follows them;</li>
  * <li>{@code solutionRounds}: the rounds of {@link Criterion.Phase#SOLUTION} splits
@@ -167,14 +168,18 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * The reference grid's cell (m) for {@code rows} samples over a domain of {@code volume} (0:
      * unknown, taken as the data's) and a move of {@code step}: {@code referenceSteps} steps, or
      * when that is 0 the side of a square holding {@value #REFERENCE_SAMPLES} samples on average,
-     * at most a step.
+     * at most half a step. Half a step because the motion prior, not a cell's few counts, carries a
+     * fine cell's moves (the robot's displacements are known from every sample, and a cell that no
+     * sample lies in takes points over its box), while a cell of a whole step is as coarse as the
+     * grid it is to beat: at 5,000 transitions the half-step reference raised the refined model's
+     * mean on the tuning worlds by 0.020 over the 0.49 m cell that 12 samples a cell gave.
      */
     public double referenceCell(int rows, double step, double volume) {
         if (referenceSteps > 0) {
             return referenceSteps * step;
         }
         double v = volume > 0 ? volume : 100 * step * step;
-        return Math.min(step, Math.sqrt(REFERENCE_SAMPLES * v / Math.max(1, rows)));
+        return Math.min(step / 2, Math.sqrt(REFERENCE_SAMPLES * v / Math.max(1, rows)));
     }
 
     /**
