@@ -9,8 +9,9 @@ import java.util.BitSet;
  * path of some move of the log passes through them (a move that changed the position travelled
  * that path, so it is free) or some position lies in them. Regions of unvisited cells (connected
  * along the axes) of at least {@value #MIN_OBSTACLE_CELLS} cells that a blocked move would have
- * crossed are taken for obstacles, and a move whose straight path meets such a cell is blocked. The cell side is chosen from the data so that the paths visit a cell
- * {@code visitsPerCell} times on average: a free cell is then left empty by chance with
+ * crossed are taken for obstacles, and a move whose straight path meets such a cell is blocked.
+ * The cell side is chosen from the data so that the paths visit a cell {@code visitsPerCell}
+ * times on average: a free cell is then left empty by chance with
  * probability about {@code exp(-visitsPerCell)}, a region of several such cells far more rarely,
  * while the cells inside a wall are never visited (moves into it are blocked and travel nothing).
  * Immutable.
@@ -224,7 +225,7 @@ public final class OccupancyMap {
 
     /**
      * This map with the cells marked that lie within {@code reach} (in each coordinate) of an
-     * unvisited cell, so that {@link #pathFree} answers at once for a segment no longer than
+     * obstacle cell, so that {@link #pathFree} answers at once for a segment no longer than
      * {@code reach} that starts away from them.
      */
     public OccupancyMap withReach(double reach) {
