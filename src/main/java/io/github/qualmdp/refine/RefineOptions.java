@@ -171,8 +171,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * at most half a step. Half a step because the motion prior, not a cell's few counts, carries a
      * fine cell's moves (the robot's displacements are known from every sample, and a cell that no
      * sample lies in takes points over its box), while a cell of a whole step is as coarse as the
-     * grid it is to beat: at 5,000 transitions the half-step reference raised the refined model's
-     * mean on the tuning worlds by 0.020 over the 0.49 m cell that 12 samples a cell gave.
+     * grid it is to beat (measured at 5,000 transitions: {@code docs/refinement.md}).
      */
     public double referenceCell(int rows, double step, double volume) {
         if (referenceSteps > 0) {
