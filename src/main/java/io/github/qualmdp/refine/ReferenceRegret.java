@@ -9,7 +9,8 @@ import java.util.List;
  * {@link Criterion#REGRET}: q-states where the refined model's own policy loses value by the
  * reference's Q-values ({@link ReferenceValues}). Every sample's regret is
  * {@code max_a Q(s, a) − Q(s, π(s))}, {@code π} the current model's greedy action at the sample's
- * state at t; a q-state's regret is the sum over its samples. The reference policy criterion cannot
+ * state at t, weighed by how much the reference's policy visits that state
+ * ({@link ReferenceValues#weight}); a q-state's regret is the sum over its samples. The reference policy criterion cannot
  * see these boxes: they may prefer one action throughout, and the coarse model picks another
  * because its moves out of a large box are blurred. The split proposed is the one that most reduces
  * the reference's policy loss, or when the sides keep one action the one that most reduces its
@@ -49,7 +50,7 @@ final class ReferenceRegret implements SplitCriterion {
                 int a = m.policy().act(state);
                 int ra = a >= 0 && a < toRef.length ? toRef[a] : -1;
                 if (ra >= 0) {
-                    regret += ref.value(r) - ref.q(r, ra);
+                    regret += ref.weight(r) * (ref.value(r) - ref.q(r, ra));
                 }
             }
             if (!(regret > 1e-12)) {

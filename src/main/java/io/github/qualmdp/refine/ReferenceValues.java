@@ -5,6 +5,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.mdp.FlatMdp;
+import io.github.qualmdp.mdp.Occupancy;
 
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -14,8 +15,16 @@ import java.util.List;
  * A finer reference model's Q-values {@code Q(s, a)} at every sample's state at t: a uniform grid
  * of {@code cell} metres learned from the same data with the refinement's learning options and
  * solved, once per refinement. Shared by the criteria that read it ({@link ReferencePolicy},
- * {@link ReferenceRegret}), with the two split searches they use: the threshold that most reduces
- * the loss of one action per side, and the one that most reduces the squared error of the values.
+ * {@link ReferenceSpread}, {@link ReferenceRegret}), with the two split searches they use: the
+ * threshold that most reduces the loss of one action per side, and the one that most reduces the
+ * squared error of the values.
+ *
+ * <p>A sample's policy loss is weighed by how much the reference's own policy visits its state
+ * ({@link #weight}): by the performance-difference lemma a policy loses
+ * {@code Σ_s d(s) (V(s) − Q(s, π(s)))}, {@code d} the discounted occupancy from the start
+ * distribution, so a wrong action where every path to a goal passes costs more than one in a
+ * corner that nothing crosses. The samples lie where the exploration went, not where the policy
+ * goes; the weight corrects for that.
  */
 final class ReferenceValues {
     /**
@@ -26,12 +35,26 @@ final class ReferenceValues {
      */
     static final int MIN_SAMPLES = 5;
 
+    /** Mass of the occupancy left unsummed, as a fraction of the whole. */
+    private static final double OCCUPANCY_TOLERANCE = 1e-9;
+
     private final List<String> actions;
     private final double[][] q;
+    private final double[] weight;
+    /** {@code weight[r] * q[r][a]}: the terms of the weighted policy loss. */
+    private final double[][] weightedQ;
 
-    private ReferenceValues(List<String> actions, double[][] q) {
+    private ReferenceValues(List<String> actions, double[][] q, double[] weight) {
         this.actions = actions;
         this.q = q;
+        this.weight = weight;
+        this.weightedQ = new double[q.length][];
+        for (int r = 0; r < q.length; r++) {
+            weightedQ[r] = q[r].clone();
+            for (int a = 0; a < weightedQ[r].length; a++) {
+                weightedQ[r][a] *= weight[r];
+            }
+        }
     }
 
     /** The reference of a {@code cell}-metre grid learned from {@code data} with {@code learn}. */
@@ -43,15 +66,20 @@ final class ReferenceValues {
         int actions = flat.actionCount();
         int n = data.size();
         double[][] q = new double[n][actions];
+        int[] stateOf = new int[n];
+        double[] mu = new double[flat.stateCount()];
         double[] state = new double[data.schema().size()];
         for (int r = 0; r < n; r++) {
             for (int k = 0; k < state.length; k++) {
                 state[k] = data.valueT(k, r);
             }
             int s = ref.policy().stateOf(state);
+            stateOf[r] = -1;
             if (!flat.isIncluded(s)) {
                 continue;
             }
+            stateOf[r] = s;
+            mu[s]++;
             for (int a = 0; a < actions; a++) {
                 int[] succ = flat.successors(s, a);
                 double[] p = flat.probabilities(s, a);
@@ -62,7 +90,31 @@ final class ReferenceValues {
                 q[r][a] = sum;
             }
         }
-        return new ReferenceValues(ref.policy().actionNames(), q);
+        // the start distribution is the samples' own; a sample weighs d / mu of its state, scaled to
+        // a mean of 1 (the model may move some of the mass to states that no sample lies in)
+        double[] d = Occupancy.discounted(flat, ref.solution().policy(), mu, gamma, OCCUPANCY_TOLERANCE);
+        double[] w = new double[n];
+        double total = 0;
+        for (int r = 0; r < n; r++) {
+            int s = stateOf[r];
+            w[r] = s < 0 ? 1 : d[s] / mu[s];
+            total += w[r];
+        }
+        for (int r = 0; r < n; r++) {
+            w[r] *= n / total;
+        }
+        return new ReferenceValues(ref.policy().actionNames(), q, w);
+    }
+
+    /**
+     * Row {@code r}'s weight in a policy loss: {@code d(s) / μ(s)} for its state {@code s},
+     * {@code μ} the samples' distribution over the reference's states and {@code d} the discounted
+     * occupancy of the reference's policy from {@code μ}, scaled so that the weights average 1
+     * over the samples (a row whose state the reference excludes weighs as a state that nothing
+     * enters).
+     */
+    double weight(int r) {
+        return weight[r];
     }
 
     /** The names of the actions, in the order of {@link #q}. */
@@ -87,8 +139,9 @@ final class ReferenceValues {
 
     /**
      * The best split of q-state {@code s} of {@code round}: with {@code values} false the threshold
-     * that most reduces the loss of one action per side ({@code Σ_s max_a Q(s, a) − Q(s, a_side)},
-     * zero unless the sides prefer different actions), with {@code values} true the one that most
+     * that most reduces the weighted loss of one action per side
+     * ({@code Σ_s w(s) (max_a Q(s, a) − Q(s, a_side))}, {@code a_side} the action of the largest
+     * weighted sum, zero unless the sides prefer different actions), with {@code values} true the one that most
      * reduces the squared error of the values; at least {@link #MIN_SAMPLES} samples and
      * {@code minSide} metres a side. Gain: the loss or error removed per sample of the log. Null when
      * none gains.
@@ -102,9 +155,10 @@ final class ReferenceValues {
         int na = actions.size();
         double[] all = new double[na];
         double vAllSum = 0;
+        double[][] terms = values ? q : weightedQ;
         for (int r : rows) {
             for (int a = 0; a < na; a++) {
-                all[a] += q[r][a];
+                all[a] += terms[r][a];
             }
             if (values) {
                 vAllSum += value(r);
@@ -125,7 +179,7 @@ final class ReferenceValues {
             @Override
             public void add(int r) {
                 for (int a = 0; a < na; a++) {
-                    left[a] += q[r][a];
+                    left[a] += terms[r][a];
                 }
                 if (values) {
                     vLeft[0] += value(r);

@@ -194,7 +194,8 @@ class CriteriaTest {
     /**
      * Goals at both ends: the base model takes one action in the middle q-state, which the finer
      * reference's values say is wrong on one half; the first regret split is of the q-state whose
-     * samples lose most under the base policy by the reference's Q-values, and it halves the
+     * samples lose most under the base policy by the reference's Q-values (each sample's loss
+     * weighed by the reference policy's occupancy of its state), and it halves the
      * middle near x = 5 where the reference's policy turns.
      */
     @Test
@@ -214,7 +215,7 @@ class CriteriaTest {
         for (int row = 0; row < at.length; row++) {
             smp.stateT(row, state);
             int a = ref.actions().indexOf(r.base().policy().actionNames().get(r.base().policy().act(state)));
-            regret[at[row]] += ref.value(row) - ref.q(row, a);
+            regret[at[row]] += ref.weight(row) * (ref.value(row) - ref.q(row, a));
         }
         int worst = 0;
         for (int q = 1; q < regret.length; q++) {
@@ -224,6 +225,39 @@ class CriteriaTest {
         }
         assertTrue(regret[worst] > 0, "the base policy loses nothing by the reference");
         assertEquals(qt.state(worst).name(), s.state(), "regrets " + java.util.Arrays.toString(regret));
+    }
+
+    /**
+     * A goal along the right edge (x >= 9): the reference's policy walks every start to it and
+     * stays, so its occupancy, relative to where the samples lie, is high in the goal and low along
+     * the far edge, which only the starts there visit; the weights average 1 over the samples.
+     */
+    @Test
+    void aSampleWeighsAsMuchAsTheReferencePolicyVisitsItsState() {
+        Run r = learn(world("right", List.of(new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Samples smp = new Samples(r.data(), r.base().abstraction().qtree());
+        ReferenceValues ref = ReferenceValues.learn(r.data(),
+                RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100), r.base().options());
+        double sum = 0;
+        double goal = 0;
+        int inGoal = 0;
+        double far = 0;
+        int atFar = 0;
+        for (int row = 0; row < ref.size(); row++) {
+            double w = ref.weight(row);
+            assertTrue(w > 0, "row " + row + " weighs " + w);
+            sum += w;
+            if (smp.t[0][row] > 9.25) {
+                goal += w;
+                inGoal++;
+            } else if (smp.t[0][row] < 0.75) {
+                far += w;
+                atFar++;
+            }
+        }
+        assertEquals(1, sum / ref.size(), 1e-9);
+        assertTrue(goal / inGoal > 2, "mean weight in the goal " + goal / inGoal);
+        assertTrue(far / atFar < 0.5, "mean weight along the far edge " + far / atFar);
     }
 
     /**
