@@ -52,16 +52,15 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     public static final int MIN_DERIVED_SAMPLES = 5;
 
     /**
-     * The criteria of the default refinement: walls (faces and ends found in the blocked moves),
-     * splits that keep most of a finer reference model's policy in turn with splits where its
-     * values spread most inside a box, then rounds on the refined
-     * model's own solution that split where its policy loses most by the reference's values; after
-     * every split, boxes that hold both sides of an obstacle are split at it. Of the combinations
-     * measured on the tuning worlds ({@code docs/refinement.md}) it scored highest.
+     * The criteria of the default refinement: splits that keep most of a finer reference model's
+     * policy in turn with splits where its values spread most inside a box, then rounds on the
+     * refined model's own solution that split where its policy loses most by the reference's
+     * values; after every split, boxes that hold both sides of an obstacle are split at it. Of the
+     * combinations measured on the tuning worlds ({@code docs/refinement.md}) it scored highest;
+     * {@link Criterion#WALL} before them spent q-states that the reference phase uses better.
      */
     public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.WALL, Criterion.GAP, Criterion.REFERENCE, Criterion.SPREAD,
-                    Criterion.REGRET));
+            Set.copyOf(EnumSet.of(Criterion.GAP, Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
 
     /**
      * The default budget: 96 q-states, 864 factored states with the 9 bound-sensor combinations,
@@ -121,7 +120,8 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * fewest samples a side from the data (0.8 of a step square's), 4 splits a round after the
      * first solution, a size cap of 3 steps, goals halved to 1.5 steps, no side under a step, the
      * base tree's slivers under a step undone, the reference cell from the data's density, and half
-     * the budget for the walls.
+     * the budget for the structure criteria when any is chosen (and for the gap splits of the base
+     * tree).
      */
     public static RefineOptions defaults() {
         return new RefineOptions(DEFAULT_CRITERIA, DEFAULT_MAX_Q_STATES, 0, 0.8, 1e-3, 40, 4, 3, 1.5, 1, 1, 0, 0.5,
