@@ -10,8 +10,8 @@ import java.util.List;
  * reference's Q-values ({@link ReferenceValues}). Every sample's regret is
  * {@code max_a Q(s, a) − Q(s, π(s))}, {@code π} the current model's greedy action at the sample's
  * state at t, weighed by how much the reference's policy visits that state
- * ({@link ReferenceValues#weight}); a q-state's regret is the sum over its samples. The reference policy criterion cannot
- * see these boxes: they may prefer one action throughout, and the coarse model picks another
+ * ({@link ReferenceValues#weight}); a q-state's regret is the sum over its samples. The reference
+ * policy criterion cannot see these boxes: they may prefer one action throughout, and the coarse model picks another
  * because its moves out of a large box are blurred. The split proposed is the one that most reduces
  * the reference's policy loss, or when the sides keep one action the one that most reduces its
  * values' squared error, so that the model sees finer moves where it errs. Gain: the q-state's

@@ -41,20 +41,11 @@ final class ReferenceValues {
     private final List<String> actions;
     private final double[][] q;
     private final double[] weight;
-    /** {@code weight[r] * q[r][a]}: the terms of the weighted policy loss. */
-    private final double[][] weightedQ;
 
     private ReferenceValues(List<String> actions, double[][] q, double[] weight) {
         this.actions = actions;
         this.q = q;
         this.weight = weight;
-        this.weightedQ = new double[q.length][];
-        for (int r = 0; r < q.length; r++) {
-            weightedQ[r] = q[r].clone();
-            for (int a = 0; a < weightedQ[r].length; a++) {
-                weightedQ[r][a] *= weight[r];
-            }
-        }
     }
 
     /** The reference of a {@code cell}-metre grid learned from {@code data} with {@code learn}. */
@@ -141,8 +132,8 @@ final class ReferenceValues {
      * The best split of q-state {@code s} of {@code round}: with {@code values} false the threshold
      * that most reduces the weighted loss of one action per side
      * ({@code Σ_s w(s) (max_a Q(s, a) − Q(s, a_side))}, {@code a_side} the action of the largest
-     * weighted sum, zero unless the sides prefer different actions), with {@code values} true the one that most
-     * reduces the squared error of the values; at least {@link #MIN_SAMPLES} samples and
+     * weighted sum, zero unless the sides prefer different actions), with {@code values} true the
+     * one that most reduces the squared error of the values; at least {@link #MIN_SAMPLES} samples and
      * {@code minSide} metres a side. Gain: the loss or error removed per sample of the log. Null when
      * none gains.
      */
@@ -155,13 +146,11 @@ final class ReferenceValues {
         int na = actions.size();
         double[] all = new double[na];
         double vAllSum = 0;
-        double[][] terms = values ? q : weightedQ;
         for (int r : rows) {
-            for (int a = 0; a < na; a++) {
-                all[a] += terms[r][a];
-            }
             if (values) {
                 vAllSum += value(r);
+            } else {
+                addWeighted(all, r);
             }
         }
         double vAll = vAllSum;
@@ -178,11 +167,10 @@ final class ReferenceValues {
 
             @Override
             public void add(int r) {
-                for (int a = 0; a < na; a++) {
-                    left[a] += terms[r][a];
-                }
                 if (values) {
                     vLeft[0] += value(r);
+                } else {
+                    addWeighted(left, r);
                 }
             }
 
@@ -197,6 +185,14 @@ final class ReferenceValues {
         };
         Candidate c = Thresholds.sweep(s, round.box(s), minSide, rows, round.samples(), MIN_SAMPLES, kind, score);
         return c == null ? null : new Candidate(s, c.var(), c.threshold(), kind, c.gain() / q.length);
+    }
+
+    /** Adds row {@code r}'s weighted Q-values {@code w(r) Q(r, a)} to {@code sums}. */
+    private void addWeighted(double[] sums, int r) {
+        double w = weight[r];
+        for (int a = 0; a < sums.length; a++) {
+            sums[a] += w * q[r][a];
+        }
     }
 
     /** The best split of every q-state of {@code round} that has one ({@link #split}). */
