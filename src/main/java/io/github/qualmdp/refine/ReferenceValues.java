@@ -24,7 +24,8 @@ import java.util.List;
  * {@code Σ_s d(s) (V(s) − Q(s, π(s)))}, {@code d} the discounted occupancy from the start
  * distribution, so a wrong action where every path to a goal passes costs more than one in a
  * corner that nothing crosses. The samples lie where the exploration went, not where the policy
- * goes; the weight corrects for that.
+ * goes; the weight corrects for that. {@link #weightsUnder} gives the same weights for another
+ * policy (the refined model's own, for {@link ReferenceRegret}).
  */
 final class ReferenceValues {
     /**
@@ -41,11 +42,24 @@ final class ReferenceValues {
     private final List<String> actions;
     private final double[][] q;
     private final double[] weight;
+    private final FlatMdp flat;
+    private final int[] stateOf;
+    private final double[] mu;
+    private final int[] policy;
+    private final int[] cellOf;
+    private final double gamma;
 
-    private ReferenceValues(List<String> actions, double[][] q, double[] weight) {
+    private ReferenceValues(List<String> actions, double[][] q, double[] weight, FlatMdp flat, int[] stateOf,
+                            double[] mu, int[] policy, int[] cellOf, double gamma) {
         this.actions = actions;
         this.q = q;
         this.weight = weight;
+        this.flat = flat;
+        this.stateOf = stateOf;
+        this.mu = mu;
+        this.policy = policy;
+        this.cellOf = cellOf;
+        this.gamma = gamma;
     }
 
     /** The reference of a {@code cell}-metre grid learned from {@code data} with {@code learn}. */
@@ -83,7 +97,18 @@ final class ReferenceValues {
         }
         // the start distribution is the samples' own; a sample weighs d / mu of its state, scaled to
         // a mean of 1 (the model may move some of the mass to states that no sample lies in)
-        double[] d = Occupancy.discounted(flat, ref.solution().policy(), mu, gamma, OCCUPANCY_TOLERANCE);
+        int[] policy = ref.solution().policy();
+        double[] w = rowWeights(Occupancy.discounted(flat, policy, mu, gamma, OCCUPANCY_TOLERANCE), stateOf, mu);
+        int[] cellOf = new int[flat.stateCount()];
+        for (int st = 0; st < cellOf.length; st++) {
+            cellOf[st] = ref.mdp().stateValues(st)[0];
+        }
+        return new ReferenceValues(ref.policy().actionNames(), q, w, flat, stateOf, mu, policy, cellOf, gamma);
+    }
+
+    /** Every row's {@code d(s) / μ(s)} of its state, scaled to a mean of 1 (1 for an excluded state). */
+    private static double[] rowWeights(double[] d, int[] stateOf, double[] mu) {
+        int n = stateOf.length;
         double[] w = new double[n];
         double total = 0;
         for (int r = 0; r < n; r++) {
@@ -94,7 +119,59 @@ final class ReferenceValues {
         for (int r = 0; r < n; r++) {
             w[r] *= n / total;
         }
-        return new ReferenceValues(ref.policy().actionNames(), q, w);
+        return w;
+    }
+
+    /**
+     * The rows' weights under another policy: {@code d_π(s) / μ(s)} as in {@link #weight}, with
+     * {@code d_π} the occupancy in the reference's MDP of the policy that takes, in each of its
+     * states, the action most of the state's rows take in {@code actionOfRow} (indices of
+     * {@link #actions}, negative for none); in a state that no row with an action lies in (a
+     * combination of the other factors that the data never showed in that cell), the action most
+     * rows of its cell take, and in a cell without such rows the reference's own action. By the
+     * performance-difference lemma {@code π} loses {@code Σ_s d_π(s) (V(s) − Q(s, π(s)))}: a box
+     * whose action keeps the robot where it loses (a trap) collects the mass that stays there.
+     */
+    double[] weightsUnder(int[] actionOfRow) {
+        if (actionOfRow.length != stateOf.length) {
+            throw new IllegalArgumentException(actionOfRow.length + " actions for " + stateOf.length + " rows");
+        }
+        int na = actions.size();
+        int cells = 0;
+        for (int c : cellOf) {
+            cells = Math.max(cells, c + 1);
+        }
+        int[] votes = new int[flat.stateCount() * na];
+        int[] cellVotes = new int[cells * na];
+        for (int r = 0; r < stateOf.length; r++) {
+            int a = actionOfRow[r];
+            if (stateOf[r] >= 0 && a >= 0 && a < na) {
+                votes[stateOf[r] * na + a]++;
+                cellVotes[cellOf[stateOf[r]] * na + a]++;
+            }
+        }
+        int[] pi = policy.clone();
+        for (int s = 0; s < pi.length; s++) {
+            int best = majority(votes, s * na, na);
+            if (best < 0) {
+                best = majority(cellVotes, cellOf[s] * na, na);
+            }
+            if (best >= 0) {
+                pi[s] = best;
+            }
+        }
+        return rowWeights(Occupancy.discounted(flat, pi, mu, gamma, OCCUPANCY_TOLERANCE), stateOf, mu);
+    }
+
+    /** The most frequent of the {@code na} counts from {@code from} (the first on ties), or -1 when all are 0. */
+    private static int majority(int[] counts, int from, int na) {
+        int best = -1;
+        for (int a = 0; a < na; a++) {
+            if (counts[from + a] > 0 && (best < 0 || counts[from + a] > counts[from + best])) {
+                best = a;
+            }
+        }
+        return best;
     }
 
     /**
@@ -138,6 +215,11 @@ final class ReferenceValues {
      * none gains.
      */
     Candidate split(Round round, int s, double minSide, boolean values, Criterion kind) {
+        return split(round, s, minSide, values, kind, weight);
+    }
+
+    /** {@link #split} with the rows' weights {@code w} in the policy loss instead of {@link #weight}. */
+    Candidate split(Round round, int s, double minSide, boolean values, Criterion kind, double[] w) {
         int[] rows = round.rows(s);
         int n = rows.length;
         if (n < 2 * MIN_SAMPLES) {
@@ -150,7 +232,7 @@ final class ReferenceValues {
             if (values) {
                 vAllSum += value(r);
             } else {
-                addWeighted(all, r);
+                addWeighted(all, r, w);
             }
         }
         double vAll = vAllSum;
@@ -170,7 +252,7 @@ final class ReferenceValues {
                 if (values) {
                     vLeft[0] += value(r);
                 } else {
-                    addWeighted(left, r);
+                    addWeighted(left, r, w);
                 }
             }
 
@@ -188,10 +270,10 @@ final class ReferenceValues {
     }
 
     /** Adds row {@code r}'s weighted Q-values {@code w(r) Q(r, a)} to {@code sums}. */
-    private void addWeighted(double[] sums, int r) {
-        double w = weight[r];
+    private void addWeighted(double[] sums, int r, double[] w) {
+        double wr = w[r];
         for (int a = 0; a < sums.length; a++) {
-            sums[a] += w * q[r][a];
+            sums[a] += wr * q[r][a];
         }
     }
 

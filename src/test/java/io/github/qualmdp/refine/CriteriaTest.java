@@ -2,6 +2,7 @@ package io.github.qualmdp.refine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.qualmdp.data.TransitionDataset;
@@ -195,7 +196,7 @@ class CriteriaTest {
      * Goals at both ends: the base model takes one action in the middle q-state, which the finer
      * reference's values say is wrong on one half; the first regret split is of the q-state whose
      * samples lose most under the base policy by the reference's Q-values (each sample's loss
-     * weighed by the reference policy's occupancy of its state), and it halves the
+     * weighed by the base policy's own occupancy of its state in the reference's MDP), and it halves the
      * middle near x = 5 where the reference's policy turns.
      */
     @Test
@@ -212,10 +213,14 @@ class CriteriaTest {
         double[] regret = new double[qt.size()];
         double[] state = new double[smp.schemaSize];
         int[] at = smp.statesAtT(qt);
+        int[] act = new int[at.length];
         for (int row = 0; row < at.length; row++) {
             smp.stateT(row, state);
-            int a = ref.actions().indexOf(r.base().policy().actionNames().get(r.base().policy().act(state)));
-            regret[at[row]] += ref.weight(row) * (ref.value(row) - ref.q(row, a));
+            act[row] = ref.actions().indexOf(r.base().policy().actionNames().get(r.base().policy().act(state)));
+        }
+        double[] w = ref.weightsUnder(act);
+        for (int row = 0; row < at.length; row++) {
+            regret[at[row]] += w[row] * (ref.value(row) - ref.q(row, act[row]));
         }
         int worst = 0;
         for (int q = 1; q < regret.length; q++) {
@@ -258,6 +263,49 @@ class CriteriaTest {
         assertEquals(1, sum / ref.size(), 1e-9);
         assertTrue(goal / inGoal > 2, "mean weight in the goal " + goal / inGoal);
         assertTrue(far / atFar < 0.5, "mean weight along the far edge " + far / atFar);
+    }
+
+    /**
+     * The same world under a policy that walks every state left: the mass ends against the left
+     * edge and stays there (a move into the edge does not move the robot), so the rows there weigh
+     * more than twice the mean and several times what they weigh under the reference's own policy,
+     * which walks away from them to the goal (a state of the edge that no row lies in, a bound
+     * sensor's value the data never showed there, takes its cell's action and keeps the mass); the goal's rows, which the policy leaves at once, weigh less than under the
+     * reference. The weights still average 1, and a policy for another number of rows is refused.
+     */
+    @Test
+    void underAPolicyThatKeepsTheRobotAgainstAnEdgeTheEdgesRowsWeighMost() {
+        Run r = learn(world("right", List.of(new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Samples smp = new Samples(r.data(), r.base().abstraction().qtree());
+        ReferenceValues ref = ReferenceValues.learn(r.data(),
+                RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100), r.base().options());
+        int[] act = new int[ref.size()];
+        java.util.Arrays.fill(act, ref.actions().indexOf("left"));
+        double[] w = ref.weightsUnder(act);
+        double sum = 0;
+        double[] edge = new double[2];
+        double[] goal = new double[2];
+        int atEdge = 0;
+        int inGoal = 0;
+        for (int row = 0; row < ref.size(); row++) {
+            sum += w[row];
+            if (smp.t[0][row] < 0.5) {
+                edge[0] += w[row];
+                edge[1] += ref.weight(row);
+                atEdge++;
+            } else if (smp.t[0][row] > 9.25) {
+                goal[0] += w[row];
+                goal[1] += ref.weight(row);
+                inGoal++;
+            }
+        }
+        assertEquals(1, sum / ref.size(), 1e-9);
+        assertTrue(atEdge > 0 && inGoal > 0);
+        assertTrue(edge[0] / atEdge > Math.max(2, 5 * edge[1] / atEdge),
+                "mean weight along the left edge " + edge[0] / atEdge + ", under the reference " + edge[1] / atEdge);
+        assertTrue(goal[0] / inGoal < goal[1] / inGoal / 2,
+                "mean weight in the goal " + goal[0] / inGoal + ", under the reference " + goal[1] / inGoal);
+        assertThrows(IllegalArgumentException.class, () -> ref.weightsUnder(new int[ref.size() - 1]));
     }
 
     /**
