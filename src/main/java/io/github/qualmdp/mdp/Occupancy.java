@@ -1,5 +1,6 @@
 package io.github.qualmdp.mdp;
 
+import java.util.Arrays;
 import java.util.Objects;
 
 /**
@@ -38,20 +39,29 @@ public final class Occupancy {
             }
             total += m;
         }
+        // the policy's rows, copied once: every step of the walk reads them all
+        int[][] succ = new int[n][];
+        double[][] prob = new double[n][];
+        for (int s = 0; s < n; s++) {
+            if (policy[s] != Policy.NONE) {
+                succ[s] = mdp.successors(s, policy[s]);
+                prob[s] = mdp.probabilities(s, policy[s]);
+            }
+        }
         double[] d = mu.clone();
         double[] term = mu.clone();
+        double[] next = new double[n];
         double mass = total;
         while (mass > tolerance * total) {
-            double[] next = new double[n];
+            Arrays.fill(next, 0);
             for (int s = 0; s < n; s++) {
-                int a = policy[s];
-                if (term[s] == 0 || a == Policy.NONE) {
+                if (term[s] == 0 || succ[s] == null) {
                     continue;
                 }
-                int[] succ = mdp.successors(s, a);
-                double[] p = mdp.probabilities(s, a);
-                for (int i = 0; i < succ.length; i++) {
-                    next[succ[i]] += gamma * p[i] * term[s];
+                int[] to = succ[s];
+                double[] p = prob[s];
+                for (int i = 0; i < to.length; i++) {
+                    next[to[i]] += gamma * p[i] * term[s];
                 }
             }
             mass = 0;
@@ -59,7 +69,9 @@ public final class Occupancy {
                 d[s] += next[s];
                 mass += next[s];
             }
+            double[] t = term;
             term = next;
+            next = t;
         }
         return d;
     }
