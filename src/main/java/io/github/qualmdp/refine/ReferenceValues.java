@@ -47,6 +47,7 @@ final class ReferenceValues {
     private final double[] mu;
     private final int[] policy;
     private final int[] cellOf;
+    private final int cells;
     private final double gamma;
 
     private ReferenceValues(List<String> actions, double[][] q, double[] weight, FlatMdp flat, int[] stateOf,
@@ -59,6 +60,7 @@ final class ReferenceValues {
         this.mu = mu;
         this.policy = policy;
         this.cellOf = cellOf;
+        this.cells = Arrays.stream(cellOf).max().orElse(-1) + 1;
         this.gamma = gamma;
     }
 
@@ -137,10 +139,6 @@ final class ReferenceValues {
             throw new IllegalArgumentException(actionOfRow.length + " actions for " + stateOf.length + " rows");
         }
         int na = actions.size();
-        int cells = 0;
-        for (int c : cellOf) {
-            cells = Math.max(cells, c + 1);
-        }
         int[] votes = new int[flat.stateCount() * na];
         int[] cellVotes = new int[cells * na];
         for (int r = 0; r < stateOf.length; r++) {

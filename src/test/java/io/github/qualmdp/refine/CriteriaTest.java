@@ -54,6 +54,17 @@ class CriteriaTest {
                 new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
     }
 
+    /** A goal along the right edge, x >= 9. */
+    private static Run rightGoal() {
+        return learn(world("right", List.of(new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+    }
+
+    /** The reference that the default refinement of {@code r} reads. */
+    private static ReferenceValues reference(Run r, Samples smp) {
+        return ReferenceValues.learn(r.data(), RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100),
+                r.base().options());
+    }
+
     private static Refinement alone(Run r, Criterion c, int budget) {
         Refinement out = Refiner.refine(r.base(), r.data(), RefineOptions.defaults().withCriteria(Set.of(c))
                 .withMaxQStates(budget));
@@ -207,9 +218,7 @@ class CriteriaTest {
         assertTrue(s.variable().equals("x") && s.threshold() > 4 && s.threshold() < 6, s.toString());
         var qt = r.base().abstraction().qtree();
         Samples smp = new Samples(r.data(), qt);
-        RefineOptions o = RefineOptions.defaults();
-        ReferenceValues ref = ReferenceValues.learn(r.data(), o.referenceCell(r.data().size(), smp.step(), 100),
-                r.base().options());
+        ReferenceValues ref = reference(r, smp);
         double[] regret = new double[qt.size()];
         double[] state = new double[smp.schemaSize];
         int[] at = smp.statesAtT(qt);
@@ -239,10 +248,9 @@ class CriteriaTest {
      */
     @Test
     void aSampleWeighsAsMuchAsTheReferencePolicyVisitsItsState() {
-        Run r = learn(world("right", List.of(new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Run r = rightGoal();
         Samples smp = new Samples(r.data(), r.base().abstraction().qtree());
-        ReferenceValues ref = ReferenceValues.learn(r.data(),
-                RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100), r.base().options());
+        ReferenceValues ref = reference(r, smp);
         double sum = 0;
         double goal = 0;
         int inGoal = 0;
@@ -270,15 +278,14 @@ class CriteriaTest {
      * edge and stays there (a move into the edge does not move the robot), so the rows there weigh
      * more than twice the mean and several times what they weigh under the reference's own policy,
      * which walks away from them to the goal (a state of the edge that no row lies in, a bound
-     * sensor's value the data never showed there, takes its cell's action and keeps the mass); the goal's rows, which the policy leaves at once, weigh less than under the
-     * reference. The weights still average 1, and a policy for another number of rows is refused.
+     * sensor's value the data never showed there, takes its cell's action and keeps the mass); the
+     * goal's rows, which the policy leaves at once, weigh less than under the reference. The weights still average 1, and a policy for another number of rows is refused.
      */
     @Test
     void underAPolicyThatKeepsTheRobotAgainstAnEdgeTheEdgesRowsWeighMost() {
-        Run r = learn(world("right", List.of(new Region("right", new Rect(9, 10, 0, 10), 10)), List.of()));
+        Run r = rightGoal();
         Samples smp = new Samples(r.data(), r.base().abstraction().qtree());
-        ReferenceValues ref = ReferenceValues.learn(r.data(),
-                RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100), r.base().options());
+        ReferenceValues ref = reference(r, smp);
         int[] act = new int[ref.size()];
         java.util.Arrays.fill(act, ref.actions().indexOf("left"));
         double[] w = ref.weightsUnder(act);
@@ -321,8 +328,7 @@ class CriteriaTest {
         Split s = out.splits().get(0);
         var qt = r.base().abstraction().qtree();
         Samples smp = new Samples(r.data(), qt);
-        ReferenceValues ref = ReferenceValues.learn(r.data(),
-                RefineOptions.defaults().referenceCell(r.data().size(), smp.step(), 100), r.base().options());
+        ReferenceValues ref = reference(r, smp);
         int[] at = smp.statesAtT(qt);
         double bestGain = 0;
         String bestState = null;
