@@ -52,15 +52,18 @@ public final class FiguresCommand implements Callable<Integer> {
         boolean comparison = Files.isRegularFile(dir.resolve(RunFolder.TABLE_CSV))
                 && !Files.isRegularFile(dir.resolve(RunFolder.MODEL));
         List<String> names = new ArrayList<>();
+        List<String> drawn = new ArrayList<>();
         java.util.function.Supplier<List<Path>> writer;
         if (comparison) {
-            names.addAll(RunFolder.comparisonFigures());
+            drawn.addAll(RunFolder.comparisonFigures());
+            names.addAll(drawn);
             writer = () -> Figures.writeComparisonFigures(dir.resolve(RunFolder.TABLE_CSV), dir);
         } else {
             RunData run = RunData.load(dir);
             for (Figure f : Figures.runFigures(run)) {
-                names.add(f.file());
+                drawn.add(f.file());
             }
+            names.addAll(drawn);
             names.addAll(RunFolder.runFigures(true, true, true, true, true));
             writer = () -> Figures.writeRunFigures(dir, run);
         }
@@ -68,7 +71,7 @@ public final class FiguresCommand implements Callable<Integer> {
         RunFolder.Status st = RunFolder.status(dir);
         try (io.github.qualmdp.learn.Stages.Stage x = progress.begin("figures", 0)) {
             if (st.ours()) {
-                RunFolder.amend(dir, "figures", names, force, () -> {
+                RunFolder.amend(dir, "figures", names, drawn, force, () -> {
                     written.addAll(writer.get());
                     return written;
                 });

@@ -812,12 +812,15 @@ public final class RunFolder {
      * that the record lists and the writer did not write are deleted; the record keeps everything
      * else and lists the new files with their digests.
      *
+     * @param writes the names among {@code names} that the writer is to write: one that exists and
+     *               that the record does not list (a user's) refuses the amendment unless {@code force}
      * @return the record written
      * @throws InvalidInputException when the folder is not a finished qualmdp run whose files match
-     *         its record (unless {@code force}: then only a missing record refuses)
+     *         its record, or a file of {@code writes} is not the record's (unless {@code force}: then
+     *         only a missing record refuses)
      */
-    public static RunRecord amend(Path dir, String command, Collection<String> names, boolean force,
-                                  java.util.function.Supplier<List<Path>> writer) {
+    public static RunRecord amend(Path dir, String command, Collection<String> names, Collection<String> writes,
+                                  boolean force, java.util.function.Supplier<List<Path>> writer) {
         Status st0 = status(dir);
         if (st0.state() != State.COMPLETE && !(force && st0.state() == State.MODIFIED)) {
             throw new InvalidInputException(st0.detail() + (st0.state() == State.MODIFIED
@@ -836,6 +839,18 @@ public final class RunFolder {
             String recordName = Files.exists(dir.resolve(RECORD)) && readRecord(dir.resolve(RECORD)) != null ? RECORD
                     : COMPARE_RECORD;
             RunRecord r = st.record();
+            if (!force) {
+                // a file of a name to write that the record does not list is a user's (a figure that an
+                // older version did not draw, say): the same rule as a run's
+                Set<String> listed = new TreeSet<>();
+                r.files().forEach(f -> listed.add(f.name()));
+                for (String n : new TreeSet<>(writes)) {
+                    if (!listed.contains(n) && Files.exists(dir.resolve(n), LinkOption.NOFOLLOW_LINKS)) {
+                        throw new InvalidInputException(dir.resolve(n) + ": not written by qualmdp (" + recordName
+                                + " does not list it); pass --force to overwrite it");
+                    }
+                }
+            }
             Set<String> all = new TreeSet<>(names);
             r.files().forEach(f -> all.add(f.name()));
             all.add(recordName);

@@ -121,7 +121,7 @@ class RunFolderTest {
         assertUnchanged(dir, before, "a refused run");
         assertEquals(before.keySet(), names(dir), "a refused run adds nothing");
         e = assertThrows(InvalidInputException.class, () -> RunFolder.amend(dir, "figures", List.of("report.md"),
-                false, () -> List.of()));
+                List.of("report.md"), false, () -> List.of()));
         assertTrue(e.getMessage().contains("--force"), e.getMessage());
         assertUnchanged(dir, before, "a refused amend");
         assertEquals(before.keySet(), names(dir), "a refused amend adds nothing");
@@ -134,6 +134,43 @@ class RunFolderTest {
 
         run(dir, List.of("model.json"), "forced", true);
         assertEquals(Set.of("model.json", "run.json"), names(dir), "--force replaces it, and the run ends clean");
+    }
+
+    @Test
+    void redrawingRefusesAUsersFileOfANewFiguresNameAndForceReplacesOnlyWhatItDraws() throws IOException {
+        // a figure an older version did not draw (loss.png): the record does not list it, so the file is a user's
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json", "report.md"), "a", false);
+        Files.writeString(dir.resolve("loss.png"), "my own figure");
+        Files.writeString(dir.resolve("values-refined.png"), "another of mine");
+        Map<String, byte[]> before = new TreeMap<>();
+        for (String n : names(dir)) {
+            before.put(n, Files.readAllBytes(dir.resolve(n)));
+        }
+        List<String> names = List.of("report.md", "loss.png", "values-refined.png");
+        List<String> draws = List.of("report.md", "loss.png");
+        java.util.function.Supplier<List<Path>> writer = () -> {
+            for (String n : draws) {
+                OutputFiles.write(dir.resolve(n), true, out -> out.write(("drawn " + n).getBytes()));
+            }
+            return draws.stream().map(dir::resolve).toList();
+        };
+        InvalidInputException e = assertThrows(InvalidInputException.class,
+                () -> RunFolder.amend(dir, "figures", names, draws, false, writer));
+        assertTrue(e.getMessage().contains("loss.png") && e.getMessage().contains("not written by qualmdp")
+                && e.getMessage().contains("--force"), e.getMessage());
+        assertUnchanged(dir, before, "a refused redraw");
+        assertEquals(before.keySet(), names(dir), "a refused redraw adds nothing");
+
+        RunRecord r = RunFolder.amend(dir, "figures", names, draws, true, writer);
+        assertEquals("drawn loss.png", Files.readString(dir.resolve("loss.png")), "--force replaces it");
+        assertEquals("another of mine", Files.readString(dir.resolve("values-refined.png")),
+                "a user's file of a name it does not draw stays, even with --force");
+        assertEquals(List.of("loss.png", "model.json", "report.md"),
+                r.files().stream().map(RunRecord.FileEntry::name).toList());
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        // now the record lists loss.png: redrawing it needs no --force
+        RunFolder.amend(dir, "figures", names, draws, false, writer);
     }
 
     @Test
