@@ -1,5 +1,6 @@
 package io.github.qualmdp.chart;
 
+import io.github.qualmdp.eval.LossMap;
 import io.github.qualmdp.eval.Oracle;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.qtree.Box;
@@ -476,6 +477,33 @@ public final class AreaCharts {
         Oracle o = run.oracle();
         return heat(run, o::value, lo, hi, "Oracle value function: " + run.name(),
                 "optimal value on the oracle's fine grid (discounted return), brighter = higher");
+    }
+
+    /**
+     * Where {@code m}'s policy loses against the oracle ({@link LossMap}): every cell filled by its
+     * mean loss of return on the colour scale 0 .. {@code hi} (white: none; a cell inside an
+     * obstacle grey), {@code m}'s q-states outlined.
+     */
+    public static JFreeChart loss(RunData run, ModelView m, LossMap map, double hi, String title) {
+        Scenario s = run.scenario();
+        Plane pl = run.plane();
+        XYPlot p = basePlot(pl);
+        p.addAnnotation(raster(pl.area(), (x, y) -> run.isFree(x, y) ? Integer.MIN_VALUE : 0, (x, y) -> {
+            double v = map.at(x, y);
+            return (Double.isNaN(v) ? Palette.OBSTACLE : Palette.loss(v, hi)).getRGB();
+        }));
+        for (QState q : m.qstates()) {
+            p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, pl)), THIN, new Color(0, 0, 0, 90), null));
+        }
+        obstacles(p, s);
+        start(p, s);
+        JFreeChart c = chart(title, p, false);
+        c.addSubtitle(subtitle(String.format(Locale.ROOT, "oracle's return minus the policy's from %d starts in each "
+                + "of %d x %d cells (same moves for both); mean over the cells %.3f%s", map.perCell(), map.nx(),
+                map.ny(), map.mean(), map.max() > hi ? String.format(Locale.ROOT, "; cells above %.1f saturate", hi)
+                        : "")));
+        c.addSubtitle(colourBar(Palette.lossScale(hi), "loss of return"));
+        return c;
     }
 
     private static JFreeChart heat(RunData run, DoubleBinaryOperator value, double lo, double hi, String title,

@@ -2,7 +2,9 @@ package io.github.qualmdp.chart;
 
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.eval.LossMap;
 import io.github.qualmdp.learn.ModelView;
+import io.github.qualmdp.scenario.Area;
 
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
@@ -25,7 +27,8 @@ import org.jfree.chart.JFreeChart;
  * {@code policy-oracle.png}, {@code values.png} (qualitative), {@code values-grid.png},
  * {@code values-oracle.png} (one colour scale for all three), {@code partition-grid.png}; and,
  * when the folder holds {@code refined-model.json}, {@code partition-refined.png},
- * {@code policy-refined.png} and {@code values-refined.png}. A comparison folder gets
+ * {@code policy-refined.png} and {@code values-refined.png}; with an oracle, {@code loss.png}, {@code loss-grid.png} and {@code loss-refined.png} (where each
+ * model's policy loses return against the oracle, one colour scale). A comparison folder gets
  * {@code comparison-states.png}, {@code comparison-solve-time.png} and
  * {@code comparison-score.png} from {@code table.csv}.
  */
@@ -107,7 +110,76 @@ public final class Figures {
             f.add(() -> new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0],
                     range[1], "Refined qualitative MDP value function: " + name), null, aspect, r));
         }
+        if (run.oracle() != null && run.world() != null) {
+            LossMaps losses = new LossMaps(run);
+            f.add(() -> new Figure(RunFolder.LOSS_PNG, "Loss", AreaCharts.loss(run, q, losses.of(0), losses.max(),
+                    "Qualitative MDP policy's loss against the oracle: " + name), null, aspect, q));
+            if (g != null) {
+                f.add(() -> new Figure(RunFolder.LOSS_GRID_PNG, "Grid loss", AreaCharts.loss(run, g, losses.of(1),
+                        losses.max(), "Grid MDP policy's loss against the oracle: " + name), null, aspect, g));
+            }
+            if (r != null) {
+                f.add(() -> new Figure(RunFolder.LOSS_REFINED_PNG, "Refined loss", AreaCharts.loss(run, r,
+                        losses.of(2), losses.max(), "Refined qualitative MDP policy's loss against the oracle: " + name),
+                        null, aspect, r));
+            }
+        }
         return f;
+    }
+
+    /**
+     * The loss maps of a run's models (qualitative, grid, refined; null for a model the run lacks),
+     * computed together on first use so that their figures share one colour scale.
+     */
+    private static final class LossMaps {
+        /** Cells along the area's longer side: a bundled area's 50 cm grid cells. */
+        static final int CELLS = 20;
+        /** Episodes from each cell: a cell's mean has a quarter of an episode's spread as its standard error. */
+        static final int PER_CELL = 16;
+        /** The seed of the starts and move streams (the evaluation's default). */
+        static final long SEED = 12345L;
+
+        private final RunData run;
+        private LossMap[] maps;
+        private double max;
+
+        LossMaps(RunData run) {
+            this.run = run;
+        }
+
+        synchronized LossMap of(int model) {
+            compute();
+            return maps[model];
+        }
+
+        synchronized double max() {
+            compute();
+            return max;
+        }
+
+        private void compute() {
+            if (maps != null) {
+                return;
+            }
+            Area a = run.scenario().area();
+            int nx = a.width() >= a.height() ? CELLS : Math.max(1, (int) Math.round(CELLS * a.width() / a.height()));
+            int ny = a.width() >= a.height() ? Math.max(1, (int) Math.round(CELLS * a.height() / a.width())) : CELLS;
+            ModelView[] ms = {run.qualitative(), run.grid(), run.refined()};
+            maps = new LossMap[ms.length];
+            for (int k = 0; k < ms.length; k++) {
+                if (ms[k] != null) {
+                    maps[k] = LossMap.of(run.world(), a, run.scenario().discount(), run.oracle(), ms[k].policy()::act,
+                            nx, ny, PER_CELL, SEED);
+                }
+            }
+            // the scale of the models that compete with the oracle (grid, refined) when there are any,
+            // so that the paper's model, which loses most, does not wash them out; its darkest cells saturate
+            for (int k = ms.length - 1; k >= 0; k--) {
+                if (maps[k] != null && (k > 0 || max == 0)) {
+                    max = Math.max(max, maps[k].max());
+                }
+            }
+        }
     }
 
     /** The comparison charts of a table, as figures. */

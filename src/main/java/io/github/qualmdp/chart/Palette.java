@@ -60,7 +60,19 @@ public final class Palette {
         return mix(VALUE_STOPS[i], VALUE_STOPS[i + 1], p - i);
     }
 
-    /** {@code c} blended towards white by {@code amount} in [0, 1]. */
+    /** Dark red, the largest loss of the loss scale. */
+    private static final Color LOSS_DARK = new Color(0x99, 0x00, 0x0D);
+
+    /**
+     * The colour of a loss {@code v} against the oracle on the scale 0 (white: no loss, also for a
+     * gain) to {@code hi} (dark red).
+     */
+    public static Color loss(double v, double hi) {
+        double t = hi > 0 ? v / hi : 0;
+        t = Math.max(0, Math.min(1, Double.isNaN(t) ? 0 : t));
+        return mix(Color.WHITE, LOSS_DARK, Math.sqrt(t));
+    }
+
     /** Distinct colours of actions (a colour-blind safe qualitative scheme), repeated past eight. */
     private static final Color[] ACTIONS = {
         new Color(0x00, 0x72, 0xB2), new Color(0xE6, 0x9F, 0x00), new Color(0x00, 0x9E, 0x73),
@@ -72,6 +84,7 @@ public final class Palette {
         return ACTIONS[Math.floorMod(index, ACTIONS.length)];
     }
 
+    /** {@code c} blended towards white by {@code amount} in [0, 1]. */
     public static Color pale(Color c, double amount) {
         return mix(c, Color.WHITE, amount);
     }
@@ -106,6 +119,12 @@ public final class Palette {
     public static PaintScale valueScale(double lo, double hi) {
         double h = hi > lo ? hi : lo + 1;
         return scale(lo, h, v -> value(v, lo, h));
+    }
+
+    /** The loss scale from 0 to {@code hi} as a JFreeChart paint scale. */
+    public static PaintScale lossScale(double hi) {
+        double h = hi > 0 ? hi : 1;
+        return scale(0, h, v -> loss(v, h));
     }
 
     private static PaintScale scale(double lo, double hi, java.util.function.DoubleFunction<Paint> paint) {

@@ -21,7 +21,8 @@ import java.util.Objects;
  * qualitative model ({@code model.json}), the grid baseline ({@code grid-model.json}), optionally a
  * refined model ({@code refined-model.json}), the oracle ({@code oracle.bin}), the data's
  * diagnostics ({@code diagnostics.json}), and the {@link Plane} the area figures are drawn on.
- * Nothing is recomputed: every figure is drawn from these files.
+ * Nothing is learned or solved again: every figure is drawn from these files (the loss figures run
+ * the saved policies and the oracle in the scenario's simulator).
  *
  * @param dir         the run folder
  * @param scenario    the scenario of the run, or null (a log's folder)

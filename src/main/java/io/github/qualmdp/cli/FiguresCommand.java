@@ -27,8 +27,8 @@ import picocli.CommandLine.Model.CommandSpec;
 @Command(name = "figures", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Redraws the figures of a folder (run, learn or compare) from its files.",
             "%nA run's or a log's folder gets its partition, reward tree, policy, value and coverage figures (and "
-                + "the area's and the oracle's with a scenario), a comparison's its charts; the folder's record lists "
-                + "the new files.%n"})
+                + "with a scenario the area's, the oracle's and where each model loses against the oracle), a "
+                + "comparison's its charts; the folder's record lists the new files.%n"})
 public final class FiguresCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;

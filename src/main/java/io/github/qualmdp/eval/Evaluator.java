@@ -2,6 +2,7 @@ package io.github.qualmdp.eval;
 
 import io.github.qualmdp.sim.World;
 
+import java.util.Arrays;
 import java.util.SplittableRandom;
 import java.util.stream.IntStream;
 
@@ -51,6 +52,35 @@ public final class Evaluator {
         }
     }
 
+    private Evaluator(World world, double gamma, double[][] starts, long seed) {
+        io.github.qualmdp.mdp.Discount.check("discount", gamma);
+        this.world = world;
+        this.gamma = gamma;
+        this.horizon = horizon(gamma);
+        this.starts = new double[starts.length][];
+        this.episodeSeeds = new long[starts.length];
+        SplittableRandom master = new SplittableRandom(seed);
+        for (int i = 0; i < starts.length; i++) {
+            if (starts[i].length != 2 || !world.isFree(starts[i][0], starts[i][1])) {
+                throw new IllegalArgumentException("start " + i + " is not a free position: "
+                        + Arrays.toString(starts[i]));
+            }
+            this.starts[i] = starts[i].clone();
+            episodeSeeds[i] = master.nextLong();
+        }
+    }
+
+    /**
+     * An evaluator whose episode {@code i} starts at {@code starts[i]} (free positions, at least
+     * one), its random stream drawn from {@code seed}.
+     */
+    public static Evaluator atStarts(World world, double gamma, double[][] starts, long seed) {
+        if (starts.length == 0) {
+            throw new IllegalArgumentException("no start");
+        }
+        return new Evaluator(world, gamma, starts, seed);
+    }
+
     /** The smallest H with {@code γ^H < 1e-3}. */
     public static int horizon(double gamma) {
         return (int) Math.floor(Math.log(1e-3) / Math.log(gamma)) + 1;
@@ -66,9 +96,12 @@ public final class Evaluator {
 
     /** Mean discounted return of {@code controller}, which must be safe to call from several threads. */
     public Returns evaluate(Controller controller) {
-        double[] r = IntStream.range(0, starts.length).parallel()
-                .mapToDouble(i -> episode(i, controller)).toArray();
-        return Returns.of(r);
+        return Returns.of(returns(controller));
+    }
+
+    /** The discounted return of every episode of {@code controller}, in episode order (thread-safe controller). */
+    public double[] returns(Controller controller) {
+        return IntStream.range(0, starts.length).parallel().mapToDouble(i -> episode(i, controller)).toArray();
     }
 
     /** Mean discounted return of the uniformly random controller (its own per-episode stream). */

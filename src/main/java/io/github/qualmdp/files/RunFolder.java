@@ -129,6 +129,12 @@ public final class RunFolder {
     public static final String POLICY_REFINED_PNG = "policy-refined.png";
     /** The refined value function. */
     public static final String VALUES_REFINED_PNG = "values-refined.png";
+    /** Where the qualitative model's policy loses return against the oracle. */
+    public static final String LOSS_PNG = "loss.png";
+    /** Where the grid's policy loses return against the oracle. */
+    public static final String LOSS_GRID_PNG = "loss-grid.png";
+    /** Where the refined model's policy loses return against the oracle. */
+    public static final String LOSS_REFINED_PNG = "loss-refined.png";
     /** Comparison: states per scenario and model. */
     public static final String COMPARISON_STATES_PNG = "comparison-states.png";
     /** Comparison: solve time per scenario and model. */
@@ -225,7 +231,7 @@ public final class RunFolder {
     /**
      * The figures of a folder in the viewer's order: {@code area} (a scenario's, fig. 4) and
      * {@code coverage} (the data's) when asked for, the models' and the oracle's when the folder
-     * holds them.
+     * holds them, and with an oracle and an area the models' losses against it.
      */
     public static List<String> runFigures(boolean area, boolean grid, boolean oracle, boolean refined,
                                           boolean coverage) {
@@ -255,6 +261,15 @@ public final class RunFolder {
         }
         if (refined) {
             f.addAll(List.of(PARTITION_REFINED_PNG, POLICY_REFINED_PNG, VALUES_REFINED_PNG));
+        }
+        if (oracle && area) {
+            f.add(LOSS_PNG);
+            if (grid) {
+                f.add(LOSS_GRID_PNG);
+            }
+            if (refined) {
+                f.add(LOSS_REFINED_PNG);
+            }
         }
         return f;
     }

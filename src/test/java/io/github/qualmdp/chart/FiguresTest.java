@@ -69,7 +69,7 @@ class FiguresTest {
     @Test
     void runWritesEveryFigureAsAnImageOfAboutEightHundredPixels() throws IOException {
         for (String f : List.of("area.png", "reward-tree.png", "partition.png", "policy.png", "policy-grid.png",
-                "policy-oracle.png", "values.png", "values-grid.png", "values-oracle.png")) {
+                "policy-oracle.png", "values.png", "values-grid.png", "values-oracle.png", "loss.png", "loss-grid.png")) {
             Path p = dir.resolve(f);
             assertTrue(Files.isRegularFile(p), f);
             BufferedImage img = ImageIO.read(p.toFile());
@@ -93,6 +93,41 @@ class FiguresTest {
             byte[] written = Files.readAllBytes(dir.resolve(f.file()));
             assertTrue(java.util.Arrays.equals(png.toByteArray(), written), f.file() + " differs");
         }
+    }
+
+    /** The colour of median luminance among points of column {@code x} (q-state outlines cross some of them). */
+    static Color medianAlong(Rendered r, double x) {
+        List<Color> cs = new java.util.ArrayList<>();
+        for (double y = 1.3; y < 9; y += 1.1) {
+            cs.add(r.colourAt(x, y));
+        }
+        cs.sort(Comparator.comparingDouble(FiguresTest::luminance));
+        return cs.get(cs.size() / 2);
+    }
+
+    @Test
+    void lossIsWhiteWhereThePolicyLosesNothingAndDarkerRedWhereItLosesMore() {
+        // four columns of cells along x: a loss of 8 (the top of the scale), 2, 0 and 20 (above it)
+        double[][] loss = new double[4][3];
+        double[] col = {8, 2, 0, 20};
+        for (int i = 0; i < 4; i++) {
+            java.util.Arrays.fill(loss[i], col[i]);
+        }
+        io.github.qualmdp.scenario.Area a = run.scenario().area();
+        io.github.qualmdp.eval.LossMap m = new io.github.qualmdp.eval.LossMap(a, loss, 1);
+        Rendered r = Rendered.of(AreaCharts.loss(run, run.grid(), m, 8, "loss"), 800, 800,
+                AreaCharts.aspect(run.scenario()));
+        Color top = medianAlong(r, a.xMin() + 0.125 * a.width());
+        Color some = medianAlong(r, a.xMin() + 0.375 * a.width());
+        Color none = medianAlong(r, a.xMin() + 0.625 * a.width());
+        Color above = medianAlong(r, a.xMin() + 0.875 * a.width());
+        assertTrue(top.getRed() > top.getGreen() + 80 && top.getRed() > top.getBlue() + 60, "loss 8 is dark red: " + top);
+        assertTrue(some.getRed() > some.getGreen() + 20 && luminance(some) > luminance(top) + 30,
+                "loss 2 is a lighter red: " + some + " vs " + top);
+        assertTrue(none.getRed() > 235 && none.getGreen() > 235 && none.getBlue() > 235, "no loss is white: " + none);
+        assertEquals(top, above, "a loss above the scale saturates");
+        assertTrue(r.chart().getSubtitles().stream().anyMatch(t -> t instanceof org.jfree.chart.title.TextTitle tt
+                && tt.getText().contains("cells above 8.0 saturate")), "the subtitle says that cells saturate");
     }
 
     @Test
