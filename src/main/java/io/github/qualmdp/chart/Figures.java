@@ -27,8 +27,9 @@ import org.jfree.chart.JFreeChart;
  * {@code policy-oracle.png}, {@code values.png} (qualitative), {@code values-grid.png},
  * {@code values-oracle.png} (one colour scale for all three), {@code partition-grid.png}; and,
  * when the folder holds {@code refined-model.json}, {@code partition-refined.png},
- * {@code policy-refined.png} and {@code values-refined.png}; with an oracle, {@code loss.png}, {@code loss-grid.png} and {@code loss-refined.png} (where each
- * model's policy loses return against the oracle, one colour scale). A comparison folder gets
+ * {@code policy-refined.png} and {@code values-refined.png}; with an oracle, {@code loss.png},
+ * {@code loss-grid.png} and {@code loss-refined.png} (where each model's policy loses return
+ * against the oracle, one colour scale). A comparison folder gets
  * {@code comparison-states.png}, {@code comparison-solve-time.png} and
  * {@code comparison-score.png} from {@code table.csv}.
  */

@@ -15,11 +15,12 @@ import java.util.SplittableRandom;
  * cell, both controllers run with common random numbers (the same start and move stream per
  * episode, {@link Evaluator#atStarts}), so a cell where the two take the same decisions on every
  * path loses exactly 0. A cell in which no free start was found (inside an obstacle) is NaN. The
- * mean over all cells' episodes is the model's loss over these starts; it is not the evaluation's
- * {@code J} (uniform starts over the free area, not per cell). Deterministic for a given seed.
+ * cells weigh alike in {@link #mean}, so it is not the evaluation's loss of {@code J} (whose starts
+ * are uniform over the free area). Deterministic for a given seed; the loss array is copied in and
+ * out.
  *
- * @param area  the area the cells cut
- * @param loss  {@code loss[i][j]} of the cell {@code i} along x and {@code j} along y, NaN without a start
+ * @param area    the area the cells cut
+ * @param loss    {@code loss[i][j]} of the cell {@code i} along x and {@code j} along y, NaN without a start
  * @param perCell the episodes of a cell with free starts
  */
 public record LossMap(Area area, double[][] loss, int perCell) {
@@ -34,6 +35,25 @@ public record LossMap(Area area, double[][] loss, int perCell) {
         if (perCell < 1) {
             throw new IllegalArgumentException("perCell must be >= 1, got " + perCell);
         }
+        double[][] copy = new double[loss.length][];
+        for (int i = 0; i < loss.length; i++) {
+            if (loss[i].length != loss[0].length) {
+                throw new IllegalArgumentException("column " + i + " has " + loss[i].length + " cells, column 0 "
+                        + loss[0].length);
+            }
+            copy[i] = loss[i].clone();
+        }
+        loss = copy;
+    }
+
+    /** A copy of the cells' losses, {@code [i][j]} with {@code i} along x. */
+    @Override
+    public double[][] loss() {
+        double[][] copy = new double[loss.length][];
+        for (int i = 0; i < loss.length; i++) {
+            copy[i] = loss[i].clone();
+        }
+        return copy;
     }
 
     /**

@@ -92,6 +92,11 @@ class LossMapTest {
         assertEquals(4, a.ny());
         assertTrue(Arrays.deepEquals(a.loss(), b.loss()));
         assertFalse(Arrays.deepEquals(a.loss(), c.loss()));
+        double[][] mine = a.loss();
+        mine[0][0] = 1e9;
+        assertTrue(Arrays.deepEquals(a.loss(), b.loss()), "the map keeps its own copy");
+        assertThrows(IllegalArgumentException.class,
+                () -> new LossMap(oneGoal.area(), new double[][] {{1, 2}, {3}}, 1), "ragged cells");
     }
 
     @Test
