@@ -18,6 +18,9 @@ import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.chart.Figures;
 import io.github.qualmdp.files.RunRecord;
 import io.github.qualmdp.mdp.Discount;
+import io.github.qualmdp.refine.RefineOptions;
+import io.github.qualmdp.refine.Refinement;
+import io.github.qualmdp.refine.Refiner;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -36,8 +39,9 @@ import picocli.CommandLine.Model.CommandSpec;
  * {@code qualmdp learn}: the seven steps and the solution on a transition log alone (a real
  * robot's, or one written by {@code explore}), no simulator needed. Writes a run folder without an
  * oracle ({@link RunFolder}): the model files of {@code run} (and the grid baseline unless
- * {@code --no-grid}), the data's {@code diagnostics.json}, {@code report.md} and the figures that
- * need no simulator; its record {@code run.json} last.
+ * {@code --no-grid}, and the refined q-states' with {@code --refine}), the data's
+ * {@code diagnostics.json}, {@code report.md} and the figures that need no simulator; its record
+ * {@code run.json} last.
  */
 @Command(name = "learn", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Learns and solves the qualitative MDP from a transition log (no simulator).",
@@ -46,7 +50,8 @@ import picocli.CommandLine.Model.CommandSpec;
                 + "a run folder without an oracle: model.json, grid-model.json, dbn-<action>.xml, the Weka exports, "
                 + "diagnostics.json, report.md (Q-tree, policy and structures in words, samples per q-state and "
                 + "action, unseen configurations), the figures (partition, reward tree, policy, values, coverage) "
-                + "and run.json. 'qualmdp view DIR' opens it.%n"})
+                + "and run.json; with --refine also the refined q-states' model (refined-model.json) and its "
+                + "figures. 'qualmdp view DIR' opens it.%n"})
 public final class LearnCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -92,6 +97,9 @@ public final class LearnCommand implements Callable<Integer> {
     @Mixin
     ExportFlags exportFlags = new ExportFlags();
 
+    @Mixin
+    RefineFlags refineFlags = new RefineFlags();
+
     /** {@code t} or {@code t1}. */
     static final class RewardOfConverter implements picocli.CommandLine.ITypeConverter<RewardTime> {
         @Override
@@ -119,6 +127,15 @@ public final class LearnCommand implements Callable<Integer> {
         if (!(gridCell > 0) || !Double.isFinite(gridCell)) {
             throw new InvalidInputException("--grid-cell must be a finite number > 0, got " + gridCell);
         }
+        RefineOptions refine = refineFlags.options();
+        if (refineFlags.ablation) {
+            throw new InvalidInputException("--ablation scores each criterion against the oracle, which needs a "
+                    + "simulator: use 'qualmdp run SCENARIO --refine --ablation'");
+        }
+        if (refine != null && rewardOf != RewardTime.T) {
+            throw new InvalidInputException("--refine needs the reward of the state left (--reward-of t): the "
+                    + "refinement reads each row's reward as that of its state at t");
+        }
         Progress progress = output.progress(spec);
         LearnOptions lo = model.options(discount);
         OutputFiles.checkFolder(out);
@@ -138,12 +155,12 @@ public final class LearnCommand implements Callable<Integer> {
         String sha = Hashes.sha256(data);
         List<String> files;
         try {
-            files = new ArrayList<>(RunFolder.modelFiles(log.schema().actions(), grid, false));
+            files = new ArrayList<>(RunFolder.modelFiles(log.schema().actions(), grid, refine != null));
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": " + e.getMessage());
         }
         files.addAll(List.of(RunFolder.DIAGNOSTICS, RunFolder.REPORT));
-        files.addAll(RunFolder.runFigures(false, grid, false, false, true));
+        files.addAll(RunFolder.runFigures(false, grid, false, refine != null, true));
         List<String> warnings = new ArrayList<>();
         RunRecord record;
         List<LearnedModel> models = new ArrayList<>();
@@ -168,6 +185,16 @@ public final class LearnCommand implements Callable<Integer> {
                 models.add(g);
                 RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, g.options(), rewardOf));
             }
+            if (refine != null) {
+                Refinement rf;
+                try (Stages.Stage st = progress.begin("refine", 0)) {
+                    rf = Refiner.refine(q, log, refine, lo);
+                } catch (IllegalArgumentException e) {
+                    throw new InvalidInputException(data + ": --refine: " + e.getMessage());
+                }
+                models.add(rf.model());
+                RunFiles.writeRefined(folder, rf, Provenances.of(sha, log.size(), seed, rf.model().options(), rewardOf));
+            }
             Diagnostics d = Diagnostics.of(log, q, fit);
             d.write(folder.file(RunFolder.DIAGNOSTICS), true);
             OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
@@ -176,7 +203,7 @@ public final class LearnCommand implements Callable<Integer> {
                 folder.wrote(Figures.writeRunFigures(out));
             }
             record = folder.commit(RunRecords.learn(data.toString(), sha, log.size(), seed, discount,
-                    grid ? gridCell : null, lo, rewardOf, models));
+                    grid ? gridCell : null, lo, rewardOf, refine, models));
         }
         if (output.json) {
             OutputFlags.printJson(spec, new Json(out.toString(), record, warnings));

@@ -73,6 +73,13 @@ public final class RunRecords {
     public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
                                   LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
                                   List<LearnedModel> models) {
+        return learn(log, logSha256, rows, seed, discount, gridCell, options, rewardOf, null, models);
+    }
+
+    /** The record of {@code learn}, with the refinement's options {@code refine} (null: none). */
+    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
+                                  LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
+                                  io.github.qualmdp.refine.RefineOptions refine, List<LearnedModel> models) {
         Map<String, RunRecord.ModelResult> out = new LinkedHashMap<>();
         Map<String, Long> timings = new LinkedHashMap<>();
         for (LearnedModel m : models) {
@@ -84,7 +91,7 @@ public final class RunRecords {
             timings.put("solve" + cap, m.solveNanos() / 1_000_000);
         }
         RunRecord.Settings settings = new RunRecord.Settings(null, null, null, discount, gridCell, null, null, null,
-                null, Provenances.options(options, rewardOf));
+                refine == null ? null : refine.toString(), Provenances.options(options, rewardOf));
         return RunRecord.of("learn", List.of(data(log, logSha256, rows)), seed, settings, Provenances.versions(),
                 timings, new RunRecord.Results(null, null, out));
     }

@@ -145,6 +145,60 @@ class LearnFromLogsTest {
     }
 
     @Test
+    void learnRefinesALogsQStatesWithoutASimulatorAndTheRefinedPolicyScoresAboveThePapersModel() throws IOException {
+        Path log = dir.resolve("e.arff");
+        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "5000", "--out", log.toString()).status());
+        Path out = dir.resolve("refined");
+        CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
+                "--refine-budget", "40", "--no-exports");
+        assertEquals(0, r.status(), r.err());
+        assertTrue(r.out().lines().anyMatch(l -> l.startsWith("refined ") && l.contains(" 40 q-states")), r.out());
+        ObjectMapper json = new ObjectMapper();
+        JsonNode refined = json.readTree(out.resolve("refined-model.json").toFile());
+        assertEquals("refined", refined.path("kind").asText());
+        assertEquals(40, refined.path("qstates").size());
+        assertTrue(refined.path("refinements").size() > 0, "every split is recorded with its criterion");
+        assertTrue(json.readTree(out.resolve("model.json").toFile()).path("qstates").size() < 40);
+        JsonNode record = json.readTree(out.resolve("run.json").toFile());
+        assertTrue(record.path("settings").path("refine").asText().contains("40"), record.path("settings").toString());
+        List<String> listed = new ArrayList<>();
+        record.path("files").forEach(f -> listed.add(f.path("name").asText()));
+        assertTrue(listed.containsAll(List.of("refined-model.json", "partition-refined.png", "policy-refined.png",
+                "values-refined.png")), listed.toString());
+        assertTrue(Files.readString(out.resolve("report.md")).contains("| refined | 40 |"));
+        // the same log and flags give the same refined model, byte for byte
+        Path again = dir.resolve("again");
+        assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", again.toString(), "--refine",
+                "--refine-budget", "40", "--no-exports").status());
+        assertArrayEquals(Files.readAllBytes(out.resolve("refined-model.json")),
+                Files.readAllBytes(again.resolve("refined-model.json")));
+        // scored in the simulator the log was drawn from, the refined policy beats the paper's model
+        double[] score = new double[2];
+        String[] files = {"model.json", "refined-model.json"};
+        for (int i = 0; i < 2; i++) {
+            CliHarness.Result e = CliHarness.run("evaluate", "--model", out.resolve(files[i]).toString(), "one-goal",
+                    "--json", "--eval-episodes", "300", "--oracle-cell", "0.1", "--oracle-samples", "16");
+            assertEquals(0, e.status(), e.err());
+            score[i] = json.readTree(e.out()).path("score").asDouble();
+        }
+        assertTrue(score[1] > score[0] + 0.2 && score[1] > 0.8, "refined " + score[1] + ", qualitative " + score[0]);
+    }
+
+    @Test
+    void refiningALogRefusesWhatItCannotDoInOneLine() throws IOException {
+        Path log = dir.resolve("e.arff");
+        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "2000", "--out", log.toString()).status());
+        Path out = dir.resolve("o");
+        assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
+                "--reward-of", "t1"), "--refine", "--reward-of t");
+        assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
+                "--ablation"), "--ablation", "simulator");
+        assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
+                "nonsense"), "--refine");
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
     void everyArffThatLearnWritesIsWhatWekasSaverWritesAndReadsBack() throws Exception {
         Path arff = dir.resolve("e.arff");
         assertEquals(0, CliHarness.run("explore", "mixed", "--transitions", "2000", "--out", arff.toString()).status());
