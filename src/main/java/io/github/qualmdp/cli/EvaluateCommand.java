@@ -95,7 +95,7 @@ public final class EvaluateCommand implements Callable<Integer> {
             st.progress(1);
             jr = ev.evaluateRandom();
             st.progress(2);
-            j = ev.evaluate(policy::act);
+            j = ev.evaluate(ModelScenario.controller(policy, world));
         }
         double score = Returns.normalizedScore(j.mean(), jr.mean(), jo.mean());
         if (output.json) {

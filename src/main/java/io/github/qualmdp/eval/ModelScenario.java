@@ -1,5 +1,7 @@
 package io.github.qualmdp.eval;
 
+import io.github.qualmdp.data.StateVariable;
+import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.CompiledPolicy;
@@ -13,6 +15,8 @@ import io.github.qualmdp.sim.World;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
 
 import com.fasterxml.jackson.databind.JsonNode;
 
@@ -76,14 +80,103 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
     }
 
     /**
-     * Refuses a scenario whose state variables or actions are not the model's, or whose area does not
+     * {@code policy} as a controller of {@code world}: the world's observation put in the model's
+     * order by variable name (a nominal value by its name), the model's action returned as the
+     * world's action of that name. A model learned from a CSV log orders nominal values and actions
+     * as the log first shows them, and may name the action column otherwise; the names, not the
+     * order, say what a value means. The policy itself when the two orders are the same.
+     *
+     * @throws IllegalArgumentException when the variables (names, numeric or nominal, values) or the
+     *         actions are not the same sets ({@link #check} refuses such a scenario first)
+     */
+    public static Controller controller(CompiledPolicy policy, World world) {
+        TransitionSchema ws = world.schema();
+        TransitionSchema ms = policy.abstraction().schema();
+        int[][] map = byName(ws, ms);
+        if (map == null) {
+            throw new IllegalArgumentException("the model's variables and actions are not the world's");
+        }
+        boolean identity = true;
+        for (int[] m : map) {
+            for (int i = 0; i < m.length; i++) {
+                identity &= m[i] == i;
+            }
+        }
+        if (identity) {
+            return policy::act;
+        }
+        int n = ms.variables().size();
+        int[] from = map[0];
+        int[] act = map[1];
+        int[][] value = new int[n][];
+        for (int k = 0; k < n; k++) {
+            value[k] = map[2 + k];
+        }
+        return state -> {
+            double[] m = new double[n];
+            for (int k = 0; k < n; k++) {
+                double v = state[from[k]];
+                m[k] = value[k].length == 0 ? v : value[k][(int) v];
+            }
+            int a = policy.act(m);
+            return a >= 0 && a < act.length ? act[a] : a;
+        };
+    }
+
+    /**
+     * The mapping of {@code world}'s schema onto {@code model}'s by names: {@code [0]} the world
+     * index of each model variable, {@code [1]} the world index of each model action, {@code [2 + k]}
+     * the model's value index of each world value of nominal variable {@code k} (empty for a numeric
+     * one); null when the names do not match as sets.
+     */
+    private static int[][] byName(TransitionSchema world, TransitionSchema model) {
+        List<StateVariable> mv = model.variables();
+        List<StateVariable> wv = world.variables();
+        if (mv.size() != wv.size() || model.actions().size() != world.actions().size()) {
+            return null;
+        }
+        int[][] out = new int[2 + mv.size()][];
+        out[0] = new int[mv.size()];
+        for (int k = 0; k < mv.size(); k++) {
+            StateVariable m = mv.get(k);
+            int j = -1;
+            for (int i = 0; i < wv.size(); i++) {
+                if (wv.get(i).name().equals(m.name())) {
+                    j = i;
+                }
+            }
+            if (j < 0 || wv.get(j).isNumeric() != m.isNumeric()
+                    || !new HashSet<>(wv.get(j).values()).equals(new HashSet<>(m.values()))
+                    || wv.get(j).values().size() != m.values().size()) {
+                return null;
+            }
+            out[0][k] = j;
+            List<String> w = wv.get(j).values();
+            out[2 + k] = new int[w.size()];
+            for (int i = 0; i < w.size(); i++) {
+                out[2 + k][i] = m.values().indexOf(w.get(i));
+            }
+        }
+        out[1] = new int[model.actions().size()];
+        for (int a = 0; a < out[1].length; a++) {
+            out[1][a] = world.actions().indexOf(model.actions().get(a));
+            if (out[1][a] < 0) {
+                return null;
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Refuses a scenario whose state variables or actions are not the model's (by name: their order
+     * may differ, see {@link #controller}), or whose area does not
      * match the model's domain.
      *
      * @throws InvalidInputException naming the model and the scenario
      */
     public static void check(Path model, CompiledPolicy policy, Scenario s) {
         World w = new World(s);
-        if (!w.schema().equals(policy.abstraction().schema())) {
+        if (byName(w.schema(), policy.abstraction().schema()) == null) {
             throw new InvalidInputException(model + ": the model's state variables and actions "
                     + policy.abstraction().schema().variables() + " " + policy.actionNames()
                     + " are not those of scenario " + s.name() + " " + w.schema().variables() + " "

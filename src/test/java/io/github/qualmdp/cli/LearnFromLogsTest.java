@@ -145,6 +145,41 @@ class LearnFromLogsTest {
     }
 
     @Test
+    void aModelLearnedFromACsvLogIsScoredByItsNamesNotTheLogsOrder() throws IOException {
+        // a CSV orders nominal values and actions as the log first shows them (here boundX: high, none,
+        // low; actions down, left, ...), the ARFF as the simulator does: both must score alike
+        Path csv = dir.resolve("e.csv");
+        Path arff = dir.resolve("e.arff");
+        for (Path p : List.of(csv, arff)) {
+            assertEquals(0, CliHarness.run("explore", "u-trap", "--transitions", "3000", "--seed", "4", "--out",
+                    p.toString()).status());
+        }
+        ObjectMapper json = new ObjectMapper();
+        double[] j = new double[2];
+        Path[] logs = {csv, arff};
+        for (int i = 0; i < 2; i++) {
+            Path out = dir.resolve("m" + i);
+            assertEquals(0, CliHarness.run("learn", "--data", logs[i].toString(), "--out", out.toString(), "--no-grid",
+                    "--no-exports", "--quiet").status());
+            CliHarness.Result e = CliHarness.run("evaluate", "--model", out.resolve("model.json").toString(), "u-trap",
+                    "--json", "--eval-episodes", "200", "--oracle-cell", "0.1", "--oracle-samples", "16");
+            assertEquals(0, e.status(), e.err());
+            j[i] = json.readTree(e.out()).path("j").asDouble();
+        }
+        JsonNode csvModel = json.readTree(dir.resolve("m0").resolve("model.json").toFile());
+        assertTrue(!csvModel.path("schema").path("actions").get(0).asText().equals("right"),
+                "the CSV's first action is not the simulator's: " + csvModel.path("schema").path("actions"));
+        assertEquals(j[1], j[0], 0.05, "the same decisions by name");
+        // a log of other variables is still refused
+        Path robot = robotLog("robot.csv", ',', 2000);
+        Path out = dir.resolve("robot");
+        assertEquals(0, CliHarness.run("learn", "--data", robot.toString(), "--out", out.toString(), "--action-col",
+                "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id", "--no-grid", "--quiet").status());
+        assertOneLineError(CliHarness.run("evaluate", "--model", out.resolve("model.json").toString(), "one-goal"),
+                "are not those of scenario one-goal");
+    }
+
+    @Test
     void learnRefinesALogsQStatesWithoutASimulatorAndTheRefinedPolicyScoresAboveThePapersModel() throws IOException {
         Path log = dir.resolve("e.arff");
         assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "5000", "--out", log.toString()).status());
