@@ -178,6 +178,15 @@ public final class LearnCommand implements Callable<Integer> {
                 spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + fit.warning());
                 spec.commandLine().getErr().flush();
             }
+            // refined before any file is written: a refinement the data cannot carry leaves no half folder
+            Refinement rf = null;
+            if (refine != null) {
+                try (Stages.Stage st = progress.begin("refine", 0)) {
+                    rf = Refiner.refine(q, log, refine, lo);
+                } catch (IllegalArgumentException e) {
+                    throw new InvalidInputException(data + ": --refine: the reference grid it learns: " + e.getMessage());
+                }
+            }
             RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, q.options(), rewardOf),
                     exportFlags.exports());
             if (grid) {
@@ -185,13 +194,7 @@ public final class LearnCommand implements Callable<Integer> {
                 models.add(g);
                 RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, g.options(), rewardOf));
             }
-            if (refine != null) {
-                Refinement rf;
-                try (Stages.Stage st = progress.begin("refine", 0)) {
-                    rf = Refiner.refine(q, log, refine, lo);
-                } catch (IllegalArgumentException e) {
-                    throw new InvalidInputException(data + ": --refine: " + e.getMessage());
-                }
+            if (rf != null) {
                 models.add(rf.model());
                 RunFiles.writeRefined(folder, rf, Provenances.of(sha, log.size(), seed, rf.model().options(), rewardOf));
             }

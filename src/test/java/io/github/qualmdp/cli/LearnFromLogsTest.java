@@ -230,7 +230,23 @@ class LearnFromLogsTest {
                 "--ablation"), "--ablation", "simulator");
         assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
                 "nonsense"), "--refine");
-        assertFalse(Files.exists(out));
+        // three numeric variables: the refinement's quarter-step reference grid would have 64,000 cells
+        StringBuilder cube = new StringBuilder("x_t,y_t,z_t,action,x_t1,y_t1,z_t1,reward\n");
+        SplittableRandom rnd = new SplittableRandom(5);
+        double[] p = {5, 5, 5};
+        for (int i = 0; i < 3000; i++) {
+            int a = rnd.nextInt(6);
+            double[] q = p.clone();
+            q[a / 2] = Math.min(10, Math.max(0, q[a / 2] + (a % 2 == 0 ? -0.5 : 0.5)));
+            cube.append(p[0]).append(',').append(p[1]).append(',').append(p[2]).append(",a").append(a).append(',')
+                    .append(q[0]).append(',').append(q[1]).append(',').append(q[2]).append(',')
+                    .append(p[0] > 8 && p[1] > 8 ? 1 : 0).append('\n');
+            p = q;
+        }
+        Path cubeLog = Files.writeString(dir.resolve("cube.csv"), cube.toString());
+        assertOneLineError(CliHarness.run("learn", "--data", cubeLog.toString(), "--out", out.toString(), "--refine",
+                "--no-grid", "--quiet"), "cube.csv", "--refine", "reference grid", "--limit");
+        assertFalse(Files.exists(out), "refused before any file is written");
     }
 
     @Test
