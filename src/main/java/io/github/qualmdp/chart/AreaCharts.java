@@ -496,10 +496,12 @@ public final class AreaCharts {
             p.addAnnotation(new XYShapeAnnotation(rect(xy(m, q, pl)), THIN, new Color(0, 0, 0, 90), null));
         }
         obstacles(p, s);
+        regions(p, s, new Color(0x08, 0x30, 0x6B));
         start(p, s);
         JFreeChart c = chart(title, p, false);
         c.addSubtitle(subtitle(String.format(Locale.ROOT, "oracle's return minus the policy's from %d starts in each "
-                + "of %d x %d cells (same moves for both); mean over the cells %.3f%s", map.perCell(), map.nx(),
+                + "of %d x %d cells (same moves for both); dashed: reward regions; mean over the cells %.3f%s",
+                map.perCell(), map.nx(),
                 map.ny(), map.mean(), map.max() > hi ? String.format(Locale.ROOT, "; cells above %.1f saturate", hi)
                         : "")));
         c.addSubtitle(colourBar(Palette.lossScale(hi), "loss of return"));
@@ -514,12 +516,7 @@ public final class AreaCharts {
         p.addAnnotation(raster(pl.area(), (x, y) -> run.isFree(x, y) ? Integer.MIN_VALUE : 0,
                 (x, y) -> Palette.value(value.applyAsDouble(x, y), lo, hi).getRGB()));
         obstacles(p, s);
-        if (s != null) {
-            for (Region r : s.regions()) {
-                p.addAnnotation(new XYShapeAnnotation(shape(r.shape()), new BasicStroke(1f, BasicStroke.CAP_BUTT,
-                        BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), new Color(255, 255, 255, 150), null));
-            }
-        }
+        regions(p, s, new Color(255, 255, 255, 150));
         start(p, s);
         JFreeChart c = chart(title, p, false);
         c.addSubtitle(subtitle(sub + (s != null ? "; dashed: reward regions" : fixed(pl))));
@@ -628,6 +625,17 @@ public final class AreaCharts {
         l.setMargin(new RectangleInsets(40, 12, 40, 0));
         l.setAxisOffset(4);
         return l;
+    }
+
+    /** The reward regions of {@code s} outlined, dashed, in {@code colour}. */
+    private static void regions(XYPlot p, Scenario s, Color colour) {
+        if (s == null) {
+            return;
+        }
+        for (Region r : s.regions()) {
+            p.addAnnotation(new XYShapeAnnotation(shape(r.shape()), new BasicStroke(1f, BasicStroke.CAP_BUTT,
+                    BasicStroke.JOIN_MITER, 10f, new float[] {4f, 3f}, 0f), colour, null));
+        }
     }
 
     private static void obstacles(XYPlot p, Scenario s) {
