@@ -123,6 +123,9 @@ public final class CompareCommand implements Callable<Integer> {
     RefineFlags refineFlags = new RefineFlags();
 
     @Mixin
+    AblationFlags ablationFlags = new AblationFlags();
+
+    @Mixin
     ScenarioFlags scenarioFlags = new ScenarioFlags();
 
     @Mixin
@@ -225,7 +228,7 @@ public final class CompareCommand implements Callable<Integer> {
                         text.printf(Locale.ROOT, "%s seed %d:%n", s.name(), seed);
                         RunCommand.print(text, o.result());
                     }
-                    List<Ablation.Row> ab = refineFlags.ablation(o, st);
+                    List<Ablation.Row> ab = ablationFlags.ablation(o, st);
                     if (ab != null) {
                         ablations.computeIfAbsent(s.name(), k -> new ArrayList<>()).add(ab);
                         text.print(Ablation.markdown(ab));

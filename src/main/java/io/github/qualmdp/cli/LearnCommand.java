@@ -128,10 +128,6 @@ public final class LearnCommand implements Callable<Integer> {
             throw new InvalidInputException("--grid-cell must be a finite number > 0, got " + gridCell);
         }
         RefineOptions refine = refineFlags.options();
-        if (refineFlags.ablation) {
-            throw new InvalidInputException("--ablation scores each criterion against the oracle, which needs a "
-                    + "simulator: use 'qualmdp run SCENARIO --refine --ablation'");
-        }
         if (refine != null && rewardOf != RewardTime.T) {
             throw new InvalidInputException("--refine needs the reward of the state left (--reward-of t): the "
                     + "refinement reads each row's reward as that of its state at t");

@@ -1,11 +1,7 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.eval.Ablation;
-import io.github.qualmdp.eval.Experiment;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.refine.RefineOptions;
-
-import java.util.List;
 
 import picocli.CommandLine.Option;
 
@@ -41,9 +37,6 @@ public final class RefineFlags {
     @Option(names = "--refine-rounds", paramLabel = "N", description = "Refinement: most rounds (default: ${DEFAULT-VALUE}).")
     Integer rounds = RefineOptions.defaults().maxRounds();
 
-    @Option(names = "--ablation", description = "With refinement: also refine with each criterion alone and report the ablation table.")
-    boolean ablation;
-
     /** Whether {@code --refine} was given. */
     boolean given() {
         return refine != null;
@@ -70,13 +63,5 @@ public final class RefineFlags {
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--refine: " + e.getMessage());
         }
-    }
-
-    /** The ablation rows of {@code o} when {@code --ablation} and refinement were asked for, else null. */
-    List<Ablation.Row> ablation(Experiment.Outcome o, Experiment.Settings st) {
-        if (!ablation || st.refine() == null) {
-            return null;
-        }
-        return Ablation.run(o, st, st.refine());
     }
 }

@@ -92,6 +92,9 @@ public final class RunCommand implements Callable<Integer> {
     RefineFlags refineFlags = new RefineFlags();
 
     @Mixin
+    AblationFlags ablationFlags = new AblationFlags();
+
+    @Mixin
     ScenarioFlags scenarioFlags = new ScenarioFlags();
 
     @Mixin
@@ -151,7 +154,7 @@ public final class RunCommand implements Callable<Integer> {
                 timings.put("exports", millisSince(t0));
                 t0 = System.nanoTime();
                 OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
-                        RunReport.markdown(o, refineFlags.ablation(o, st), diagnostics,
+                        RunReport.markdown(o, ablationFlags.ablation(o, st), diagnostics,
                                 io.github.qualmdp.eval.ModelLegend.markdown(o.grid().options(), st.gridCell(),
                                         o.refinement() == null ? null : o.refinement().options())));
                 timings.put("report", millisSince(t0));

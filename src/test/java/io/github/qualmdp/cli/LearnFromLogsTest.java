@@ -226,8 +226,13 @@ class LearnFromLogsTest {
         Path out = dir.resolve("o");
         assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
                 "--reward-of", "t1"), "--refine", "--reward-of t");
-        assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
-                "--ablation"), "--ablation", "simulator");
+        // --ablation scores against the oracle: learn, which has none, does not offer it
+        CliHarness.Result ab = CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--ablation",
+                "--refine");
+        assertEquals(Cli.BAD_INPUT, ab.status(), ab.err());
+        assertTrue(ab.err().contains("Unknown option: '--ablation'"), ab.err());
+        assertFalse(CliHarness.run("learn", "--help").out().contains("--ablation"));
+        assertTrue(CliHarness.run("run", "--help").out().contains("--ablation"));
         assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
                 "nonsense"), "--refine");
         // three numeric variables: the refinement's quarter-step reference grid would have 64,000 cells
