@@ -54,6 +54,18 @@ public final class Figures {
         return f;
     }
 
+    /**
+     * The files of {@link #runFigures}, without drawing them (the loss figures run the policies in
+     * the simulator): what {@code qualmdp figures} tells the folder's record it will write.
+     */
+    public static List<String> runFigureFiles(RunData run) {
+        if (run.plane() == null) {
+            return List.of(RunFolder.REWARD_TREE_PNG);
+        }
+        return RunFolder.runFigures(run.scenario() != null, run.grid() != null, run.oracle() != null,
+                run.refined() != null, run.diagnostics() != null && run.diagnostics().coverage() != null);
+    }
+
     /** One maker per figure of {@link #runFigures}, in its order; each builds its figure alone (thread-safe). */
     static List<Supplier<Figure>> makers(RunData run) {
         List<Supplier<Figure>> f = new ArrayList<>();

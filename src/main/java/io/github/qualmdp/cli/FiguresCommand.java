@@ -1,6 +1,5 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.chart.Figure;
 import io.github.qualmdp.chart.Figures;
 import io.github.qualmdp.chart.RunData;
 import io.github.qualmdp.files.InvalidInputException;
@@ -60,9 +59,7 @@ public final class FiguresCommand implements Callable<Integer> {
             writer = () -> Figures.writeComparisonFigures(dir.resolve(RunFolder.TABLE_CSV), dir);
         } else {
             RunData run = RunData.load(dir);
-            for (Figure f : Figures.runFigures(run)) {
-                drawn.add(f.file());
-            }
+            drawn.addAll(Figures.runFigureFiles(run));
             names.addAll(drawn);
             names.addAll(RunFolder.runFigures(true, true, true, true, true));
             writer = () -> Figures.writeRunFigures(dir, run);

@@ -36,36 +36,31 @@ public final class Evaluator {
     }
 
     public Evaluator(World world, double gamma, Options options) {
-        io.github.qualmdp.mdp.Discount.check("discount", gamma);
-        this.world = world;
-        this.gamma = gamma;
-        this.horizon = horizon(gamma);
-        SplittableRandom master = new SplittableRandom(options.seed());
-        SplittableRandom startRng = master.split();
-        int n = options.episodes();
-        starts = new double[n][];
-        episodeSeeds = new long[n];
-        for (int i = 0; i < n; i++) {
-            starts[i] = new double[2];
-            world.randomFreePosition(startRng, starts[i]);
-            episodeSeeds[i] = master.nextLong();
-        }
+        this(world, gamma, options.episodes(), new SplittableRandom(options.seed()), null);
     }
 
-    private Evaluator(World world, double gamma, double[][] starts, long seed) {
+    /**
+     * Episode {@code i} starts at {@code given[i]}, or with {@code given} null at a free position
+     * drawn from a stream split off {@code master}; its move stream's seed is {@code master}'s next.
+     */
+    private Evaluator(World world, double gamma, int episodes, SplittableRandom master, double[][] given) {
         io.github.qualmdp.mdp.Discount.check("discount", gamma);
         this.world = world;
         this.gamma = gamma;
         this.horizon = horizon(gamma);
-        this.starts = new double[starts.length][];
-        this.episodeSeeds = new long[starts.length];
-        SplittableRandom master = new SplittableRandom(seed);
-        for (int i = 0; i < starts.length; i++) {
-            if (starts[i].length != 2 || !world.isFree(starts[i][0], starts[i][1])) {
+        SplittableRandom startRng = given == null ? master.split() : null;
+        starts = new double[episodes][];
+        episodeSeeds = new long[episodes];
+        for (int i = 0; i < episodes; i++) {
+            if (given == null) {
+                starts[i] = new double[2];
+                world.randomFreePosition(startRng, starts[i]);
+            } else if (given[i].length != 2 || !world.isFree(given[i][0], given[i][1])) {
                 throw new IllegalArgumentException("start " + i + " is not a free position: "
-                        + Arrays.toString(starts[i]));
+                        + Arrays.toString(given[i]));
+            } else {
+                starts[i] = given[i].clone();
             }
-            this.starts[i] = starts[i].clone();
             episodeSeeds[i] = master.nextLong();
         }
     }
@@ -78,7 +73,7 @@ public final class Evaluator {
         if (starts.length == 0) {
             throw new IllegalArgumentException("no start");
         }
-        return new Evaluator(world, gamma, starts, seed);
+        return new Evaluator(world, gamma, starts.length, new SplittableRandom(seed), starts);
     }
 
     /** The smallest H with {@code γ^H < 1e-3}. */

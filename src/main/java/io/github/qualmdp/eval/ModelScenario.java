@@ -15,6 +15,7 @@ import io.github.qualmdp.sim.World;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.Arrays;
 import java.util.HashSet;
 import java.util.List;
 
@@ -90,81 +91,76 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
      *         actions are not the same sets ({@link #check} refuses such a scenario first)
      */
     public static Controller controller(CompiledPolicy policy, World world) {
-        TransitionSchema ws = world.schema();
-        TransitionSchema ms = policy.abstraction().schema();
-        int[][] map = byName(ws, ms);
+        ByName map = ByName.of(world.schema(), policy.abstraction().schema());
         if (map == null) {
             throw new IllegalArgumentException("the model's variables and actions are not the world's");
         }
-        boolean identity = true;
-        for (int[] m : map) {
-            for (int i = 0; i < m.length; i++) {
-                identity &= m[i] == i;
-            }
-        }
-        if (identity) {
+        if (map.identity()) {
             return policy::act;
         }
-        int n = ms.variables().size();
-        int[] from = map[0];
-        int[] act = map[1];
-        int[][] value = new int[n][];
-        for (int k = 0; k < n; k++) {
-            value[k] = map[2 + k];
-        }
         return state -> {
-            double[] m = new double[n];
-            for (int k = 0; k < n; k++) {
-                double v = state[from[k]];
-                m[k] = value[k].length == 0 ? v : value[k][(int) v];
+            double[] m = new double[map.variable().length];
+            for (int k = 0; k < m.length; k++) {
+                double v = state[map.variable()[k]];
+                m[k] = map.value()[k] == null ? v : map.value()[k][(int) v];
             }
             int a = policy.act(m);
-            return a >= 0 && a < act.length ? act[a] : a;
+            return a >= 0 && a < map.action().length ? map.action()[a] : a;
         };
     }
 
     /**
-     * The mapping of {@code world}'s schema onto {@code model}'s by names: {@code [0]} the world
-     * index of each model variable, {@code [1]} the world index of each model action, {@code [2 + k]}
-     * the model's value index of each world value of nominal variable {@code k} (empty for a numeric
-     * one); null when the names do not match as sets.
+     * A model's schema matched to a world's by names: the world's index of each model variable and
+     * action, and for each nominal model variable the model's index of each world value (null for a
+     * numeric one).
      */
-    private static int[][] byName(TransitionSchema world, TransitionSchema model) {
-        List<StateVariable> mv = model.variables();
-        List<StateVariable> wv = world.variables();
-        if (mv.size() != wv.size() || model.actions().size() != world.actions().size()) {
-            return null;
-        }
-        int[][] out = new int[2 + mv.size()][];
-        out[0] = new int[mv.size()];
-        for (int k = 0; k < mv.size(); k++) {
-            StateVariable m = mv.get(k);
-            int j = -1;
-            for (int i = 0; i < wv.size(); i++) {
-                if (wv.get(i).name().equals(m.name())) {
-                    j = i;
+    private record ByName(int[] variable, int[] action, int[][] value) {
+        /** The match of {@code model} onto {@code world}, or null when the names differ as sets. */
+        static ByName of(TransitionSchema world, TransitionSchema model) {
+            List<StateVariable> mv = model.variables();
+            if (mv.size() != world.variables().size() || model.actions().size() != world.actions().size()) {
+                return null;
+            }
+            int[] variable = new int[mv.size()];
+            int[][] value = new int[mv.size()][];
+            for (int k = 0; k < mv.size(); k++) {
+                StateVariable m = mv.get(k);
+                int j = world.indexOf(m.name());
+                if (j < 0) {
+                    return null;
+                }
+                StateVariable w = world.variable(j);
+                if (w.isNumeric() != m.isNumeric() || w.values().size() != m.values().size()
+                        || !new HashSet<>(w.values()).equals(new HashSet<>(m.values()))) {
+                    return null;
+                }
+                variable[k] = j;
+                if (!m.isNumeric()) {
+                    value[k] = w.values().stream().mapToInt(m.values()::indexOf).toArray();
                 }
             }
-            if (j < 0 || wv.get(j).isNumeric() != m.isNumeric()
-                    || !new HashSet<>(wv.get(j).values()).equals(new HashSet<>(m.values()))
-                    || wv.get(j).values().size() != m.values().size()) {
-                return null;
-            }
-            out[0][k] = j;
-            List<String> w = wv.get(j).values();
-            out[2 + k] = new int[w.size()];
-            for (int i = 0; i < w.size(); i++) {
-                out[2 + k][i] = m.values().indexOf(w.get(i));
-            }
+            int[] action = model.actions().stream().mapToInt(world::actionIndex).toArray();
+            return Arrays.stream(action).anyMatch(a -> a < 0) ? null : new ByName(variable, action, value);
         }
-        out[1] = new int[model.actions().size()];
-        for (int a = 0; a < out[1].length; a++) {
-            out[1][a] = world.actions().indexOf(model.actions().get(a));
-            if (out[1][a] < 0) {
-                return null;
+
+        /** Whether every index maps to itself (the schemas agree in order too). */
+        boolean identity() {
+            for (int k = 0; k < variable.length; k++) {
+                if (variable[k] != k || value[k] != null && !isIdentity(value[k])) {
+                    return false;
+                }
             }
+            return isIdentity(action);
         }
-        return out;
+
+        private static boolean isIdentity(int[] p) {
+            for (int i = 0; i < p.length; i++) {
+                if (p[i] != i) {
+                    return false;
+                }
+            }
+            return true;
+        }
     }
 
     /**
@@ -176,7 +172,7 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
      */
     public static void check(Path model, CompiledPolicy policy, Scenario s) {
         World w = new World(s);
-        if (byName(w.schema(), policy.abstraction().schema()) == null) {
+        if (ByName.of(w.schema(), policy.abstraction().schema()) == null) {
             throw new InvalidInputException(model + ": the model's state variables and actions "
                     + policy.abstraction().schema().variables() + " " + policy.actionNames()
                     + " are not those of scenario " + s.name() + " " + w.schema().variables() + " "

@@ -87,6 +87,8 @@ class FiguresTest {
         // files it wrote, one after the other, and compare the bytes that the product's encoder gives
         List<Figure> figures = Figures.runFigures(RunData.load(dir));
         assertTrue(figures.size() >= 10);
+        assertEquals(figures.stream().map(Figure::file).toList(), Figures.runFigureFiles(run),
+                "the files named without drawing are the figures drawn, in their order");
         for (Figure f : figures) {
             java.io.ByteArrayOutputStream png = new java.io.ByteArrayOutputStream();
             PngWriter.write(f.render(Figures.SIZE).image(), png);

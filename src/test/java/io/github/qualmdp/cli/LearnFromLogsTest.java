@@ -201,6 +201,10 @@ class LearnFromLogsTest {
         assertTrue(listed.containsAll(List.of("refined-model.json", "partition-refined.png", "policy-refined.png",
                 "values-refined.png")), listed.toString());
         assertTrue(Files.readString(out.resolve("report.md")).contains("| refined | 40 |"));
+        io.github.qualmdp.chart.RunData folder = io.github.qualmdp.chart.RunData.load(out);
+        assertEquals(io.github.qualmdp.chart.Figures.runFigures(folder).stream()
+                .map(io.github.qualmdp.chart.Figure::file).toList(), io.github.qualmdp.chart.Figures.runFigureFiles(folder),
+                "a log's folder: the files named without drawing are the figures drawn");
         // the same log and flags give the same refined model, byte for byte
         Path again = dir.resolve("again");
         assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", again.toString(), "--refine",
