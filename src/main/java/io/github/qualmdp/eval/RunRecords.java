@@ -60,23 +60,10 @@ public final class RunRecords {
     }
 
     /**
-     * The record of {@code learn}: the log, settings, the models' sizes and times (no scores: no
-     * simulator), timings.
+     * The record of {@code learn}: the log, settings (the rewards belonging to the states at
+     * {@code rewardOf}, the refinement's options {@code refine}, null for none), the models' sizes
+     * and times (no scores: no simulator), timings.
      */
-    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
-                                  LearnOptions options, List<LearnedModel> models) {
-        return learn(log, logSha256, rows, seed, discount, gridCell, options, io.github.qualmdp.learn.RewardTime.T,
-                models);
-    }
-
-    /** The record of {@code learn} from a log whose rewards belong to the states at {@code rewardOf}. */
-    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
-                                  LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
-                                  List<LearnedModel> models) {
-        return learn(log, logSha256, rows, seed, discount, gridCell, options, rewardOf, null, models);
-    }
-
-    /** The record of {@code learn}, with the refinement's options {@code refine} (null: none). */
     public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
                                   LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
                                   io.github.qualmdp.refine.RefineOptions refine, List<LearnedModel> models) {
