@@ -3,6 +3,7 @@ package io.github.qualmdp.chart;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.eval.LossMap;
+import io.github.qualmdp.eval.ModelScenario;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.scenario.Area;
 
@@ -181,8 +182,8 @@ public final class Figures {
             maps = new LossMap[ms.length];
             for (int k = 0; k < ms.length; k++) {
                 if (ms[k] != null) {
-                    maps[k] = LossMap.of(run.world(), a, run.scenario().discount(), run.oracle(), ms[k].policy()::act,
-                            nx, ny, PER_CELL, SEED);
+                    maps[k] = LossMap.of(run.world(), a, run.scenario().discount(), run.oracle(),
+                            ModelScenario.controller(ms[k].policy(), run.world()), nx, ny, PER_CELL, SEED);
                 }
             }
             // the scale of the models that compete with the oracle (grid, refined) when there are any,
