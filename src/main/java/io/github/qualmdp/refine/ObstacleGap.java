@@ -4,7 +4,10 @@ import io.github.qualmdp.qtree.Box;
 
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
+import java.util.Optional;
 
 /**
  * {@link Criterion#GAP}: q-states that hold both sides of an obstacle. The robot is never inside an
@@ -20,6 +23,15 @@ import java.util.List;
  * between the edge and a step from it, which moves cross). The split is at the gap's middle, with
  * at least {@value #MIN_SIDE_SAMPLES} samples a side and no minimum width (the obstacle takes the
  * width). Gain: {@code −log10} of that probability (the largest double when it is 0).
+ *
+ * <p>A box whose free space is L-shaped around an obstacle (a strip below a U's bottom wall and a
+ * column beside its arm, with a strip inside the U) leaves no band on any axis: the column fills
+ * the band of the wall, the strip that of the arm. For such a box the criterion looks for a cut on
+ * one variable (between two consecutive sample coordinates, at most {@value #MAX_CUTS} cuts evenly
+ * over the samples' order) after which one side's samples leave such a gap on another variable,
+ * its probability multiplied by the number of cuts and sides tried; the split is at the cut (the
+ * gap itself is split when the criterion next sees the side). Results are kept per box, so a
+ * refinement computes each box's once.
  */
 final class ObstacleGap implements SplitCriterion {
     /** The largest probability of a gap under evenly spread positions that is still taken for an obstacle. */
@@ -28,7 +40,16 @@ final class ObstacleGap implements SplitCriterion {
     /** The fewest samples on each side of a gap split. */
     static final int MIN_SIDE_SAMPLES = 3;
 
+    /**
+     * About the most cuts tried per variable for a gap on one side of a cut: a box of a few dozen
+     * samples (where the L-shapes are found) is cut between every two, one of thousands within
+     * 1/64 of its samples, which bounds the search's time.
+     */
+    static final int MAX_CUTS = 64;
+
     private final double minGap;
+    /** The split after a cut of each box seen (empty when none), as a candidate of state −1. */
+    private final Map<Box, Optional<Candidate>> cutThenGap = new HashMap<>();
 
     /** The criterion for obstacles at least {@code minGap} thick (m). */
     ObstacleGap(double minGap) {
@@ -45,6 +66,14 @@ final class ObstacleGap implements SplitCriterion {
         List<Candidate> out = new ArrayList<>();
         for (int s = 0; s < round.qtree().size(); s++) {
             Candidate c = gap(s, round.box(s), round.rows(s), round.samples(), minGap);
+            if (c == null) {
+                int[] rows = round.rows(s);
+                Optional<Candidate> k = cutThenGap.computeIfAbsent(round.box(s),
+                        b -> Optional.ofNullable(cutThenGap(-1, b, rows, round.samples(), minGap)));
+                if (k.isPresent()) {
+                    c = new Candidate(s, k.get().var(), k.get().threshold(), Criterion.GAP, k.get().gain());
+                }
+            }
             if (c != null) {
                 out.add(c);
             }
@@ -62,6 +91,38 @@ final class ObstacleGap implements SplitCriterion {
         return false;
     }
 
+    /**
+     * The most significant gap of {@code rows} on {@code v} that no move of theirs crosses, inside
+     * {@code box}, as {natural log of its probability, its middle}; null when none is at least
+     * {@code minGap} wide with {@value #MIN_SIDE_SAMPLES} samples a side.
+     */
+    private static double[] widestGap(int v, int[] rows, Samples smp, double minGap, Box box, double[] xs) {
+        int n = rows.length;
+        double[] col = smp.t[v];
+        for (int i = 0; i < n; i++) {
+            xs[i] = col[rows[i]];
+        }
+        Arrays.sort(xs, 0, n);
+        double range = xs[n - 1] - xs[0];
+        if (!(range > 0)) {
+            return null;
+        }
+        double[] best = null;
+        for (int i = MIN_SIDE_SAMPLES - 1; i < n - MIN_SIDE_SAMPLES; i++) {
+            double g = xs[i + 1] - xs[i];
+            if (g < minGap || !(g > 0)) {
+                continue;
+            }
+            double logP = Math.log(n - 1) + (n - 2) * Math.log1p(-g / range);
+            double thr = xs[i] + g / 2;
+            if ((best == null || logP < best[0]) && thr > box.lo(v) && thr < box.hi(v)
+                    && !crossed(v, thr, rows, smp)) {
+                best = new double[] {logP, thr};
+            }
+        }
+        return best;
+    }
+
     /** The obstacle gap of q-state {@code s}, or null when its samples leave none. */
     static Candidate gap(int s, Box box, int[] rows, Samples smp, double minGap) {
         int n = rows.length;
@@ -73,35 +134,72 @@ final class ObstacleGap implements SplitCriterion {
         double bestThr = Double.NaN;
         double[] xs = new double[n];
         for (int v = 0; v < smp.t.length; v++) {
-            double[] col = smp.t[v];
-            for (int i = 0; i < n; i++) {
-                xs[i] = col[rows[i]];
-            }
-            Arrays.sort(xs);
-            double range = xs[n - 1] - xs[0];
-            if (!(range > 0)) {
-                continue;
-            }
-            for (int i = MIN_SIDE_SAMPLES - 1; i < n - MIN_SIDE_SAMPLES; i++) {
-                double g = xs[i + 1] - xs[i];
-                if (g < minGap || !(g > 0)) {
-                    continue;
-                }
-                double f = g / range;
-                double logP = Math.log(n - 1) + (n - 2) * Math.log1p(-f);
-                double thr = xs[i] + g / 2;
-                if (logP < best && thr > box.lo(v) && thr < box.hi(v) && !crossed(v, thr, rows, smp)) {
-                    best = logP;
-                    bestVar = v;
-                    bestThr = thr;
-                }
+            double[] g = widestGap(v, rows, smp, minGap, box, xs);
+            if (g != null && g[0] < best) {
+                best = g[0];
+                bestVar = v;
+                bestThr = g[1];
             }
         }
-        if (bestVar < 0) {
+        return bestVar < 0 ? null : candidate(s, bestVar, bestThr, best);
+    }
+
+    /**
+     * The cut of q-state {@code s} on one variable after which one side's samples leave an obstacle
+     * gap on another, or null when no cut does (see the class comment).
+     */
+    static Candidate cutThenGap(int s, Box box, int[] rows, Samples smp, double minGap) {
+        int n = rows.length;
+        if (n < 3 * MIN_SIDE_SAMPLES) {
             return null;
         }
-        // a gap as wide as the range (every sample on a side at one position) has probability 0
-        double gain = Double.isInfinite(best) ? Double.MAX_VALUE : -best / Math.log(10);
-        return new Candidate(s, bestVar, bestThr, Criterion.GAP, gain);
+        double best = Math.log(SIGNIFICANCE);
+        int bestVar = -1;
+        double bestThr = Double.NaN;
+        double[] xs = new double[n];
+        for (int u = 0; u < smp.t.length; u++) {
+            double[] cu = smp.t[u];
+            int[] sorted = Arrays.stream(rows).boxed().sorted((a, b) -> Double.compare(cu[a], cu[b]))
+                    .mapToInt(Integer::intValue).toArray();
+            int stride = Math.max(1, (n - 2 * MIN_SIDE_SAMPLES) / MAX_CUTS);
+            int tried = 0;
+            List<double[]> found = new ArrayList<>();
+            for (int i = MIN_SIDE_SAMPLES - 1; i < n - MIN_SIDE_SAMPLES; i += stride) {
+                double a = cu[sorted[i]];
+                double b = cu[sorted[i + 1]];
+                double cut = a + (b - a) / 2;
+                if (!(b > a) || !(cut > box.lo(u) && cut < box.hi(u))) {
+                    continue;
+                }
+                tried++;
+                int[][] sides = {Arrays.copyOfRange(sorted, 0, i + 1), Arrays.copyOfRange(sorted, i + 1, n)};
+                for (int[] side : sides) {
+                    if (side.length < 2 * MIN_SIDE_SAMPLES) {
+                        continue;
+                    }
+                    for (int v = 0; v < smp.t.length; v++) {
+                        double[] g = v == u ? null : widestGap(v, side, smp, minGap, box, xs);
+                        if (g != null) {
+                            found.add(new double[] {g[0], cut});
+                        }
+                    }
+                }
+            }
+            double tries = Math.log(Math.max(1, 2 * tried));
+            for (double[] f : found) {
+                if (f[0] + tries < best) {
+                    best = f[0] + tries;
+                    bestVar = u;
+                    bestThr = f[1];
+                }
+            }
+        }
+        return bestVar < 0 ? null : candidate(s, bestVar, bestThr, best);
+    }
+
+    /** A gap split with gain {@code −log10} of probability {@code exp(logP)} (the largest double when it is 0). */
+    private static Candidate candidate(int s, int var, double thr, double logP) {
+        double gain = Double.isInfinite(logP) ? Double.MAX_VALUE : -logP / Math.log(10);
+        return new Candidate(s, var, thr, Criterion.GAP, gain);
     }
 }

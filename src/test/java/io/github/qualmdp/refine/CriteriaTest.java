@@ -11,6 +11,7 @@ import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.QState;
+import io.github.qualmdp.qtree.QTree;
 import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.scenario.Exploration;
 import io.github.qualmdp.scenario.Noise;
@@ -387,5 +388,32 @@ class CriteriaTest {
         Refinement none = Refiner.refine(open.base(), open.data(),
                 RefineOptions.defaults().withCriteria(Set.of(Criterion.GAP)).withMaxQStates(64));
         assertTrue(none.splits().isEmpty(), "splits in the open: " + none.splits());
+    }
+
+    /**
+     * A goal inside a U that opens upwards (u-trap's obstacles): no q-state keeps samples from the
+     * U's inside and from below its bottom wall, where a move between them is always blocked. The
+     * base tree's boxes join the two around the U's arms (an L-shaped free space that leaves no
+     * band across the whole box), so this needs the gap after a cut.
+     */
+    @Test
+    void gapSeparatesTheInsideOfAUFromTheStripBelowIt() {
+        Run r = learn(world("u", List.of(new Region("goal", new Rect(4.2, 5.8, 3.4, 5.0), 10)),
+                List.of(new Rect(3.3, 3.5, 2.5, 7.0), new Rect(6.5, 6.7, 2.5, 7.0), new Rect(3.3, 6.7, 2.5, 2.7))));
+        Refinement out = alone(r, Criterion.GAP, 64);
+        QTree qt = out.model().abstraction().qtree();
+        boolean[][] holds = new boolean[qt.size()][2];
+        double[] x = r.data().columnT(0);
+        double[] y = r.data().columnT(1);
+        for (int i = 0; i < x.length; i++) {
+            boolean inside = x[i] > 3.5 && x[i] < 6.5 && y[i] > 2.7 && y[i] < 7.0;
+            boolean below = x[i] > 3.3 && x[i] < 6.7 && y[i] < 2.5;
+            if (inside || below) {
+                holds[qt.lookup(new double[] {x[i], y[i]})][inside ? 1 : 0] = true;
+            }
+        }
+        for (int q = 0; q < qt.size(); q++) {
+            assertFalse(holds[q][0] && holds[q][1], qt.state(q) + " holds the U's inside and the strip below it");
+        }
     }
 }
