@@ -31,7 +31,7 @@ import java.util.Optional;
  * over the samples' order) after which one side's samples leave such a gap on another variable,
  * its probability multiplied by the number of cuts and sides tried; the split is at the cut (the
  * gap itself is split when the criterion next sees the side). Results are kept per box, so a
- * refinement computes each box's once.
+ * refinement computes each box's split once.
  */
 final class ObstacleGap implements SplitCriterion {
     /** The largest probability of a gap under evenly spread positions that is still taken for an obstacle. */
@@ -48,8 +48,11 @@ final class ObstacleGap implements SplitCriterion {
     static final int MAX_CUTS = 64;
 
     private final double minGap;
-    /** The split after a cut of each box seen (empty when none), as a candidate of state −1. */
-    private final Map<Box, Optional<Candidate>> cutThenGap = new HashMap<>();
+    /**
+     * The split of each box seen (empty when none), as a candidate of state −1: a box's samples, and
+     * so its split, do not change during a refinement, which asks again after every split.
+     */
+    private final Map<Box, Optional<Candidate>> splits = new HashMap<>();
 
     /** The criterion for obstacles at least {@code minGap} thick (m). */
     ObstacleGap(double minGap) {
@@ -65,17 +68,13 @@ final class ObstacleGap implements SplitCriterion {
     public List<Candidate> propose(Round round) {
         List<Candidate> out = new ArrayList<>();
         for (int s = 0; s < round.qtree().size(); s++) {
-            Candidate c = gap(s, round.box(s), round.rows(s), round.samples(), minGap);
-            if (c == null) {
-                int[] rows = round.rows(s);
-                Optional<Candidate> k = cutThenGap.computeIfAbsent(round.box(s),
-                        b -> Optional.ofNullable(cutThenGap(-1, b, rows, round.samples(), minGap)));
-                if (k.isPresent()) {
-                    c = new Candidate(s, k.get().var(), k.get().threshold(), Criterion.GAP, k.get().gain());
-                }
-            }
-            if (c != null) {
-                out.add(c);
+            int[] rows = round.rows(s);
+            Optional<Candidate> k = splits.computeIfAbsent(round.box(s), b -> {
+                Candidate c = gap(-1, b, rows, round.samples(), minGap);
+                return Optional.ofNullable(c != null ? c : cutThenGap(-1, b, rows, round.samples(), minGap));
+            });
+            if (k.isPresent()) {
+                out.add(new Candidate(s, k.get().var(), k.get().threshold(), Criterion.GAP, k.get().gain()));
             }
         }
         return out;
@@ -91,12 +90,16 @@ final class ObstacleGap implements SplitCriterion {
         return false;
     }
 
+    /** An empty band in the samples' coordinates: the natural log of its probability, and its middle. */
+    private record Band(double logP, double middle) {
+    }
+
     /**
-     * The most significant gap of {@code rows} on {@code v} that no move of theirs crosses, inside
-     * {@code box}, as {natural log of its probability, its middle}; null when none is at least
-     * {@code minGap} wide with {@value #MIN_SIDE_SAMPLES} samples a side.
+     * The most significant band of {@code rows} on {@code v} that no move of theirs crosses, inside
+     * {@code box}; null when none is at least {@code minGap} wide with {@value #MIN_SIDE_SAMPLES}
+     * samples a side.
      */
-    private static double[] widestGap(int v, int[] rows, Samples smp, double minGap, Box box, double[] xs) {
+    private static Band widestGap(int v, int[] rows, Samples smp, double minGap, Box box, double[] xs) {
         int n = rows.length;
         double[] col = smp.t[v];
         for (int i = 0; i < n; i++) {
@@ -107,7 +110,7 @@ final class ObstacleGap implements SplitCriterion {
         if (!(range > 0)) {
             return null;
         }
-        double[] best = null;
+        Band best = null;
         for (int i = MIN_SIDE_SAMPLES - 1; i < n - MIN_SIDE_SAMPLES; i++) {
             double g = xs[i + 1] - xs[i];
             if (g < minGap || !(g > 0)) {
@@ -115,9 +118,9 @@ final class ObstacleGap implements SplitCriterion {
             }
             double logP = Math.log(n - 1) + (n - 2) * Math.log1p(-g / range);
             double thr = xs[i] + g / 2;
-            if ((best == null || logP < best[0]) && thr > box.lo(v) && thr < box.hi(v)
+            if ((best == null || logP < best.logP()) && thr > box.lo(v) && thr < box.hi(v)
                     && !crossed(v, thr, rows, smp)) {
-                best = new double[] {logP, thr};
+                best = new Band(logP, thr);
             }
         }
         return best;
@@ -134,11 +137,11 @@ final class ObstacleGap implements SplitCriterion {
         double bestThr = Double.NaN;
         double[] xs = new double[n];
         for (int v = 0; v < smp.t.length; v++) {
-            double[] g = widestGap(v, rows, smp, minGap, box, xs);
-            if (g != null && g[0] < best) {
-                best = g[0];
+            Band g = widestGap(v, rows, smp, minGap, box, xs);
+            if (g != null && g.logP() < best) {
+                best = g.logP();
                 bestVar = v;
-                bestThr = g[1];
+                bestThr = g.middle();
             }
         }
         return bestVar < 0 ? null : candidate(s, bestVar, bestThr, best);
@@ -163,7 +166,8 @@ final class ObstacleGap implements SplitCriterion {
                     .mapToInt(Integer::intValue).toArray();
             int stride = Math.max(1, (n - 2 * MIN_SIDE_SAMPLES) / MAX_CUTS);
             int tried = 0;
-            List<double[]> found = new ArrayList<>();
+            double sideBest = Double.POSITIVE_INFINITY;
+            double sideCut = Double.NaN;
             for (int i = MIN_SIDE_SAMPLES - 1; i < n - MIN_SIDE_SAMPLES; i += stride) {
                 double a = cu[sorted[i]];
                 double b = cu[sorted[i + 1]];
@@ -178,20 +182,20 @@ final class ObstacleGap implements SplitCriterion {
                         continue;
                     }
                     for (int v = 0; v < smp.t.length; v++) {
-                        double[] g = v == u ? null : widestGap(v, side, smp, minGap, box, xs);
-                        if (g != null) {
-                            found.add(new double[] {g[0], cut});
+                        Band g = v == u ? null : widestGap(v, side, smp, minGap, box, xs);
+                        if (g != null && g.logP() < sideBest) {
+                            sideBest = g.logP();
+                            sideCut = cut;
                         }
                     }
                 }
             }
-            double tries = Math.log(Math.max(1, 2 * tried));
-            for (double[] f : found) {
-                if (f[0] + tries < best) {
-                    best = f[0] + tries;
-                    bestVar = u;
-                    bestThr = f[1];
-                }
+            // the same correction for every cut on u: the most significant band decides
+            double corrected = sideBest + Math.log(Math.max(1, 2 * tried));
+            if (corrected < best) {
+                best = corrected;
+                bestVar = u;
+                bestThr = sideCut;
             }
         }
         return bestVar < 0 ? null : candidate(s, bestVar, bestThr, best);
