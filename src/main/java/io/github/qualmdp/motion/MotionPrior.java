@@ -39,10 +39,12 @@ import java.util.List;
  *
  * @param kappa            pseudo-samples of the prior in every row (finite, ≥ 0)
  * @param visitsPerCell    mean visits of the moves' paths per cell of the occupancy map (> 0)
+ * @param cellSteps        widest cell of the occupancy map, in steps (the longest mean displacement
+ *                         of an action; > 0, {@code Double.POSITIVE_INFINITY} for none)
  * @param positions        most positions per configuration (≥ 1)
  * @param displacements    most displacements per action (≥ 1)
  */
-public record MotionPrior(double kappa, double visitsPerCell, int positions, int displacements) {
+public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, int positions, int displacements) {
     public MotionPrior {
         if (!(kappa >= 0) || !Double.isFinite(kappa)) {
             throw new IllegalArgumentException("motion prior kappa must be finite and >= 0, got " + kappa);
@@ -51,6 +53,9 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
             throw new IllegalArgumentException("motion prior visits per cell must be finite and > 0, got "
                     + visitsPerCell);
         }
+        if (!(cellSteps > 0)) {
+            throw new IllegalArgumentException("motion prior cell steps must be > 0, got " + cellSteps);
+        }
         if (positions < 1 || displacements < 1) {
             throw new IllegalArgumentException("motion prior positions and displacements must be >= 1, got "
                     + positions + " and " + displacements);
@@ -58,26 +63,35 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
     }
 
     /**
-     * κ = 32, 3 visits a cell, 32 positions, 64 displacements. Away from obstacles the prior is the
-     * robot's own motion, known from every sample of the action, while a cell's counts are a handful,
-     * so it deserves far more weight than a few pseudo-samples: on the tuning worlds the 25 cm grid
-     * scored best with κ = 32 of {2, 8, 32, 128} (128 no better), and 32 against 2 also raised the
-     * 50 cm grid and the refined model; 3 visits a cell was among the best of 2–6 with κ = 2
-     * ({@code docs/refinement.md}).
+     * κ = 32, 3 visits a cell, cells no wider than a sixth of a step, 32 positions, 64
+     * displacements. Away from obstacles the prior is the robot's own motion, known from every
+     * sample of the action, while a cell's counts are a handful, so it deserves far more weight
+     * than a few pseudo-samples: on the tuning worlds the 25 cm grid scored best with κ = 32 of
+     * {2, 8, 32, 128} (128 no better), and 32 against 2 also raised the 50 cm grid and the refined
+     * model. 3 visits a cell was among the best of 2–6 with κ = 2. A cell wider than a wall is
+     * visited by the paths beside the wall and lets the prior through it: from 5,000 transitions 3
+     * visits make 13 cm cells, and a sixth of a step (the mean displacement of about 0.44 m that
+     * slips leave of a 0.5 m move: 7 cm cells, under 2 visits) raised both models there, while
+     * from 20,000 transitions (3 cm cells) the bound does not bind; 2 visits at every density cost
+     * the refined model at 20,000 ({@code docs/refinement.md}).
      */
     public static MotionPrior defaults() {
-        return new MotionPrior(32, 3, 32, 64);
+        return new MotionPrior(32, 3, 1.0 / 6, 32, 64);
     }
 
-    /** The settings as text, e.g. {@code kappa=32.0,visitsPerCell=3.0,positions=32,displacements=64}. */
+    /**
+     * The settings as text, e.g.
+     * {@code kappa=32.0,visitsPerCell=3.0,cellSteps=0.16666666666666666,positions=32,displacements=64}.
+     */
     public String label() {
-        return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",positions=" + positions
+        return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",cellSteps=" + cellSteps
+                + ",positions=" + positions
                 + ",displacements=" + displacements;
     }
 
     /** These settings with another κ. */
     public MotionPrior withKappa(double k) {
-        return new MotionPrior(k, visitsPerCell, positions, displacements);
+        return new MotionPrior(k, visitsPerCell, cellSteps, positions, displacements);
     }
 
     /**
@@ -90,7 +104,7 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
         if (kappa == 0) {
             return dbns;
         }
-        Motion m = new Motion(data, ab.qtree(), visitsPerCell, displacements);
+        Motion m = new Motion(data, ab.qtree(), visitsPerCell, cellSteps, displacements);
         return java.util.stream.IntStream.range(0, dbns.size()).parallel()
                 .mapToObj(a -> smooth(dbns.get(a), a, m, qd)).toList();
     }
@@ -224,7 +238,7 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
         final double[][][] disp; // [action][k][var]
         final OccupancyMap map;
 
-        Motion(TransitionDataset data, QTree qt, double visitsPerCell, int most) {
+        Motion(TransitionDataset data, QTree qt, double visitsPerCell, double cellSteps, int most) {
             this.qt = qt;
             int[] idx = qt.schemaIndex(data.schema());
             int k = idx.length;
@@ -234,7 +248,7 @@ public record MotionPrior(double kappa, double visitsPerCell, int positions, int
                 t[v] = data.columnT(idx[v]);
                 t1[v] = data.columnT1(idx[v]);
             }
-            OccupancyMap visited = OccupancyMap.of(qt.domain(), t, t1, data.actions(), visitsPerCell);
+            OccupancyMap visited = OccupancyMap.of(qt.domain(), t, t1, data.actions(), visitsPerCell, cellSteps);
             int actions = data.schema().actions().size();
             int[] act = data.actions();
             int n = data.size();

@@ -7,13 +7,20 @@ import java.util.BitSet;
 /**
  * The free space a log shows: a uniform grid over a box whose cells are visited when the straight
  * path of some move of the log passes through them (a move that changed the position travelled
- * that path, so it is free) or some position lies in them. Regions of unvisited cells (connected
- * along the axes) of at least {@value #MIN_OBSTACLE_CELLS} cells that a blocked move would have
- * crossed are taken for obstacles, and a move whose straight path meets such a cell is blocked.
- * The cell side is chosen from the data so that the paths visit a cell {@code visitsPerCell}
- * times on average: a free cell is then left empty by chance with
+ * that path, so it is free) or some position lies in them. A move that did not change the position
+ * was blocked by an obstacle within one step along its path, so the first unvisited cell on that
+ * path is where it met the obstacle. In a region of unvisited cells (connected along the axes) of
+ * at least {@value #MIN_OBSTACLE_CELLS} cells, the cells within one step (counted along the axes
+ * through the region) of such a meeting cell are taken for an obstacle, and a move whose straight
+ * path meets one is blocked. The cell side is chosen from the data so that the paths visit a cell
+ * {@code visitsPerCell} times on average: a free cell is then left empty by chance with
  * probability about {@code exp(-visitsPerCell)}, a region of several such cells far more rarely,
  * while the cells inside a wall are never visited (moves into it are blocked and travel nothing).
+ *
+ * <p>Why only within a step: where the robot went rarely (beside a door, behind an obstacle),
+ * cells that chance left empty join a wall's region, and the region as a whole would block moves
+ * a metre from the wall (on a generated world at 5,000 transitions, inside a goal beside a wall's
+ * end). No blocked move says anything about space further than a step from where it stopped.
  * Immutable.
  */
 public final class OccupancyMap {
@@ -40,15 +47,21 @@ public final class OccupancyMap {
     /**
      * The map of the moves from {@code t[v][r]} to {@code t1[v][r]} (one column per dimension of
      * {@code domain}) made by actions {@code action[r]}, with cells that the paths visit
-     * {@code visitsPerCell} times on average.
+     * {@code visitsPerCell} times on average, but no wider than {@code cellSteps} steps (the
+     * longest of the actions' mean displacements over the moves that changed the position;
+     * {@code Double.POSITIVE_INFINITY}: no such bound).
      */
-    public static OccupancyMap of(Box domain, double[][] t, double[][] t1, int[] action, double visitsPerCell) {
+    public static OccupancyMap of(Box domain, double[][] t, double[][] t1, int[] action, double visitsPerCell,
+                                  double cellSteps) {
         int k = domain.dimensions();
         if (t.length != k || t1.length != k) {
             throw new IllegalArgumentException("positions have " + t.length + " columns for a " + k + "-d domain");
         }
         if (!(visitsPerCell > 0) || !Double.isFinite(visitsPerCell)) {
             throw new IllegalArgumentException("visitsPerCell must be finite and > 0, got " + visitsPerCell);
+        }
+        if (!(cellSteps > 0)) {
+            throw new IllegalArgumentException("cellSteps must be > 0, got " + cellSteps);
         }
         int n = t.length == 0 ? 0 : t[0].length;
         double volume = 1;
@@ -69,6 +82,10 @@ public final class OccupancyMap {
                 : Math.pow(visitsPerCell / Math.max(perCellFactor, 1e-300), 1.0 / (k - 1));
         if (!(h > 0) || !Double.isFinite(h)) {
             h = Math.pow(volume, 1.0 / k);
+        }
+        Displacements moves = Displacements.of(t, t1, action);
+        if (moves.step() > 0 && cellSteps * moves.step() < h) {
+            h = cellSteps * moves.step();
         }
         int[] cnt = counts(domain, h);
         while (cells(cnt) > MAX_CELLS) {
@@ -95,44 +112,65 @@ public final class OccupancyMap {
                 visited.set(index(domain, h, cnt, p));
             }
         }
-        return new OccupancyMap(domain, h, cnt, obstacles(visited, blockedPaths(domain, h, cnt, t, t1, action), cnt),
-                null, 0);
+        BitSet met = metCells(domain, h, cnt, t, action, moves, visited);
+        int depth = Math.max(1, (int) Math.ceil(moves.step() / h - 1e-9));
+        return new OccupancyMap(domain, h, cnt, obstacles(visited, met, depth, cnt), null, 0);
     }
 
     /**
-     * The cells that a blocked move (the position did not change) would have crossed on its way:
-     * from its position along its action's mean displacement over the moves that changed the
-     * position, clipped to the domain; the start cell excluded.
+     * Each action's mean displacement over the moves that changed the position ({@code mean},
+     * zero for an action without one), the longest of them ({@code step}), and which rows did not
+     * change the position ({@code blocked}).
      */
-    private static BitSet blockedPaths(Box domain, double h, int[] cnt, double[][] t, double[][] t1, int[] action) {
-        int k = t.length;
-        int n = action.length;
-        int actions = 0;
-        for (int a : action) {
-            actions = Math.max(actions, a + 1);
-        }
-        double[][] mean = new double[actions][k];
-        int[] moved = new int[actions];
-        boolean[] blocked = new boolean[n];
-        for (int r = 0; r < n; r++) {
-            boolean same = true;
-            for (int v = 0; v < k; v++) {
-                same &= t1[v][r] == t[v][r];
+    private record Displacements(double[][] mean, double step, boolean[] blocked) {
+        static Displacements of(double[][] t, double[][] t1, int[] action) {
+            int k = t.length;
+            int n = action.length;
+            int actions = 0;
+            for (int a : action) {
+                actions = Math.max(actions, a + 1);
             }
-            blocked[r] = same;
-            if (!same) {
-                moved[action[r]]++;
+            double[][] mean = new double[actions][k];
+            int[] moved = new int[actions];
+            boolean[] blocked = new boolean[n];
+            for (int r = 0; r < n; r++) {
+                boolean same = true;
                 for (int v = 0; v < k; v++) {
-                    mean[action[r]][v] += t1[v][r] - t[v][r];
+                    same &= t1[v][r] == t[v][r];
+                }
+                blocked[r] = same;
+                if (!same) {
+                    moved[action[r]]++;
+                    for (int v = 0; v < k; v++) {
+                        mean[action[r]][v] += t1[v][r] - t[v][r];
+                    }
                 }
             }
-        }
-        for (int a = 0; a < actions; a++) {
-            for (int v = 0; v < k; v++) {
-                mean[a][v] = moved[a] == 0 ? 0 : mean[a][v] / moved[a];
+            double step = 0;
+            for (int a = 0; a < actions; a++) {
+                double len = 0;
+                for (int v = 0; v < k; v++) {
+                    mean[a][v] = moved[a] == 0 ? 0 : mean[a][v] / moved[a];
+                    len += mean[a][v] * mean[a][v];
+                }
+                step = Math.max(step, Math.sqrt(len));
             }
+            return new Displacements(mean, step, blocked);
         }
-        BitSet out = new BitSet();
+    }
+
+    /**
+     * Where blocked moves met unvisited space: the first unvisited cell (the start cell excluded)
+     * on the path that each blocked move would have travelled, from its position along its
+     * action's mean displacement, clipped to the domain.
+     */
+    private static BitSet metCells(Box domain, double h, int[] cnt, double[][] t, int[] action, Displacements moves,
+                                   BitSet visited) {
+        int k = t.length;
+        int n = action.length;
+        double[][] mean = moves.mean();
+        boolean[] blocked = moves.blocked();
+        BitSet met = new BitSet();
         double[] a = new double[k];
         double[] b = new double[k];
         double[] p = new double[k];
@@ -154,21 +192,23 @@ public final class OccupancyMap {
                     p[v] = a[v] + f * (b[v] - a[v]);
                 }
                 int c = index(domain, h, cnt, p);
-                if (c != start) {
-                    out.set(c);
+                if (c != start && !visited.get(c)) {
+                    met.set(c);
+                    break;
                 }
             }
         }
-        return out;
+        return met;
     }
 
     /**
-     * The unvisited cells whose connected region of unvisited cells (neighbours along an axis)
-     * holds at least {@value #MIN_OBSTACLE_CELLS} cells and is crossed by the path of some blocked
-     * move: a wall's inside is one long region that blocked moves run into, the cells that chance
-     * leaves empty are few and in the open, where no move is blocked.
+     * In each region of unvisited cells (neighbours along an axis) of at least
+     * {@value #MIN_OBSTACLE_CELLS} cells, the cells at most {@code depth} neighbour steps through
+     * the region from a cell of {@code met}: a wall's inside is one long region that blocked moves
+     * run into, the cells that chance leaves empty are few and in the open, where no move is
+     * blocked, and those that join a wall's region lie beyond its depth.
      */
-    private static BitSet obstacles(BitSet visited, BitSet blockedPaths, int[] cnt) {
+    private static BitSet obstacles(BitSet visited, BitSet met, int depth, int[] cnt) {
         int total = (int) cells(cnt);
         BitSet empty = new BitSet(total);
         empty.set(0, total);
@@ -177,37 +217,70 @@ public final class OccupancyMap {
         BitSet seen = new BitSet(total);
         BitSet out = new BitSet(total);
         int[] queue = new int[Math.max(1, empty.cardinality())];
+        int[] near = new int[queue.length];
         for (int i = empty.nextSetBit(0); i >= 0; i = empty.nextSetBit(i + 1)) {
             if (seen.get(i)) {
                 continue;
             }
-            int head = 0;
-            int tail = 0;
-            queue[tail++] = i;
-            seen.set(i);
-            boolean crossed = false;
-            while (head < tail) {
-                int c = queue[head++];
-                crossed |= blockedPaths.get(c);
-                for (int v = 0; v < cnt.length; v++) {
-                    int coord = (c / stride[v]) % cnt[v];
-                    if (coord > 0 && empty.get(c - stride[v]) && !seen.get(c - stride[v])) {
-                        seen.set(c - stride[v]);
-                        queue[tail++] = c - stride[v];
-                    }
-                    if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !seen.get(c + stride[v])) {
-                        seen.set(c + stride[v]);
-                        queue[tail++] = c + stride[v];
-                    }
+            int tail = region(i, empty, seen, stride, cnt, queue);
+            if (tail < MIN_OBSTACLE_CELLS) {
+                continue;
+            }
+            // breadth first, a layer a neighbour step, from the region's meeting cells: an empty
+            // neighbour of a region's cell is in the region
+            int end = 0;
+            for (int q = 0; q < tail; q++) {
+                if (met.get(queue[q])) {
+                    near[end++] = queue[q];
+                    out.set(queue[q]);
                 }
             }
-            if (tail >= MIN_OBSTACLE_CELLS && crossed) {
-                for (int q = 0; q < tail; q++) {
-                    out.set(queue[q]);
+            int head = 0;
+            for (int layer = 0; layer < depth && head < end; layer++) {
+                int layerEnd = end;
+                while (head < layerEnd) {
+                    int c = near[head++];
+                    for (int v = 0; v < cnt.length; v++) {
+                        int coord = (c / stride[v]) % cnt[v];
+                        if (coord > 0 && empty.get(c - stride[v]) && !out.get(c - stride[v])) {
+                            out.set(c - stride[v]);
+                            near[end++] = c - stride[v];
+                        }
+                        if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !out.get(c + stride[v])) {
+                            out.set(c + stride[v]);
+                            near[end++] = c + stride[v];
+                        }
+                    }
                 }
             }
         }
         return out;
+    }
+
+    /**
+     * Fills {@code queue} with the region of {@code empty} cells (neighbours along an axis) that
+     * holds cell {@code i}, marks them in {@code seen}, and returns their number.
+     */
+    private static int region(int i, BitSet empty, BitSet seen, int[] stride, int[] cnt, int[] queue) {
+        int head = 0;
+        int tail = 0;
+        queue[tail++] = i;
+        seen.set(i);
+        while (head < tail) {
+            int c = queue[head++];
+            for (int v = 0; v < cnt.length; v++) {
+                int coord = (c / stride[v]) % cnt[v];
+                if (coord > 0 && empty.get(c - stride[v]) && !seen.get(c - stride[v])) {
+                    seen.set(c - stride[v]);
+                    queue[tail++] = c - stride[v];
+                }
+                if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !seen.get(c + stride[v])) {
+                    seen.set(c + stride[v]);
+                    queue[tail++] = c + stride[v];
+                }
+            }
+        }
+        return tail;
     }
 
     /** The fewest cells of a region of unvisited cells taken for an obstacle. */

@@ -122,7 +122,7 @@ class MotionPriorTest {
     @Test
     void kappaZeroLeavesK2sDbnsAsTheyAre() {
         Fit f = fit(exactLog(800, 3));
-        for (MotionPrior m : List.of(new MotionPrior(0, 3, 32, 64), MotionPrior.defaults().withKappa(0))) {
+        for (MotionPrior m : List.of(new MotionPrior(0, 3, 1.0 / 6, 32, 64), MotionPrior.defaults().withKappa(0))) {
             List<DbnLearner.Learned> out = f.apply(m);
             assertSame(f.dbns(), out);
             for (int a = 0; a < out.size(); a++) {
@@ -145,7 +145,7 @@ class MotionPriorTest {
         int r = f.qt().size();
         assertEquals(25, r);
         for (double kappa : new double[] {2, 37.5}) {
-            List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, ALL, ALL));
+            List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, 1.0 / 6, ALL, ALL));
             for (int a = 0; a < 4; a++) {
                 Cpt c = out.get(a).dbn().cptOf(0);
                 assertArrayEquals(new int[] {0}, c.parents(), "Q_t1 <- Q_t under " + World.ACTIONS.get(a));
@@ -198,7 +198,7 @@ class MotionPriorTest {
         assertEquals(List.of("Q", "boundX", "boundY"), qd.factors().stream().map(DiscreteVariable::name).toList());
         int r = f.qt().size();
         double kappa = 3;
-        MotionPrior m = new MotionPrior(kappa, 3, ALL, ALL);
+        MotionPrior m = new MotionPrior(kappa, 3, 1.0 / 6, ALL, ALL);
         int a = World.RIGHT;
         // the same DBN with Q_t1 <- Q_t, boundX_t (uniform rows: every row the prior leaves keeps them)
         Dbn k2 = f.dbns().get(a).dbn();
@@ -287,7 +287,7 @@ class MotionPriorTest {
     void onePositionAndOneDisplacementGiveAPointMassPrior() {
         Fit f = fit(exactLog(1_500, 5));
         double kappa = 4;
-        List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, 1, 1));
+        List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, 1.0 / 6, 1, 1));
         for (int a = 0; a < 4; a++) {
             Cpt c = out.get(a).dbn().cptOf(0);
             assertArrayEquals(new int[] {0}, c.parents());
@@ -337,7 +337,7 @@ class MotionPriorTest {
         }
         int side = 5;
         for (double kappa : new double[] {2, 32}) {
-            List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, side * side, ALL));
+            List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, 1.0 / 6, side * side, ALL));
             for (int a = 0; a < 4; a++) {
                 Cpt c = out.get(a).dbn().cptOf(0);
                 double[] u = World.unit(a);
@@ -430,16 +430,19 @@ class MotionPriorTest {
     @Test
     void rejectsBadSettings() {
         for (double k : new double[] {-1, -1e-300, Double.NaN, Double.POSITIVE_INFINITY}) {
-            assertThrows(IllegalArgumentException.class, () -> new MotionPrior(k, 3, 32, 64), "kappa " + k);
+            assertThrows(IllegalArgumentException.class, () -> new MotionPrior(k, 3, 1.0 / 6, 32, 64), "kappa " + k);
         }
         for (double v : new double[] {0, -1, Double.NaN, Double.POSITIVE_INFINITY}) {
-            assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, v, 32, 64), "visits " + v);
+            assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, v, 1.0 / 6, 32, 64), "visits " + v);
         }
-        assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 0, 64));
-        assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 32, 0));
-        assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, -5, 64));
+        for (double c : new double[] {0, -1, Double.NaN}) {
+            assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, c, 32, 64), "cell steps " + c);
+        }
+        assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 1.0 / 6, 0, 64));
+        assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 1.0 / 6, 32, 0));
+        assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 1.0 / 6, -5, 64));
         assertThrows(IllegalArgumentException.class, () -> MotionPrior.defaults().withKappa(-2));
         // the boundaries are allowed
-        assertEquals(0, new MotionPrior(0, 1e-9, 1, 1).kappa());
+        assertEquals(0, new MotionPrior(0, 1e-9, 1.0 / 6, 1, 1).kappa());
     }
 }

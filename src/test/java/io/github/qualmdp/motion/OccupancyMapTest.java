@@ -44,7 +44,7 @@ class OccupancyMapTest {
     static OccupancyMap map(TransitionDataset d, double visitsPerCell) {
         double[][] t = {d.columnT(0), d.columnT(1)};
         double[][] t1 = {d.columnT1(0), d.columnT1(1)};
-        return OccupancyMap.of(WORLD, t, t1, d.actions(), visitsPerCell);
+        return OccupancyMap.of(WORLD, t, t1, d.actions(), visitsPerCell, MotionPrior.defaults().cellSteps());
     }
 
     static boolean moved(TransitionDataset d, int r) {
@@ -86,6 +86,34 @@ class OccupancyMapTest {
         assertTrue(obstacle > 0.4 * wallArea && obstacle < 1.6 * wallArea, "obstacle area " + obstacle);
     }
 
+    /**
+     * From 5,000 transitions, 3 visits a cell make cells wider than a 0.1 m wall: the paths beside
+     * the wall visit its cells and moves cross it. Cells bounded to a sixth of a step keep it shut.
+     */
+    @Test
+    void cellsNoWiderThanASixthOfAStepKeepAThinWallShutFromFewTransitions() {
+        Rect thin = new Rect(4.95, 5.05, 2, 8);
+        TransitionDataset d = explore(List.of(thin), 5_000);
+        double[][] t = {d.columnT(0), d.columnT(1)};
+        double[][] t1 = {d.columnT1(0), d.columnT1(1)};
+        OccupancyMap wide = OccupancyMap.of(WORLD, t, t1, d.actions(), 3, Double.POSITIVE_INFINITY);
+        OccupancyMap bounded = OccupancyMap.of(WORLD, t, t1, d.actions(), 3, 1.0 / 6);
+        assertTrue(wide.cell() > thin.xMax() - thin.xMin(), "3 visits a cell: " + wide.cell());
+        assertTrue(bounded.cell() <= 0.5 / 6 + 0.01, "a sixth of a step: " + bounded.cell());
+        int lines = 0;
+        int shutWide = 0;
+        int shutBounded = 0;
+        for (double y = 2.3; y <= 7.7; y += 0.05) {
+            lines++;
+            double[] a = {4.6, y};
+            double[] b = {5.4, y};
+            shutWide += wide.pathFree(a, b) ? 0 : 1;
+            shutBounded += bounded.pathFree(a, b) ? 0 : 1;
+        }
+        assertTrue(shutBounded >= 0.95 * lines, "bounded cells: " + shutBounded + " of " + lines + " lines shut");
+        assertTrue(shutWide < shutBounded, "3 visits a cell: " + shutWide + " of " + lines + " lines shut");
+    }
+
     @Test
     void inTheOpenNothingIsAnObstacle() {
         TransitionDataset d = explore(List.of(), 5_000);
@@ -109,13 +137,14 @@ class OccupancyMapTest {
 
     /**
      * A 2 m x 2 m domain whose cells are 0.1 m (the visits per cell chosen for it): every cell is
-     * visited by moves right and left between the centres of neighbouring cells, except three holes
-     * in rows of their own: A ({@code MIN_OBSTACLE_CELLS - 1} cells) and B
+     * visited by moves right and left between the centres of neighbouring cells, a step of one
+     * cell, except three holes in rows of their own: A ({@code MIN_OBSTACLE_CELLS - 1} cells) and B
      * ({@code MIN_OBSTACLE_CELLS}) each with a blocked move into it, C ({@code MIN_OBSTACLE_CELLS})
-     * with none. Only B is an obstacle.
+     * with none. Only B is an obstacle, and of B only the cells within a step of where the blocked
+     * move met it: its first two.
      */
     @Test
-    void onlyLargeEnoughUnvisitedRegionsThatBlockedMovesRunIntoAreObstacles() {
+    void onlyLargeEnoughUnvisitedRegionsThatBlockedMovesRunIntoAreObstaclesWithinAStep() {
         int n = 20;
         int min = OccupancyMap.MIN_OBSTACLE_CELLS;
         assertTrue(min >= 2 && min <= 12, "the holes below fit in a row of 20 cells");
@@ -126,7 +155,7 @@ class OccupancyMapTest {
         }
         for (int c = 0; c < min; c++) {
             hole[14][6 + c] = true; // B: row 14
-            obstacle[14][6 + c] = true;
+            obstacle[14][6 + c] = c < 2;
             hole[2][3 + c] = true; // C: row 2
         }
         List<double[]> from = new ArrayList<>();
@@ -167,15 +196,16 @@ class OccupancyMapTest {
         }
         Box dom = Box.domain(new double[] {0, 0}, new double[] {2, 2});
         // a path of length L visits L / h cells of side h: h = 0.1 when visits per cell = 0.1 L / 4 m²
-        OccupancyMap m = OccupancyMap.of(dom, t, t1, action, 0.1 * length / 4);
+        OccupancyMap m = OccupancyMap.of(dom, t, t1, action, 0.1 * length / 4, Double.POSITIVE_INFINITY);
         assertEquals(0.1, m.cell(), 1e-12);
         for (int j = 0; j < n; j++) {
             for (int i = 0; i < n; i++) {
                 assertEquals(!obstacle[j][i], m.isFree(centre(i, j)), "cell (" + i + ", " + j + ")");
             }
         }
-        assertEquals(1 - (double) min / (n * n), m.freeFraction(), 1e-12);
+        assertEquals(1 - 2.0 / (n * n), m.freeFraction(), 1e-12);
         assertFalse(m.pathFree(centre(5, 14), centre(6 + min, 14)), "across B");
+        assertTrue(m.pathFree(centre(8, 14), centre(5 + min, 14)), "in B, past a step from where the move met it");
         assertTrue(m.pathFree(centre(7, 5), centre(8 + min, 5)), "across A");
         assertTrue(m.pathFree(centre(2, 2), centre(3 + min, 2)), "across C");
         assertTrue(m.pathFree(centre(5, 13), centre(6 + min, 13)), "along B, in the row below it");
@@ -208,11 +238,15 @@ class OccupancyMapTest {
         double[][] t = {{1}, {1}};
         double[][] t1 = {{2}, {1}};
         int[] a = {0};
-        assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, new double[][] {{1}}, t1, a, 3));
+        double none = Double.POSITIVE_INFINITY;
+        assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, new double[][] {{1}}, t1, a, 3, none));
         for (double v : new double[] {0, -1, Double.NaN, Double.POSITIVE_INFINITY}) {
-            assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, t, t1, a, v));
+            assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, t, t1, a, v, none));
         }
-        OccupancyMap m = OccupancyMap.of(WORLD, t, t1, a, 3);
+        for (double c : new double[] {0, -1, Double.NaN}) {
+            assertThrows(IllegalArgumentException.class, () -> OccupancyMap.of(WORLD, t, t1, a, 3, c));
+        }
+        OccupancyMap m = OccupancyMap.of(WORLD, t, t1, a, 3, none);
         for (double r : new double[] {-1, Double.NaN, Double.POSITIVE_INFINITY}) {
             assertThrows(IllegalArgumentException.class, () -> m.withReach(r));
         }
