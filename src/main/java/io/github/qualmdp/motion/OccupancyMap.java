@@ -239,18 +239,7 @@ public final class OccupancyMap {
             for (int layer = 0; layer < depth && head < end; layer++) {
                 int layerEnd = end;
                 while (head < layerEnd) {
-                    int c = near[head++];
-                    for (int v = 0; v < cnt.length; v++) {
-                        int coord = (c / stride[v]) % cnt[v];
-                        if (coord > 0 && empty.get(c - stride[v]) && !out.get(c - stride[v])) {
-                            out.set(c - stride[v]);
-                            near[end++] = c - stride[v];
-                        }
-                        if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !out.get(c + stride[v])) {
-                            out.set(c + stride[v]);
-                            near[end++] = c + stride[v];
-                        }
-                    }
+                    end = spread(near[head++], empty, out, stride, cnt, near, end);
                 }
             }
         }
@@ -267,17 +256,25 @@ public final class OccupancyMap {
         queue[tail++] = i;
         seen.set(i);
         while (head < tail) {
-            int c = queue[head++];
-            for (int v = 0; v < cnt.length; v++) {
-                int coord = (c / stride[v]) % cnt[v];
-                if (coord > 0 && empty.get(c - stride[v]) && !seen.get(c - stride[v])) {
-                    seen.set(c - stride[v]);
-                    queue[tail++] = c - stride[v];
-                }
-                if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !seen.get(c + stride[v])) {
-                    seen.set(c + stride[v]);
-                    queue[tail++] = c + stride[v];
-                }
+            tail = spread(queue[head++], empty, seen, stride, cnt, queue, tail);
+        }
+        return tail;
+    }
+
+    /**
+     * Appends to {@code queue} (from {@code tail}) the neighbours of cell {@code c} along an axis
+     * that are {@code empty} and not yet in {@code mark}, marks them, and returns the new tail.
+     */
+    private static int spread(int c, BitSet empty, BitSet mark, int[] stride, int[] cnt, int[] queue, int tail) {
+        for (int v = 0; v < cnt.length; v++) {
+            int coord = (c / stride[v]) % cnt[v];
+            if (coord > 0 && empty.get(c - stride[v]) && !mark.get(c - stride[v])) {
+                mark.set(c - stride[v]);
+                queue[tail++] = c - stride[v];
+            }
+            if (coord + 1 < cnt[v] && empty.get(c + stride[v]) && !mark.get(c + stride[v])) {
+                mark.set(c + stride[v]);
+                queue[tail++] = c + stride[v];
             }
         }
         return tail;
