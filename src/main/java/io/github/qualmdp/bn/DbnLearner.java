@@ -15,15 +15,32 @@ import java.util.Objects;
  * (the whole t slice and the earlier t+1 nodes), at most u of them. CPTs are then estimated with
  * the {@link CptPrior}; a CPT lists its parents in ascending node order (the t slice first).
  * Stateless and thread-safe.
+ *
+ * <p>With {@code positionParent}, {@code Q_t1} takes {@code Q_t} as a parent whatever its score
+ * (K2 then adds further parents by score, up to u). This is for models whose {@code Q_t1} CPT a
+ * motion prior completes: the prior says where a move from each q-state lands, but K2's score
+ * sees only the counts, and on a fine partition from few samples (under one sample per cell and
+ * action on a 22 cm grid from 5,000 transitions) the counts alone can favour no {@code Q_t}
+ * parent at all, and then every move of the model lands anywhere in the area.
  */
 public final class DbnLearner {
     private final K2Options options;
     private final CptPrior prior;
+    private final boolean positionParent;
 
     /** A learner with these search settings (ordering must be null: the temporal order) and CPT prior. */
     public DbnLearner(K2Options options, CptPrior prior) {
+        this(options, prior, false);
+    }
+
+    /**
+     * A learner with these search settings (ordering must be null: the temporal order) and CPT
+     * prior; with {@code positionParent}, {@code Q_t} is always a parent of {@code Q_t1}.
+     */
+    public DbnLearner(K2Options options, CptPrior prior, boolean positionParent) {
         this.options = Objects.requireNonNull(options, "options");
         this.prior = Objects.requireNonNull(prior, "prior");
+        this.positionParent = positionParent;
         int[] o = options.ordering();
         if (o != null) {
             for (int i = 0; i < o.length; i++) {
@@ -46,6 +63,11 @@ public final class DbnLearner {
 
     public CptPrior prior() {
         return prior;
+    }
+
+    /** Whether {@code Q_t} is always a parent of {@code Q_t1}. */
+    public boolean positionParent() {
+        return positionParent;
     }
 
     /** A learned DBN together with the search result behind it. */
@@ -78,7 +100,8 @@ public final class DbnLearner {
                         + " and " + data.variable(n + i).cardinality() + " values");
             }
         }
-        Structure s = K2.search(data, options.withOrdering(null), (child, parent) -> child >= n);
+        Structure s = K2.search(data, options.withOrdering(null), (child, parent) -> child >= n,
+                (child, parent) -> positionParent && child == n && parent == 0);
         List<Cpt> cpts = new ArrayList<>(n);
         for (int i = 0; i < n; i++) {
             int node = n + i;

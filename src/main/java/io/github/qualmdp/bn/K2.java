@@ -12,6 +12,11 @@ import java.util.Objects;
  * highest score, as long as that score is strictly higher than the current one and the node has
  * fewer than u parents.
  *
+ * <p>A search may name required parents ({@link #search(DiscreteDataset, K2Options, ParentFilter,
+ * ParentFilter)}): a node takes them first, in ordering order and whatever they score, then
+ * continues greedily from their score. Weka's {@code K2} does the same for the class node when it
+ * starts from a naive Bayes network (without {@code -N}).
+ *
  * <p>Ties: candidates are tried in ordering order and a candidate replaces the best so far only
  * when its score is strictly greater, so on an exact tie the candidate that comes earliest in the
  * ordering wins; a candidate that only ties with the current score is not added. This is what
@@ -25,6 +30,8 @@ public final class K2 {
     /** Largest count table (cells) a candidate may need; beyond it the search refuses the data set. */
     static final long MAX_CELLS = 1L << 28;
 
+    private static final ParentFilter NONE_REQUIRED = (child, parent) -> false;
+
     private K2() {
     }
 
@@ -35,9 +42,19 @@ public final class K2 {
 
     /** K2 over the predecessors that {@code filter} allows. */
     public static Structure search(DiscreteDataset data, K2Options options, ParentFilter filter) {
+        return search(data, options, filter, NONE_REQUIRED);
+    }
+
+    /**
+     * K2 over the predecessors that {@code filter} allows, each node first taking (up to u) the
+     * allowed predecessors that {@code required} names, whatever they score.
+     */
+    public static Structure search(DiscreteDataset data, K2Options options, ParentFilter filter,
+                                   ParentFilter required) {
         Objects.requireNonNull(data, "data");
         Objects.requireNonNull(options, "options");
         Objects.requireNonNull(filter, "filter");
+        Objects.requireNonNull(required, "required");
         int width = data.width();
         int rows = data.rows();
         int[] order = options.orderingFor(width);
@@ -68,6 +85,26 @@ public final class K2 {
             int[] chosen = new int[Math.min(u, pos)];
             int nChosen = 0;
             Arrays.fill(isParent, false);
+            for (int pos2 = 0; pos2 < pos && nChosen < u; pos2++) {
+                int cand = order[pos2];
+                if (!filter.allows(node, cand) || !required.allows(node, cand)) {
+                    continue;
+                }
+                long cells = (long) q * card[cand] * r;
+                if (cells > MAX_CELLS) {
+                    throw new IllegalArgumentException("K2: node " + data.variable(node).name() + " with "
+                            + (nChosen + 1) + " required parents would need " + cells + " counts");
+                }
+                q = addParent(data.column(cand), cell, q, r, rows, card[cand]);
+                isParent[cand] = true;
+                chosen[nChosen++] = cand;
+                buf = ensure(buf, q * r);
+                Arrays.fill(buf, 0, q * r, 0);
+                for (int k = 0; k < rows; k++) {
+                    buf[cell[k]]++;
+                }
+                best = scorer.logScore(buf, q, r);
+            }
             while (nChosen < u) {
                 int bestCand = -1;
                 for (int pos2 = 0; pos2 < pos; pos2++) {
@@ -99,12 +136,7 @@ public final class K2 {
                 if (bestCand < 0) {
                     break;
                 }
-                int stride = q * r;
-                int[] xc = data.column(bestCand);
-                for (int k = 0; k < rows; k++) {
-                    cell[k] += xc[k] * stride;
-                }
-                q *= card[bestCand];
+                q = addParent(data.column(bestCand), cell, q, r, rows, card[bestCand]);
                 isParent[bestCand] = true;
                 chosen[nChosen++] = bestCand;
             }
@@ -112,6 +144,19 @@ public final class K2 {
             scores[node] = best;
         }
         return new Structure(order, parents, scores);
+    }
+
+    /**
+     * Makes the parent whose column is {@code xc} the slowest digit of every row's cell
+     * ({@code config * r + value}, {@code q} configurations so far); the new number of
+     * configurations.
+     */
+    private static int addParent(int[] xc, int[] cell, int q, int r, int rows, int card) {
+        int stride = q * r;
+        for (int k = 0; k < rows; k++) {
+            cell[k] += xc[k] * stride;
+        }
+        return q * card;
     }
 
     private static int[] ensure(int[] buf, int size) {

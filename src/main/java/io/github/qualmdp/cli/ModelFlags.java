@@ -46,7 +46,8 @@ public final class ModelFlags {
     @Option(names = "--motion-prior", paramLabel = "KAPPA",
             description = "Pseudo-samples of the motion prior in the CPT of Q_t1 of the grid and refined models "
                     + "(the robot's displacements applied to the log's positions, stopped by the free space the log "
-                    + "shows); 0 leaves K2's CPTs as they are. The paper's qualitative model never has it "
+                    + "shows), with Q_t always a parent of Q_t1; 0 leaves K2's DBNs as they are. The paper's "
+                    + "qualitative model never has it "
                     + "(default: ${DEFAULT-VALUE}).")
     double motionPrior = MotionPrior.defaults().kappa();
 

@@ -144,7 +144,8 @@ public final class Learner {
         Abstraction ab = Abstraction.build(data, qtree, o.discretize());
         checkAbstraction(ab, o.limits());
         QualifiedDataset qd = ab.qualify(data);
-        DbnLearner learner = new DbnLearner(o.k2(), o.prior());
+        // the motion prior completes Q_t1's CPT from Q_t, so Q_t stays its parent
+        DbnLearner learner = new DbnLearner(o.k2(), o.prior(), o.motion() != null);
         List<String> actions = data.schema().actions();
         List<DbnLearner.Learned> dbns;
         try (Stages.Stage st = stages.begin("K2 (" + kind.label() + ", " + actions.size() + " actions)",

@@ -64,6 +64,57 @@ class DbnLearnerTest {
                 new int[][] {qt, dt, qt.clone(), dt1});
     }
 
+    /**
+     * A fine partition from few samples: 30 q-states, 45 rows, the next q-state one of three drawn
+     * at random whatever the q-state at t, so that the counts favour no Q_t parent of Q_t1.
+     */
+    private static DiscreteDataset sparseFinePartition() {
+        SplittableRandom rnd = new SplittableRandom(5);
+        DiscreteVariable q = RandomData.variable("Q_t", 30);
+        DiscreteVariable d = RandomData.variable("d_t", 2);
+        int n = 45;
+        int[][] cols = new int[4][n];
+        for (int row = 0; row < n; row++) {
+            cols[0][row] = rnd.nextInt(30);
+            cols[1][row] = rnd.nextInt(2);
+            cols[2][row] = rnd.nextInt(3);
+            cols[3][row] = rnd.nextInt(4) == 0 ? 1 - cols[1][row] : cols[1][row];
+        }
+        return new DiscreteDataset(List.of(q, d, q.renamed("Q_t1"), d.renamed("d_t1")), cols);
+    }
+
+    @Test
+    void positionParentKeepsQtAsAParentOfQt1WhereTheCountsAloneDropIt() {
+        DiscreteDataset data = sparseFinePartition();
+        K2Options opt = K2Options.defaults();
+        DbnLearner.Learned k2 = new DbnLearner(opt, CptPrior.defaults()).learnDetailed("a", data);
+        DbnLearner.Learned kept = new DbnLearner(opt, CptPrior.defaults(), true).learnDetailed("a", data);
+        assertFalse(java.util.Arrays.stream(k2.dbn().parentsOf(0)).anyMatch(p -> p == 0),
+                "the counts alone should drop Q_t: " + java.util.Arrays.toString(k2.dbn().parentsOf(0)));
+        assertEquals(0, kept.structure().parentsOf(2)[0], "Q_t is Q_t1's first parent");
+        // the rows of Q_t1 are its counts given Q_t: a row seen once is that one value
+        Cpt q1 = kept.dbn().cptOf(0);
+        assertArrayEquals(new int[] {0}, q1.parents());
+        for (int row = 0; row < data.rows(); row++) {
+            int qt = data.column(0)[row];
+            long seen = java.util.stream.IntStream.range(0, data.rows()).filter(r -> data.column(0)[r] == qt).count();
+            if (seen == 1) {
+                assertEquals(1.0, q1.p(qt, data.column(2)[row]), 1e-12, "Q_t = " + qt);
+            }
+        }
+        // nothing else changes: the t slice has no parents, d_t1 keeps K2's parents
+        for (int v = 0; v < 2; v++) {
+            assertEquals(0, kept.structure().parentsOf(v).length);
+        }
+        assertArrayEquals(k2.structure().parentsOf(3), kept.structure().parentsOf(3));
+        assertArrayEquals(k2.dbn().cptOf(1).tableView(), kept.dbn().cptOf(1).tableView());
+        assertTrue(new DbnLearner(opt, CptPrior.defaults(), true).positionParent());
+        assertFalse(new DbnLearner().positionParent());
+        // u = 0 leaves no room for it
+        DbnLearner none = new DbnLearner(opt.withMaxParents(0), CptPrior.defaults(), true);
+        assertEquals(0, none.learn("a", data).parentsOf(0).length);
+    }
+
     @Test
     void unseenConfigurationsGetTheMarginalOrStay() {
         DiscreteDataset data = persistence();

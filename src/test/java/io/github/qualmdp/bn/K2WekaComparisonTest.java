@@ -24,10 +24,24 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 class K2WekaComparisonTest {
     @Test
     void sameStructuresAndScoresAsWekaOnRandomDataSets() throws Exception {
-        SplittableRandom rnd = new SplittableRandom(20240611L);
+        compareWithWeka(new SplittableRandom(20240611L), false);
+    }
+
+    /**
+     * Required parents (what {@link DbnLearner} uses to keep {@code Q_t} a parent of {@code Q_t1})
+     * against Weka's K2 started from the naive Bayes network: the first node of the ordering
+     * (Weka's class) required as a parent of every other node.
+     */
+    @Test
+    void requiredParentsMatchWekasNaiveBayesStart() throws Exception {
+        compareWithWeka(new SplittableRandom(20261224L), true);
+    }
+
+    private static void compareWithWeka(SplittableRandom rnd, boolean naiveBayes) throws Exception {
         int cases = 80;
         int nonSplitting = 0;
         int withParents = 0;
+        int requiredOnly = 0;
         for (int c = 0; c < cases; c++) {
             int width = 3 + rnd.nextInt(4);
             int rows = (int) Math.round(Math.exp(Math.log(20) + rnd.nextDouble() * (Math.log(2000) - Math.log(20))));
@@ -35,14 +49,22 @@ class K2WekaComparisonTest {
             int[] order = RandomData.permutation(rnd, width);
             int u = 1 + rnd.nextInt(3);
             K2Options opt = new K2Options(order, u, new Score.Dirichlet(0.5));
-            Structure ours = K2.search(data, opt);
-            WekaK2 weka = WekaK2.run(data, order, u);
+            int first = order[0];
+            Structure ours = naiveBayes
+                    ? K2.search(data, opt, ParentFilter.ANY, (child, parent) -> parent == first)
+                    : K2.search(data, opt);
+            Structure free = K2.search(data, opt);
+            WekaK2 weka = WekaK2.run(data, order, u, naiveBayes);
             String where = "case " + c + " (width " + width + ", rows " + rows + ", u " + u + ", order "
                     + Arrays.toString(order) + ")";
             for (int v = 0; v < width; v++) {
                 int[] o = ours.parentsOf(v);
                 int[] w = weka.parents[v];
                 withParents += o.length > 0 ? 1 : 0;
+                if (naiveBayes && v != first) {
+                    assertEquals(first, o[0], where + ": the required parent comes first for node " + v);
+                    requiredOnly += Arrays.stream(free.parentsOf(v)).noneMatch(p -> p == first) ? 1 : 0;
+                }
                 assertTrue(w.length >= o.length, where + ": Weka found fewer parents for node " + v);
                 assertArrayEquals(Arrays.copyOf(w, o.length), o, where + ": parents of node " + v);
                 if (w.length > o.length) {
@@ -56,6 +78,11 @@ class K2WekaComparisonTest {
         }
         assertTrue(withParents > cases, "the data sets should give K2 parents to find: " + withParents);
         assertTrue(nonSplitting < cases / 5, "non-splitting differences should be rare: " + nonSplitting);
+        if (naiveBayes) {
+            // the comparison says something only where the score alone would not take the parent
+            assertTrue(requiredOnly > cases / 4, "nodes whose required parent the score would not take: "
+                    + requiredOnly);
+        }
     }
 
     /** How many distinct parent configurations occur in the data. */

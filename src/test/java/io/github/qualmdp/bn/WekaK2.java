@@ -44,11 +44,20 @@ final class WekaK2 {
     }
 
     static WekaK2 run(DiscreteDataset data, int[] order, int u) throws Exception {
+        return run(data, order, u, false);
+    }
+
+    /**
+     * With {@code naiveBayes}, Weka's K2 starts from the naive Bayes network (the class, our
+     * {@code order[0]}, a parent of every other node) instead of the empty one ({@code -N}).
+     */
+    static WekaK2 run(DiscreteDataset data, int[] order, int u, boolean naiveBayes) throws Exception {
         WekaSupport.init();
         Instances inst = instances(data, order);
         BayesNet net = new BayesNet();
         K2 k2 = new K2();
-        k2.setOptions(new String[] {"-N", "-P", Integer.toString(u)});
+        k2.setOptions(naiveBayes ? new String[] {"-P", Integer.toString(u)}
+                : new String[] {"-N", "-P", Integer.toString(u)});
         net.setSearchAlgorithm(k2);
         net.setEstimator(new SimpleEstimator());
         net.buildClassifier(inst);
