@@ -346,6 +346,11 @@ public final class OccupancyMap {
         return idx;
     }
 
+    /** The box the map covers. */
+    public Box domain() {
+        return domain;
+    }
+
     /** The side of a cell. */
     public double cell() {
         return cell;

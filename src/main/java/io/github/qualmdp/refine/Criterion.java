@@ -1,5 +1,7 @@
 package io.github.qualmdp.refine;
 
+import io.github.qualmdp.motion.OccupancyMap;
+
 import java.util.Locale;
 
 /**
@@ -14,6 +16,8 @@ public enum Criterion {
     WALL("wall"),
     /** Boxes that hold both sides of an obstacle, split at it after every split ({@link ObstacleGap}). */
     GAP("gap"),
+    /** Boxes that an obstacle of the occupancy map crosses, split at it after every split ({@link MapObstacle}). */
+    OBSTACLE("obstacle"),
     /** A cap on a q-state's side ({@link SizeCap}). */
     SIZE_CAP("size-cap"),
     /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
@@ -64,7 +68,7 @@ public enum Criterion {
     public Phase phase() {
         return switch (this) {
             case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
-            case GAP -> Phase.CLOSURE;
+            case GAP, OBSTACLE -> Phase.CLOSURE;
             case REFERENCE, SPREAD -> Phase.REFERENCE;
             case REGRET, VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
         };
@@ -75,14 +79,16 @@ public enum Criterion {
      * {@code step} metres with a noise of {@code noise} metres and whose background reward (that of
      * the base Q-tree's q-state with most samples) is {@code background}; {@code reference} gives the
      * reference model that the reference criteria share (null unless one of them
-     * {@link #readsReference() reads it}).
+     * {@link #readsReference() reads it}), {@code map} the motion prior's occupancy map (null unless
+     * one {@link #readsMap() reads it}).
      */
     SplitCriterion instance(RefineOptions o, double step, double noise, double background,
-                            ReferenceValues reference) {
+                            ReferenceValues reference, OccupancyMap map) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
             case GAP -> new ObstacleGap(2 * noise);
+            case OBSTACLE -> new MapObstacle(map);
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
             case REFERENCE -> new ReferencePolicy(reference, o.minSideSteps() * step / 2);
             case SPREAD -> new ReferenceSpread(reference, o.minSideSteps() * step / 2);
@@ -92,6 +98,11 @@ public enum Criterion {
             case BLOCKED -> new BlockedSplit(o.minGain());
             case GRADIENT -> new Gradient();
         };
+    }
+
+    /** Whether the criterion reads the motion prior's {@link OccupancyMap}. */
+    public boolean readsMap() {
+        return this == OBSTACLE;
     }
 
     /** Whether the criterion reads the reference model ({@link ReferenceValues}). */
@@ -108,6 +119,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, gap, size-cap, reference, spread, regret, value, policy, blocked, gradient");
+                + "reward-size, wall, gap, obstacle, size-cap, reference, spread, regret, value, policy, blocked, gradient");
     }
 }

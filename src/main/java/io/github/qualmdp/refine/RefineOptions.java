@@ -38,8 +38,8 @@ import java.util.stream.Collectors;
  * </ul>
  *
  * <p>The defaults ({@link #defaults()}) were chosen on generated worlds {@code standard:1-100}
- * alone; {@code docs/refinement.md} gives what every variant measured there and on the held-out
- * worlds.
+ * and {@code standard:2001-2100} alone; {@code docs/refinement.md} gives what every variant
+ * measured there and on the held-out worlds.
  */
 public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double sideShare,
                             double minGain, int maxRounds, int splitsPerRound, double capSteps, double rewardSteps,
@@ -55,12 +55,14 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * The criteria of the default refinement: splits that keep most of a finer reference model's
      * policy in turn with splits where its values spread most inside a box, then rounds on the
      * refined model's own solution that split where its policy loses most by the reference's
-     * values; after every split, boxes that hold both sides of an obstacle are split at it. Of the
-     * combinations measured on the tuning worlds ({@code docs/refinement.md}) it scored highest;
-     * {@link Criterion#WALL} before them spent q-states that the reference phase uses better.
+     * values; after every split, boxes that hold both sides of an obstacle (by their samples' gap,
+     * else by the motion prior's map) are split at it. Of the combinations measured on the tuning
+     * worlds ({@code docs/refinement.md}) it scored highest; {@link Criterion#WALL} before them
+     * spent q-states that the reference phase uses better, and {@link Criterion#OBSTACLE} finds the
+     * boxes of a few samples that {@link Criterion#GAP}'s test cannot.
      */
-    public static final Set<Criterion> DEFAULT_CRITERIA =
-            Set.copyOf(EnumSet.of(Criterion.GAP, Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
+    public static final Set<Criterion> DEFAULT_CRITERIA = Set.copyOf(EnumSet.of(Criterion.GAP, Criterion.OBSTACLE,
+            Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
 
     /**
      * The default budget: 96 q-states, 864 factored states with the 9 bound-sensor combinations,

@@ -5,6 +5,8 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.motion.MotionPrior;
+import io.github.qualmdp.motion.OccupancyMap;
 import io.github.qualmdp.qtree.QState;
 import io.github.qualmdp.qtree.QTree;
 
@@ -93,9 +95,16 @@ public final class Refiner {
         ReferenceValues ref = o.criteria().stream().anyMatch(Criterion::readsReference)
                 ? ReferenceValues.learn(data, o.referenceCell(data.size(), step, base0.domain().volume()), learn)
                 : null;
+        // the motion prior's map (its default settings when the models have no prior), for the
+        // criteria that read it
+        OccupancyMap map = null;
+        if (o.criteria().stream().anyMatch(Criterion::readsMap)) {
+            MotionPrior mp = learn.motion() != null ? learn.motion() : MotionPrior.defaults();
+            map = OccupancyMap.of(base0.domain(), smp.t, smp.t1, smp.action, mp.visitsPerCell(), mp.cellSteps());
+        }
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, ref));
+                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, ref, map));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);

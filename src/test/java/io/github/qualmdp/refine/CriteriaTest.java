@@ -9,6 +9,8 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
+import io.github.qualmdp.motion.MotionPrior;
+import io.github.qualmdp.motion.OccupancyMap;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.QState;
 import io.github.qualmdp.qtree.QTree;
@@ -388,6 +390,40 @@ class CriteriaTest {
         Refinement none = Refiner.refine(open.base(), open.data(),
                 RefineOptions.defaults().withCriteria(Set.of(Criterion.GAP)).withMaxQStates(64));
         assertTrue(none.splits().isEmpty(), "splits in the open: " + none.splits());
+    }
+
+    /**
+     * The same wall across the whole area: every obstacle split lies in the wall, within a cell of
+     * the occupancy map, and leaves no box across it; in the open world the map shows no obstacle
+     * and nothing is split.
+     */
+    @Test
+    void obstacleSplitsABoxWhereTheMapsObstacleCrossesItAndNothingInTheOpen() {
+        Run r = learn(world("across", List.of(new Region("goal", new Rect(8, 10, 8, 10), 10)),
+                List.of(new Rect(4.9, 5.1, 0, 10))));
+        Refinement out = alone(r, Criterion.OBSTACLE, 64);
+        double cell = OccupancyMap.of(DOMAIN, new double[][] {r.data().columnT(0), r.data().columnT(1)},
+                new double[][] {r.data().columnT1(0), r.data().columnT1(1)}, actions(r.data()),
+                MotionPrior.defaults().visitsPerCell(), MotionPrior.defaults().cellSteps()).cell();
+        for (Split s : out.splits()) {
+            assertTrue(s.variable().equals("x") && s.threshold() > 4.9 - cell && s.threshold() < 5.1 + cell,
+                    "in the wall: " + s);
+        }
+        for (QState q : out.model().abstraction().qtree().states()) {
+            assertFalse(q.box().lo(0) < 4.9 - cell && q.box().hi(0) > 5.1 + cell, q + " holds both sides of the wall");
+        }
+        Run open = learn(world("open", List.of(new Region("goal", new Rect(8, 10, 8, 10), 10)), List.of()));
+        Refinement none = Refiner.refine(open.base(), open.data(),
+                RefineOptions.defaults().withCriteria(Set.of(Criterion.OBSTACLE)).withMaxQStates(64));
+        assertTrue(none.splits().isEmpty(), "splits in the open: " + none.splits());
+    }
+
+    private static int[] actions(TransitionDataset d) {
+        int[] a = new int[d.size()];
+        for (int r = 0; r < a.length; r++) {
+            a[r] = d.action(r);
+        }
+        return a;
     }
 
     /**
