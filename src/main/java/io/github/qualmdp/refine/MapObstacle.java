@@ -3,11 +3,8 @@ package io.github.qualmdp.refine;
 import io.github.qualmdp.motion.OccupancyMap;
 import io.github.qualmdp.qtree.Box;
 
-import java.util.ArrayList;
-import java.util.HashMap;
+import java.util.Arrays;
 import java.util.List;
-import java.util.Map;
-import java.util.Optional;
 
 /**
  * {@link Criterion#OBSTACLE}: q-states that an obstacle of the motion prior's {@link OccupancyMap}
@@ -30,7 +27,7 @@ final class MapObstacle implements SplitCriterion {
     static final long MAX_CELLS = 1L << 22;
 
     private final OccupancyMap map;
-    private final Map<Box, Optional<Candidate>> splits = new HashMap<>();
+    private final BoxSplits splits = new BoxSplits(Criterion.OBSTACLE, this::split);
 
     MapObstacle(OccupancyMap map) {
         this.map = map;
@@ -43,16 +40,7 @@ final class MapObstacle implements SplitCriterion {
 
     @Override
     public List<Candidate> propose(Round round) {
-        List<Candidate> out = new ArrayList<>();
-        for (int s = 0; s < round.qtree().size(); s++) {
-            int[] rows = round.rows(s);
-            Optional<Candidate> k = splits.computeIfAbsent(round.box(s),
-                    b -> Optional.ofNullable(split(b, rows, round.samples())));
-            if (k.isPresent()) {
-                out.add(new Candidate(s, k.get().var(), k.get().threshold(), Criterion.OBSTACLE, k.get().gain()));
-            }
-        }
-        return out;
+        return splits.propose(round);
     }
 
     /** The split of {@code box} (as a candidate of state −1), or null when no obstacle crosses it. */
@@ -76,7 +64,7 @@ final class MapObstacle implements SplitCriterion {
             }
             cells *= count[v];
         }
-        if (cells > MAX_CELLS || k > 8) {
+        if (cells > MAX_CELLS) {
             return null;
         }
         boolean[] obstacle = new boolean[(int) cells];
@@ -130,7 +118,7 @@ final class MapObstacle implements SplitCriterion {
             stride *= count[w];
         }
         boolean[] blocked = new boolean[count[v]];
-        java.util.Arrays.fill(blocked, true);
+        Arrays.fill(blocked, true);
         for (int c = 0; c < obstacle.length; c++) {
             if (!obstacle[c]) {
                 blocked[(c / stride) % count[v]] = false;

@@ -2,12 +2,8 @@ package io.github.qualmdp.refine;
 
 import io.github.qualmdp.qtree.Box;
 
-import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
-import java.util.Optional;
 
 /**
  * {@link Criterion#GAP}: q-states that hold both sides of an obstacle. The robot is never inside an
@@ -47,16 +43,14 @@ final class ObstacleGap implements SplitCriterion {
      */
     static final int MAX_CUTS = 64;
 
-    private final double minGap;
-    /**
-     * The split of each box seen (empty when none), as a candidate of state −1: a box's samples, and
-     * so its split, do not change during a refinement, which asks again after every split.
-     */
-    private final Map<Box, Optional<Candidate>> splits = new HashMap<>();
+    private final BoxSplits splits;
 
     /** The criterion for obstacles at least {@code minGap} thick (m). */
     ObstacleGap(double minGap) {
-        this.minGap = minGap;
+        this.splits = new BoxSplits(Criterion.GAP, (b, rows, smp) -> {
+            Candidate c = gap(-1, b, rows, smp, minGap);
+            return c != null ? c : cutThenGap(-1, b, rows, smp, minGap);
+        });
     }
 
     @Override
@@ -66,18 +60,7 @@ final class ObstacleGap implements SplitCriterion {
 
     @Override
     public List<Candidate> propose(Round round) {
-        List<Candidate> out = new ArrayList<>();
-        for (int s = 0; s < round.qtree().size(); s++) {
-            int[] rows = round.rows(s);
-            Optional<Candidate> k = splits.computeIfAbsent(round.box(s), b -> {
-                Candidate c = gap(-1, b, rows, round.samples(), minGap);
-                return Optional.ofNullable(c != null ? c : cutThenGap(-1, b, rows, round.samples(), minGap));
-            });
-            if (k.isPresent()) {
-                out.add(new Candidate(s, k.get().var(), k.get().threshold(), Criterion.GAP, k.get().gain()));
-            }
-        }
-        return out;
+        return splits.propose(round);
     }
 
     /** Whether a move of one of {@code rows} went from one side of {@code thr} on {@code v} to the other. */
