@@ -31,7 +31,7 @@ import java.util.stream.IntStream;
  * discretizers and discrete variables, qualification, K2 per action with the same options and
  * CPT prior, the same solver. The factored MDP keeps the factored states observed at t in the data
  * and every state reachable from them; its reward is the mean observed reward of each q-state
- * (a q-state without samples gets 0). Deterministic: the same data and options give the same model.
+ * (a q-state without samples gets the reward most samples get, the background). Deterministic: the same data and options give the same model.
  */
 public final class Learner {
     private Learner() {
@@ -177,10 +177,11 @@ public final class Learner {
             }
         }
         List<QState> qs = qtree.states();
+        double background = background(qs);
         double[] rq = new double[qs.size()];
         for (int i = 0; i < rq.length; i++) {
             double r = qs.get(i).reward();
-            rq[i] = Double.isFinite(r) ? r : 0;
+            rq[i] = Double.isFinite(r) ? r : background;
         }
         List<io.github.qualmdp.bn.Dbn> nets = new ArrayList<>();
         dbns.forEach(l -> nets.add(l.dbn()));
@@ -197,6 +198,25 @@ public final class Learner {
         long solveNanos = System.nanoTime() - s0;
         CompiledPolicy policy = new CompiledPolicy(ab, actions, sol.policy());
         return new LearnedModel(kind, ab, rt, dbns, mdp, flat.nonZeros(), sol, policy, o, learnNanos, solveNanos);
+    }
+
+    /**
+     * The reward that most samples get: the median of the q-states' finite rewards weighted by their
+     * samples (0 when none has any). A q-state without samples takes it: it is the background of the
+     * area, where a step may cost, which 0 would turn into a goal.
+     */
+    public static double background(List<QState> qs) {
+        List<QState> seen = qs.stream().filter(q -> q.count() > 0 && Double.isFinite(q.reward()))
+                .sorted(java.util.Comparator.comparingDouble(QState::reward)).toList();
+        long total = seen.stream().mapToLong(QState::count).sum();
+        long half = 0;
+        for (QState q : seen) {
+            half += q.count();
+            if (2 * half >= total) {
+                return q.reward();
+            }
+        }
+        return 0;
     }
 
     /** Solves the model's MDP again, flattening included: the time to compare solvers by. */

@@ -76,8 +76,9 @@ public enum Criterion {
 
     /**
      * The criterion's implementation for a refinement with options {@code o} whose move is
-     * {@code step} metres with a noise of {@code noise} metres and whose background reward (that of
-     * the base Q-tree's q-state with most samples) is {@code background}; {@code reference} gives the
+     * {@code step} metres with a noise of {@code noise} metres and whose background reward
+     * ({@link io.github.qualmdp.learn.Learner#background} of the base Q-tree) is {@code background};
+     * {@code reference} gives the
      * reference model that the reference criteria share (null unless one of them
      * {@link #readsReference() reads it}), {@code map} the motion prior's occupancy map (null unless
      * one {@link #readsMap() reads it}).

@@ -84,7 +84,7 @@ public final class Refiner {
                     : Learner.fromQTree(ModelKind.REFINED, data, base0, base.rewardTree(), learn, t0);
             return new Refinement(m, 0, List.of(), 0, why, System.nanoTime() - r0, o);
         }
-        double background = backgroundReward(base0);
+        double background = Learner.background(base0.states());
         int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
         double minSide = o.minSideSteps() * step;
         Map<Criterion.Phase, List<SplitCriterion>> phases = new EnumMap<>(Criterion.Phase.class);
@@ -295,16 +295,5 @@ public final class Refiner {
             }
         }
         return chosen;
-    }
-
-    /** The reward of the q-state with most samples (the background), NaN-safe. */
-    static double backgroundReward(QTree qt) {
-        QState best = null;
-        for (QState s : qt.states()) {
-            if (best == null || s.count() > best.count()) {
-                best = s;
-            }
-        }
-        return best == null || Double.isNaN(best.reward()) ? 0 : best.reward();
     }
 }

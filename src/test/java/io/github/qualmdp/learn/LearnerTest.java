@@ -7,7 +7,15 @@ import io.github.qualmdp.bn.Cpt;
 import io.github.qualmdp.bn.Dbn;
 import io.github.qualmdp.bn.DbnLearner;
 import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.mdp.FactoredMdp;
 import io.github.qualmdp.mdp.Policy;
+import io.github.qualmdp.qtree.QState;
+import io.github.qualmdp.scenario.Area;
+import io.github.qualmdp.scenario.Exploration;
+import io.github.qualmdp.scenario.Noise;
+import io.github.qualmdp.scenario.Point;
+import io.github.qualmdp.scenario.Rect;
+import io.github.qualmdp.scenario.Region;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.sim.Explorer;
@@ -15,6 +23,7 @@ import io.github.qualmdp.sim.World;
 
 import java.nio.file.Path;
 import java.util.Arrays;
+import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
 
@@ -119,5 +128,31 @@ class LearnerTest {
                 assertEquals(p.solverAction(s), p.actionOfState(s));
             }
         }
+    }
+
+    @Test
+    void aQStateWithoutSamplesTakesTheBackgroundRewardNotZero() {
+        // a step costs 1 everywhere but in the goal; 400 transitions leave many 50 cm cells empty
+        Scenario s = new Scenario("cost", "", new Area(0, 10, 0, 10), 0.5, new Noise(0.1, 0.05), new Point(0.25, 0.25),
+                -1, List.of(new Region("goal", new Rect(8, 10, 8, 10), 0)), List.of(), true, 0.9,
+                new Exploration(400, 40, 2));
+        TransitionDataset d = Explorer.explore(new World(s), 400, 40, 2L, x -> { });
+        LearnedModel g = Learner.grid(d, 0.5, LearnOptions.defaults(0.9));
+        assertEquals(-1, Learner.background(g.abstraction().qtree().states()));
+        FactoredMdp mdp = g.mdp();
+        int empty = 0;
+        for (int st = 0; st < mdp.stateCount(); st++) {
+            if (!mdp.isIncluded(st)) {
+                continue;
+            }
+            QState q = g.abstraction().qtree().state(mdp.stateValues(st)[0]);
+            if (q.count() == 0) {
+                empty++;
+                assertEquals(-1, mdp.reward(st), q.name() + " has no sample: it costs what the background costs");
+            } else {
+                assertEquals(q.reward(), mdp.reward(st), q.name());
+            }
+        }
+        assertTrue(empty > 0, "some reachable cell holds no sample");
     }
 }
