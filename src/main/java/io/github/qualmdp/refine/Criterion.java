@@ -18,6 +18,8 @@ public enum Criterion {
     GAP("gap"),
     /** Boxes that an obstacle of the occupancy map crosses, split at it after every split ({@link MapObstacle}). */
     OBSTACLE("obstacle"),
+    /** Rewarded boxes cut back to their samples' extent, after every split ({@link RewardExtent}). */
+    EXTENT("extent"),
     /** A cap on a q-state's side ({@link SizeCap}). */
     SIZE_CAP("size-cap"),
     /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
@@ -68,7 +70,7 @@ public enum Criterion {
     public Phase phase() {
         return switch (this) {
             case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
-            case GAP, OBSTACLE -> Phase.CLOSURE;
+            case GAP, OBSTACLE, EXTENT -> Phase.CLOSURE;
             case REFERENCE, SPREAD -> Phase.REFERENCE;
             case REGRET, VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
         };
@@ -76,20 +78,21 @@ public enum Criterion {
 
     /**
      * The criterion's implementation for a refinement with options {@code o} whose move is
-     * {@code step} metres with a noise of {@code noise} metres and whose background reward
-     * ({@link io.github.qualmdp.learn.Learner#background} of the base Q-tree) is {@code background};
-     * {@code reference} gives the
+     * {@code step} metres with a noise of {@code noise} metres, whose background reward
+     * ({@link io.github.qualmdp.learn.Learner#background} of the base Q-tree) is {@code background}
+     * and whose log holds {@code density} samples per unit volume; {@code reference} gives the
      * reference model that the reference criteria share (null unless one of them
      * {@link #readsReference() reads it}), {@code map} the motion prior's occupancy map (null unless
      * one {@link #readsMap() reads it}).
      */
-    SplitCriterion instance(RefineOptions o, double step, double noise, double background,
+    SplitCriterion instance(RefineOptions o, double step, double noise, double background, double density,
                             ReferenceValues reference, OccupancyMap map) {
         return switch (this) {
             case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
             case WALL -> new WallSplit();
             case GAP -> new ObstacleGap(2 * noise);
             case OBSTACLE -> new MapObstacle(map);
+            case EXTENT -> new RewardExtent(background, density);
             case SIZE_CAP -> new SizeCap(o.capSteps() * step);
             case REFERENCE -> new ReferencePolicy(reference, o.minSideSteps() * step / 2);
             case SPREAD -> new ReferenceSpread(reference, o.minSideSteps() * step / 2);
@@ -120,6 +123,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, gap, obstacle, size-cap, reference, spread, regret, value, policy, blocked, gradient");
+                + "reward-size, wall, gap, obstacle, extent, size-cap, reference, spread, regret, value, policy, blocked, gradient");
     }
 }

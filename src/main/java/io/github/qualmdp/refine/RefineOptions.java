@@ -56,13 +56,15 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * policy in turn with splits where its values spread most inside a box, then rounds on the
      * refined model's own solution that split where its policy loses most by the reference's
      * values; after every split, boxes that hold both sides of an obstacle (by their samples' gap,
-     * else by the motion prior's map) are split at it. Of the combinations measured on the tuning
+     * else by the motion prior's map) are split at it, and rewarded boxes that reach far past their
+     * samples into background are cut back to them. Of the combinations measured on the tuning
      * worlds ({@code docs/refinement.md}) it scored highest; {@link Criterion#WALL} before them
-     * spent q-states that the reference phase uses better, and {@link Criterion#OBSTACLE} finds the
-     * boxes of a few samples that {@link Criterion#GAP}'s test cannot.
+     * spent q-states that the reference phase uses better, {@link Criterion#OBSTACLE} finds the
+     * boxes of a few samples that {@link Criterion#GAP}'s test cannot, and {@link Criterion#EXTENT}
+     * undoes the reward J48 extrapolates from a few samples (sparse logs).
      */
     public static final Set<Criterion> DEFAULT_CRITERIA = Set.copyOf(EnumSet.of(Criterion.GAP, Criterion.OBSTACLE,
-            Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
+            Criterion.EXTENT, Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
 
     /**
      * The default budget: 96 q-states, 864 factored states with the 9 bound-sensor combinations,

@@ -87,6 +87,7 @@ public final class Refiner {
         double background = Learner.background(base0.states());
         int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
         double minSide = o.minSideSteps() * step;
+        double density = data.size() / base0.domain().volume();
         Map<Criterion.Phase, List<SplitCriterion>> phases = new EnumMap<>(Criterion.Phase.class);
         for (Criterion.Phase p : Criterion.Phase.values()) {
             phases.put(p, new ArrayList<>());
@@ -104,7 +105,7 @@ public final class Refiner {
         }
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, ref, map));
+                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, density, ref, map));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);

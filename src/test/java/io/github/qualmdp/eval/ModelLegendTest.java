@@ -21,7 +21,7 @@ class ModelLegendTest {
         String refined = line(lines, "**refined**");
         assertTrue(qualitative.contains("no motion prior"), qualitative);
         assertTrue(grid.contains("0.5 m grid") && grid.contains(MotionPrior.defaults().label()), grid);
-        assertTrue(refined.contains(" gap+obstacle+reference+spread+regret") && refined.contains("96 q-states"), refined);
+        assertTrue(refined.contains(" gap+obstacle+extent+reference+spread+regret") && refined.contains("96 q-states"), refined);
 
         String off = ModelLegend.markdown(withPrior.withMotion(null), 1.0, null);
         assertTrue(line(off.split("\n"), "**grid**").contains("1.0 m grid over the reward variables"), off);
