@@ -63,11 +63,10 @@ final class RewardExtent implements SplitCriterion {
                 rewarded++;
             }
         }
-        double distance = Math.abs(sum / rows.length - background);
-        if (2 * rewarded <= rows.length || !(distance > 0)) {
+        double reward = sum / rows.length;
+        if (2 * rewarded <= rows.length || !(Math.abs(reward - background) > 0)) {
             return null;
         }
-        double reward = sum / rows.length;
         int k = box.dimensions();
         double margin = Math.pow(density, -1.0 / k);
         Candidate best = null;
@@ -92,7 +91,8 @@ final class RewardExtent implements SplitCriterion {
 
     /**
      * {@code best} or the split that cuts the band {@code [from, to]} on {@code v} off {@code box}
-     * (at {@code from} or {@code to}, whichever is inside the box), if better and admissible.
+     * (at {@code from} or {@code to}, whichever is inside the box), when the band qualifies and its
+     * gain is higher.
      */
     private Candidate better(Candidate best, Box box, int v, double from, double to, double reward, double margin,
                              Samples smp) {
