@@ -97,7 +97,7 @@ final class RewardExtent implements SplitCriterion {
     private Candidate better(Candidate best, Box box, int v, double from, double to, double reward, double margin,
                              Samples smp) {
         double band = (to - from) * box.volume() / (box.hi(v) - box.lo(v));
-        if (band * density < EXPECTED) {
+        if (!(band * density >= EXPECTED)) { // NaN too: a box of no width across
             return best;
         }
         // the samples outside the box within a margin of the band: what the data say of its reward
@@ -127,6 +127,9 @@ final class RewardExtent implements SplitCriterion {
             return best;
         }
         double gain = band * Math.abs(reward - around);
+        if (!Double.isFinite(gain)) {
+            return best;
+        }
         double thr = from > box.lo(v) ? from : to;
         return best == null || gain > best.gain() ? new Candidate(-1, v, thr, Criterion.EXTENT, gain) : best;
     }

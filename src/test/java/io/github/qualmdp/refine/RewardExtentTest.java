@@ -101,5 +101,7 @@ class RewardExtentTest {
         assertNull(CRITERION.split(box(4, 4.9, 4.3, 4.6), part, SAMPLES), "the band lies inside the goal");
         assertNotNull(CRITERION.split(box(4, 6, 4.3, 4.6), part, SAMPLES),
                 "while a band that reaches out of the goal is cut");
+        // a domain of no area (every position on one line) gives an infinite density: no split, no NaN
+        assertNull(new RewardExtent(0, Double.POSITIVE_INFINITY).split(box(4, 9, 4.5, 4.5), goal, SAMPLES));
     }
 }
