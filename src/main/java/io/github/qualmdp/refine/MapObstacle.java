@@ -4,7 +4,6 @@ import io.github.qualmdp.motion.OccupancyMap;
 import io.github.qualmdp.qtree.Box;
 
 import java.util.Arrays;
-import java.util.List;
 
 /**
  * {@link Criterion#OBSTACLE}: q-states that an obstacle of the motion prior's {@link OccupancyMap}
@@ -22,28 +21,19 @@ import java.util.List;
  * it, in cells (the obstacle's area inside the box). Results are kept per box, as a box's samples
  * and the map do not change during a refinement.
  */
-final class MapObstacle implements SplitCriterion {
+final class MapObstacle extends PerBoxCriterion {
     /** Most map cells examined in one box; a larger box is not split by this criterion. */
     static final long MAX_CELLS = 1L << 22;
 
     private final OccupancyMap map;
-    private final BoxSplits splits = new BoxSplits(Criterion.OBSTACLE, this::split);
 
     MapObstacle(OccupancyMap map) {
+        super(Criterion.OBSTACLE);
         this.map = map;
     }
 
-    @Override
-    public Criterion kind() {
-        return Criterion.OBSTACLE;
-    }
-
-    @Override
-    public List<Candidate> propose(Round round) {
-        return splits.propose(round);
-    }
-
     /** The split of {@code box} (as a candidate of state −1), or null when no obstacle crosses it. */
+    @Override
     Candidate split(Box box, int[] rows, Samples smp) {
         int k = box.dimensions();
         double h = map.cell();

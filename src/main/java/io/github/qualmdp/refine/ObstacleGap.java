@@ -3,7 +3,6 @@ package io.github.qualmdp.refine;
 import io.github.qualmdp.qtree.Box;
 
 import java.util.Arrays;
-import java.util.List;
 
 /**
  * {@link Criterion#GAP}: q-states that hold both sides of an obstacle. The robot is never inside an
@@ -29,7 +28,7 @@ import java.util.List;
  * gap itself is split when the criterion next sees the side). Results are kept per box, so a
  * refinement computes each box's split once.
  */
-final class ObstacleGap implements SplitCriterion {
+final class ObstacleGap extends PerBoxCriterion {
     /** The largest probability of a gap under evenly spread positions that is still taken for an obstacle. */
     static final double SIGNIFICANCE = 1e-3;
 
@@ -43,24 +42,18 @@ final class ObstacleGap implements SplitCriterion {
      */
     static final int MAX_CUTS = 64;
 
-    private final BoxSplits splits;
+    private final double minGap;
 
     /** The criterion for obstacles at least {@code minGap} thick (m). */
     ObstacleGap(double minGap) {
-        this.splits = new BoxSplits(Criterion.GAP, (b, rows, smp) -> {
-            Candidate c = gap(-1, b, rows, smp, minGap);
-            return c != null ? c : cutThenGap(-1, b, rows, smp, minGap);
-        });
+        super(Criterion.GAP);
+        this.minGap = minGap;
     }
 
     @Override
-    public Criterion kind() {
-        return Criterion.GAP;
-    }
-
-    @Override
-    public List<Candidate> propose(Round round) {
-        return splits.propose(round);
+    Candidate split(Box box, int[] rows, Samples smp) {
+        Candidate c = gap(-1, box, rows, smp, minGap);
+        return c != null ? c : cutThenGap(-1, box, rows, smp, minGap);
     }
 
     /** Whether a move of one of {@code rows} went from one side of {@code thr} on {@code v} to the other. */

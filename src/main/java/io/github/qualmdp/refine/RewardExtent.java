@@ -2,7 +2,6 @@ package io.github.qualmdp.refine;
 
 import io.github.qualmdp.qtree.Box;
 
-import java.util.List;
 
 /**
  * {@link Criterion#EXTENT}: a rewarded q-state that reaches far past its samples. J48 places a
@@ -23,34 +22,25 @@ import java.util.List;
  * sample and takes no reward of its own. Gain: the band's volume times the difference between the
  * box's reward and its neighbours' (reward misplaced). Results are kept per box.
  */
-final class RewardExtent implements SplitCriterion {
+final class RewardExtent extends PerBoxCriterion {
     /** Samples the empty band would hold at the mean density: e^−3 ≈ 5% chance of none. */
     static final double EXPECTED = 3;
 
     private final double background;
     private final double density;
-    private final BoxSplits splits = new BoxSplits(Criterion.EXTENT, this::split);
 
     /**
      * The criterion for a background reward {@code background} and a log of {@code density} samples
      * per unit volume of the domain.
      */
     RewardExtent(double background, double density) {
+        super(Criterion.EXTENT);
         this.background = background;
         this.density = density;
     }
 
-    @Override
-    public Criterion kind() {
-        return Criterion.EXTENT;
-    }
-
-    @Override
-    public List<Candidate> propose(Round round) {
-        return splits.propose(round);
-    }
-
     /** The split of {@code box} (as a candidate of state −1), or null. */
+    @Override
     Candidate split(Box box, int[] rows, Samples smp) {
         if (rows.length == 0) {
             return null;

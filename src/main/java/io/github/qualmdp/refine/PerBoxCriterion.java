@@ -9,37 +9,38 @@ import java.util.Map;
 import java.util.Optional;
 
 /**
- * The split of each box a criterion has seen, searched once: for criteria whose split of a box
- * depends only on the box and its samples, which do not change during a refinement, while the
- * refinement asks again after every split. Not thread-safe (one per criterion instance).
+ * A criterion whose split of a box depends only on the box and its samples, which do not change
+ * during a refinement, while the refinement asks again after every split: each box's split is
+ * searched once ({@link #split}) and kept. Not thread-safe (one instance per refinement).
  */
-final class BoxSplits {
-    /** A box's split (as a candidate of any state), or null when it has none. */
-    @FunctionalInterface
-    interface Search {
-        Candidate split(Box box, int[] rows, Samples samples);
-    }
-
+abstract class PerBoxCriterion implements SplitCriterion {
     private final Criterion kind;
-    private final Search search;
     private final Map<Box, Optional<Candidate>> splits = new HashMap<>();
 
-    BoxSplits(Criterion kind, Search search) {
+    PerBoxCriterion(Criterion kind) {
         this.kind = kind;
-        this.search = search;
+    }
+
+    @Override
+    public final Criterion kind() {
+        return kind;
     }
 
     /** The candidates of {@code round}: every q-state's box's split, as a candidate of that state. */
-    List<Candidate> propose(Round round) {
+    @Override
+    public final List<Candidate> propose(Round round) {
         List<Candidate> out = new ArrayList<>();
         for (int s = 0; s < round.qtree().size(); s++) {
             int[] rows = round.rows(s);
             Optional<Candidate> k = splits.computeIfAbsent(round.box(s),
-                    b -> Optional.ofNullable(search.split(b, rows, round.samples())));
+                    b -> Optional.ofNullable(split(b, rows, round.samples())));
             if (k.isPresent()) {
                 out.add(new Candidate(s, k.get().var(), k.get().threshold(), kind, k.get().gain()));
             }
         }
         return out;
     }
+
+    /** The split of {@code box}, whose samples are {@code rows} (as a candidate of any state), or null. */
+    abstract Candidate split(Box box, int[] rows, Samples samples);
 }
