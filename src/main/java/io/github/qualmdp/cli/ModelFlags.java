@@ -51,6 +51,13 @@ public final class ModelFlags {
                     + "(default: ${DEFAULT-VALUE}).")
     double motionPrior = MotionPrior.defaults().kappa();
 
+    @Option(names = "--motion-lattice", paramLabel = "W",
+            description = "Weight, in positions, of an even lattice over a state's free box (where the occupancy map "
+                    + "shows no obstacle) mixed into the motion prior's starting points, so that a state with few "
+                    + "positions does not move by chance where they lie; 0: the log's positions alone "
+                    + "(default: ${DEFAULT-VALUE}).")
+    double motionLattice = MotionPrior.defaults().lattice();
+
     @Option(names = "--epsilon", paramLabel = "EPS",
             description = "Value iteration: the greedy policy is EPS-optimal (default: ${DEFAULT-VALUE}).")
     double epsilon = ValueIterationOptions.DEFAULT_EPSILON;
@@ -85,6 +92,11 @@ public final class ModelFlags {
             motion = motionPrior == 0 ? null : MotionPrior.defaults().withKappa(motionPrior);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--motion-prior: " + e.getMessage());
+        }
+        try {
+            motion = motion == null ? null : motion.withLattice(motionLattice);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("--motion-lattice: " + e.getMessage());
         }
         return new LearnOptions(abstraction.rewardVars(), abstraction.rewardClasses(), abstraction.j48(),
                 abstraction.discretizers(), k2, prior, vi, null, abstraction.limits(), motion);

@@ -13,6 +13,7 @@ import io.github.qualmdp.qtree.QualifiedDataset;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Predicate;
 
 /**
  * A prior for the CPT of {@code Q_t1} learned from the robot's motion, mixed with the counts K2's
@@ -25,8 +26,12 @@ import java.util.List;
  * domain, falls in a q-state. A configuration that no row shows (a q-state with a discrete value
  * it cannot have, reachable only through the factored product) takes the positions of its
  * {@code Q_t} value alone, and a q-state that no position lies in (a cell the robot never entered)
- * takes points spread evenly over its box. With those landing frequencies {@code p} and the row's counts
- * {@code N_k} (total {@code N}): {@code P(k) = (N_k + κ p_k) / (N + κ)}.
+ * takes points spread evenly over its box. The landing frequencies of a configuration's positions
+ * are mixed with those of an even lattice over the free part of its q-state's box (the points that
+ * the map does not take for an obstacle and whose nearest position of the q-state has the
+ * configuration's discrete values), weighed as {@code lattice} positions. With those landing
+ * frequencies {@code p} and the row's counts {@code N_k} (total {@code N}):
+ * {@code P(k) = (N_k + κ p_k) / (N + κ)}.
  *
  * <p>Why: displacements are the same wherever the robot is, away from obstacles, so every sample
  * of an action tells how a move goes, while the counts of one cell or q-state are few (about 3 a
@@ -34,7 +39,10 @@ import java.util.List;
  * shows would otherwise keep its value forever: a q-state never entered would be a trap that the
  * policy has to walk around (from 5,000 transitions a 25 cm cell holds about 3 positions on average,
  * so about one cell in twenty holds none). Near a wall the counts show the blocked moves and
- * the occupancy map stops the prior from leaking through it. {@code kappa} = 0 leaves K2's CPTs
+ * the occupancy map stops the prior from leaking through it. Why the lattice: where the robot is in
+ * its state decides which neighbour a move lands in, and a few positions (3 a 25 cm cell at 5,000
+ * transitions) tell that split by chance, while a robot that follows a policy stands anywhere in
+ * the state. {@code kappa} = 0 leaves K2's CPTs
  * unchanged. Defaults and their measurements: {@code docs/refinement.md}.
  *
  * @param kappa            pseudo-samples of the prior in every row (finite, ≥ 0)
@@ -43,8 +51,11 @@ import java.util.List;
  *                         of an action; > 0, {@code Double.POSITIVE_INFINITY} for none)
  * @param positions        most positions per configuration (≥ 1)
  * @param displacements    most displacements per action (≥ 1)
+ * @param lattice          weight of the lattice over the state's free box, in positions (finite, ≥ 0;
+ *                         0: the positions alone)
  */
-public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, int positions, int displacements) {
+public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, int positions, int displacements,
+                          double lattice) {
     public MotionPrior {
         if (!(kappa >= 0) || !Double.isFinite(kappa)) {
             throw new IllegalArgumentException("motion prior kappa must be finite and >= 0, got " + kappa);
@@ -60,6 +71,14 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
             throw new IllegalArgumentException("motion prior positions and displacements must be >= 1, got "
                     + positions + " and " + displacements);
         }
+        if (!(lattice >= 0) || !Double.isFinite(lattice)) {
+            throw new IllegalArgumentException("motion prior lattice weight must be finite and >= 0, got " + lattice);
+        }
+    }
+
+    /** The prior from the positions alone (no lattice). */
+    public MotionPrior(double kappa, double visitsPerCell, double cellSteps, int positions, int displacements) {
+        this(kappa, visitsPerCell, cellSteps, positions, displacements, 0);
     }
 
     /**
@@ -76,8 +95,17 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
      * the refined model at 20,000 ({@code docs/refinement.md}).
      */
     public static MotionPrior defaults() {
-        return new MotionPrior(32, 3, 1.0 / 6, 32, 64);
+        return new MotionPrior(32, 3, 1.0 / 6, 32, 64, LATTICE);
     }
+
+    /**
+     * The lattice's default weight, 32 positions, as many as a state's positions are taken: a 25 cm
+     * cell at 5,000 transitions (3 positions) then takes almost all of its prior from the lattice,
+     * a 50 cm cell (12) most of it, a refined q-state half. On the tuning worlds at 5,000
+     * transitions 8 and 32 raised the refined model alike and 32 the grid a little more
+     * ({@code docs/refinement.md}).
+     */
+    public static final double LATTICE = 32;
 
     /**
      * The settings as text, e.g.
@@ -86,12 +114,18 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
     public String label() {
         return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",cellSteps=" + cellSteps
                 + ",positions=" + positions
-                + ",displacements=" + displacements;
+                + ",displacements=" + displacements
+                + (lattice == 0 ? "" : ",lattice=" + lattice);
     }
 
     /** These settings with another κ. */
     public MotionPrior withKappa(double k) {
-        return new MotionPrior(k, visitsPerCell, cellSteps, positions, displacements);
+        return new MotionPrior(k, visitsPerCell, cellSteps, positions, displacements, lattice);
+    }
+
+    /** These settings with another lattice weight. */
+    public MotionPrior withLattice(double w) {
+        return new MotionPrior(kappa, visitsPerCell, cellSteps, positions, displacements, w);
     }
 
     /**
@@ -129,6 +163,7 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
                 qDigit = i;
             }
         }
+        int qd0 = qDigit;
         int[][] byQ = byQ(qd, qDigit < 0 ? 0 : r);
         DiscreteDataset ds = qd.forAction(action);
         int[] counts = CountTable.count(ds, slice, parents).counts();
@@ -139,6 +174,17 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
             double[] p;
             if (members[j].length > 0) {
                 p = m.landing(action, members[j], positions, r);
+                if (lattice > 0 && qDigit >= 0 && p != null) {
+                    int q = digits[qDigit];
+                    double[] pl = m.landingFromLattice(action, q, positions, r,
+                            point -> sameConfiguration(m.nearest(point, byQ[q]), qd, parents, qd0, digits));
+                    if (pl != null) {
+                        double w = Math.min(positions, members[j].length);
+                        for (int k = 0; k < r; k++) {
+                            p[k] = (w * p[k] + lattice * pl[k]) / (w + lattice);
+                        }
+                    }
+                }
             } else {
                 int g = qDigit < 0 ? 0 : digits[qDigit];
                 if (byQLanding[g] == null) {
@@ -169,6 +215,16 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
      * compiler then compiles them alone, not smooth() with everything it calls inlined into one large
      * on-stack-replacement compilation (which cost more CPU than the prior itself in a default run).
      */
+
+    /** Whether {@code row} has the values {@code digits} of every parent but {@code Q_t} (digit {@code qDigit}). */
+    private static boolean sameConfiguration(int row, QualifiedDataset qd, int[] parents, int qDigit, int[] digits) {
+        for (int i = 0; i < parents.length; i++) {
+            if (i != qDigit && qd.valueT(parents[i], row) != digits[i]) {
+                return false;
+            }
+        }
+        return true;
+    }
 
     /** The rows of the log (indices into {@code qd}) of each configuration of {@code parents}. */
     private static int[][] members(QualifiedDataset qd, int[] parents, int[] pc, int rows) {
@@ -309,6 +365,20 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
          * the box's centre), for a q-state that no position of the log lies in.
          */
         double[] landingFromBox(int action, int q, int most, int states) {
+            return lattice(action, q, most, states, point -> true);
+        }
+
+        /**
+         * Landing frequencies over the q-states of moves of {@code action} from the points of the same
+         * lattice over q-state {@code q}'s box that the map does not take for an obstacle and that
+         * {@code keep} accepts; null when none is left.
+         */
+        double[] landingFromLattice(int action, int q, int most, int states,
+                                    Predicate<double[]> keep) {
+            return lattice(action, q, most, states, point -> map.isFree(point) && keep.test(point));
+        }
+
+        private double[] lattice(int action, int q, int most, int states, Predicate<double[]> keep) {
             double[][] d = disp[action];
             if (d.length == 0) {
                 return null;
@@ -320,15 +390,37 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
             double[] from = new double[k];
             double[] to = new double[k];
             long[] hits = new long[states];
+            int used = 0;
             for (int i = 0; i < points; i++) {
                 int rest = i;
                 for (int v = 0; v < k; v++) {
                     from[v] = box.lo(v) + (rest % side + 0.5) * (box.hi(v) - box.lo(v)) / side;
                     rest /= side;
                 }
-                land(from, d, to, hits);
+                if (keep.test(from)) {
+                    used++;
+                    land(from, d, to, hits);
+                }
             }
-            return frequencies(hits, (double) points * d.length);
+            return used == 0 ? null : frequencies(hits, (double) used * d.length);
+        }
+
+        /** The row of {@code rows} (not empty) whose position is nearest {@code p}; the first of equals. */
+        int nearest(double[] p, int[] rows) {
+            int best = rows[0];
+            double bestD = Double.POSITIVE_INFINITY;
+            for (int row : rows) {
+                double dd = 0;
+                for (int v = 0; v < p.length; v++) {
+                    double e = t[v][row] - p[v];
+                    dd += e * e;
+                }
+                if (dd < bestD) {
+                    bestD = dd;
+                    best = row;
+                }
+            }
+            return best;
         }
 
         private static double[] frequencies(long[] hits, double total) {

@@ -144,6 +144,34 @@ class AbstractCommandTest {
         assertTrue(!Files.exists(out));
     }
 
+    /** The motion prior's lattice: its weight reaches the grid's CPTs, 0 is the positions alone, a bad one is exit 2. */
+    @Test
+    void motionLatticeChangesTheGridsMovesAndRejectsABadWeight(@TempDir Path dir) throws Exception {
+        Path data = dir.resolve("log.arff");
+        assertEquals(0, run("explore", "one-goal", "--transitions", "2000", "--out", data.toString()).status());
+        List<String> dbns = new java.util.ArrayList<>();
+        for (String w : new String[] {"0", "32", null}) {
+            Path out = dir.resolve("m" + w);
+            List<String> args = new java.util.ArrayList<>(List.of("learn", "--data", data.toString(), "--out",
+                    out.toString(), "--no-exports"));
+            if (w != null) {
+                args.addAll(List.of("--motion-lattice", w));
+            }
+            CliHarness.Result r = run(args.toArray(String[]::new));
+            assertEquals(0, r.status(), r.err());
+            dbns.add(new com.fasterxml.jackson.databind.ObjectMapper().readTree(out.resolve("grid-model.json").toFile())
+                    .get("dbns").toString());
+        }
+        assertTrue(!dbns.get(0).equals(dbns.get(1)), "the lattice moves the grid's CPTs");
+        assertEquals(dbns.get(2), dbns.get(1), "32 is the default");
+        Path out = dir.resolve("bad");
+        for (String w : new String[] {"-1", "NaN", "Infinity"}) {
+            assertBad(run("learn", "--data", data.toString(), "--motion-lattice", w, "--out", out.toString()),
+                    "--motion-lattice");
+        }
+        assertTrue(!Files.exists(out));
+    }
+
     static CliHarness.Result csv(Path dir, String name, String header, String row, String out) throws Exception {
         Path f = dir.resolve(name);
         Files.writeString(f, header + "\n" + row + "\n");

@@ -36,6 +36,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.SplittableRandom;
 import java.util.stream.IntStream;
+import java.util.stream.LongStream;
 
 import org.junit.jupiter.api.Test;
 
@@ -107,6 +108,24 @@ class MotionPriorTest {
     /** The q-state of grid cell (column i, row j). */
     static int qState(QTree qt, int i, int j) {
         return qt.lookup(new double[] {(i + 0.5) * CELL, (j + 0.5) * CELL});
+    }
+
+    /**
+     * K2's DBNs of {@code f} with action {@code a}'s CPT of {@code Q_t1} replaced by one given
+     * {@code Q_t} and {@code boundX_t} (uniform rows: every row the prior leaves keeps them).
+     */
+    static List<DbnLearner.Learned> withBoundXParent(Fit f, int a) {
+        int slice = f.qd().factors().size();
+        int r = f.qt().size();
+        Dbn k2 = f.dbns().get(a).dbn();
+        List<Cpt> cpts = new ArrayList<>(k2.cpts());
+        double[] uniform = new double[r * 3 * r];
+        Arrays.fill(uniform, 1.0 / r);
+        cpts.set(0, new Cpt(slice, new int[] {0, 1}, new int[] {r, 3}, r, uniform));
+        List<DbnLearner.Learned> forced = new ArrayList<>(f.dbns());
+        forced.set(a, new DbnLearner.Learned(new Dbn(k2.action(), k2.nodes(), slice, cpts),
+                f.dbns().get(a).structure()));
+        return forced;
     }
 
     /** Row {@code j} of {@code c} as a distribution: entries in [0, 1], summing to 1. */
@@ -182,6 +201,174 @@ class MotionPriorTest {
     }
 
     /**
+     * Exact 0.5 m moves on an open world: each row's prior is the positions' landing frequencies
+     * ({@code w} of them at an even stride, w = min(16, positions)) mixed with those of an even
+     * 4 x 4 lattice over the cell moved the same way, as {@code (w p + L l) / (w + L)}.
+     */
+    @Test
+    void positionsAreMixedWithALatticeOverTheState() {
+        TransitionDataset d = exactLog(3_000, 11);
+        Fit f = fit(d);
+        int r = f.qt().size();
+        int side = 4;
+        double kappa = 32;
+        for (double lattice : new double[] {8, 100}) {
+            List<DbnLearner.Learned> out = f.apply(new MotionPrior(kappa, 3, 1.0 / 6, side * side, ALL, lattice));
+            for (int a = 0; a < 4; a++) {
+                Cpt c = out.get(a).dbn().cptOf(0);
+                assertArrayEquals(new int[] {0}, c.parents());
+                double[] u = World.unit(a);
+                List<List<Integer>> members = new ArrayList<>();
+                for (int q = 0; q < r; q++) {
+                    members.add(new ArrayList<>());
+                }
+                long[][] n = new long[r][r];
+                for (int row = 0; row < d.size(); row++) {
+                    int q = qState(f.qt(), cellOf(d.valueT(0, row)), cellOf(d.valueT(1, row)));
+                    members.get(q).add(row);
+                    if (d.action(row) == a) {
+                        n[q][qState(f.qt(), cellOf(d.valueT1(0, row)), cellOf(d.valueT1(1, row)))]++;
+                    }
+                }
+                for (int q = 0; q < r; q++) {
+                    List<Integer> rows = members.get(q);
+                    int w = Math.min(side * side, rows.size());
+                    double[] pos = new double[r];
+                    for (int i = 0; i < w; i++) {
+                        int row = rows.get((int) ((long) i * rows.size() / w));
+                        double lx = Math.min(10, Math.max(0, d.valueT(0, row) + 0.5 * u[0]));
+                        double ly = Math.min(10, Math.max(0, d.valueT(1, row) + 0.5 * u[1]));
+                        pos[qState(f.qt(), cellOf(lx), cellOf(ly))] += 1.0 / w;
+                    }
+                    Box box = f.qt().state(q).box();
+                    double[] lat = new double[r];
+                    for (int i = 0; i < side; i++) {
+                        for (int j = 0; j < side; j++) {
+                            double lx = Math.min(10, Math.max(0, box.lo(0) + (i + 0.5) * CELL / side + 0.5 * u[0]));
+                            double ly = Math.min(10, Math.max(0, box.lo(1) + (j + 0.5) * CELL / side + 0.5 * u[1]));
+                            lat[qState(f.qt(), cellOf(lx), cellOf(ly))] += 1.0 / (side * side);
+                        }
+                    }
+                    long total = LongStream.of(n[q]).sum();
+                    for (int k = 0; k < r; k++) {
+                        double prior = (w * pos[k] + lattice * lat[k]) / (w + lattice);
+                        assertEquals((n[q][k] + kappa * prior) / (total + kappa), c.p(q, k), 1e-12,
+                                "lattice " + lattice + ", " + World.ACTIONS.get(a) + " from " + q + " to " + k);
+                    }
+                    assertDistribution(c, q);
+                }
+            }
+        }
+    }
+
+    /**
+     * With bound sensors and {@code Q_t1 <- Q_t, boundX_t} set by hand, a configuration's lattice
+     * keeps only the points whose nearest position of the q-state has the configuration's value: in
+     * a cell at the left border (x in [0, 2]) the 4 x 4 lattice's points at x = 0.25 are (mostly)
+     * within a step of the border (boundX low) and the rest are not, so a move right of 0.5 m leaves
+     * the cell from the "none" points at x = 1.75 (by the moves not shortened by the area's right
+     * edge) and from none of the "low" points. The prior's
+     * weights are so large that the rows are the lattice's landing frequencies.
+     */
+    @Test
+    void aConfigurationsLatticeKeepsThePointsOfItsDiscreteValues() {
+        TransitionDataset d = Explorer.explore(new World(scenario(List.of(), new Noise(0, 0.01), true)), 4_000, 40, 2L,
+                null);
+        Fit f = fit(d);
+        QualifiedDataset qd = f.qd();
+        int a = World.RIGHT;
+        List<DbnLearner.Learned> forced = withBoundXParent(f, a);
+        double kappa = 1e6;
+        Cpt c = new MotionPrior(kappa, 3, 1.0 / 6, 16, ALL, 1e9).apply(forced, d, f.ab(), qd).get(a).dbn().cptOf(0);
+        // the moves right that changed the position, and those long enough to take x = 1.75 past 2
+        // (a move clipped at the area's right edge is shorter)
+        long moved = 0;
+        long far = 0;
+        for (int row = 0; row < d.size(); row++) {
+            double dx = d.valueT1(0, row) - d.valueT(0, row);
+            if (d.action(row) == a && (dx != 0 || d.valueT1(1, row) != d.valueT(1, row))) {
+                moved++;
+                far += dx > 0.25 ? 1 : 0;
+            }
+        }
+        assertTrue(far > 0.9 * moved && far < moved, far + " of " + moved);
+        List<String> bound = qd.factors().get(1).values();
+        int lowValue = bound.indexOf(World.BOUND_VALUES.get(World.LOW));
+        int noneValue = bound.indexOf(World.BOUND_VALUES.get(World.NONE));
+        int allLow = 0;
+        for (int row = 0; row < 5; row++) {
+            int q = qState(f.qt(), 0, row);
+            // each lattice point's configuration: the boundX of the q-state's nearest position
+            int[] points = new int[3];
+            int leaving = 0;
+            for (int i = 0; i < 4; i++) {
+                for (int j = 0; j < 4; j++) {
+                    double x = (i + 0.5) * CELL / 4;
+                    double y = row * CELL + (j + 0.5) * CELL / 4;
+                    int nearest = -1;
+                    double best = Double.POSITIVE_INFINITY;
+                    for (int k = 0; k < qd.size(); k++) {
+                        double e = Math.hypot(d.valueT(0, k) - x, d.valueT(1, k) - y);
+                        if (qd.valueT(0, k) == q && e < best) {
+                            best = e;
+                            nearest = k;
+                        }
+                    }
+                    int b = qd.valueT(1, nearest);
+                    points[b]++;
+                    leaving += b == noneValue && i == 3 ? 1 : 0;
+                    allLow += b == lowValue && i == 0 ? 1 : 0;
+                    assertTrue(b != lowValue || i <= 1, "a point at x = " + x + " is not within a step of the border");
+                }
+            }
+            int right = qState(f.qt(), 1, row);
+            assertEquals(4, leaving, "row " + row + ": the points at x = 1.75 are away from the border");
+            assertEquals(0, c.p(q * 3 + lowValue, right), 1e-3, "row " + row + ", boundX low: no point leaves the cell");
+            assertEquals((double) far / moved * leaving / points[noneValue], c.p(q * 3 + noneValue, right), 1e-3,
+                    "row " + row + ", boundX none: the points at x = 1.75 leave it");
+        }
+        assertTrue(allLow >= 15, "the points at x = 0.25 are mostly within a step of the border: " + allLow);
+    }
+
+    /**
+     * An obstacle over x in [9.5, 10]: the 4 x 4 lattice of a cell of the last column loses its
+     * points at x = 9.75, which the occupancy map takes for the obstacle, so a move left leaves the
+     * cell from a third of the points that remain (those at x = 8.25), not from a quarter.
+     */
+    @Test
+    void theLatticeKeepsOnlyThePointsTheMapLeavesFree() {
+        TransitionDataset d = Explorer.explore(new World(scenario(List.of(new Rect(9.5, 10, 0, 10)), new Noise(0, 0.01),
+                false)), 20_000, 40, 6L, null);
+        Fit f = fit(d);
+        MotionPrior m = new MotionPrior(1e6, 3, 1.0 / 6, 16, ALL, 1e9);
+        double[][] t = {d.columnT(0), d.columnT(1)};
+        double[][] t1 = {d.columnT1(0), d.columnT1(1)};
+        OccupancyMap map = OccupancyMap.of(Box.domain(LO, HI), t, t1, d.actions(), m.visitsPerCell(), m.cellSteps());
+        long moved = 0;
+        long far = 0;
+        for (int row = 0; row < d.size(); row++) {
+            double dx = d.valueT1(0, row) - d.valueT(0, row);
+            if (d.action(row) == World.LEFT && (dx != 0 || d.valueT1(1, row) != d.valueT(1, row))) {
+                moved++;
+                far += dx < -0.25 ? 1 : 0;
+            }
+        }
+        Cpt c = f.apply(m).get(World.LEFT).dbn().cptOf(0);
+        assertArrayEquals(new int[] {0}, c.parents());
+        for (int row = 1; row < 4; row++) {
+            for (int j = 0; j < 4; j++) {
+                double y = row * CELL + (j + 0.5) * CELL / 4;
+                assertTrue(!map.isFree(new double[] {9.75, y}), "the map has the obstacle at y = " + y);
+                for (double x : new double[] {8.25, 8.75, 9.25}) {
+                    assertTrue(map.isFree(new double[] {x, y}), "the map leaves (" + x + ", " + y + ") free");
+                }
+            }
+            int q = qState(f.qt(), 4, row);
+            assertEquals((double) far / moved / 3, c.p(q, qState(f.qt(), 3, row)), 1e-3, "row " + row);
+        }
+    }
+
+    /**
      * On a simulated open world with bound sensors, a CPT of {@code Q_t1} given {@code Q_t} and
      * {@code boundX_t} (set by hand, so that some configurations never occur: a q-state away from
      * the left border with boundX low) is mixed with the landing frequencies of every position of
@@ -194,21 +381,12 @@ class MotionPriorTest {
                 null);
         Fit f = fit(d);
         QualifiedDataset qd = f.qd();
-        int slice = qd.factors().size();
         assertEquals(List.of("Q", "boundX", "boundY"), qd.factors().stream().map(DiscreteVariable::name).toList());
         int r = f.qt().size();
         double kappa = 3;
         MotionPrior m = new MotionPrior(kappa, 3, 1.0 / 6, ALL, ALL);
         int a = World.RIGHT;
-        // the same DBN with Q_t1 <- Q_t, boundX_t (uniform rows: every row the prior leaves keeps them)
-        Dbn k2 = f.dbns().get(a).dbn();
-        List<Cpt> cpts = new ArrayList<>(k2.cpts());
-        double[] uniform = new double[r * 3 * r];
-        Arrays.fill(uniform, 1.0 / r);
-        cpts.set(0, new Cpt(slice, new int[] {0, 1}, new int[] {r, 3}, r, uniform));
-        List<DbnLearner.Learned> forced = new ArrayList<>(f.dbns());
-        forced.set(a, new DbnLearner.Learned(new Dbn(k2.action(), k2.nodes(), slice, cpts),
-                f.dbns().get(a).structure()));
+        List<DbnLearner.Learned> forced = withBoundXParent(f, a);
         int fallbacks = 0;
         for (List<DbnLearner.Learned> dbns : List.of(forced, f.dbns())) {
             Cpt c = m.apply(dbns, d, f.ab(), qd).get(a).dbn().cptOf(0);
@@ -442,6 +620,9 @@ class MotionPriorTest {
         assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 1.0 / 6, 32, 0));
         assertThrows(IllegalArgumentException.class, () -> new MotionPrior(2, 3, 1.0 / 6, -5, 64));
         assertThrows(IllegalArgumentException.class, () -> MotionPrior.defaults().withKappa(-2));
+        for (double w : new double[] {-1, Double.NaN, Double.POSITIVE_INFINITY}) {
+            assertThrows(IllegalArgumentException.class, () -> MotionPrior.defaults().withLattice(w), "lattice " + w);
+        }
         // the boundaries are allowed
         assertEquals(0, new MotionPrior(0, 1e-9, 1.0 / 6, 1, 1).kappa());
     }
