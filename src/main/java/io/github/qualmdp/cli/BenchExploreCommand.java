@@ -141,8 +141,8 @@ public final class BenchExploreCommand implements Callable<Integer> {
             throw new UncheckedIOException(e);
         }
         out.printf(Locale.ROOT, "explore %s %,d transitions to ARFF: this build median cpu %.2f s, baseline %.2f s: "
-                + "%.2fx less CPU (%.1f%%); the two files are %s%n", s.name(), transitions, mine, theirs, theirs / mine,
-                100 * mine / theirs, same ? "byte-identical" : "different");
+                + "%s; the two files are %s%n", s.name(), transitions, mine, theirs, ChildRun.cpuAgainst(mine, theirs),
+                same ? "byte-identical" : "different");
         out.flush();
         return failed ? 1 : 0;
     }

@@ -124,9 +124,8 @@ public final class BenchLearnCommand implements Callable<Integer> {
                 log.getFileName(), format, size(log), xmx == null ? "" : " -Xmx" + xmx, mine, rss[0] >> 20);
         if (baseline != null) {
             double theirs = ChildRun.median(cpu[1]);
-            out.printf(Locale.ROOT, "baseline %s: median cpu %.2f s, peak RSS %d MB; this build uses %.2fx less CPU "
-                    + "(%.1f%% of the baseline's)%n", baseline.getFileName(), theirs, rss[1] >> 20, theirs / mine,
-                    100 * mine / theirs);
+            out.printf(Locale.ROOT, "baseline %s: median cpu %.2f s, peak RSS %d MB; this build uses %s%n",
+                    baseline.getFileName(), theirs, rss[1] >> 20, ChildRun.cpuAgainst(mine, theirs));
         }
         out.flush();
         return failed ? 1 : 0;

@@ -109,6 +109,16 @@ final class ChildRun {
         }
     }
 
+    /**
+     * This build's CPU against the baseline's, as a reader says it: "1.25x less CPU" when it uses
+     * less, "1.17x more CPU" when it uses more, then the percentage of the baseline's.
+     */
+    static String cpuAgainst(double mine, double theirs) {
+        return mine <= theirs
+                ? String.format(Locale.ROOT, "%.2fx less CPU (%.1f%% of the baseline's)", theirs / mine, 100 * mine / theirs)
+                : String.format(Locale.ROOT, "%.2fx more CPU (%.1f%% of the baseline's)", mine / theirs, 100 * mine / theirs);
+    }
+
     /** The median of {@code xs}. */
     static double median(double[] xs) {
         double[] s = xs.clone();
