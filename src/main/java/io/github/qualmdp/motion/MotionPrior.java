@@ -109,7 +109,8 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
 
     /**
      * The settings as text, e.g.
-     * {@code kappa=32.0,visitsPerCell=3.0,cellSteps=0.16666666666666666,positions=32,displacements=64}.
+     * {@code kappa=32.0,visitsPerCell=3.0,cellSteps=0.16666666666666666,positions=32,displacements=64,lattice=32.0}
+     * (the lattice left out when its weight is 0).
      */
     public String label() {
         return "kappa=" + kappa + ",visitsPerCell=" + visitsPerCell + ",cellSteps=" + cellSteps
@@ -163,7 +164,8 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
                 qDigit = i;
             }
         }
-        int qd0 = qDigit;
+        int qAt = qDigit;
+        boolean discreteParents = parents.length > 1;
         int[][] byQ = byQ(qd, qDigit < 0 ? 0 : r);
         DiscreteDataset ds = qd.forAction(action);
         int[] counts = CountTable.count(ds, slice, parents).counts();
@@ -176,8 +178,8 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
                 p = m.landing(action, members[j], positions, r);
                 if (lattice > 0 && qDigit >= 0 && p != null) {
                     int q = digits[qDigit];
-                    double[] pl = m.landingFromLattice(action, q, positions, r,
-                            point -> sameConfiguration(m.nearest(point, byQ[q]), qd, parents, qd0, digits));
+                    double[] pl = m.landingFromLattice(action, q, positions, r, point -> !discreteParents
+                            || sameConfiguration(m.nearest(point, byQ[q]), qd, parents, qAt, digits));
                     if (pl != null) {
                         double w = Math.min(positions, members[j].length);
                         for (int k = 0; k < r; k++) {
