@@ -158,13 +158,7 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
             }
         }
         int[][] members = members(qd, parents, pc, rows);
-        int qDigit = -1;
-        for (int i = 0; i < parents.length; i++) {
-            if (parents[i] == 0) {
-                qDigit = i;
-            }
-        }
-        int qAt = qDigit;
+        int qDigit = digitOf(parents, 0);
         boolean discreteParents = parents.length > 1;
         int[][] byQ = byQ(qd, qDigit < 0 ? 0 : r);
         DiscreteDataset ds = qd.forAction(action);
@@ -179,7 +173,7 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
                 if (lattice > 0 && qDigit >= 0 && p != null) {
                     int q = digits[qDigit];
                     double[] pl = m.landingFromLattice(action, q, positions, r, point -> !discreteParents
-                            || sameConfiguration(m.nearest(point, byQ[q]), qd, parents, qAt, digits));
+                            || sameConfiguration(m.nearest(point, byQ[q]), qd, parents, qDigit, digits));
                     if (pl != null) {
                         double w = Math.min(positions, members[j].length);
                         for (int k = 0; k < r; k++) {
@@ -217,6 +211,17 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
      * compiler then compiles them alone, not smooth() with everything it calls inlined into one large
      * on-stack-replacement compilation (which cost more CPU than the prior itself in a default run).
      */
+
+    /** The last index of {@code node} in {@code parents}, or -1. */
+    private static int digitOf(int[] parents, int node) {
+        int at = -1;
+        for (int i = 0; i < parents.length; i++) {
+            if (parents[i] == node) {
+                at = i;
+            }
+        }
+        return at;
+    }
 
     /** Whether {@code row} has the values {@code digits} of every parent but {@code Q_t} (digit {@code qDigit}). */
     private static boolean sameConfiguration(int row, QualifiedDataset qd, int[] parents, int qDigit, int[] digits) {

@@ -128,6 +128,24 @@ class MotionPriorTest {
         return forced;
     }
 
+    /**
+     * Of the moves of action {@code a} in {@code d} that changed the position, the share whose x
+     * displacement goes past {@code dx} (beyond it in the sign of {@code dx}): the moves long enough
+     * to cross a cell's edge that far away (a move clipped at the area's edge is shorter).
+     */
+    static double farShare(TransitionDataset d, int a, double dx) {
+        long moved = 0;
+        long far = 0;
+        for (int row = 0; row < d.size(); row++) {
+            double mx = d.valueT1(0, row) - d.valueT(0, row);
+            if (d.action(row) == a && (mx != 0 || d.valueT1(1, row) != d.valueT(1, row))) {
+                moved++;
+                far += Math.signum(dx) * mx > Math.abs(dx) ? 1 : 0;
+            }
+        }
+        return (double) far / moved;
+    }
+
     /** Row {@code j} of {@code c} as a distribution: entries in [0, 1], summing to 1. */
     static void assertDistribution(Cpt c, int j) {
         double sum = 0;
@@ -282,16 +300,8 @@ class MotionPriorTest {
         Cpt c = new MotionPrior(kappa, 3, 1.0 / 6, 16, ALL, 1e9).apply(forced, d, f.ab(), qd).get(a).dbn().cptOf(0);
         // the moves right that changed the position, and those long enough to take x = 1.75 past 2
         // (a move clipped at the area's right edge is shorter)
-        long moved = 0;
-        long far = 0;
-        for (int row = 0; row < d.size(); row++) {
-            double dx = d.valueT1(0, row) - d.valueT(0, row);
-            if (d.action(row) == a && (dx != 0 || d.valueT1(1, row) != d.valueT(1, row))) {
-                moved++;
-                far += dx > 0.25 ? 1 : 0;
-            }
-        }
-        assertTrue(far > 0.9 * moved && far < moved, far + " of " + moved);
+        double farShare = farShare(d, a, 0.25);
+        assertTrue(farShare > 0.9 && farShare < 1, "share " + farShare);
         List<String> bound = qd.factors().get(1).values();
         int lowValue = bound.indexOf(World.BOUND_VALUES.get(World.LOW));
         int noneValue = bound.indexOf(World.BOUND_VALUES.get(World.NONE));
@@ -324,7 +334,7 @@ class MotionPriorTest {
             int right = qState(f.qt(), 1, row);
             assertEquals(4, leaving, "row " + row + ": the points at x = 1.75 are away from the border");
             assertEquals(0, c.p(q * 3 + lowValue, right), 1e-3, "row " + row + ", boundX low: no point leaves the cell");
-            assertEquals((double) far / moved * leaving / points[noneValue], c.p(q * 3 + noneValue, right), 1e-3,
+            assertEquals(farShare * leaving / points[noneValue], c.p(q * 3 + noneValue, right), 1e-3,
                     "row " + row + ", boundX none: the points at x = 1.75 leave it");
         }
         assertTrue(allLow >= 15, "the points at x = 0.25 are mostly within a step of the border: " + allLow);
@@ -344,15 +354,7 @@ class MotionPriorTest {
         double[][] t = {d.columnT(0), d.columnT(1)};
         double[][] t1 = {d.columnT1(0), d.columnT1(1)};
         OccupancyMap map = OccupancyMap.of(Box.domain(LO, HI), t, t1, d.actions(), m.visitsPerCell(), m.cellSteps());
-        long moved = 0;
-        long far = 0;
-        for (int row = 0; row < d.size(); row++) {
-            double dx = d.valueT1(0, row) - d.valueT(0, row);
-            if (d.action(row) == World.LEFT && (dx != 0 || d.valueT1(1, row) != d.valueT(1, row))) {
-                moved++;
-                far += dx < -0.25 ? 1 : 0;
-            }
-        }
+        double farShare = farShare(d, World.LEFT, -0.25);
         Cpt c = f.apply(m).get(World.LEFT).dbn().cptOf(0);
         assertArrayEquals(new int[] {0}, c.parents());
         for (int row = 1; row < 4; row++) {
@@ -364,7 +366,7 @@ class MotionPriorTest {
                 }
             }
             int q = qState(f.qt(), 4, row);
-            assertEquals((double) far / moved / 3, c.p(q, qState(f.qt(), 3, row)), 1e-3, "row " + row);
+            assertEquals(farShare / 3, c.p(q, qState(f.qt(), 3, row)), 1e-3, "row " + row);
         }
     }
 
