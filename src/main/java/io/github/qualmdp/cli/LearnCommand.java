@@ -158,6 +158,11 @@ public final class LearnCommand implements Callable<Integer> {
         files.addAll(List.of(RunFolder.DIAGNOSTICS, RunFolder.REPORT));
         files.addAll(RunFolder.runFigures(false, grid, false, refine != null, true));
         List<String> warnings = new ArrayList<>();
+        for (String rare : rareActions(log)) {
+            warnings.add(rare);
+            spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + rare);
+            spec.commandLine().getErr().flush();
+        }
         RunRecord record;
         List<LearnedModel> models = new ArrayList<>();
         try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force)) {
@@ -217,6 +222,33 @@ public final class LearnCommand implements Callable<Integer> {
         w.printf("wrote %s%n", out);
         w.flush();
         return 0;
+    }
+
+    /** The share of an even split of the rows below which an action is warned about. */
+    static final double RARE_ACTION_SHARE = 0.1;
+
+    /**
+     * One warning per action of {@code log} with fewer rows than {@value #RARE_ACTION_SHARE} of an even
+     * share (rows / actions): its DBN is learned from a tenth of what the others have, and in a log of
+     * a real robot such an action is most often a misspelt name in the action column, which the log's
+     * reader takes for an action of its own.
+     */
+    static List<String> rareActions(TransitionDataset log) {
+        List<String> actions = log.schema().actions();
+        int[] count = new int[actions.size()];
+        for (int a : log.actions()) {
+            count[a]++;
+        }
+        double even = (double) log.size() / actions.size();
+        List<String> out = new ArrayList<>();
+        for (int a = 0; a < count.length; a++) {
+            if (count[a] < RARE_ACTION_SHARE * even) {
+                out.add(String.format(Locale.ROOT, "action '%s' has %d of the %d rows (an even share is %.0f): its DBN "
+                        + "rests on those alone; check the action column for a misspelt name", actions.get(a), count[a],
+                        log.size(), even));
+            }
+        }
+        return out;
     }
 
     private static void report(PrintWriter w, LearnedModel m) {

@@ -102,6 +102,35 @@ class LearnFromLogsTest {
     }
 
     @Test
+    void anActionOfAFewRowsIsWarnedAboutAndTheRunGoesOn() throws IOException {
+        Path log = robotLog("typo.csv", ',', 2000);
+        List<String> lines = new ArrayList<>(Files.readAllLines(log));
+        // one row's command misspelt: the reader takes it for a fifth action
+        lines.set(7, lines.get(7).replaceFirst(",(fwd|back|left|right),", ",rigth,"));
+        Files.write(log, lines);
+        String[] flags = {"--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id", "--no-grid"};
+        CliHarness.Result r = CliHarness.run(Stream.concat(Stream.of("learn", "--data", log.toString(), "--out",
+                dir.resolve("typo").toString()), Stream.of(flags)).toArray(String[]::new));
+        assertEquals(0, r.status(), r.err());
+        List<String> warned = r.err().lines().filter(l -> l.contains("warning")).toList();
+        assertEquals(1, warned.size(), r.err());
+        assertTrue(warned.get(0).contains("typo.csv") && warned.get(0).contains("'rigth' has 1 of the 2000 rows")
+                && warned.get(0).contains("misspelt"), warned.get(0));
+        CliHarness.Result j = CliHarness.run(Stream.concat(Stream.of("learn", "--data", log.toString(), "--out",
+                dir.resolve("typo-json").toString(), "--json", "--quiet"), Stream.of(flags)).toArray(String[]::new));
+        assertEquals(0, j.status(), j.err());
+        JsonNode w = new ObjectMapper().readTree(j.out()).get("warnings");
+        assertEquals(1, w.size(), j.out());
+        assertTrue(w.get(0).asText().startsWith("action 'rigth' has 1 of the 2000 rows"), w.toString());
+        // the log as it was: four actions of about a quarter each, nothing to warn about
+        Path clean = robotLog("clean.csv", ',', 2000);
+        CliHarness.Result c = CliHarness.run(Stream.concat(Stream.of("learn", "--data", clean.toString(), "--out",
+                dir.resolve("clean").toString()), Stream.of(flags)).toArray(String[]::new));
+        assertEquals(0, c.status(), c.err());
+        assertFalse(c.err().contains("warning"), c.err());
+    }
+
+    @Test
     void inputFaultsAreExitTwoWithLineAndColumn() throws IOException {
         Path out = dir.resolve("o");
         assertOneLineError(CliHarness.run("learn", "--data", dir.toString(), "--out", out.toString()), "is a folder");
