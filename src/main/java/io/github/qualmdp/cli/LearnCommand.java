@@ -224,7 +224,11 @@ public final class LearnCommand implements Callable<Integer> {
         return 0;
     }
 
-    /** The share of an even split of the rows below which an action is warned about. */
+    /**
+     * The share of an even split of the rows below which an action is warned about: a tenth, far below
+     * what a random exploration gives each action (about an even share), so that an action the robot
+     * merely took less often passes and a name that a few rows misspell does not.
+     */
     static final double RARE_ACTION_SHARE = 0.1;
 
     /**
