@@ -27,6 +27,13 @@ public final class OccupancyMap {
     /** Most cells a map may have; beyond it, cells are made larger. */
     static final long MAX_CELLS = 1L << 24;
 
+    /**
+     * A dimension narrower than this fraction of the widest is flat: it gets one cell and no say in
+     * the cell's side (a millionth: far below any sensor's resolution over an area, far above the
+     * rounding of a constant).
+     */
+    static final double FLAT = 1e-6;
+
     private final Box domain;
     private final double cell;
     private final int[] count;
@@ -49,7 +56,8 @@ public final class OccupancyMap {
      * {@code domain}) made by actions {@code action[r]}, with cells that the paths visit
      * {@code visitsPerCell} times on average, but no wider than {@code cellSteps} steps (the
      * longest of the actions' mean displacements over the moves that changed the position;
-     * {@code Double.POSITIVE_INFINITY}: no such bound).
+     * {@code Double.POSITIVE_INFINITY}: no such bound). A dimension of the domain narrower than
+     * {@value #FLAT} of the widest gets one cell, and the side comes from the others.
      */
     public static OccupancyMap of(Box domain, double[][] t, double[][] t1, int[] action, double visitsPerCell,
                                   double cellSteps) {
@@ -64,9 +72,21 @@ public final class OccupancyMap {
             throw new IllegalArgumentException("cellSteps must be > 0, got " + cellSteps);
         }
         int n = t.length == 0 ? 0 : t[0].length;
+        // the cell's side comes from the dimensions the log spans: one it barely moves along (a robot
+        // on a rail, a variable the log holds constant) would shrink the volume towards 0 and the
+        // cells with it; such a dimension gets one cell
+        double widest = 0;
+        for (int v = 0; v < k; v++) {
+            widest = Math.max(widest, domain.hi(v) - domain.lo(v));
+        }
+        int spanned = 0;
         double volume = 1;
         for (int v = 0; v < k; v++) {
-            volume *= Math.max(domain.hi(v) - domain.lo(v), 1e-12);
+            double w = domain.hi(v) - domain.lo(v);
+            if (w > FLAT * widest) {
+                spanned++;
+                volume *= w;
+            }
         }
         double length = 0;
         for (int r = 0; r < n; r++) {
@@ -78,10 +98,10 @@ public final class OccupancyMap {
         }
         // a path of length L visits about L / h cells of side h: n paths, volume / h^k cells
         double perCellFactor = Math.max(length, 1e-12) / volume;
-        double h = k == 1 ? volume / Math.max(1, n) * visitsPerCell
-                : Math.pow(visitsPerCell / Math.max(perCellFactor, 1e-300), 1.0 / (k - 1));
+        double h = spanned <= 1 ? volume / Math.max(1, n) * visitsPerCell
+                : Math.pow(visitsPerCell / Math.max(perCellFactor, 1e-300), 1.0 / (spanned - 1));
         if (!(h > 0) || !Double.isFinite(h)) {
-            h = Math.pow(volume, 1.0 / k);
+            h = Math.pow(volume, 1.0 / Math.max(1, spanned));
         }
         Displacements moves = Displacements.of(t, t1, action);
         if (moves.step() > 0 && cellSteps * moves.step() < h) {

@@ -251,4 +251,39 @@ class OccupancyMapTest {
             assertThrows(IllegalArgumentException.class, () -> m.withReach(r));
         }
     }
+
+    /**
+     * A log that never moves along y (a rail, or a variable the log holds constant, up to a
+     * jitter of 1e-9): the cells come from x alone. Before, the flat dimension shrank the volume
+     * to 1e-11 and the cells to under a micrometre, and a 500-row log took 25 s to map.
+     */
+    @Test
+    void aDimensionTheLogDoesNotSpanGetsOneCellAndNoSayInTheCellsSide() {
+        SplittableRandom rnd = new SplittableRandom(4);
+        int n = 500;
+        double[][] t = new double[2][n];
+        double[][] t1 = new double[2][n];
+        int[] action = new int[n];
+        for (int r = 0; r < n; r++) {
+            action[r] = rnd.nextInt(2);
+            t[0][r] = rnd.nextDouble() * 9 + 0.5;
+            t1[0][r] = t[0][r] + (action[r] == 0 ? 0.5 : -0.5);
+            t[1][r] = 3 + 1e-9 * rnd.nextDouble();
+            t1[1][r] = 3 + 1e-9 * rnd.nextDouble();
+        }
+        Box rail = Box.domain(new double[] {0, 3}, new double[] {10, 3 + 1e-9});
+        OccupancyMap m = OccupancyMap.of(rail, t, t1, action, 3, MotionPrior.defaults().cellSteps());
+        // 500 rows over 10 m, 3 visits a cell: 6 cm, as the same log on x alone gives
+        OccupancyMap line = OccupancyMap.of(Box.domain(new double[] {0}, new double[] {10}), new double[][] {t[0]},
+                new double[][] {t1[0]}, action, 3, MotionPrior.defaults().cellSteps());
+        assertEquals(line.cell(), m.cell(), 1e-12);
+        assertEquals(0.06, m.cell(), 1e-9);
+        assertTrue(m.isFree(new double[] {5, 3}), "the rail is free");
+        assertTrue(m.pathFree(new double[] {2, 3}, new double[] {2.5, 3}));
+        // a log without any extent still maps: one cell
+        Box point = Box.domain(new double[] {1, 1}, new double[] {1, 1});
+        double[][] still = {new double[] {1, 1}, new double[] {1, 1}};
+        OccupancyMap p = OccupancyMap.of(point, still, still, new int[] {0, 1}, 3, MotionPrior.defaults().cellSteps());
+        assertTrue(p.isFree(new double[] {1, 1}));
+    }
 }
