@@ -325,14 +325,53 @@ public final class Learner {
      * @throws InvalidInputException naming the cell count, the limit and how to raise it
      */
     public static void checkGrid(List<String> vars, Box domain, double cell, Limits limits) {
-        long cells = 1;
-        for (int v = 0; v < vars.size(); v++) {
-            cells = saturatedProduct(cells, gridCells(domain.lo(v), domain.hi(v), cell));
-        }
+        long cells = alignedCells(domain, cell);
         if (cells > limits.qStates()) {
             throw Limits.exceeded("a grid of --grid-cell " + cell + " over " + vars + " has " + count(cells) + " cells",
                     limits.qStates(), "q-states", "qstates");
         }
+    }
+
+    /**
+     * The finest cell whose uniform grid over {@code domain} has at most {@code maxCells} cells (as
+     * {@link #checkGrid} counts them), or 0 when the domain is a point and any cell fits. Where no
+     * cell fits (the grid's cuts sit at multiples of the cell, so a domain around 0 always has a cut
+     * at 0), the coarsest grid's cell, which {@link #checkGrid} then refuses.
+     */
+    public static double finestCell(Box domain, long maxCells) {
+        if (maxCells < 1) {
+            throw new IllegalArgumentException("maxCells must be >= 1, got " + maxCells);
+        }
+        double volume = 1;
+        int spanned = 0;
+        double coarsest = 0;
+        for (int v = 0; v < domain.dimensions(); v++) {
+            double w = domain.hi(v) - domain.lo(v);
+            if (w > 0) {
+                volume *= w;
+                spanned++;
+            }
+            coarsest = Math.max(coarsest, 2 * Math.max(Math.abs(domain.lo(v)), Math.abs(domain.hi(v))));
+        }
+        if (spanned == 0) {
+            return 0;
+        }
+        // a grid aligned to the multiples of the cell has up to one more cell a variable than the
+        // volume says: widen until it fits; past the coarsest cell only 0 can cut, and nothing changes
+        double cell = Math.pow(volume / maxCells, 1.0 / spanned);
+        while (alignedCells(domain, cell) > maxCells && cell < coarsest) {
+            cell *= 1.001;
+        }
+        return cell;
+    }
+
+    /** The cells of {@link QTree#uniformGrid} of {@code cell} over {@code domain}, saturated at {@link Long#MAX_VALUE}. */
+    private static long alignedCells(Box domain, double cell) {
+        long cells = 1;
+        for (int v = 0; v < domain.dimensions(); v++) {
+            cells = saturatedProduct(cells, gridCells(domain.lo(v), domain.hi(v), cell));
+        }
+        return cells;
     }
 
     /**

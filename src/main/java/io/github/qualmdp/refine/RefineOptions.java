@@ -30,7 +30,8 @@ import java.util.stream.Collectors;
  * <li>{@code referenceSteps}: the cell of {@link Criterion#REFERENCE}'s reference grid; 0 derives it
  *     from the data: the side of a square that holds {@value #REFERENCE_SAMPLES} samples on average,
  *     at most half a step (a quarter of a step at 20,000 transitions over 100 m², half a step at
- *     5,000);</li>
+ *     5,000), and the refinement coarsens it to the q-state limit's cells where it would pass them
+ *     (from about 50,000 transitions over 100 m² with the default limit);</li>
  * <li>{@code structureShare}: the share of the budget that the {@link Criterion.Phase#STRUCTURE}
  *     rounds may fill when {@link Criterion#REFERENCE} follows them;</li>
  * <li>{@code solutionRounds}: the rounds of {@link Criterion.Phase#SOLUTION} splits

@@ -92,9 +92,15 @@ public final class Refiner {
         for (Criterion.Phase p : Criterion.Phase.values()) {
             phases.put(p, new ArrayList<>());
         }
-        // learned once, shared by the criteria that read it
+        // learned once, shared by the criteria that read it; a cell derived from the density is never
+        // finer than the q-state limit allows (a 100,000-row log over 100 m² would ask for 8,464
+        // cells: 6.5 GB, where the limit's 4,096 fit)
+        double cell = o.referenceCell(data.size(), step, base0.domain().volume());
+        if (o.referenceSteps() == 0) {
+            cell = Math.max(cell, Learner.finestCell(base0.domain(), learn.limits().qStates()));
+        }
         ReferenceValues ref = o.criteria().stream().anyMatch(Criterion::readsReference)
-                ? ReferenceValues.learn(data, o.referenceCell(data.size(), step, base0.domain().volume()), learn)
+                ? ReferenceValues.learn(data, cell, learn)
                 : null;
         // the motion prior's map (its default settings when the models have no prior), for the
         // criteria that read it

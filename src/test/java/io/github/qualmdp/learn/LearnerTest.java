@@ -155,4 +155,28 @@ class LearnerTest {
         }
         assertTrue(empty > 0, "some reachable cell holds no sample");
     }
+
+    /** finestCell against the grids QTree builds: it fits the limit, and a cell 0.11% finer does not. */
+    @Test
+    void finestCellIsTheFinestGridWithinTheLimit() {
+        double[][][] domains = {{{0, 0}, {10, 10}}, {{0.3, -2}, {10.3, 5.7}}, {{0, 3}, {10, 3}}, {{1000, 0}, {1010, 1}}};
+        for (double[][] d : domains) {
+            io.github.qualmdp.qtree.Box box = io.github.qualmdp.qtree.Box.domain(d[0], d[1]);
+            for (long max : new long[] {1, 7, 400, 900, 1600}) {
+                double c = Learner.finestCell(box, max);
+                if (d[0][1] < 0 && max == 1) {
+                    // y spans 0, where every grid cuts: no cell fits, and the coarsest grid comes back
+                    assertEquals(2, io.github.qualmdp.qtree.QTree.uniformGrid(List.of("x", "y"), d[0], d[1], c).size());
+                    assertEquals(2, io.github.qualmdp.qtree.QTree.uniformGrid(List.of("x", "y"), d[0], d[1], 10 * c).size());
+                    continue;
+                }
+                int fits = io.github.qualmdp.qtree.QTree.uniformGrid(List.of("x", "y"), d[0], d[1], c).size();
+                assertTrue(fits <= max, Arrays.toString(d[0]) + " " + max + ": " + c + " m gives " + fits);
+                int finer = io.github.qualmdp.qtree.QTree.uniformGrid(List.of("x", "y"), d[0], d[1], c / 1.0011).size();
+                assertTrue(finer > max, Arrays.toString(d[0]) + " " + max + ": " + c / 1.0011 + " m gives " + finer);
+            }
+        }
+        assertEquals(0, Learner.finestCell(io.github.qualmdp.qtree.Box.domain(new double[] {1, 1},
+                new double[] {1, 1}), 5), "a point fits any cell");
+    }
 }

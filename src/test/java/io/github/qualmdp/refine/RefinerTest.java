@@ -69,6 +69,23 @@ class RefinerTest {
         }
     }
 
+    /**
+     * The reference's cell from the density (12 samples a cell: 1,600 cells here) is coarsened to
+     * fit the q-state limit instead of refusing the run: before, a 100,000-row log over 100 m² asked
+     * for 8,464 cells against the default limit of 4,096 and {@code learn --refine} stopped.
+     */
+    @Test
+    void theReferenceFitsTheQStateLimitInsteadOfStoppingTheRun() {
+        LearnOptions tight = base.options().withLimits(io.github.qualmdp.learn.Limits.DEFAULTS.with("qstates", 900));
+        double density = RefineOptions.defaults().referenceCell(data.size(), 0.5, 100);
+        assertTrue(Learner.finestCell(base.abstraction().qtree().domain(), 900) > density,
+                "the limit binds: 900 cells are coarser than the density's " + density + " m");
+        Refinement r = Refiner.refine(base, data, RefineOptions.defaults(), tight);
+        QTree t = r.model().abstraction().qtree();
+        assertTrue(t.size() > base.qStates() && t.size() <= RefineOptions.defaults().maxQStates(), r.stopReason());
+        Tiling.assertTiles(t, new SplittableRandom(5));
+    }
+
     @Test
     void refinedBoxesStayInsideTheDomainAndDoNotOverlap() {
         QTree t = refined.model().abstraction().qtree();
