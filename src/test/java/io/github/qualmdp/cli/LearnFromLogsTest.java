@@ -268,7 +268,8 @@ class LearnFromLogsTest {
         assertTrue(CliHarness.run("run", "--help").out().contains("--ablation"));
         assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
                 "nonsense"), "--refine");
-        // three numeric variables: the refinement's quarter-step reference grid would have 64,000 cells
+        // three numeric variables: the refinement's quarter-step reference grid would have 64,000 cells;
+        // it used to refuse the run, and now takes the finest grid within --limit qstates (512 here)
         StringBuilder cube = new StringBuilder("x_t,y_t,z_t,action,x_t1,y_t1,z_t1,reward\n");
         SplittableRandom rnd = new SplittableRandom(5);
         double[] p = {5, 5, 5};
@@ -282,9 +283,12 @@ class LearnFromLogsTest {
             p = q;
         }
         Path cubeLog = Files.writeString(dir.resolve("cube.csv"), cube.toString());
-        assertOneLineError(CliHarness.run("learn", "--data", cubeLog.toString(), "--out", out.toString(), "--refine",
-                "--no-grid", "--quiet"), "cube.csv", "--refine", "reference grid", "--limit");
         assertFalse(Files.exists(out), "refused before any file is written");
+        Path cubeOut = dir.resolve("cube");
+        CliHarness.Result c = CliHarness.run("learn", "--data", cubeLog.toString(), "--out", cubeOut.toString(),
+                "--refine", "--no-grid", "--quiet", "--limit", "qstates=512");
+        assertEquals(0, c.status(), c.err());
+        assertTrue(Files.isRegularFile(cubeOut.resolve("refined-model.json")), "the refined model is written");
     }
 
     @Test
