@@ -327,8 +327,9 @@ public final class Learner {
     public static void checkGrid(List<String> vars, Box domain, double cell, Limits limits) {
         long cells = alignedCells(domain, cell);
         if (cells > limits.qStates()) {
+            String fits = fittingCell(domain, limits.qStates());
             throw Limits.exceeded("a grid of --grid-cell " + cell + " over " + vars + " has " + count(cells) + " cells",
-                    limits.qStates(), "q-states", "qstates");
+                    limits.qStates(), "q-states", "qstates", fits == null ? null : "--grid-cell " + fits + " fits it");
         }
     }
 
@@ -363,6 +364,27 @@ public final class Learner {
             cell *= 1.001;
         }
         return cell;
+    }
+
+    /**
+     * {@link #finestCell} rounded up to three significant digits, as a flag's value, where its grid
+     * fits {@code maxCells}; null when no grid fits. What a refusal names for a log in other units
+     * than metres (millimetres: 0.5 is then a grid of 400 million cells over 10 m).
+     */
+    private static String fittingCell(Box domain, long maxCells) {
+        double c = finestCell(domain, maxCells);
+        if (!(c > 0) || !Double.isFinite(c)) {
+            return null;
+        }
+        java.math.BigDecimal b = new java.math.BigDecimal(c).round(new java.math.MathContext(3, java.math.RoundingMode.UP));
+        for (int i = 0; i < 100; i++) {
+            double v = b.doubleValue();
+            if (alignedCells(domain, v) <= maxCells) {
+                return b.stripTrailingZeros().toPlainString();
+            }
+            b = b.add(b.ulp());
+        }
+        return null;
     }
 
     /** The cells of {@link QTree#uniformGrid} of {@code cell} over {@code domain}, saturated at {@link Long#MAX_VALUE}. */

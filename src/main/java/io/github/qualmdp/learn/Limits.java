@@ -70,7 +70,12 @@ public record Limits(int qStates, long factoredStates, int values, int rewardCla
 
     /** {@code "what, more than the limit of L noun (--limit name=N raises it)"}. */
     static InvalidInputException exceeded(String what, long limit, String noun, String name) {
+        return exceeded(what, limit, noun, name, null);
+    }
+
+    /** {@link #exceeded(String, long, String, String)} with another remedy after the limit's ({@code also}; null: none). */
+    static InvalidInputException exceeded(String what, long limit, String noun, String name, String also) {
         return new InvalidInputException(what + ", more than the limit of " + limit + " " + noun + " (--limit " + name
-                + "=N raises it)");
+                + "=N raises it" + (also == null ? "" : "; " + also) + ")");
     }
 }

@@ -100,6 +100,14 @@ class LimitsTest {
         assertEquals(q, ok.qStates());
         m = assertThrows(InvalidInputException.class, () -> Learner.grid(d, 1e-6, o)).getMessage();
         assertHas(m, "cells, more than the limit of 50 q-states");
+        // the line names a cell that fits, for a log in other units than the 0.5 m default assumes
+        java.util.regex.Matcher fits = java.util.regex.Pattern.compile("; --grid-cell ([0-9.]+) fits it\\)$").matcher(m);
+        assertTrue(fits.find(), m);
+        double cell = Double.parseDouble(fits.group(1));
+        assertEquals(cell, new java.math.BigDecimal(fits.group(1)).round(new java.math.MathContext(3)).doubleValue(), 0,
+                "three significant digits: " + m);
+        assertTrue(Learner.grid(d, cell, o).qStates() <= 50, m);
+        assertThrows(InvalidInputException.class, () -> Learner.grid(d, cell * 0.9, o), "a tenth finer does not fit");
         m = assertThrows(InvalidInputException.class, () -> Learner.qualitative(d, LearnOptions.defaults(0.9)
                 .withLimits(Limits.DEFAULTS.with("factored-states", 10)))).getMessage();
         assertHas(m, "factored states, more than the limit of 10", "--limit factored-states=N");
