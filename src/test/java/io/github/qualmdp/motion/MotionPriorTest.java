@@ -77,6 +77,11 @@ class MotionPriorTest {
                 obstacles, bounds, 0.9, Exploration.defaults());
     }
 
+    /** {@code n} transitions of an open world with bound sensors and almost no noise (seed 2). */
+    static TransitionDataset openWithSensors(int n) {
+        return Explorer.explore(new World(scenario(List.of(), new Noise(0, 0.01), true)), n, 40, 2L, null);
+    }
+
     /**
      * {@code n} moves of exactly 0.5 m (no slip, no noise) from positions uniform over the area,
      * each with an action whose move stays inside it: no move is blocked.
@@ -290,8 +295,7 @@ class MotionPriorTest {
      */
     @Test
     void aConfigurationsLatticeKeepsThePointsOfItsDiscreteValues() {
-        TransitionDataset d = Explorer.explore(new World(scenario(List.of(), new Noise(0, 0.01), true)), 4_000, 40, 2L,
-                null);
+        TransitionDataset d = openWithSensors(4_000);
         Fit f = fit(d);
         QualifiedDataset qd = f.qd();
         int a = World.RIGHT;
@@ -379,8 +383,7 @@ class MotionPriorTest {
      */
     @Test
     void rowsAreCountsMixedWithEveryPositionMovedByEveryDisplacement() {
-        TransitionDataset d = Explorer.explore(new World(scenario(List.of(), new Noise(0, 0.01), true)), 2_000, 40, 2L,
-                null);
+        TransitionDataset d = openWithSensors(2_000);
         Fit f = fit(d);
         QualifiedDataset qd = f.qd();
         assertEquals(List.of("Q", "boundX", "boundY"), qd.factors().stream().map(DiscreteVariable::name).toList());
