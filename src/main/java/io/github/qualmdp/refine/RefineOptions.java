@@ -1,5 +1,6 @@
 package io.github.qualmdp.refine;
 
+import java.util.Collections;
 import java.util.EnumSet;
 import java.util.Locale;
 import java.util.Objects;
@@ -11,7 +12,8 @@ import java.util.stream.Collectors;
  * the median move).
  *
  * <ul>
- * <li>{@code criteria}: which criteria propose splits (not empty);</li>
+ * <li>{@code criteria}: which criteria propose splits (not empty; held and printed in
+ * {@link Criterion}'s declaration order, so a run's record is the same from one JVM to the next);</li>
  * <li>{@code maxQStates}: the q-state budget;</li>
  * <li>{@code minSamples}: the fewest samples (at t) a side of a split keeps; 0 derives it from the
  *     data: {@code sideShare} times the samples an average step-by-step square of the domain holds,
@@ -64,8 +66,8 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * boxes of a few samples that {@link Criterion#GAP}'s test cannot, and {@link Criterion#EXTENT}
      * undoes the reward J48 extrapolates from a few samples (sparse logs).
      */
-    public static final Set<Criterion> DEFAULT_CRITERIA = Set.copyOf(EnumSet.of(Criterion.GAP, Criterion.OBSTACLE,
-            Criterion.EXTENT, Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
+    public static final Set<Criterion> DEFAULT_CRITERIA = Collections.unmodifiableSet(EnumSet.of(Criterion.GAP,
+            Criterion.OBSTACLE, Criterion.EXTENT, Criterion.REFERENCE, Criterion.SPREAD, Criterion.REGRET));
 
     /**
      * The default budget: 96 q-states, 864 factored states with the 9 bound-sensor combinations,
@@ -85,7 +87,8 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         if (criteria.isEmpty()) {
             throw new IllegalArgumentException("criteria: give at least one refinement criterion");
         }
-        criteria = Set.copyOf(EnumSet.copyOf(criteria));
+        // in declaration order: Set.copyOf's order changes from one JVM to the next, and run.json prints it
+        criteria = Collections.unmodifiableSet(EnumSet.copyOf(criteria));
         if (maxQStates < 1) {
             throw new IllegalArgumentException("maxQStates must be >= 1, got " + maxQStates);
         }
@@ -199,7 +202,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
         for (String part : s.split(",")) {
             c.add(Criterion.parse(part));
         }
-        return Set.copyOf(c);
+        return Collections.unmodifiableSet(c);
     }
 
     /** The label of a criterion set: {@code default}, or the labels joined by {@code +}. */

@@ -2,7 +2,12 @@ package io.github.qualmdp.refine;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
 import org.junit.jupiter.api.Test;
 
 /** The settings' rule that follows the data (the reference cell) and their validation. */
@@ -34,5 +39,22 @@ class RefineOptionsTest {
                 d.structureShare(), d.solutionRounds()));
         assertEquals(true, e.getMessage().startsWith("referenceSteps"), e.getMessage());
         assertThrows(IllegalArgumentException.class, () -> RefineOptions.parseCriteria("reference,nonsense"));
+    }
+
+    @Test
+    void criteriaArePrintedInDeclarationOrderWhateverTheJvm() {
+        // Set.copyOf iterates in an order salted per JVM: run.json printed the criteria differently
+        // from one run to the next. Every way in must give the declaration order.
+        List<Criterion> all = List.of(Criterion.values());
+        RefineOptions d = RefineOptions.defaults();
+        List<Set<Criterion>> sets = List.of(d.criteria(), RefineOptions.DEFAULT_CRITERIA,
+                RefineOptions.parseCriteria("regret,spread,reference,extent,obstacle,gap"),
+                d.withCriteria(new HashSet<>(all)).criteria());
+        for (Set<Criterion> c : sets) {
+            List<Criterion> expected = all.stream().filter(c::contains).toList();
+            assertEquals(expected, new ArrayList<>(c));
+        }
+        String printed = d.withCriteria(new HashSet<>(all)).toString();
+        assertTrue(printed.contains("criteria=" + all), printed);
     }
 }
