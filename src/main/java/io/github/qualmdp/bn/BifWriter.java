@@ -98,11 +98,9 @@ public final class BifWriter {
                 out.append("<GIVEN>").append(escape(nodes.get(p).name())).append("</GIVEN>\n");
             }
             out.append("<TABLE>\n");
-            double[] t = cpt.tableView();
-            int r = cpt.cardinality();
             for (int row = 0; row < cpt.rows(); row++) {
-                for (int k = 0; k < r; k++) {
-                    out.append(Double.toString(t[row * r + k])).append(' ');
+                for (double p : cpt.distribution(row)) {
+                    out.append(Double.toString(p)).append(' ');
                 }
                 out.append('\n');
             }

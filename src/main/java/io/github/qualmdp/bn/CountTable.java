@@ -36,7 +36,8 @@ public final class CountTable {
 
     /** Counts every row of {@code data} for {@code node} given {@code parents} (node indices of data). */
     public static CountTable count(DiscreteDataset data, int node, int... parents) {
-        return builder(data.variables(), node, parents).addRows(data, 0, data.rows()).freeze();
+        Builder b = builder(data.variables(), node, parents).addRows(data, 0, data.rows());
+        return new CountTable(node, b.cardinality, b.parents, b.parentCardinalities, b.counts); // b is dropped: no copy
     }
 
     /** An empty builder for {@code node} given {@code parents}; indices refer to {@code variables}. */

@@ -30,7 +30,8 @@ public final class CptEstimator {
             }
         }
         int[] pc = counts.parentCardinalities();
-        double[] table = new double[q * r];
+        Cpt.Builder table = Cpt.builder(node, parents, pc, r);
+        double[] stay = new double[r];
         int[] digits = new int[parents.length];
         for (int j = 0; j < q; j++) {
             int nij = 0;
@@ -38,12 +39,13 @@ public final class CptEstimator {
                 nij += c[j * r + k];
             }
             if (nij > 0) {
-                double[] row = smoothed(c, j * r, r, prior);
-                System.arraycopy(row, 0, table, j * r, r);
+                table.addRow(smoothed(c, j * r, r, prior));
             } else if (stayDigit >= 0) {
-                table[j * r + digits[stayDigit]] = 1.0;
+                stay[digits[stayDigit]] = 1.0;
+                table.addRow(stay);
+                stay[digits[stayDigit]] = 0.0;
             } else {
-                System.arraycopy(marginal, 0, table, j * r, r);
+                table.addRow(marginal);
             }
             // next configuration: last parent fastest
             for (int i = parents.length - 1; i >= 0; i--) {
@@ -53,7 +55,7 @@ public final class CptEstimator {
                 digits[i] = 0;
             }
         }
-        return new Cpt(node, parents, pc, r, table);
+        return table.build();
     }
 
     private static int[] marginalCounts(DiscreteDataset data, int node, int r) {

@@ -218,15 +218,16 @@ public final class ModelJson {
         b.append('[');
         for (int r = 0; r < c.rows(); r++) {
             b.append(r == 0 ? " [ " : ", [ ");
+            int e = c.start(r);
+            int end = c.end(r);
             for (int k = 0; k < c.cardinality(); k++) {
                 if (k > 0) {
                     b.append(", ");
                 }
-                double p = c.p(r, k);
-                if (Double.doubleToRawLongBits(p) == 0L) {
-                    b.append("0.0"); // Double.toString(+0.0), without its conversion: most entries of a grid's rows
+                if (e < end && c.value(e) == k) {
+                    b.append(c.probability(e++));
                 } else {
-                    b.append(p);
+                    b.append("0.0"); // Double.toString(+0.0), the entries not stored: most of a grid's rows
                 }
             }
             b.append(" ]");

@@ -386,7 +386,8 @@ final class ModelReader {
                         + "), got " + brief(row));
             }
         }
-        double[] table = new double[(int) rows * card];
+        Cpt.Builder table = Cpt.builder(node, parents, cards, card);
+        double[] dist = new double[card];
         for (int r = 0; r < rows; r++) {
             JsonNode row = rs.get(r);
             double sum = 0;
@@ -398,15 +399,16 @@ final class ModelReader {
                     finite(e, at);
                     throw bad(at, "probability " + x + " is outside [0, 1]");
                 }
-                table[r * card + v] = x;
+                dist[v] = x;
                 sum += x;
             }
             if (Math.abs(sum - 1) > ROW_SUM_TOLERANCE) {
                 throw bad(p + ".rows[" + r + "]", "probabilities sum to " + sum + ", expected 1 (within "
                         + ROW_SUM_TOLERANCE + ")");
             }
+            table.addRow(dist);
         }
-        return new Cpt(node, parents, cards, card, table);
+        return table.build();
     }
 
     private int checkedPolicySize(List<DiscreteVariable> factors, JsonNode pol) {

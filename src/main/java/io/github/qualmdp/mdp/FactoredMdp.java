@@ -107,11 +107,10 @@ public final class FactoredMdp {
             }
             for (int i = 0; i < n; i++) {
                 Cpt c = d.cptOf(i);
-                double[] t = c.tableView();
                 for (int row = 0; row < c.rows(); row++) {
-                    double sum = 0;
-                    for (int v = 0; v < c.cardinality(); v++) {
-                        double p = t[row * c.cardinality() + v];
+                    double sum = 0; // the entries not stored are +0.0: they pass and add nothing
+                    for (int e = c.start(row); e < c.end(row); e++) {
+                        double p = c.probability(e);
                         if (!(p >= 0) || p > 1) {
                             throw new IllegalArgumentException("dbn " + d.action() + ": CPT of "
                                     + d.nodes().get(n + i).name() + " row " + row + " has probability " + p);

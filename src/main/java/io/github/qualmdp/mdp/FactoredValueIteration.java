@@ -41,12 +41,10 @@ public final class FactoredValueIteration {
             for (int i = 0; i < n; i++) {
                 Cpt c = d.cptOf(i);
                 parents[a][i] = c.parents();
-                double[] t = c.tableView();
                 int rows = c.rows();
-                int k = c.cardinality();
                 int nz = 0;
-                for (double p : t) {
-                    if (p != 0) {
+                for (int e = 0; e < c.entries(); e++) {
+                    if (c.probability(e) != 0) {
                         nz++;
                     }
                 }
@@ -55,10 +53,10 @@ public final class FactoredValueIteration {
                 double[] prob = new double[nz];
                 int m = 0;
                 for (int r = 0; r < rows; r++) {
-                    for (int v = 0; v < k; v++) {
-                        if (t[r * k + v] != 0) {
-                            val[m] = v;
-                            prob[m] = t[r * k + v];
+                    for (int e = c.start(r); e < c.end(r); e++) {
+                        if (c.probability(e) != 0) {
+                            val[m] = c.value(e);
+                            prob[m] = c.probability(e);
                             m++;
                         }
                     }

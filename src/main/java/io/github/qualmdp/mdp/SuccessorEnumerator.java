@@ -16,12 +16,15 @@ import java.util.Arrays;
 final class SuccessorEnumerator {
     private final int n;
     private final int[] card;
-    private final double[][][] tables; // [action][var]
     private final int[][][] parents;
     private final int[][][] parentCards;
-    /** [action][var]: row r's positive values are nonZero[rowStart[r] … rowStart[r+1]), ascending. */
+    /**
+     * [action][var]: row r's positive values are nonZero[rowStart[r] … rowStart[r+1]), ascending,
+     * with their probabilities at the same indices of positive.
+     */
     private final int[][][] rowStart;
     private final int[][][] nonZero;
+    private final double[][][] positive;
     private final int[] assignment;
     private int[] outStates = new int[16];
     private double[] outProbs = new double[16];
@@ -31,7 +34,7 @@ final class SuccessorEnumerator {
         n = mdp.factorCount();
         card = mdp.cardinalities();
         int actions = mdp.actions().size();
-        tables = new double[actions][n][];
+        positive = new double[actions][n][];
         parents = new int[actions][n][];
         parentCards = new int[actions][n][];
         rowStart = new int[actions][n][];
@@ -40,30 +43,31 @@ final class SuccessorEnumerator {
             Dbn d = mdp.dbn(a);
             for (int i = 0; i < n; i++) {
                 Cpt c = d.cptOf(i);
-                double[] t = c.tableView();
-                tables[a][i] = t;
                 parents[a][i] = c.parents();
                 parentCards[a][i] = c.parentCardinalities();
-                int rows = t.length / card[i];
+                int rows = c.rows();
                 int[] start = new int[rows + 1];
-                int positive = 0;
-                for (double q : t) {
-                    if (q > 0) {
-                        positive++;
+                int kept = 0;
+                for (int e = 0; e < c.entries(); e++) {
+                    if (c.probability(e) > 0) {
+                        kept++;
                     }
                 }
-                int[] nz = new int[positive];
+                int[] nz = new int[kept];
+                double[] pos = new double[kept];
                 int k = 0;
                 for (int r = 0; r < rows; r++) {
-                    for (int v = 0; v < card[i]; v++) {
-                        if (t[r * card[i] + v] > 0) {
-                            nz[k++] = v;
+                    for (int e = c.start(r); e < c.end(r); e++) {
+                        if (c.probability(e) > 0) {
+                            nz[k] = c.value(e);
+                            pos[k++] = c.probability(e);
                         }
                     }
                     start[r + 1] = k;
                 }
                 rowStart[a][i] = start;
                 nonZero[a][i] = nz;
+                positive[a][i] = pos;
             }
         }
         assignment = new int[2 * n];
@@ -117,8 +121,7 @@ final class SuccessorEnumerator {
             row = row * pc[j] + assignment[par[j]];
         }
         int c = card[i];
-        double[] table = tables[action][i];
-        int base = row * c;
+        double[] prob = positive[action][i];
         int[] nz = nonZero[action][i];
         int start = rowStart[action][i][row];
         int end = rowStart[action][i][row + 1];
@@ -133,7 +136,7 @@ final class SuccessorEnumerator {
             int head = index * c;
             for (int k = start; k < end; k++) {
                 int v = nz[k];
-                double pq = p * table[base + v];
+                double pq = p * prob[k];
                 if (pq > 0) {
                     outStates[m] = head + v;
                     outProbs[m] = pq;
@@ -145,7 +148,7 @@ final class SuccessorEnumerator {
         }
         for (int k = start; k < end; k++) {
             int v = nz[k];
-            double pq = p * table[base + v];
+            double pq = p * prob[k];
             if (pq > 0) {
                 assignment[n + i] = v;
                 dfs(action, i + 1, pq, index * c + v);

@@ -162,8 +162,9 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
         boolean discreteParents = parents.length > 1;
         int[][] byQ = byQ(qd, qDigit < 0 ? 0 : r);
         DiscreteDataset ds = qd.forAction(action);
-        int[] counts = CountTable.count(ds, slice, parents).counts();
-        double[] table = old.tableView().clone();
+        CountTable counts = CountTable.count(ds, slice, parents);
+        Cpt.Builder table = Cpt.builder(old.node(), parents, pc, r);
+        double[] row = new double[r];
         int[] digits = new int[parents.length];
         double[][] byQLanding = new double[byQ.length][];
         for (int j = 0; j < rows; j++) {
@@ -197,12 +198,13 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
                 digits[i] = 0;
             }
             if (p == null) {
-                continue;
+                table.addRow(old, j);
+            } else {
+                table.addRow(mix(row, counts, j, p));
             }
-            mix(table, counts, j * r, r, p);
         }
         List<Cpt> cpts = new ArrayList<>(dbn.cpts());
-        cpts.set(0, new Cpt(old.node(), parents, pc, r, table));
+        cpts.set(0, table.build());
         return new DbnLearner.Learned(new Dbn(dbn.action(), dbn.nodes(), slice, cpts), learned.structure());
     }
 
@@ -257,21 +259,20 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
         return members;
     }
 
-    /** Row {@code table[at … at+r)} := (N_k + κ p_k) / (N + κ), normalized, N_k from {@code counts}. */
-    private void mix(double[] table, int[] counts, int at, int r, double[] p) {
-        long nij = 0;
-        for (int k = 0; k < r; k++) {
-            nij += counts[at + k];
-        }
+    /** {@code out} := (N_k + κ p_k) / (N + κ), normalized, N_k the counts of row {@code j}; returns {@code out}. */
+    private double[] mix(double[] out, CountTable counts, int j, double[] p) {
+        int r = out.length;
+        long nij = counts.rowTotal(j);
         double sum = 0;
         for (int k = 0; k < r; k++) {
-            double v = (counts[at + k] + kappa * p[k]) / (nij + kappa);
-            table[at + k] = v;
+            double v = (counts.count(j, k) + kappa * p[k]) / (nij + kappa);
+            out[k] = v;
             sum += v;
         }
         for (int k = 0; k < r; k++) {
-            table[at + k] /= sum;
+            out[k] /= sum;
         }
+        return out;
     }
 
     /** The rows of each value of {@code Q_t} ({@code q} values), or all rows as one group when {@code q} is 0. */

@@ -107,7 +107,7 @@ class DbnLearnerTest {
             assertEquals(0, kept.structure().parentsOf(v).length);
         }
         assertArrayEquals(k2.structure().parentsOf(3), kept.structure().parentsOf(3));
-        assertArrayEquals(k2.dbn().cptOf(1).tableView(), kept.dbn().cptOf(1).tableView());
+        assertEquals(k2.dbn().cptOf(1), kept.dbn().cptOf(1)); // the whole table, bit for bit
         assertTrue(new DbnLearner(opt, CptPrior.defaults(), true).positionParent());
         assertFalse(new DbnLearner().positionParent());
         // u = 0 leaves no room for it

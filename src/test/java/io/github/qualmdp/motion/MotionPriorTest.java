@@ -602,7 +602,7 @@ class MotionPriorTest {
             assertEquals(once.get(a).dbn(), twice.get(a).dbn());
             assertEquals(once.get(a).dbn(), learned.get(a).dbn());
             for (int v = 0; v < once.get(a).dbn().sliceSize(); v++) {
-                assertArrayEquals(once.get(a).dbn().cptOf(v).tableView(), twice.get(a).dbn().cptOf(v).tableView());
+                assertEquals(once.get(a).dbn().cptOf(v), twice.get(a).dbn().cptOf(v));
                 if (v > 0) { // only Q_t1's CPT is touched
                     assertEquals(plain.dbns().get(a).dbn().cptOf(v), once.get(a).dbn().cptOf(v));
                 }
