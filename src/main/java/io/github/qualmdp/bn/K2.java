@@ -24,11 +24,17 @@ import java.util.Objects;
  *
  * <p>Counting: one pass over the rows per (node, candidate parent set) into a reused int array,
  * the configuration index kept per row in a reused int array and updated in one pass when a parent
- * is added; no boxing, no maps. Stateless and thread-safe; each call allocates its own buffers.
+ * is added; no boxing, no maps. A table of many more cells than rows (a grid's {@code Q_t1} given
+ * {@code Q_t}: millions of cells, a few thousand rows) is scored from the rows' sorted cell numbers
+ * instead, to the same double. Stateless and thread-safe; each call allocates its own buffers.
  */
 public final class K2 {
     /** Largest count table (cells) a candidate may need; beyond it the search refuses the data set. */
     static final long MAX_CELLS = 1L << 28;
+
+    /** Most cells per row (plus {@link #DENSE_SLACK}) that are counted in an array of counts. */
+    static final int DENSE_CELLS_PER_ROW = 16;
+    static final int DENSE_SLACK = 1 << 12;
 
     private static final ParentFilter NONE_REQUIRED = (child, parent) -> false;
 
@@ -65,7 +71,7 @@ public final class K2 {
             card[v] = data.variable(v).cardinality();
         }
         int[] cell = new int[rows];
-        int[] buf = new int[64];
+        Counter counter = new Counter(rows);
         int[][] parents = new int[width][];
         double[] scores = new double[width];
         boolean[] isParent = new boolean[width];
@@ -76,12 +82,7 @@ public final class K2 {
             int[] x = data.column(node);
             System.arraycopy(x, 0, cell, 0, rows); // cell = config * r + value, config 0
             int q = 1;
-            buf = ensure(buf, r);
-            Arrays.fill(buf, 0, r, 0);
-            for (int k = 0; k < rows; k++) {
-                buf[x[k]]++;
-            }
-            double best = scorer.logScore(buf, 1, r);
+            double best = counter.score(scorer, cell, 1, r);
             int[] chosen = new int[Math.min(u, pos)];
             int nChosen = 0;
             Arrays.fill(isParent, false);
@@ -98,12 +99,7 @@ public final class K2 {
                 q = addParent(data.column(cand), cell, q, r, rows, card[cand]);
                 isParent[cand] = true;
                 chosen[nChosen++] = cand;
-                buf = ensure(buf, q * r);
-                Arrays.fill(buf, 0, q * r, 0);
-                for (int k = 0; k < rows; k++) {
-                    buf[cell[k]]++;
-                }
-                best = scorer.logScore(buf, q, r);
+                best = counter.score(scorer, cell, q, r);
             }
             while (nChosen < u) {
                 int bestCand = -1;
@@ -118,16 +114,14 @@ public final class K2 {
                         throw new IllegalArgumentException("K2: node " + data.variable(node).name() + " with "
                                 + (nChosen + 1) + " parents would need " + cells + " counts; lower maxParents");
                     }
-                    int size = (int) cells;
-                    buf = ensure(buf, size);
-                    Arrays.fill(buf, 0, size, 0);
                     int stride = q * r;
                     int[] xc = data.column(cand);
+                    int[] with = counter.keys;
                     // the candidate is the slowest digit of the configuration
                     for (int k = 0; k < rows; k++) {
-                        buf[xc[k] * stride + cell[k]]++;
+                        with[k] = xc[k] * stride + cell[k];
                     }
-                    double s = scorer.logScore(buf, q * cc, r);
+                    double s = counter.score(scorer, with, q * cc, r);
                     if (s > best) {
                         best = s;
                         bestCand = cand;
@@ -159,7 +153,34 @@ public final class K2 {
         return q * card;
     }
 
-    private static int[] ensure(int[] buf, int size) {
-        return buf.length >= size ? buf : new int[Math.max(size, 2 * buf.length)];
+    /** Scores the counts of the rows' cells, in an array of counts or from the sorted cells. */
+    private static final class Counter {
+        final int[] keys;
+        private final int[] sorted;
+        private int[] counts = new int[64];
+
+        Counter(int rows) {
+            keys = new int[rows];
+            sorted = new int[rows];
+        }
+
+        /** The score of the counts of {@code cells} (one {@code config * r + value} per row) over q configurations. */
+        double score(LocalScorer scorer, int[] cells, int q, int r) {
+            int rows = sorted.length;
+            int size = q * r;
+            if (size <= (long) DENSE_CELLS_PER_ROW * rows + DENSE_SLACK) {
+                if (counts.length < size) {
+                    counts = new int[Math.max(size, 2 * counts.length)];
+                }
+                Arrays.fill(counts, 0, size, 0);
+                for (int k = 0; k < rows; k++) {
+                    counts[cells[k]]++;
+                }
+                return scorer.logScore(counts, q, r);
+            }
+            System.arraycopy(cells, 0, sorted, 0, rows);
+            Arrays.sort(sorted);
+            return scorer.logScoreOfSorted(sorted, rows, q, r);
+        }
     }
 }

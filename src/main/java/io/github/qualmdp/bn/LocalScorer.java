@@ -52,6 +52,40 @@ final class LocalScorer {
         return s;
     }
 
+    /**
+     * The score {@link #logScore(int[], int, int)} gives the counts of {@code cells[0, n)}: one cell
+     * number ({@code j * r + k}) per data row, sorted ascending, so that the non-zero counts come in
+     * the same order and add up to the same double, without an array of {@code q * r} counts.
+     */
+    double logScoreOfSorted(int[] cells, int n, int q, int r) {
+        double alpha = score.cellAlpha(q, r);
+        double rAlpha = r * alpha;
+        double[] ta = table(alpha);
+        double[] tr = table(rAlpha);
+        double lgAlpha = Gamma.logGamma(alpha);
+        double lgRAlpha = Gamma.logGamma(rAlpha);
+        double s = 0;
+        for (int i = 0; i < n; ) {
+            int j = cells[i] / r;
+            int end = i;
+            while (end < n && cells[end] / r == j) {
+                end++;
+            }
+            double term = lgRAlpha - lg(tr, end - i, rAlpha);
+            for (int a = i; a < end; ) {
+                int b = a;
+                while (b < end && cells[b] == cells[a]) {
+                    b++;
+                }
+                term += lg(ta, b - a, alpha) - lgAlpha;
+                a = b;
+            }
+            s += term;
+            i = end;
+        }
+        return s;
+    }
+
     private static double lg(double[] table, int n, double offset) {
         return table != null && n < table.length ? table[n] : Gamma.logGamma(n + offset);
     }
