@@ -25,12 +25,7 @@ final class LocalScorer {
 
     /** The score of {@code counts[j * r + k]} for {@code q} configurations of a node with {@code r} values. */
     double logScore(int[] counts, int q, int r) {
-        double alpha = score.cellAlpha(q, r);
-        double rAlpha = r * alpha;
-        double[] ta = table(alpha);
-        double[] tr = table(rAlpha);
-        double lgAlpha = Gamma.logGamma(alpha);
-        double lgRAlpha = Gamma.logGamma(rAlpha);
+        Terms t = new Terms(q, r);
         double s = 0;
         for (int j = 0, base = 0; j < q; j++, base += r) {
             int nij = 0;
@@ -40,11 +35,11 @@ final class LocalScorer {
             if (nij == 0) {
                 continue; // contributes exactly 0
             }
-            double term = lgRAlpha - lg(tr, nij, rAlpha);
+            double term = t.configuration(nij);
             for (int k = 0; k < r; k++) {
                 int n = counts[base + k];
                 if (n != 0) {
-                    term += lg(ta, n, alpha) - lgAlpha;
+                    term += t.cell(n);
                 }
             }
             s += term;
@@ -58,12 +53,7 @@ final class LocalScorer {
      * the same order and add up to the same double, without an array of {@code q * r} counts.
      */
     double logScoreOfSorted(int[] cells, int n, int q, int r) {
-        double alpha = score.cellAlpha(q, r);
-        double rAlpha = r * alpha;
-        double[] ta = table(alpha);
-        double[] tr = table(rAlpha);
-        double lgAlpha = Gamma.logGamma(alpha);
-        double lgRAlpha = Gamma.logGamma(rAlpha);
+        Terms t = new Terms(q, r);
         double s = 0;
         for (int i = 0; i < n; ) {
             int j = cells[i] / r;
@@ -71,19 +61,48 @@ final class LocalScorer {
             while (end < n && cells[end] / r == j) {
                 end++;
             }
-            double term = lgRAlpha - lg(tr, end - i, rAlpha);
+            double term = t.configuration(end - i);
             for (int a = i; a < end; ) {
                 int b = a;
                 while (b < end && cells[b] == cells[a]) {
                     b++;
                 }
-                term += lg(ta, b - a, alpha) - lgAlpha;
+                term += t.cell(b - a);
                 a = b;
             }
             s += term;
             i = end;
         }
         return s;
+    }
+
+    /** The terms of one score evaluation: a configuration's and a cell's, by their counts. */
+    private final class Terms {
+        private final double alpha;
+        private final double rAlpha;
+        private final double[] ta;
+        private final double[] tr;
+        private final double lgAlpha;
+        private final double lgRAlpha;
+
+        Terms(int q, int r) {
+            alpha = score.cellAlpha(q, r);
+            rAlpha = r * alpha;
+            ta = table(alpha);
+            tr = table(rAlpha);
+            lgAlpha = Gamma.logGamma(alpha);
+            lgRAlpha = Gamma.logGamma(rAlpha);
+        }
+
+        /** lnΓ(rα) − lnΓ(N_ij + rα). */
+        double configuration(int nij) {
+            return lgRAlpha - lg(tr, nij, rAlpha);
+        }
+
+        /** lnΓ(N_ijk + α) − lnΓ(α). */
+        double cell(int n) {
+            return lg(ta, n, alpha) - lgAlpha;
+        }
     }
 
     private static double lg(double[] table, int n, double offset) {
