@@ -7,6 +7,8 @@ import java.nio.channels.FileChannel;
 import java.nio.channels.FileLock;
 import java.nio.channels.OverlappingFileLockException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
 import java.time.Instant;
@@ -19,6 +21,9 @@ import java.util.concurrent.ConcurrentHashMap;
  * start time and command. A second writer is refused at once with a message naming the first. The
  * operating system drops the lock when its process dies, so a killed run never blocks the next.
  *
+ * <p>An existing lock file is truncated and written only when it is qualmdp's: a regular file of
+ * one link (never a symbolic link) holding a lock's line or nothing; anything else is refused.
+ *
  * <p>The lock file stays in the folder (deleting it would let two runs lock two different files of
  * one name); {@link RunFolder} ignores it. Within one JVM the file is opened once per holder and
  * other attempts are refused from a table, because closing any other descriptor of a locked file
@@ -26,6 +31,8 @@ import java.util.concurrent.ConcurrentHashMap;
  */
 public final class FolderLock implements AutoCloseable {
     private static final Map<Path, String> HELD = new ConcurrentHashMap<>();
+    /** How every lock file's content begins. */
+    private static final byte[] OWNER_HEAD = "qualmdp ".getBytes(StandardCharsets.UTF_8);
 
     private final Path file;
     private final FileChannel channel;
@@ -54,7 +61,7 @@ public final class FolderLock implements AutoCloseable {
         } catch (IOException e) {
             throw new InvalidInputException(dir + ": cannot use this folder: " + OutputFiles.reason(e), e);
         }
-        String owner = "qualmdp " + command + " (pid " + ProcessHandle.current().pid() + ", started "
+        String owner = new String(OWNER_HEAD, StandardCharsets.UTF_8) + command + " (pid " + ProcessHandle.current().pid() + ", started "
                 + Instant.now() + ")";
         String other = HELD.putIfAbsent(file, owner);
         if (other != null) {
@@ -62,8 +69,13 @@ public final class FolderLock implements AutoCloseable {
         }
         FileChannel ch = null;
         try {
-            boolean created = !java.nio.file.Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS);
-            ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ, StandardOpenOption.WRITE);
+            boolean created = !Files.exists(file, LinkOption.NOFOLLOW_LINKS);
+            if (!created) {
+                checkOwnLockFile(file);
+            }
+            // never through a link: truncating it would empty whatever file the link names
+            ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ, StandardOpenOption.WRITE,
+                    LinkOption.NOFOLLOW_LINKS);
             FileLock l;
             try {
                 l = ch.tryLock();
@@ -90,6 +102,44 @@ public final class FolderLock implements AutoCloseable {
                 throw busy(dir, "");
             }
             throw (RuntimeException) e;
+        }
+    }
+
+    /**
+     * Refuses an existing {@code file} that this lock would truncate but that may not be qualmdp's:
+     * a symbolic link, anything but a regular file, a file with other hard links (its content is
+     * another name's too), or one that does not hold a qualmdp lock's line (empty is one: a lock
+     * written into by a run killed at once).
+     */
+    private static void checkOwnLockFile(Path file) throws IOException {
+        String why = null;
+        if (Files.isSymbolicLink(file)) {
+            why = "is a symbolic link";
+        } else if (!Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS)) {
+            why = "is not a regular file";
+        } else if (links(file) > 1) {
+            why = "has other hard links";
+        } else {
+            byte[] head;
+            try (java.io.InputStream in = Files.newInputStream(file, LinkOption.NOFOLLOW_LINKS)) {
+                head = in.readNBytes(OWNER_HEAD.length);
+            }
+            if (!java.util.Arrays.equals(head, 0, head.length, OWNER_HEAD, 0, head.length)) {
+                why = "does not hold a qualmdp lock";
+            }
+        }
+        if (why != null) {
+            throw new InvalidInputException(file + ": " + why + ", expected qualmdp's lock file; remove it or choose "
+                    + "another folder");
+        }
+    }
+
+    /** The hard links of {@code file}, 1 where the file system does not count them. */
+    private static int links(Path file) throws IOException {
+        try {
+            return ((Number) Files.getAttribute(file, "unix:nlink", LinkOption.NOFOLLOW_LINKS)).intValue();
+        } catch (UnsupportedOperationException | IllegalArgumentException e) {
+            return 1;
         }
     }
 
@@ -145,7 +195,7 @@ public final class FolderLock implements AutoCloseable {
     public void closeAndRemoveIfCreated() {
         if (created) {
             try {
-                java.nio.file.Files.deleteIfExists(file);
+                Files.deleteIfExists(file);
             } catch (IOException e) {
                 // a lock file left behind is harmless
             }
