@@ -93,14 +93,15 @@ public final class AbstractCommand implements Callable<Integer> {
         List<String> files = new ArrayList<>(List.of(RunFolder.REWARD_ARFF, RunFolder.QUALIFIED_ARFF));
         qd.actions().forEach(a -> files.add(RunFolder.qualified(a)));
         files.addAll(List.of(RunFolder.QTREE_TXT, RunFolder.QTREE_JSON));
-        try (RunFolder.Session folder = RunFolder.open(out, "abstract", RunFolder.RECORD, files, force)) {
+        String sha = Hashes.sha256(data);
+        try (RunFolder.Session folder = RunFolder.open(out, "abstract", RunFolder.RECORD, files, force, List.of(data))) {
             WekaExports.writeReward(tree, folder.file(RunFolder.REWARD_ARFF), true);
             WekaExports.writeQualified(qd, folder.file(RunFolder.QUALIFIED_ARFF), true);
             qd.actions().forEach(a -> folder.file(RunFolder.qualified(a)));
             WekaExports.writePerAction(qd, out, true);
             OutputFiles.writeString(folder.file(RunFolder.QTREE_TXT), true, QTreeText.format(q));
             QTreeJson.write(q, folder.file(RunFolder.QTREE_JSON), true);
-            folder.commit(RunRecords.abstraction(data.toString(), Hashes.sha256(data), log.size()));
+            folder.commit(RunRecords.abstraction(data.toString(), sha, log.size()));
         }
         w.printf("%d transitions, reward variables %s, %d reward classes, J48 %s%n", log.size(), tree.variables(),
                 tree.classes().size(), j48.wekaOptions());

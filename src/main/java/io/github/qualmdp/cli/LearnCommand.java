@@ -165,7 +165,7 @@ public final class LearnCommand implements Callable<Integer> {
         }
         RunRecord record;
         List<LearnedModel> models = new ArrayList<>();
-        try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force)) {
+        try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force, List.of(data))) {
             progress.live();
             TransitionDataset rewards = rewardOf.rewardSamples(log);
             LearnedModel q = Learner.qualitative(log, rewards, lo.withMotion(null), progress);

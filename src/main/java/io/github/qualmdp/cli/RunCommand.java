@@ -124,6 +124,9 @@ public final class RunCommand implements Callable<Integer> {
         files.addAll(RunFolder.modelFiles(World.ACTIONS, true, refined));
         files.addAll(RunFolder.runFigures(true, true, refined));
         files.add(RunFolder.DIAGNOSTICS);
+        // read before the folder is opened: a scenario file may be the scenario.json that the run replaces
+        String scenarioText = scenarioFlags.discount == null ? Scenarios.text(scenario)
+                : io.github.qualmdp.scenario.ScenarioWriter.json(s);
         io.github.qualmdp.files.RunRecord record;
         try (RunFolder.Session folder = RunFolder.open(dir, "run", RunFolder.RECORD, files, force)) {
             progress.live();
@@ -146,8 +149,7 @@ public final class RunCommand implements Callable<Integer> {
                     RunFiles.writeRefined(folder, o.refinement(),
                             Provenances.of(sha, rows, st.seed(), o.refined().options(), s));
                 }
-                OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, scenarioFlags.discount == null
-                        ? Scenarios.text(scenario) : io.github.qualmdp.scenario.ScenarioWriter.json(s));
+                OutputFiles.writeString(folder.file(RunFolder.SCENARIO), true, scenarioText);
                 diagnostics = io.github.qualmdp.learn.Diagnostics.of(o.data(), o.qualitative(),
                         io.github.qualmdp.learn.RewardTime.T.check(o.data(), o.qualitative()));
                 diagnostics.write(folder.file(RunFolder.DIAGNOSTICS), true);

@@ -526,6 +526,19 @@ public final class RunFolder {
      */
     public static Session open(Path dir, String command, String recordName, Collection<String> planned,
                                boolean force) {
+        return open(dir, command, recordName, planned, force, List.of());
+    }
+
+    /**
+     * As {@link #open(Path, String, String, Collection, boolean)}, for a command that reads
+     * {@code inputs}: refuses one that is a file of the folder this run deletes or overwrites (a
+     * file of the earlier run, a planned file or the record), whatever {@code force}, before
+     * anything is deleted.
+     *
+     * @throws InvalidInputException naming the input and the folder
+     */
+    public static Session open(Path dir, String command, String recordName, Collection<String> planned,
+                               boolean force, Collection<Path> inputs) {
         if (!RECORDS.contains(recordName)) {
             throw new IllegalArgumentException("not a record name: " + recordName);
         }
@@ -557,7 +570,7 @@ public final class RunFolder {
             throw e;
         }
         try {
-            return new Session(dir, command, recordName, plan, force, created, lock);
+            return new Session(dir, command, recordName, plan, force, created, lock, inputs);
         } catch (RuntimeException | Error e) {
             lock.closeAndRemoveIfCreated();
             removeIfEmpty(dir, created);
@@ -593,7 +606,7 @@ public final class RunFolder {
         private boolean closed;
 
         private Session(Path dir, String command, String recordName, Set<String> planned, boolean force,
-                        boolean created, FolderLock lock) {
+                        boolean created, FolderLock lock, Collection<Path> inputs) {
             this.dir = dir;
             this.command = command;
             this.recordName = recordName;
@@ -646,6 +659,7 @@ public final class RunFolder {
             Set<String> listed = earlier == null ? Set.of() : new TreeSet<>(earlier.files());
             ours.retainAll(entries);
             changed.keySet().removeAll(ours);
+            checkInputs(inputs, ours);
             List<String> strays = new ArrayList<>();
             List<String> others = new ArrayList<>();
             for (String e : entries) {
@@ -698,6 +712,26 @@ public final class RunFolder {
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot clear the earlier run in " + dir + ": "
                         + OutputFiles.reason(e), e);
+            }
+        }
+
+        /** Refuses an input that is a file of this folder that the run deletes ({@code ours}) or writes. */
+        private void checkInputs(Collection<Path> inputs, Set<String> ours) {
+            for (Path in : inputs) {
+                Path real;
+                try {
+                    real = in.toRealPath();
+                    if (!real.getParent().equals(dir.toRealPath())) {
+                        continue;
+                    }
+                } catch (IOException e) {
+                    continue; // no such input: its reader says so
+                }
+                String n = real.getFileName().toString();
+                if (ours.contains(n) || planned.contains(n) || n.equals(recordName)) {
+                    throw new InvalidInputException(in + ": is a file of the output folder " + dir + ", which this "
+                            + command + " replaces; copy it out of the folder or choose another --out");
+                }
             }
         }
 

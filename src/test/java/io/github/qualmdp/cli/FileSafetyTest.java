@@ -331,4 +331,27 @@ class FileSafetyTest {
         assertTrue(r.err().startsWith("qualmdp: oracle grid of 400000000 cells") && r.err().contains("-Xmx"), r.err());
         assertEquals(1, r.err().lines().count(), r.err());
     }
+    /** An input in the output folder: learn and abstract refuse to delete their log; run reruns its own scenario. */
+    @Test
+    void aCommandNeverDeletesItsInputAndARunRerunsTheScenarioOfItsFolder() throws IOException {
+        Path d = tmp.resolve("input-inside");
+        assertEquals(0, run(d).status());
+        Path data = d.resolve(RunFolder.EXPLORATION);
+        byte[] before = Files.readAllBytes(data);
+        for (String cmd : List.of("learn", "abstract")) {
+            CliHarness.Result r = CliHarness.run(cmd, "--data", data.toString(), "--out", d.toString());
+            assertEquals(2, r.status(), cmd + ": " + r.err());
+            assertTrue(r.err().contains(data + ": is a file of the output folder"), r.err());
+            assertArrayEquals(before, Files.readAllBytes(data), cmd + " keeps its log");
+            assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state(), cmd + " left the run as it was");
+        }
+        Path scenario = d.resolve(RunFolder.SCENARIO);
+        byte[] text = Files.readAllBytes(scenario);
+        List<String> a = new ArrayList<>(List.of("run", scenario.toString(), "--out=" + d));
+        a.addAll(Arrays.asList(FAST));
+        CliHarness.Result r = CliHarness.run(a.toArray(String[]::new));
+        assertEquals(0, r.status(), r.err());
+        assertArrayEquals(text, Files.readAllBytes(scenario));
+        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+    }
 }
