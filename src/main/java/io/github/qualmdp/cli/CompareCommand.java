@@ -7,6 +7,7 @@ import io.github.qualmdp.eval.Experiment;
 import io.github.qualmdp.eval.ModelLegend;
 import io.github.qualmdp.eval.ModelScore;
 import io.github.qualmdp.eval.Oracle;
+import io.github.qualmdp.eval.OracleCache;
 import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.eval.ScenarioResult;
 import io.github.qualmdp.eval.WorldSummary;
@@ -172,6 +173,9 @@ public final class CompareCommand implements Callable<Integer> {
         if (oracleCache != null && Files.exists(oracleCache) && !Files.isDirectory(oracleCache)) {
             throw new InvalidInputException(oracleCache + ": is a file, expected a folder (--oracle-cache)");
         }
+        if (oracleCache != null && oracleCache.toAbsolutePath().normalize().equals(out.toAbsolutePath().normalize())) {
+            oracleCache = null; // the output folder's own caches, which its manifest lists
+        }
         RefineOptions refine = noRefine ? null : refineFlags.optionsOrDefault();
         String legend = ModelLegend.markdown(model.options(0.9), gridCell, refine);
         List<String> files = new ArrayList<>(List.of(RunFolder.TABLE_MD, RunFolder.TABLE_CSV, RunFolder.ABLATION_MD,
@@ -181,6 +185,8 @@ public final class CompareCommand implements Callable<Integer> {
             Scenario s = j.scenario();
             if (oracleCache == null) {
                 files.add(RunFolder.compareOracle(s.name()));
+            } else {
+                checkCache(oracleCache.resolve(RunFolder.compareOracle(s.name())));
             }
             Oracle.requireFeasible(s, evaluation.oracle(s));
             Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
@@ -286,6 +292,20 @@ public final class CompareCommand implements Callable<Integer> {
         w.printf("wrote %s%n", out);
         w.flush();
         return 0;
+    }
+
+    /**
+     * Refuses a file of a cache's name in {@code --oracle-cache} that the run would replace but that
+     * is no qualmdp oracle cache (a user's file, a link, a damaged cache), unless {@code --force}.
+     */
+    private void checkCache(Path cache) {
+        if (Files.isDirectory(cache, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            throw new InvalidInputException(cache + ": is a folder, expected an oracle cache file (--oracle-cache)");
+        }
+        if (!force && Files.exists(cache, java.nio.file.LinkOption.NOFOLLOW_LINKS) && !OracleCache.isCache(cache)) {
+            throw new InvalidInputException(cache + ": exists and is not a qualmdp oracle cache"
+                    + (Files.isSymbolicLink(cache) ? " (a symbolic link)" : "") + "; pass --force to overwrite it");
+        }
     }
 
     private int solveRepeats(Job job) {

@@ -10,6 +10,7 @@ import java.io.ByteArrayInputStream;
 import java.io.DataInputStream;
 import java.io.DataOutputStream;
 import java.io.IOException;
+import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.Path;
@@ -105,8 +106,18 @@ public final class OracleCache {
         });
     }
 
-    /** The cached oracle, or null when the file is damaged, of another scenario or (with a key) of other settings. */
-    private static Oracle read(Scenario scenario, World world, Path cache, String key) {
+    /**
+     * True when {@code file} is an oracle cache as qualmdp writes them, of any scenario and settings:
+     * a regular file (not a link) with the magic and an intact digest. Anything else of a cache's
+     * name is not qualmdp's to replace without {@code --force}.
+     */
+    public static boolean isCache(Path file) {
+        byte[] bytes = Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS) ? intact(file) : null;
+        return bytes != null && bytes.length >= 4 && ByteBuffer.wrap(bytes).getInt() == MAGIC;
+    }
+
+    /** The bytes of {@code cache} before its digest when the digest matches them, else null. */
+    private static byte[] intact(Path cache) {
         byte[] bytes;
         try {
             long size = Files.size(cache);
@@ -120,11 +131,18 @@ public final class OracleCache {
         if (bytes.length < 36) {
             return null;
         }
-        byte[] digest = sha256().digest(Arrays.copyOf(bytes, bytes.length - 32));
-        if (!MessageDigest.isEqual(digest, Arrays.copyOfRange(bytes, bytes.length - 32, bytes.length))) {
+        byte[] body = Arrays.copyOf(bytes, bytes.length - 32);
+        return MessageDigest.isEqual(sha256().digest(body), Arrays.copyOfRange(bytes, bytes.length - 32, bytes.length))
+                ? body : null;
+    }
+
+    /** The cached oracle, or null when the file is damaged, of another scenario or (with a key) of other settings. */
+    private static Oracle read(Scenario scenario, World world, Path cache, String key) {
+        byte[] body = intact(cache);
+        if (body == null) {
             return null;
         }
-        try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(bytes, 0, bytes.length - 32))) {
+        try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(body))) {
             if (in.readInt() != MAGIC) {
                 return null;
             }
