@@ -116,30 +116,48 @@ public final class BenchExploreCommand implements Callable<Integer> {
         int reps = Math.max(1, repetitions);
         double[][] cpu = new double[2][reps];
         boolean failed = false;
-        for (int rep = 0; rep < reps; rep++) {
-            for (int k = 0; k < 2; k++) {
-                int side = rep % 2 == 0 ? k : 1 - k;
-                Path file = work.resolve(side == 0 ? "this.arff" : "baseline.arff");
-                java.util.List<String> args = java.util.List.of("explore", scenario, "--transitions",
-                        Integer.toString(transitions), "--out", file.toString(), "--force");
-                ChildRun.Result r = ChildRun.run(side == 0 ? ChildRun.self(java.util.List.of(), args)
-                        : ChildRun.jar(baseline, java.util.List.of(), args), work);
-                cpu[side][rep] = r.cpuSeconds();
-                failed |= r.status() != 0;
-                out.printf(Locale.ROOT, "explore %-8s run %d: %s%n", side == 0 ? "this" : "baseline", rep + 1, r.figures());
-                out.flush();
+        // the children's logs go to a folder of this run's own: files of the user's in --work stay as they are
+        Path files;
+        try {
+            files = Files.createTempDirectory(Files.createDirectories(work), "bench-explore-");
+        } catch (IOException e) {
+            throw new io.github.qualmdp.files.InvalidInputException(work + ": cannot make a folder there: "
+                    + e.getMessage(), e);
+        }
+        Path mineFile = files.resolve("this.arff");
+        Path theirsFile = files.resolve("baseline.arff");
+        boolean same;
+        try {
+            for (int rep = 0; rep < reps; rep++) {
+                for (int k = 0; k < 2; k++) {
+                    int side = rep % 2 == 0 ? k : 1 - k;
+                    Path file = side == 0 ? mineFile : theirsFile;
+                    java.util.List<String> args = java.util.List.of("explore", scenario, "--transitions",
+                            Integer.toString(transitions), "--out", file.toString(), "--force");
+                    ChildRun.Result r = ChildRun.run(side == 0 ? ChildRun.self(java.util.List.of(), args)
+                            : ChildRun.jar(baseline, java.util.List.of(), args), work);
+                    cpu[side][rep] = r.cpuSeconds();
+                    failed |= r.status() != 0;
+                    out.printf(Locale.ROOT, "explore %-8s run %d: %s%n", side == 0 ? "this" : "baseline", rep + 1,
+                            r.figures());
+                    out.flush();
+                }
+            }
+            same = Files.isRegularFile(mineFile) && Files.isRegularFile(theirsFile)
+                    && Arrays.equals(Files.readAllBytes(mineFile), Files.readAllBytes(theirsFile));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        } finally {
+            try {
+                Files.deleteIfExists(mineFile);
+                Files.deleteIfExists(theirsFile);
+                Files.deleteIfExists(files);
+            } catch (IOException e) {
+                // a file left in the run's own folder: harmless
             }
         }
         double mine = ChildRun.median(cpu[0]);
         double theirs = ChildRun.median(cpu[1]);
-        boolean same;
-        try {
-            same = Arrays.equals(Files.readAllBytes(work.resolve("this.arff")), Files.readAllBytes(work.resolve("baseline.arff")));
-            Files.deleteIfExists(work.resolve("this.arff"));
-            Files.deleteIfExists(work.resolve("baseline.arff"));
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
         out.printf(Locale.ROOT, "explore %s %,d transitions to ARFF: this build median cpu %.2f s, baseline %.2f s: "
                 + "%s; the two files are %s%n", s.name(), transitions, mine, theirs, ChildRun.cpuAgainst(mine, theirs),
                 same ? "byte-identical" : "different");
