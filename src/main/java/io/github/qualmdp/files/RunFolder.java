@@ -660,6 +660,15 @@ public final class RunFolder {
             ours.retainAll(entries);
             changed.keySet().removeAll(ours);
             checkInputs(inputs, ours);
+            Set<String> writes = new TreeSet<>(planned);
+            writes.add(recordName);
+            for (String n : writes) {
+                if (Files.isDirectory(dir.resolve(n), LinkOption.NOFOLLOW_LINKS)) {
+                    // found now, not when the run has cleared the earlier one and comes to write it
+                    throw new InvalidInputException(dir.resolve(n) + ": is a folder, expected a file (this " + command
+                            + " writes one of that name); move it away or choose another --out");
+                }
+            }
             List<String> strays = new ArrayList<>();
             List<String> others = new ArrayList<>();
             for (String e : entries) {

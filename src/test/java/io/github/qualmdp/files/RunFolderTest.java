@@ -314,6 +314,23 @@ class RunFolderTest {
     }
 
     @Test
+    void aFolderOfAPlannedFilesNameIsRefusedBeforeTheEarlierRunIsCleared() throws IOException {
+        for (String n : List.of("oracle.bin", "model.json", RunFolder.RECORD)) {
+            Path dir = tmp.resolve("dir-" + n);
+            run(dir, List.of("model.json", "report.md", "oracle.bin"), "a", false);
+            Path in = dir.resolve(n);
+            Files.delete(in);
+            Files.createDirectories(in.resolve("kept"));
+            Set<String> before = names(dir);
+            InvalidInputException e = assertThrows(InvalidInputException.class,
+                    () -> RunFolder.open(dir, "run", RunFolder.RECORD, FILES, true));
+            assertTrue(e.getMessage().startsWith(in + ": is a folder, expected a file"), e.getMessage());
+            assertEquals(before, names(dir), n + ": nothing of the earlier run is deleted");
+            assertTrue(Files.isDirectory(in.resolve("kept")));
+        }
+    }
+
+    @Test
     void aSecondWriterIsRefusedWithTheFirstsPid() throws IOException {
         Path dir = tmp.resolve("d");
         try (RunFolder.Session first = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
