@@ -120,6 +120,9 @@ public final class BenchViCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--probe-mb, --probe-passes, --rounds and every --threads must be >= 1");
         }
+        if (exportCsr != null) {
+            CsrFiles.checkWritable(exportCsr, force); // before the minutes of building and probing
+        }
         ValueIterationOptions base = new ValueIterationOptions(gamma, 1e-6, 100_000, Sweep.JACOBI, 1);
         out.printf("bench vi: gamma %s, epsilon %s (stop at residual < %.3g), %d cores, max heap %d MiB%n",
                 gamma, base.epsilon(), base.stopThreshold(), Runtime.getRuntime().availableProcessors(),

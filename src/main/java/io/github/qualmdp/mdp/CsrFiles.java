@@ -22,18 +22,35 @@ public final class CsrFiles {
     private CsrFiles() {
     }
 
-    /** Writes the four files of {@code mdp} into {@code dir} (atomically each; existing files only with {@code force}). */
+    /** The names of the four files, in the order they are written. */
+    public static final java.util.List<String> FILES = java.util.List.of("indptr.i32", "indices.i32", "data.f64", "R.f64");
+
+    /**
+     * Refuses a {@code dir} that the four files cannot be written into, or that holds one of them
+     * unless {@code force} ({@link OutputFiles#checkWritable}).
+     *
+     * @throws io.github.qualmdp.files.InvalidInputException naming the first such file
+     */
+    public static void checkWritable(Path dir, boolean force) {
+        FILES.forEach(f -> OutputFiles.checkWritable(dir.resolve(f), force));
+    }
+
+    /**
+     * Writes the four files of {@code mdp} into {@code dir} (atomically each; existing files only with
+     * {@code force}, all checked before the first is written).
+     */
     public static void write(FlatMdp mdp, Path dir, boolean force) {
+        checkWritable(dir, force);
         int rows = mdp.states * mdp.actionCount;
         double[] r = new double[rows];
         for (int row = 0; row < rows; row++) {
             r[row] = mdp.reward[row / mdp.actionCount];
         }
         int nnz = mdp.rowPtr[rows];
-        OutputFiles.write(dir.resolve("indptr.i32"), force, out -> ints(out, mdp.rowPtr, rows + 1));
-        OutputFiles.write(dir.resolve("indices.i32"), force, out -> ints(out, mdp.colIdx, nnz));
-        OutputFiles.write(dir.resolve("data.f64"), force, out -> doubles(out, mdp.prob, nnz));
-        OutputFiles.write(dir.resolve("R.f64"), force, out -> doubles(out, r, rows));
+        OutputFiles.write(dir.resolve(FILES.get(0)), force, out -> ints(out, mdp.rowPtr, rows + 1));
+        OutputFiles.write(dir.resolve(FILES.get(1)), force, out -> ints(out, mdp.colIdx, nnz));
+        OutputFiles.write(dir.resolve(FILES.get(2)), force, out -> doubles(out, mdp.prob, nnz));
+        OutputFiles.write(dir.resolve(FILES.get(3)), force, out -> doubles(out, r, rows));
     }
 
     /** Reads a file of little-endian float64 values (such as the values a peer kernel writes). */

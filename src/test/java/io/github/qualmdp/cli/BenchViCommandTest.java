@@ -10,6 +10,7 @@ import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
+import java.util.List;
 
 import org.junit.jupiter.api.io.TempDir;
 
@@ -77,6 +78,22 @@ class BenchViCommandTest {
                 "--export-csr", dir.toString());
         assertEquals(Cli.BAD_INPUT, again.status(), again.err());
         assertTrue(again.err().contains("indptr.i32") && again.err().contains("--force"), again.err());
+    }
+
+    /** A user's file of one of the names refuses the export before any work, and no other file is written. */
+    @Test
+    void anExportIntoAFolderHoldingOneOfItsFilesWritesNothing(@TempDir Path tmp) throws IOException {
+        Path dir = Files.createDirectories(tmp.resolve("csr"));
+        Files.writeString(dir.resolve("indices.i32"), "mine");
+        CliHarness.Result r = CliHarness.run("bench", "vi", "--grid-side", "3", "--probe-mb", "1", "--export-csr",
+                dir.toString());
+        assertEquals(Cli.BAD_INPUT, r.status(), r.err());
+        assertTrue(r.err().contains(dir.resolve("indices.i32") + ": exists; pass --force"), r.err());
+        assertEquals("", r.out(), "refused before the grid is built");
+        try (var s = Files.list(dir)) {
+            assertEquals(List.of(dir.resolve("indices.i32")), s.toList());
+        }
+        assertEquals("mine", Files.readString(dir.resolve("indices.i32")));
     }
 
     @Test
