@@ -35,7 +35,8 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
  * <li>A run {@linkplain #open opens} the folder: takes its {@linkplain FolderLock lock}, writes the
  * in-progress marker {@value #IN_PROGRESS} (run id, pid, start time and every file the run may
  * leave, its record included), then deletes the files of the earlier run (those its record's
- * manifest lists with a matching digest, or its marker names) and the hidden temporaries that are
+ * manifest lists with a matching digest, or its marker names among the {@linkplain #isOutputName
+ * names qualmdp writes}) and the hidden temporaries that are
  * provably qualmdp's, and nothing else. A temporary ({@code .<name>.<digits>.tmp}) is qualmdp's
  * when the folder's qualmdp marker names {@code <name>} (a write outlives its temporary only when
  * killed, and a run writes nothing before its marker is in place), or when it is the marker's or a
@@ -213,6 +214,27 @@ public final class RunFolder {
         }
         return name.codePoints().noneMatch(c -> c == '/' || c == '\\' || Character.isISOControl(c)
                 || c == 0x2028 || c == 0x2029);
+    }
+
+    /** The fixed names of the files that qualmdp commands write into their folders. */
+    private static final Set<String> OUTPUT_NAMES = outputNames();
+
+    private static Set<String> outputNames() {
+        Set<String> n = new TreeSet<>(List.of(RECORD, COMPARE_RECORD, SCENARIO, EXPLORATION, MODEL, GRID_MODEL,
+                REFINED_MODEL, ORACLE, REPORT, DIAGNOSTICS, REWARD_ARFF, QUALIFIED_ARFF, QTREE_TXT, QTREE_JSON, TABLE_MD,
+                TABLE_CSV, ABLATION_MD, SUMMARY_MD, SUMMARY_CSV));
+        n.addAll(runFigures(true, true, true, true, true));
+        n.addAll(comparisonFigures());
+        return Set.copyOf(n);
+    }
+
+    /**
+     * True for a name that a qualmdp command writes into its folder: a name of this class's, a
+     * {@linkplain #qualified qualified set}, a {@linkplain #dbn DBN} or a {@linkplain #isCache cache}.
+     */
+    public static boolean isOutputName(String name) {
+        return OUTPUT_NAMES.contains(name) || isCache(name) || name.startsWith("qualified-") && name.endsWith(".arff")
+                || name.startsWith("dbn-") && name.endsWith(".xml");
     }
 
     /** True for a cache: a file the run checks before it uses it, kept when a run starts. */
@@ -618,9 +640,11 @@ public final class RunFolder {
             InProgress earlier = readMarker(dir.resolve(IN_PROGRESS));
             Set<String> ours = new TreeSet<>();
             boolean qualmdps = earlier != null;
-            if (earlier != null) {
-                ours.addAll(earlier.files());
-            }
+            // a marker is read, not trusted: a name no qualmdp command writes (a user's notes.txt that a
+            // tampered marker lists) is never the killed run's to delete
+            List<String> killed = earlier == null ? List.of()
+                    : earlier.files().stream().filter(RunFolder::isOutputName).toList();
+            ours.addAll(killed);
             Map<String, String> changed = new LinkedHashMap<>();
             // a marker is written whole (temporary, then move): a file of its name that does not parse
             // as one is not qualmdp's, and is replaced only under force
@@ -656,7 +680,7 @@ public final class RunFolder {
             // a qualmdp temporary outlives its write only under a marker (a killed run's, naming every
             // file it may leave) or as the marker's own (a run killed while writing it, proved by its
             // content): a temporary of a name only a record lists was not left by qualmdp
-            Set<String> listed = earlier == null ? Set.of() : new TreeSet<>(earlier.files());
+            Set<String> listed = new TreeSet<>(killed);
             ours.retainAll(entries);
             changed.keySet().removeAll(ours);
             checkInputs(inputs, ours);

@@ -331,6 +331,32 @@ class RunFolderTest {
     }
 
     @Test
+    void aMarkerThatListsAUsersFileDoesNotGetItDeleted() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json"), "a", false);
+        Files.writeString(dir.resolve("notes.txt"), "mine");
+        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), RunFolder.json(new RunFolder.InProgress(
+                RunFolder.InProgress.FORMAT, "run", "1", 1, "2026-01-01T00:00:00Z", List.of("notes.txt", "model.json"))));
+        assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
+        run(dir, List.of("report.md"), "b", false);
+        assertEquals("mine", Files.readString(dir.resolve("notes.txt")), "no qualmdp command writes notes.txt");
+        assertEquals(Set.of("notes.txt", "report.md", "run.json"), names(dir), "model.json, a name qualmdp writes, goes");
+    }
+
+    @Test
+    void everyFileNameOfTheLayoutIsAnOutputName() throws IllegalAccessException {
+        for (java.lang.reflect.Field f : RunFolder.class.getFields()) {
+            if (f.getType() == String.class && java.lang.reflect.Modifier.isStatic(f.getModifiers())) {
+                String n = (String) f.get(null);
+                assertEquals(!n.startsWith("."), RunFolder.isOutputName(n), f.getName() + " = " + n);
+            }
+        }
+        assertTrue(RunFolder.isOutputName(RunFolder.qualified("left")) && RunFolder.isOutputName(RunFolder.dbn("left"))
+                && RunFolder.isOutputName(RunFolder.compareOracle("mixed")));
+        assertFalse(RunFolder.isOutputName("notes.txt"));
+    }
+
+    @Test
     void aSecondWriterIsRefusedWithTheFirstsPid() throws IOException {
         Path dir = tmp.resolve("d");
         try (RunFolder.Session first = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
