@@ -22,24 +22,23 @@ class FolderLockTest {
     }
 
     @Test
-    void aLockFileThatIsASymbolicLinkIsRefusedAndItsTargetKept() throws IOException {
-        Path victim = tmp.resolve("victim.txt");
-        Path dir = folderBeside(victim);
-        Files.createSymbolicLink(dir.resolve(RunFolder.LOCK), victim);
-        InvalidInputException e = assertThrows(InvalidInputException.class, () -> FolderLock.acquire(dir, "run"));
-        assertTrue(e.getMessage().contains(RunFolder.LOCK) && e.getMessage().contains("symbolic link"), e.getMessage());
-        assertEquals("the user's text\n", Files.readString(victim));
-        assertTrue(Files.isSymbolicLink(dir.resolve(RunFolder.LOCK)), "the link is left as it was");
-    }
-
-    @Test
-    void aLockFileWithAnotherHardLinkIsRefusedAndTheOtherNameKept() throws IOException {
-        Path victim = tmp.resolve("victim.txt");
-        Path dir = folderBeside(victim);
-        Files.createLink(dir.resolve(RunFolder.LOCK), victim);
-        InvalidInputException e = assertThrows(InvalidInputException.class, () -> FolderLock.acquire(dir, "run"));
-        assertTrue(e.getMessage().contains("hard links"), e.getMessage());
-        assertEquals("the user's text\n", Files.readString(victim));
+    void aLockFileThatIsALinkToAnotherFileIsRefusedAndTheOtherFileKept() throws IOException {
+        for (boolean symbolic : new boolean[] {true, false}) {
+            Path victim = tmp.resolve("victim-" + symbolic + ".txt");
+            Path dir = folderBeside(victim);
+            Path lock = dir.resolve(RunFolder.LOCK);
+            Files.deleteIfExists(lock);
+            if (symbolic) {
+                Files.createSymbolicLink(lock, victim);
+            } else {
+                Files.createLink(lock, victim);
+            }
+            InvalidInputException e = assertThrows(InvalidInputException.class, () -> FolderLock.acquire(dir, "run"));
+            assertTrue(e.getMessage().startsWith(lock + ": " + (symbolic ? "is a symbolic link" : "has other hard links")),
+                    e.getMessage());
+            assertEquals("the user's text\n", Files.readString(victim));
+            assertEquals(symbolic, Files.isSymbolicLink(lock), "the link is left as it was");
+        }
     }
 
     @Test
