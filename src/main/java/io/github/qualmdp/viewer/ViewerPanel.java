@@ -366,14 +366,30 @@ public final class ViewerPanel extends JPanel {
         JFileChooser fc = new JFileChooser();
         fc.setSelectedFile(new java.io.File(f.file()));
         if (fc.showSaveDialog(this) == JFileChooser.APPROVE_OPTION) {
-            export(f, fc.getSelectedFile().toPath());
+            Path file = fc.getSelectedFile().toPath();
+            // the dialog's own --force: a file that exists is replaced only when the user says so
+            boolean replace = Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS)
+                    && javax.swing.JOptionPane.showConfirmDialog(this, file + " exists. Replace it?", "Export PNG",
+                    javax.swing.JOptionPane.YES_NO_OPTION) == javax.swing.JOptionPane.YES_OPTION;
+            export(f, file, replace);
         }
     }
 
-    /** Writes figure {@code f} as PNG to {@code file}; reports a failure. */
+    /** Writes figure {@code f} as PNG to a new {@code file}; reports a failure (an existing file among them). */
     public void export(Figure f, Path file) {
+        export(f, file, false);
+    }
+
+    /** Writes figure {@code f} as PNG to {@code file}, an existing one only when {@code replace}; reports a failure. */
+    public void export(Figure f, Path file, boolean replace) {
+        if (!replace && Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS)) {
+            errors.show("Export PNG", file + ": exists; choose another name, or confirm that it is to be replaced");
+            return;
+        }
         try {
-            Figures.writePng(f.render(Figures.SIZE).image(), file);
+            java.awt.image.BufferedImage image = f.render(Figures.SIZE).image();
+            io.github.qualmdp.files.OutputFiles.write(file, replace,
+                    out -> io.github.qualmdp.chart.PngWriter.write(image, out));
             status.setText("wrote " + file);
         } catch (RuntimeException e) {
             errors.show("Export PNG", "Cannot write " + file + ": " + e.getMessage());

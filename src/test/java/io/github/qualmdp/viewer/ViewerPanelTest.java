@@ -107,6 +107,20 @@ class ViewerPanelTest {
     }
 
     @Test
+    void exportReplacesAnExistingFileOnlyWhenTheUserSaysSo() throws IOException {
+        List<String> messages = new ArrayList<>();
+        ViewerPanel p = new ViewerPanel((title, msg) -> messages.add(msg));
+        assertTrue(p.openNow(dir));
+        Path mine = Files.writeString(tmp.resolve("mine.png"), "my picture");
+        p.export(p.figures().get(0), mine);
+        assertEquals(1, messages.size(), messages.toString());
+        assertTrue(messages.get(0).contains(mine + ": exists"), messages.get(0));
+        assertEquals("my picture", Files.readString(mine));
+        p.export(p.figures().get(0), mine, true);
+        assertTrue(ImageIO.read(mine.toFile()).getHeight() >= 700);
+    }
+
+    @Test
     void theRunPanelRunsTheSameCommandAsTheTerminal() {
         RunRequest r = new RunRequest("one-goal", Path.of("out/x"), 7, 5000, 3, 2, "bdeu");
         assertEquals(List.of("run", "one-goal", "--out", Path.of("out/x").toString(), "--seed", "7", "--transitions",
