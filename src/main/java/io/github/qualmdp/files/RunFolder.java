@@ -35,7 +35,8 @@ import com.fasterxml.jackson.databind.json.JsonMapper;
  * <li>A run {@linkplain #open opens} the folder: takes its {@linkplain FolderLock lock}, writes the
  * in-progress marker {@value #IN_PROGRESS} (run id, pid, start time and every file the run may
  * leave, its record included), then deletes the files of the earlier run (those its record's
- * manifest lists with a matching digest, or its marker names) and the hidden temporaries that are
+ * manifest lists with a matching digest, or its marker names among the {@linkplain #isOutputName
+ * names qualmdp writes}) and the hidden temporaries that are
  * provably qualmdp's, and nothing else. A temporary ({@code .<name>.<digits>.tmp}) is qualmdp's
  * when the folder's qualmdp marker names {@code <name>} (a write outlives its temporary only when
  * killed, and a run writes nothing before its marker is in place), or when it is the marker's or a
@@ -213,6 +214,27 @@ public final class RunFolder {
         }
         return name.codePoints().noneMatch(c -> c == '/' || c == '\\' || Character.isISOControl(c)
                 || c == 0x2028 || c == 0x2029);
+    }
+
+    /** The fixed names of the files that qualmdp commands write into their folders. */
+    private static final Set<String> OUTPUT_NAMES = outputNames();
+
+    private static Set<String> outputNames() {
+        Set<String> n = new TreeSet<>(List.of(RECORD, COMPARE_RECORD, SCENARIO, EXPLORATION, MODEL, GRID_MODEL,
+                REFINED_MODEL, ORACLE, REPORT, DIAGNOSTICS, REWARD_ARFF, QUALIFIED_ARFF, QTREE_TXT, QTREE_JSON, TABLE_MD,
+                TABLE_CSV, ABLATION_MD, SUMMARY_MD, SUMMARY_CSV));
+        n.addAll(runFigures(true, true, true, true, true));
+        n.addAll(comparisonFigures());
+        return Set.copyOf(n);
+    }
+
+    /**
+     * True for a name that a qualmdp command writes into its folder: a name of this class's, a
+     * {@linkplain #qualified qualified set}, a {@linkplain #dbn DBN} or a {@linkplain #isCache cache}.
+     */
+    public static boolean isOutputName(String name) {
+        return OUTPUT_NAMES.contains(name) || isCache(name) || name.startsWith("qualified-") && name.endsWith(".arff")
+                || name.startsWith("dbn-") && name.endsWith(".xml");
     }
 
     /** True for a cache: a file the run checks before it uses it, kept when a run starts. */
@@ -526,6 +548,19 @@ public final class RunFolder {
      */
     public static Session open(Path dir, String command, String recordName, Collection<String> planned,
                                boolean force) {
+        return open(dir, command, recordName, planned, force, List.of());
+    }
+
+    /**
+     * As {@link #open(Path, String, String, Collection, boolean)}, for a command that reads
+     * {@code inputs}: refuses one that is a file of the folder this run deletes or overwrites (a
+     * file of the earlier run, a planned file or the record), whatever {@code force}, before
+     * anything is deleted.
+     *
+     * @throws InvalidInputException naming the input and the folder
+     */
+    public static Session open(Path dir, String command, String recordName, Collection<String> planned,
+                               boolean force, Collection<Path> inputs) {
         if (!RECORDS.contains(recordName)) {
             throw new IllegalArgumentException("not a record name: " + recordName);
         }
@@ -557,7 +592,7 @@ public final class RunFolder {
             throw e;
         }
         try {
-            return new Session(dir, command, recordName, plan, force, created, lock);
+            return new Session(dir, command, recordName, plan, force, created, lock, inputs);
         } catch (RuntimeException | Error e) {
             lock.closeAndRemoveIfCreated();
             removeIfEmpty(dir, created);
@@ -593,7 +628,7 @@ public final class RunFolder {
         private boolean closed;
 
         private Session(Path dir, String command, String recordName, Set<String> planned, boolean force,
-                        boolean created, FolderLock lock) {
+                        boolean created, FolderLock lock, Collection<Path> inputs) {
             this.dir = dir;
             this.command = command;
             this.recordName = recordName;
@@ -605,9 +640,11 @@ public final class RunFolder {
             InProgress earlier = readMarker(dir.resolve(IN_PROGRESS));
             Set<String> ours = new TreeSet<>();
             boolean qualmdps = earlier != null;
-            if (earlier != null) {
-                ours.addAll(earlier.files());
-            }
+            // a marker is read, not trusted: a name no qualmdp command writes (a user's notes.txt that a
+            // tampered marker lists) is never the killed run's to delete
+            List<String> killed = earlier == null ? List.of()
+                    : earlier.files().stream().filter(RunFolder::isOutputName).toList();
+            ours.addAll(killed);
             Map<String, String> changed = new LinkedHashMap<>();
             // a marker is written whole (temporary, then move): a file of its name that does not parse
             // as one is not qualmdp's, and is replaced only under force
@@ -643,9 +680,19 @@ public final class RunFolder {
             // a qualmdp temporary outlives its write only under a marker (a killed run's, naming every
             // file it may leave) or as the marker's own (a run killed while writing it, proved by its
             // content): a temporary of a name only a record lists was not left by qualmdp
-            Set<String> listed = earlier == null ? Set.of() : new TreeSet<>(earlier.files());
+            Set<String> listed = new TreeSet<>(killed);
             ours.retainAll(entries);
             changed.keySet().removeAll(ours);
+            checkInputs(inputs, ours);
+            Set<String> writes = new TreeSet<>(planned);
+            writes.add(recordName);
+            for (String n : writes) {
+                if (Files.isDirectory(dir.resolve(n), LinkOption.NOFOLLOW_LINKS)) {
+                    // found now, not when the run has cleared the earlier one and comes to write it
+                    throw new InvalidInputException(dir.resolve(n) + ": is a folder, expected a file (this " + command
+                            + " writes one of that name); move it away or choose another --out");
+                }
+            }
             List<String> strays = new ArrayList<>();
             List<String> others = new ArrayList<>();
             for (String e : entries) {
@@ -698,6 +745,26 @@ public final class RunFolder {
             } catch (IOException e) {
                 throw new UncheckedIOException("cannot clear the earlier run in " + dir + ": "
                         + OutputFiles.reason(e), e);
+            }
+        }
+
+        /** Refuses an input that is a file of this folder that the run deletes ({@code ours}) or writes. */
+        private void checkInputs(Collection<Path> inputs, Set<String> ours) {
+            for (Path in : inputs) {
+                Path real;
+                try {
+                    real = in.toRealPath();
+                    if (!real.getParent().equals(dir.toRealPath())) {
+                        continue;
+                    }
+                } catch (IOException e) {
+                    continue; // no such input: its reader says so
+                }
+                String n = real.getFileName().toString();
+                if (ours.contains(n) || planned.contains(n) || n.equals(recordName)) {
+                    throw new InvalidInputException(in + ": is a file of the output folder " + dir + ", which this "
+                            + command + " replaces; copy it out of the folder or choose another --out");
+                }
             }
         }
 

@@ -314,6 +314,49 @@ class RunFolderTest {
     }
 
     @Test
+    void aFolderOfAPlannedFilesNameIsRefusedBeforeTheEarlierRunIsCleared() throws IOException {
+        for (String n : List.of("oracle.bin", "model.json", RunFolder.RECORD)) {
+            Path dir = tmp.resolve("dir-" + n);
+            run(dir, List.of("model.json", "report.md", "oracle.bin"), "a", false);
+            Path in = dir.resolve(n);
+            Files.delete(in);
+            Files.createDirectories(in.resolve("kept"));
+            Set<String> before = names(dir);
+            InvalidInputException e = assertThrows(InvalidInputException.class,
+                    () -> RunFolder.open(dir, "run", RunFolder.RECORD, FILES, true));
+            assertTrue(e.getMessage().startsWith(in + ": is a folder, expected a file"), e.getMessage());
+            assertEquals(before, names(dir), n + ": nothing of the earlier run is deleted");
+            assertTrue(Files.isDirectory(in.resolve("kept")));
+        }
+    }
+
+    @Test
+    void aMarkerThatListsAUsersFileDoesNotGetItDeleted() throws IOException {
+        Path dir = tmp.resolve("d");
+        run(dir, List.of("model.json"), "a", false);
+        Files.writeString(dir.resolve("notes.txt"), "mine");
+        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), RunFolder.json(new RunFolder.InProgress(
+                RunFolder.InProgress.FORMAT, "run", "1", 1, "2026-01-01T00:00:00Z", List.of("notes.txt", "model.json"))));
+        assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
+        run(dir, List.of("report.md"), "b", false);
+        assertEquals("mine", Files.readString(dir.resolve("notes.txt")), "no qualmdp command writes notes.txt");
+        assertEquals(Set.of("notes.txt", "report.md", "run.json"), names(dir), "model.json, a name qualmdp writes, goes");
+    }
+
+    @Test
+    void everyFileNameOfTheLayoutIsAnOutputName() throws IllegalAccessException {
+        for (java.lang.reflect.Field f : RunFolder.class.getFields()) {
+            if (f.getType() == String.class && java.lang.reflect.Modifier.isStatic(f.getModifiers())) {
+                String n = (String) f.get(null);
+                assertEquals(!n.startsWith("."), RunFolder.isOutputName(n), f.getName() + " = " + n);
+            }
+        }
+        assertTrue(RunFolder.isOutputName(RunFolder.qualified("left")) && RunFolder.isOutputName(RunFolder.dbn("left"))
+                && RunFolder.isOutputName(RunFolder.compareOracle("mixed")));
+        assertFalse(RunFolder.isOutputName("notes.txt"));
+    }
+
+    @Test
     void aSecondWriterIsRefusedWithTheFirstsPid() throws IOException {
         Path dir = tmp.resolve("d");
         try (RunFolder.Session first = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
