@@ -98,7 +98,8 @@ public final class CompareCommand implements Callable<Integer> {
 
     @Option(names = "--oracle-cache", paramLabel = "DIR",
             description = "Folder of the cached oracles (oracle-<scenario>.bin, keyed by the scenario and the oracle's settings), "
-                + "shared between compare folders (default: the output folder).")
+                + "shared between compare folders (default: the output folder). A file of a cache's name there that is "
+                + "not a qualmdp oracle cache is replaced only with --force.")
     Path oracleCache;
 
     @Option(names = "--transitions", paramLabel = "N", description = "Transitions per exploration (default: the scenario's).")
