@@ -114,6 +114,7 @@ final class LogTable {
         kind = new Kind[w];
         List<Integer> ts = new ArrayList<>();
         List<Integer> t1s = new ArrayList<>();
+        List<String> unknown = new ArrayList<>();
         for (int c = 0; c < w; c++) {
             String n = this.names[c];
             var[c] = -1;
@@ -148,11 +149,11 @@ final class LogTable {
                             + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
                 }
             } else {
-                throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n)
-                        + " is neither a state variable (name_t / name_t1) nor the action "
-                        + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
-                        + "; skip it with --ignore-cols " + n);
+                unknown.add(n);
             }
+        }
+        if (!unknown.isEmpty()) {
+            throw unknownColumns(file, unknown, bases.isEmpty());
         }
         for (int c = 0; c < w; c++) {
             if (role[c] == Role.STATE_T1) {
@@ -205,6 +206,38 @@ final class LogTable {
         rowCode = new int[w];
         firstTextLine = new long[w];
         firstText = new String[w];
+    }
+
+    /**
+     * Every column that is neither a state variable nor the action nor the reward, in one error, so
+     * that one --ignore-cols skips them all; a log without any {@code name_t} column is most likely
+     * one row per time step, which is said, for the user to pair its rows (docs/logs.md).
+     */
+    private InvalidInputException unknownColumns(Path file, List<String> unknown, boolean noStateColumns) {
+        StringBuilder quoted = new StringBuilder();
+        StringBuilder flag = new StringBuilder();
+        for (int i = 0; i < unknown.size(); i++) {
+            String n = unknown.get(i);
+            if (quoted.length() < 120) {
+                quoted.append(i == 0 ? "" : ", ").append(LogInput.quote(n));
+            } else if (quoted.charAt(quoted.length() - 1) != '…') {
+                quoted.append(", …");
+            }
+            if (flag.length() < 120) {
+                flag.append(i == 0 ? "" : ",").append(n);
+            } else if (flag.charAt(flag.length() - 1) != '…') {
+                flag.append(",…");
+            }
+        }
+        String what = unknown.size() == 1 ? kindOfColumn + " " + quoted + " is" : kindOfColumn + "s " + quoted + " are";
+        if (noStateColumns) {
+            return InvalidInputException.at(file, "no " + kindOfColumn + " is a state variable at t and t+1 (name_t / "
+                    + "name_t1): " + what + " not read; a log of one row per time step? Pair each row with the next of "
+                    + "its episode first (docs/logs.md, 'A log of one row per step')");
+        }
+        return InvalidInputException.at(file, what + " neither a state variable (name_t / name_t1) nor the action "
+                + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
+                + "; skip " + (unknown.size() == 1 ? "it" : "them") + " with --ignore-cols " + flag);
     }
 
     private String listed() {

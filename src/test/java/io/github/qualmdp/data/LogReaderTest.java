@@ -130,6 +130,16 @@ class LogReaderTest {
     }
 
     @Test
+    void everyUnknownColumnIsNamedInOneErrorAndAStepLogIsRecognized() throws IOException {
+        String m = error(file("two.csv", "stamp,x_t,action,x_t1,reward,note\n1,1,go,2,0,ok\n"));
+        assertTrue(m.contains("'stamp', 'note' are neither") && m.contains("--ignore-cols stamp,note"), m);
+        // one row per time step: no name_t column at all, so ignoring what it names would leave no state
+        m = error(file("steps.csv", "stamp,pose_x,pose_y,action,reward\n0.1,1,2,go,0\n0.2,1,3,go,0\n"));
+        assertTrue(m.contains("one row per time step") && m.contains("docs/logs.md") && !m.contains("--ignore-cols"), m);
+        assertTrue(m.contains("'stamp', 'pose_x', 'pose_y'"), m);
+    }
+
+    @Test
     void nonUtf8AndControlCharactersAreErrorsAndABomIsSkipped() throws IOException {
         byte[] latin1 = "x_t,action,x_t1,reward\n1,caf\u00e9,2,0\n".getBytes(StandardCharsets.ISO_8859_1);
         String m = error(file("l1.csv", latin1));
