@@ -85,6 +85,7 @@ final class CsvLogReader {
             names.add(name);
         }
         LogTable t = new LogTable(in, names, null, format, "column");
+        t.csvDelimiter = delimiter;
         t.headerDone();
         try {
             rows(t);

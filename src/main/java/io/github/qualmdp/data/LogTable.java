@@ -65,6 +65,8 @@ final class LogTable {
     final String[] firstText;
     private long rows;
     private long headerBytes;
+    /** CSV: the delimiter the reader uses (0 for ARFF). */
+    char csvDelimiter;
     private final String kindOfColumn;
 
     /**
@@ -399,6 +401,9 @@ final class LogTable {
                         + (firstText[text].matches("[+-]?[0-9]+,[0-9]+") ? " (a decimal comma? numbers need a '.')" : ""));
             }
         }
+        for (int v = 0; v < k; v++) {
+            refuseDecimalCommas(colT[v], colT1[v]);
+        }
         List<StateVariable> vars = new ArrayList<>();
         double[][] mapT = new double[k][];
         double[][] mapT1 = new double[k][];
@@ -444,6 +449,40 @@ final class LogTable {
         int[] action = codes[colAction].toArray();
         double[] reward = num[colReward].toArray();
         return TransitionDataset.ofColumns(schema, t, t1, action, reward);
+    }
+
+    /** A number written with a decimal comma, as a European spreadsheet exports it ({@code 8140,5}). */
+    private static final java.util.regex.Pattern DECIMAL_COMMA = java.util.regex.Pattern.compile("[+-]?[0-9]+,[0-9]+");
+
+    /**
+     * Refuses a CSV state column that was read as nominal only because its numbers have decimal
+     * commas (a file separated by {@code ;} or tabs, as a European export writes it): every value of
+     * the variable at t and at t+1 a number, with a dot or with a comma, and its first word one with a
+     * comma. Read as nominal, a position
+     * would become thousands of unordered labels, which no reward tree can split by value.
+     */
+    private void refuseDecimalCommas(int ct, int c1) {
+        if (kind[ct] != Kind.NOMINAL || kind[c1] != Kind.NOMINAL || csvDelimiter == ',') {
+            return;
+        }
+        int c = -1;
+        for (int x : new int[] {ct, c1}) {
+            if (firstText[x] != null && DECIMAL_COMMA.matcher(firstText[x]).matches()
+                    && (c < 0 || firstTextLine[x] < firstTextLine[c])) {
+                c = x;
+            }
+            for (String s : dict[x].texts()) {
+                if (!DECIMAL_COMMA.matcher(s).matches() && Double.isNaN(StrictNumbers.parse(s))) {
+                    return;
+                }
+            }
+        }
+        if (c < 0) {
+            return;
+        }
+        throw InvalidInputException.at(in.file(), firstTextLine[c], kindOfColumn + " " + LogInput.quote(names[c])
+                + ": " + LogInput.quote(firstText[c]) + " has a decimal comma, so the column would be read as nominal "
+                + "labels, not numbers; numbers need a '.' (convert the file's decimal commas first)");
     }
 
     private double[] column(int c, double[] map) {

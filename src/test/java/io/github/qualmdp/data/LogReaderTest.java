@@ -140,6 +140,20 @@ class LogReaderTest {
     }
 
     @Test
+    void aStateColumnOfDecimalCommasIsRefusedNotReadAsLabels() throws IOException {
+        // a European export: ';' between fields, ',' in numbers; both columns of x would be nominal
+        String m = error(file("eu.csv", "x_t;action;x_t1;reward\n1;go;2;0\n1,5;go;2,5;0\n"));
+        assertTrue(m.contains(":3:") && m.contains("'x_t'") && m.contains("'1,5'") && m.contains("decimal comma"), m);
+        m = error(file("eu-tab.csv", "b_t\tx_t\taction\tb_t1\tx_t1\treward\nlo\t0,25\tgo\thi\t-0,5\t0\n"));
+        assertTrue(m.contains(":2:") && m.contains("'x_t'") && m.contains("decimal comma"), m);
+        // labels that merely hold a comma stay labels, and so does a quoted "1,5" in a comma-separated file
+        TransitionDataset d = TransitionIO.read(file("labels.csv", "c_t;action;c_t1;reward\n1,5;go;cell 2;0\n"));
+        assertEquals(List.of("1,5", "cell 2"), d.schema().variable(0).values());
+        d = TransitionIO.read(file("quoted.csv", "c_t,action,c_t1,reward\n\"1,5\",go,\"2,5\",0\n"));
+        assertEquals(List.of("1,5", "2,5"), d.schema().variable(0).values());
+    }
+
+    @Test
     void nonUtf8AndControlCharactersAreErrorsAndABomIsSkipped() throws IOException {
         byte[] latin1 = "x_t,action,x_t1,reward\n1,caf\u00e9,2,0\n".getBytes(StandardCharsets.ISO_8859_1);
         String m = error(file("l1.csv", latin1));
