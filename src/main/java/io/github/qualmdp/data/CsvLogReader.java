@@ -14,8 +14,8 @@ import java.util.List;
  * numeric; a state variable's column is nominal when one of its values is not a number (its values
  * in order of first appearance), numeric otherwise — a column that held more than
  * {@link LogTable#UNDECIDED_LIMIT} distinct numbers is numeric from then on, and a later word in it
- * is an error. Every error names the file, the line and the column; an empty field or {@code ?} is a
- * missing value, which is an error.
+ * is an error. Every error names the file, the line and the column; an empty field, {@code ?} or
+ * {@code NaN} (any case) is a missing value, which is an error.
  */
 final class CsvLogReader {
     private final LogInput in;
@@ -165,6 +165,11 @@ final class CsvLogReader {
             throw t.error(c, len == 0 ? "missing value (an empty field; a transition needs every value)"
                     : "missing value '?' (a transition needs every value)");
         }
+        if (isNaN()) {
+            // a logger's missing number: in a column still undecided it would otherwise become a label
+            throw t.error(c, "missing value " + LogInput.quote(src, off, len) + " (a NaN; a transition needs every "
+                    + "value: drop the row or fill it in)");
+        }
         switch (k) {
             case NUMERIC -> t.rowNum[c] = number(t, c);
             case NOMINAL -> t.rowCode[c] = intern(t, c, problem);
@@ -195,6 +200,17 @@ final class CsvLogReader {
             default -> {
             }
         }
+    }
+
+    /** The field is {@code NaN} in any case, with an optional sign, as loggers write a missing number. */
+    private boolean isNaN() {
+        int i = off;
+        int n = len;
+        if (n == 4 && (src[i] == '-' || src[i] == '+')) {
+            i++;
+            n--;
+        }
+        return n == 3 && (src[i] | 0x20) == 'n' && (src[i + 1] | 0x20) == 'a' && (src[i + 2] | 0x20) == 'n';
     }
 
     private double number(LogTable t, int c) {

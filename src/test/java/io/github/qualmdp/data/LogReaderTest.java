@@ -154,6 +154,19 @@ class LogReaderTest {
     }
 
     @Test
+    void aNaNIsAMissingValueEvenBeforeAColumnIsKnownToBeNumeric() throws IOException {
+        // a sensor dropout: NaN in row 1's x_t1 and in row 2's x_t, before either column is decided numeric;
+        // it used to turn x into a nominal variable of one label per position
+        String m = error(file("nan.csv", "x_t,action,x_t1,reward\n1,go,NaN,0\nnan,go,3,0\n2,go,3,0\n"));
+        assertTrue(m.contains(":2:") && m.contains("'x_t1'") && m.contains("missing value 'NaN'"), m);
+        m = error(file("nan2.csv", "b_t,action,b_t1,reward\nlo,go,-NaN,0\n"));
+        assertTrue(m.contains(":2:") && m.contains("'b_t1'") && m.contains("missing value"), m);
+        // an ignored column may hold it
+        LogFormat f = LogFormat.DEFAULT.withIgnored(List.of("battery"));
+        assertEquals(1, TransitionIO.read(file("nan3.csv", "x_t,battery,action,x_t1,reward\n1,NaN,go,2,0\n"), f).size());
+    }
+
+    @Test
     void nonUtf8AndControlCharactersAreErrorsAndABomIsSkipped() throws IOException {
         byte[] latin1 = "x_t,action,x_t1,reward\n1,caf\u00e9,2,0\n".getBytes(StandardCharsets.ISO_8859_1);
         String m = error(file("l1.csv", latin1));
