@@ -139,6 +139,10 @@ public final class LearnCommand implements Callable<Integer> {
         try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
             log = TransitionIO.read(data, logFlags.format());
         }
+        if (!output.quiet) {
+            spec.commandLine().getErr().println("qualmdp: " + logFlags.describe(data.toString(), log));
+            spec.commandLine().getErr().flush();
+        }
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
         } catch (IllegalArgumentException e) {

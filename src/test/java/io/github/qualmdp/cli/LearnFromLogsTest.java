@@ -102,6 +102,25 @@ class LearnFromLogsTest {
     }
 
     @Test
+    void learnSaysWhichColumnsItTookAsWhat() throws IOException {
+        Path log = robotLog("said.csv", ',', 1000);
+        String[] flags = {"--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id", "--no-grid"};
+        CliHarness.Result r = CliHarness.run(Stream.concat(Stream.of("learn", "--data", log.toString(), "--out",
+                dir.resolve("said").toString()), Stream.of(flags)).toArray(String[]::new));
+        assertEquals(0, r.status(), r.err());
+        String read = r.err().lines().filter(l -> l.startsWith("qualmdp: read ")).findFirst().orElse(r.err());
+        assertTrue(read.contains("said.csv: 1,000 transitions; state px (numeric), py (numeric); action cmd (")
+                && read.contains("; reward r; ignored stamp, run id"), read);
+        for (String a : List.of("fwd", "back", "left", "right")) {
+            assertTrue(read.contains(a), read);
+        }
+        CliHarness.Result q = CliHarness.run(Stream.concat(Stream.of("learn", "--data", log.toString(), "--out",
+                dir.resolve("said-quiet").toString(), "--quiet"), Stream.of(flags)).toArray(String[]::new));
+        assertEquals(0, q.status(), q.err());
+        assertFalse(q.err().contains("qualmdp: read "), q.err());
+    }
+
+    @Test
     void anActionOfAFewRowsIsWarnedAboutAndTheRunGoesOn() throws IOException {
         Path log = robotLog("typo.csv", ',', 2000);
         List<String> lines = new ArrayList<>(Files.readAllLines(log));
