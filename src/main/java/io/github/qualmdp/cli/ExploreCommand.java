@@ -31,7 +31,7 @@ import picocli.CommandLine.Model.CommandSpec;
                 + "the input of 'qualmdp learn'. Episodes start at uniformly drawn free positions and take "
                 + "uniformly random actions; the same scenario and seed give a byte-identical file.",
             ""},
-        footer = {"", "Bundled scenarios: one-goal, multi-goal, goals-and-pits, mixed.",
+        footer = {"", "Bundled scenarios: one-goal, multi-goal, goals-and-pits, mixed, u-trap, many-goals, walls-with-gaps.",
             "Example: qualmdp explore mixed --transitions 50000 --seed 7"})
 public final class ExploreCommand implements Callable<Integer> {
     @Spec

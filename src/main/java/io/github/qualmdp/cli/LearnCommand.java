@@ -62,7 +62,7 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     Path out;
 
-    @Option(names = "--reward-of", paramLabel = "t|t1", converter = RewardOfConverter.class,
+    @Option(names = "--reward-of", paramLabel = "t|t1", converter = RewardOfConverter.class, defaultValue = "t",
             description = "Which state the log's reward belongs to: t, the state left (qualmdp's and the simulator's "
                     + "convention), or t1, the state reached (reward on arrival); warns when the data fit the other "
                     + "much better (default: ${DEFAULT-VALUE}).")
@@ -71,7 +71,9 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--discount", paramLabel = "GAMMA", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
     double discount = Discount.DEFAULT;
 
-    @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline, in the units of "
+            + "the log's numeric variables, the same on each (0.5 is 50 cm of a log in metres; say 500 for millimetres) "
+            + "(default: ${DEFAULT-VALUE}).")
     double gridCell = 0.5;
 
     @Option(names = "--grid", negatable = true, defaultValue = "true", fallbackValue = "true",

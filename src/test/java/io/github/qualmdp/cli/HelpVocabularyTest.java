@@ -97,6 +97,18 @@ class HelpVocabularyTest {
         assertTrue(checked > 30, "checked " + checked + " stated defaults");
     }
 
+    @Test
+    void aLogUserReadsTheDefaultsAsTheyAreTypedAndTheGridCellInTheLogsUnits() {
+        String learn = CliHarness.run("learn", "--help").out().replaceAll("\\s+", " ");
+        assertTrue(learn.contains("much better (default: t)."), learn); // the enum's name T is not what one types
+        assertTrue(learn.contains("in the units of the log's numeric variables"), learn);
+        String explore = CliHarness.run("explore", "--help").out();
+        String footer = explore.substring(explore.indexOf("Bundled scenarios:"), explore.indexOf("Example:"));
+        for (String name : io.github.qualmdp.scenario.Scenarios.bundledNames()) {
+            assertTrue(footer.contains(name), name + " not in: " + footer);
+        }
+    }
+
     static String label(ArgSpec a) {
         return a instanceof OptionSpec o ? o.longestName() : ((PositionalParamSpec) a).paramLabel();
     }
