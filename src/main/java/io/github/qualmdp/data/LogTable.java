@@ -96,11 +96,11 @@ final class LogTable {
         Integer r = index.get(format.rewardColumn());
         if (a == null) {
             throw InvalidInputException.at(file, "no " + kindOfColumn + " named " + LogInput.quote(format.actionColumn())
-                    + " for the action (" + listed() + "; name it with --action-col)");
+                    + " for the action" + didYouMean(format.actionColumn(), null) + " (" + listed() + "; name it with --action-col)");
         }
         if (r == null) {
             throw InvalidInputException.at(file, "no " + kindOfColumn + " named " + LogInput.quote(format.rewardColumn())
-                    + " for the reward (" + listed() + "; name it with --reward-col"
+                    + " for the reward" + didYouMean(format.rewardColumn(), null) + " (" + listed() + "; name it with --reward-col"
                     + (declared == null ? ", or give the delimiter with --delimiter" : "") + ")");
         }
         colAction = a;
@@ -132,7 +132,8 @@ final class LogTable {
                 Integer c1 = index.get(twin);
                 if (c1 == null || format.ignoredColumns().contains(twin)) {
                     throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n) + " has no partner "
-                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
+                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)"
+                            + (c1 == null ? didYouMean(twin, n) : ""));
                 }
                 String base = n.substring(0, n.length() - StateVariable.AT_T.length());
                 if (base.isBlank()) {
@@ -148,7 +149,8 @@ final class LogTable {
                 String twin = n.substring(0, n.length() - 1);
                 if (!index.containsKey(twin) || format.ignoredColumns().contains(twin)) {
                     throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n) + " has no partner "
-                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
+                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)"
+                            + (index.containsKey(twin) ? "" : didYouMean(twin, n)));
                 }
             } else {
                 unknown.add(n);
@@ -240,6 +242,41 @@ final class LogTable {
         return InvalidInputException.at(file, what + " neither a state variable (name_t / name_t1) nor the action "
                 + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
                 + "; skip " + (unknown.size() == 1 ? "it" : "them") + " with --ignore-cols " + flag);
+    }
+
+    /**
+     * {@code "; is it 'X'?"} for the one column whose name is {@code want} but for case or for one
+     * character (a header typo: {@code pose_y_tl} for {@code pose_y_t1}), other than {@code asking}
+     * (the column whose partner is missing); empty when there is none or more than one.
+     */
+    private String didYouMean(String want, String asking) {
+        String found = null;
+        for (String n : names) {
+            if (!n.equals(want) && !n.equals(asking) && (n.equalsIgnoreCase(want) || want.length() >= 3 && oneEditApart(n, want))) {
+                if (found != null) {
+                    return "";
+                }
+                found = n;
+            }
+        }
+        return found == null ? "" : "; is it " + LogInput.quote(found) + "?";
+    }
+
+    /** Whether one character replaced, inserted or deleted turns {@code a} into {@code b}. */
+    static boolean oneEditApart(String a, String b) {
+        int la = a.length();
+        int lb = b.length();
+        if (Math.abs(la - lb) > 1) {
+            return false;
+        }
+        int i = 0;
+        while (i < la && i < lb && a.charAt(i) == b.charAt(i)) {
+            i++;
+        }
+        if (la == lb) {
+            return a.substring(Math.min(i + 1, la)).equals(b.substring(Math.min(i + 1, lb)));
+        }
+        return la < lb ? a.substring(i).equals(b.substring(i + 1)) : a.substring(i + 1).equals(b.substring(i));
     }
 
     private String listed() {

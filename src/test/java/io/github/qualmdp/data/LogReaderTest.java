@@ -167,6 +167,21 @@ class LogReaderTest {
     }
 
     @Test
+    void aHeaderTypoIsPointedAt() throws IOException {
+        String m = error(file("tl.csv", "y_t,action,y_tl,reward\n1,go,2,0\n"));
+        assertTrue(m.contains("'y_t' has no partner 'y_t1'") && m.contains("is it 'y_tl'?"), m);
+        m = error(file("case.csv", "Pose_t1,action,pose_t,reward\n1,go,2,0\n"));
+        assertTrue(m.contains("'Pose_t1' has no partner 'Pose_t'") && m.contains("is it 'pose_t'?"), m);
+        m = error(file("cmd.csv", "x_t,Cmd,x_t1,reward\n1,go,2,0\n"), new LogFormat("cmd", "reward", null, List.of()));
+        assertTrue(m.contains("no column named 'cmd' for the action; is it 'Cmd'?"), m);
+        m = error(file("none.csv", "x_t,action,vel_t1,reward\n1,go,2,0\n"));
+        assertTrue(m.contains("has no partner") && !m.contains("is it"), m);
+        assertTrue(LogTable.oneEditApart("ab", "abc") && LogTable.oneEditApart("abc", "ac")
+                && LogTable.oneEditApart("abc", "abd") && !LogTable.oneEditApart("abc", "cab")
+                && !LogTable.oneEditApart("abc", "a"));
+    }
+
+    @Test
     void nonUtf8AndControlCharactersAreErrorsAndABomIsSkipped() throws IOException {
         byte[] latin1 = "x_t,action,x_t1,reward\n1,caf\u00e9,2,0\n".getBytes(StandardCharsets.ISO_8859_1);
         String m = error(file("l1.csv", latin1));
