@@ -72,7 +72,10 @@ public final class AbstractCommand implements Callable<Integer> {
         List<Discretizer.Spec> specs = flags.discretizers();
         Limits limits = flags.limits();
         OutputFiles.checkFolder(out);
-        TransitionDataset log = TransitionIO.read(data, logFlags.format());
+        TransitionDataset log = TransitionIO.read(data, logFlags.format(), note -> {
+            spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + note);
+            spec.commandLine().getErr().flush();
+        });
         RewardTree tree;
         Abstraction abs;
         try {

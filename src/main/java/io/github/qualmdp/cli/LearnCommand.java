@@ -28,6 +28,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.stream.Stream;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -138,8 +139,9 @@ public final class LearnCommand implements Callable<Integer> {
         LearnOptions lo = model.options(discount);
         OutputFiles.checkFolder(out);
         TransitionDataset log;
+        List<String> readNotes = new ArrayList<>();
         try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
-            log = TransitionIO.read(data, logFlags.format());
+            log = TransitionIO.read(data, logFlags.format(), readNotes::add);
         }
         if (!output.quiet) {
             spec.commandLine().getErr().println("qualmdp: " + logFlags.describe(data.toString(), log));
@@ -164,9 +166,9 @@ public final class LearnCommand implements Callable<Integer> {
         files.addAll(List.of(RunFolder.DIAGNOSTICS, RunFolder.REPORT));
         files.addAll(RunFolder.runFigures(false, grid, false, refine != null, true));
         List<String> warnings = new ArrayList<>();
-        for (String rare : rareActions(log)) {
-            warnings.add(rare);
-            spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + rare);
+        for (String warning : Stream.concat(readNotes.stream(), rareActions(log).stream()).toList()) {
+            warnings.add(warning);
+            spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + warning);
             spec.commandLine().getErr().flush();
         }
         RunRecord record;

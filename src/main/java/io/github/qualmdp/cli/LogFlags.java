@@ -35,6 +35,10 @@ public final class LogFlags {
             description = "Columns of the log to skip (timestamps, ids, …), comma-separated.")
     List<String> ignore = new ArrayList<>();
 
+    @Option(names = "--skip-incomplete", description = "Skip the rows that have a missing value (an empty field, ?, "
+            + "NaN) in a column that is read, instead of refusing the log; says how many and the first one's line.")
+    boolean skipIncomplete;
+
     /** Most state variables, and most values of a nominal one, that {@link #describe} names. */
     static final int DESCRIBED = 12;
 
@@ -77,7 +81,7 @@ public final class LogFlags {
             throw new InvalidInputException("--delimiter: " + e.getMessage());
         }
         try {
-            return new LogFormat(actionColumn, rewardColumn, d, ignore);
+            return new LogFormat(actionColumn, rewardColumn, d, ignore, skipIncomplete);
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--action-col/--reward-col/--ignore-cols: " + e.getMessage());
         }

@@ -59,13 +59,13 @@ final class ArffLogReader {
         this.b = in.buf;
     }
 
-    static TransitionDataset read(Path file, LogFormat format) {
+    static TransitionDataset read(Path file, LogFormat format, java.util.function.Consumer<String> notes) {
         try (LogInput in = new LogInput(file)) {
-            return new ArffLogReader(in).read(format);
+            return new ArffLogReader(in).read(format, notes);
         }
     }
 
-    private TransitionDataset read(LogFormat format) {
+    private TransitionDataset read(LogFormat format, java.util.function.Consumer<String> notes) {
         List<String> names = new ArrayList<>();
         List<LogTable.Kind> kinds = new ArrayList<>();
         List<List<byte[]>> labels = new ArrayList<>();
@@ -102,6 +102,7 @@ final class ArffLogReader {
             throw in.error("@data before any @attribute");
         }
         LogTable t = new LogTable(in, names, kinds.toArray(new LogTable.Kind[0]), format, "attribute");
+        t.notes = notes;
         for (int c = 0; c < names.size(); c++) {
             if (t.kind[c] == LogTable.Kind.NOMINAL) {
                 List<byte[]> ls = labels.get(c);
@@ -224,6 +225,10 @@ final class ArffLogReader {
                 }
                 end(t);
             }
+            if (t.rowMissing) {
+                t.skipRow(in.line);
+                continue;
+            }
             t.commit();
         }
     }
@@ -278,6 +283,10 @@ final class ArffLogReader {
         int off = type == QUOTED ? 0 : start;
         int len = type == QUOTED ? tokLen : stop - start;
         if (type == WORD && len == 1 && b[off] == '?') {
+            if (t.skipIncomplete()) {
+                t.rowMissing = true;
+                return;
+            }
             throw t.error(c, "missing value '?' (a transition needs every value)");
         }
         switch (t.kind[c]) {

@@ -33,13 +33,13 @@ final class CsvLogReader {
         this.b = in.buf;
     }
 
-    static TransitionDataset read(Path file, LogFormat format) {
+    static TransitionDataset read(Path file, LogFormat format, java.util.function.Consumer<String> notes) {
         try (LogInput in = new LogInput(file)) {
-            return new CsvLogReader(in).read(format);
+            return new CsvLogReader(in).read(format, notes);
         }
     }
 
-    private TransitionDataset read(LogFormat format) {
+    private TransitionDataset read(LogFormat format, java.util.function.Consumer<String> notes) {
         boolean header = false;
         while (in.nextLine()) {
             if (in.truncated) {
@@ -86,6 +86,7 @@ final class CsvLogReader {
         }
         LogTable t = new LogTable(in, names, null, format, "column");
         t.csvDelimiter = delimiter;
+        t.notes = notes;
         t.headerDone();
         try {
             rows(t);
@@ -129,6 +130,10 @@ final class CsvLogReader {
         String[] problem = new String[1];
         while (in.nextLine()) {
             if (in.blank()) {
+                continue;
+            }
+            if (t.skipIncomplete() && incomplete(t, w)) {
+                t.skipRow(in.line);
                 continue;
             }
             p = in.pos;
@@ -200,6 +205,26 @@ final class CsvLogReader {
             default -> {
             }
         }
+    }
+
+    /**
+     * Whether the line, of the header's number of fields, has a missing value in a column that is
+     * read; looked at before any value is stored, so that a skipped row adds no label to a column.
+     * A line of another number of fields is not incomplete: it is refused as it would be anyway.
+     */
+    private boolean incomplete(LogTable t, int w) {
+        p = in.pos;
+        boolean missing = false;
+        for (int c = 0; c < w; c++) {
+            boolean more = field(c, t);
+            if (more != (c < w - 1)) {
+                return false;
+            }
+            if (t.kind[c] != LogTable.Kind.SKIPPED && (len == 0 || len == 1 && src[off] == '?' || isNaN())) {
+                missing = true;
+            }
+        }
+        return missing && !in.truncated;
     }
 
     /** The field is {@code NaN} in any case, with an optional sign, as loggers write a missing number. */

@@ -15,11 +15,19 @@ import java.util.Set;
  * @param rewardColumn   the numeric reward column
  * @param delimiter      the CSV field delimiter, or null to detect it (ARFF ignores it)
  * @param ignoredColumns columns read past and dropped; each must exist in the log
+ * @param skipIncomplete a row with a missing value (an empty CSV field, {@code ?}, a CSV {@code NaN})
+ *                       in a column that is read is skipped and counted, instead of being an error
  */
-public record LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns) {
+public record LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns,
+                        boolean skipIncomplete) {
     /** {@code action}, {@code reward}, delimiter detected, nothing ignored. */
     public static final LogFormat DEFAULT = new LogFormat(TransitionSchema.ACTION, TransitionSchema.REWARD, null,
             List.of());
+
+    /** A format that refuses a row with a missing value. */
+    public LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns) {
+        this(actionColumn, rewardColumn, delimiter, ignoredColumns, false);
+    }
 
     /** Delimiters tried, in this order of preference, when none is given. */
     public static final String DETECTED_DELIMITERS = ",;\t|";
@@ -60,12 +68,17 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
 
     /** This format with another delimiter (null: detect). */
     public LogFormat withDelimiter(Character d) {
-        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns);
+        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns, skipIncomplete);
     }
 
     /** This format with the given columns ignored. */
     public LogFormat withIgnored(List<String> columns) {
-        return new LogFormat(actionColumn, rewardColumn, delimiter, columns);
+        return new LogFormat(actionColumn, rewardColumn, delimiter, columns, skipIncomplete);
+    }
+
+    /** This format, skipping rows with a missing value or not. */
+    public LogFormat withSkipIncomplete(boolean skip) {
+        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skip);
     }
 
     /**

@@ -65,6 +65,14 @@ final class LogTable {
     final String[] firstText;
     private long rows;
     private long headerBytes;
+    /** Rows skipped for a missing value ({@link LogFormat#skipIncomplete()}), and the line of the first. */
+    private long skipped;
+    private long firstSkippedLine;
+    /** Where the skipped rows are told, once, when the data set is built. */
+    java.util.function.Consumer<String> notes = s -> {
+    };
+    /** A value of the current row is missing and the format skips such rows (ARFF). */
+    boolean rowMissing;
     /** CSV: the delimiter the reader uses (0 for ARFF). */
     char csvDelimiter;
     private final String kindOfColumn;
@@ -341,6 +349,19 @@ final class LogTable {
         return rows;
     }
 
+    /** Whether a row with a missing value is skipped rather than refused. */
+    boolean skipIncomplete() {
+        return format.skipIncomplete();
+    }
+
+    /** Counts the row of {@code line} as skipped for a missing value. */
+    void skipRow(long line) {
+        if (skipped++ == 0) {
+            firstSkippedLine = line;
+        }
+        rowMissing = false;
+    }
+
     /** Bytes a row takes in the finished data set, plus the largest column while it is copied out. */
     private long bytesPerRow() {
         return 16L * bases.size() + 12 + 8;
@@ -418,7 +439,12 @@ final class LogTable {
     TransitionDataset build() {
         Path file = in.file();
         if (rows == 0) {
-            throw InvalidInputException.at(file, "holds no data rows");
+            throw InvalidInputException.at(file, skipped == 0 ? "holds no data rows"
+                    : "holds no complete row: each of its " + skipped + " rows has a missing value");
+        }
+        if (skipped > 0) {
+            notes.accept(String.format(Locale.ROOT, "skipped %,d of %,d rows for a missing value (--skip-incomplete), "
+                    + "the first at line %d", skipped, skipped + rows, firstSkippedLine));
         }
         int k = bases.size();
         for (int v = 0; v < k; v++) {

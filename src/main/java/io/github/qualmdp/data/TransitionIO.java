@@ -122,6 +122,15 @@ public final class TransitionIO {
 
     /** Reads a log, ARFF or CSV (see the class comment for which). */
     public static TransitionDataset read(Path file, LogFormat format) {
+        return read(file, format, s -> {
+        });
+    }
+
+    /**
+     * Reads a log, ARFF or CSV, telling {@code notes} what the reader did that the data set does not
+     * show (rows skipped for a missing value, with {@link LogFormat#skipIncomplete()}).
+     */
+    public static TransitionDataset read(Path file, LogFormat format, java.util.function.Consumer<String> notes) {
         if (Files.isDirectory(file)) {
             throw InvalidInputException.at(file, "is a folder, expected a log file (ARFF or CSV)");
         }
@@ -133,22 +142,24 @@ public final class TransitionIO {
         }
         String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
         if (isCsvName(file)) {
-            return CsvLogReader.read(file, format);
+            return CsvLogReader.read(file, format, notes);
         }
         if (name.endsWith(".arff") || looksLikeArff(file)) {
-            return ArffLogReader.read(file, format);
+            return ArffLogReader.read(file, format, notes);
         }
-        return CsvLogReader.read(file, format);
+        return CsvLogReader.read(file, format, notes);
     }
 
     /** Reads an ARFF log. */
     public static TransitionDataset readArff(Path file) {
-        return ArffLogReader.read(file, LogFormat.DEFAULT);
+        return ArffLogReader.read(file, LogFormat.DEFAULT, s -> {
+        });
     }
 
     /** Reads a CSV log. */
     public static TransitionDataset readCsv(Path file) {
-        return CsvLogReader.read(file, LogFormat.DEFAULT);
+        return CsvLogReader.read(file, LogFormat.DEFAULT, s -> {
+        });
     }
 
     /** True when the first line that is not blank starts with '@' or '%' (after a UTF-8 byte-order mark). */

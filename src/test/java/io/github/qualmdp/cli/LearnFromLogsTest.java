@@ -121,6 +121,27 @@ class LearnFromLogsTest {
     }
 
     @Test
+    void skipIncompleteLearnsFromTheCompleteRowsAndWarns() throws IOException {
+        Path log = robotLog("gaps.csv", ',', 1000);
+        List<String> lines = new ArrayList<>(Files.readAllLines(log));
+        lines.set(5, lines.get(5).replaceFirst(",(fwd|back|left|right),[^,]*,", ",$1,NaN,")); // px_t1 of a dropout
+        Files.write(log, lines);
+        String[] flags = {"--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp,run id", "--no-grid"};
+        CliHarness.Result refused = CliHarness.run(Stream.concat(Stream.of("learn", "--data", log.toString(), "--out",
+                dir.resolve("gaps0").toString()), Stream.of(flags)).toArray(String[]::new));
+        assertOneLineError(refused, "gaps.csv:6:", "'px_t1'", "missing value 'NaN'");
+        CliHarness.Result j = CliHarness.run(Stream.concat(Stream.of("learn", "--data", log.toString(), "--out",
+                dir.resolve("gaps").toString(), "--skip-incomplete", "--json", "--quiet"), Stream.of(flags))
+                .toArray(String[]::new));
+        assertEquals(0, j.status(), j.err());
+        JsonNode w = new ObjectMapper().readTree(j.out()).get("warnings");
+        assertEquals("skipped 1 of 1,000 rows for a missing value (--skip-incomplete), the first at line 6",
+                w.get(0).asText(), w.toString());
+        assertEquals(999, new ObjectMapper().readTree(dir.resolve("gaps/model.json").toFile())
+                .path("provenance").path("rewardTree").path("rows").asInt());
+    }
+
+    @Test
     void anActionOfAFewRowsIsWarnedAboutAndTheRunGoesOn() throws IOException {
         Path log = robotLog("typo.csv", ',', 2000);
         List<String> lines = new ArrayList<>(Files.readAllLines(log));

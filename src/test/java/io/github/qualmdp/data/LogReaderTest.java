@@ -182,6 +182,32 @@ class LogReaderTest {
     }
 
     @Test
+    void skipIncompleteDropsRowsWithAMissingValueAndSaysHowMany() throws IOException {
+        LogFormat skip = LogFormat.DEFAULT.withIgnored(List.of("note")).withSkipIncomplete(true);
+        // the dropped row's label 'mid' and action 'stop' must not become values of the data set
+        Path csv = file("gaps.csv", "b_t,x_t,action,b_t1,x_t1,reward,note\nlo,1,go,hi,2,0,\nmid,NaN,stop,lo,3,0,a\n"
+                + "hi,2,go,lo,,0,b\nhi,3,go,lo,4,1,?\n");
+        List<String> notes = new java.util.ArrayList<>();
+        TransitionDataset d = TransitionIO.read(csv, skip, notes::add);
+        assertEquals(2, d.size());
+        assertArrayEquals(new double[] {1, 3}, d.columnT(1));
+        assertEquals(List.of("lo", "hi"), d.schema().variable(0).values());
+        assertEquals(List.of("go"), d.schema().actions());
+        assertEquals(List.of("skipped 2 of 4 rows for a missing value (--skip-incomplete), the first at line 3"), notes);
+        assertTrue(error(csv, skip.withSkipIncomplete(false)).contains(":3:"));
+        // a row of the wrong number of fields is still refused, not skipped
+        String m = error(file("short.csv", "x_t,action,x_t1,reward\n1,go,2,0\n,go,2\n"), skip.withIgnored(List.of()));
+        assertTrue(m.contains(":3:"), m);
+        Path arff = file("gaps.arff", HEADER + "1,lo,go,2,hi,0\n?,lo,stop,2,hi,0\n{0 2, 2 stop, 4 ?}\n3,hi,go,4,lo,1\n");
+        notes.clear();
+        d = TransitionIO.read(arff, LogFormat.DEFAULT.withSkipIncomplete(true), notes::add);
+        assertArrayEquals(new double[] {1, 3}, d.columnT(0));
+        assertEquals(List.of("skipped 2 of 4 rows for a missing value (--skip-incomplete), the first at line 10"), notes);
+        m = error(file("none.csv", "x_t,action,x_t1,reward\n,go,2,0\n"), skip.withIgnored(List.of()));
+        assertTrue(m.contains("no complete row"), m);
+    }
+
+    @Test
     void nonUtf8AndControlCharactersAreErrorsAndABomIsSkipped() throws IOException {
         byte[] latin1 = "x_t,action,x_t1,reward\n1,caf\u00e9,2,0\n".getBytes(StandardCharsets.ISO_8859_1);
         String m = error(file("l1.csv", latin1));
