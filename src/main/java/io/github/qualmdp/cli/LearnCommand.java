@@ -143,10 +143,6 @@ public final class LearnCommand implements Callable<Integer> {
         try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
             log = TransitionIO.read(data, logFlags.format(), readNotes::add);
         }
-        if (!output.quiet) {
-            spec.commandLine().getErr().println("qualmdp: " + logFlags.describe(data.toString(), log));
-            spec.commandLine().getErr().flush();
-        }
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
         } catch (IllegalArgumentException e) {
@@ -175,6 +171,11 @@ public final class LearnCommand implements Callable<Integer> {
         List<LearnedModel> models = new ArrayList<>();
         try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force)) {
             progress.live();
+            if (!output.quiet) {
+                // once every input is accepted: an input fault stays one line on stderr
+                spec.commandLine().getErr().println("qualmdp: " + logFlags.describe(data.toString(), log));
+                spec.commandLine().getErr().flush();
+            }
             TransitionDataset rewards = rewardOf.rewardSamples(log);
             LearnedModel q = Learner.qualitative(log, rewards, lo.withMotion(null), progress);
             models.add(q);
