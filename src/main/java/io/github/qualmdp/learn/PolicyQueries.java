@@ -243,6 +243,23 @@ public final class PolicyQueries {
         }
     }
 
+    /**
+     * A hint for a header of one column that holds another delimiter ({@code ;}, a tab, {@code |}):
+     * the states are read comma-separated, which a log that {@code learn} read with another
+     * delimiter is not.
+     */
+    private static String otherDelimiter(List<String> cols) {
+        if (cols.size() != 1) {
+            return "";
+        }
+        for (String d : List.of(";", "\t", "|")) {
+            if (cols.get(0).contains(d)) {
+                return "; states are read comma-separated, and this header holds " + (d.equals("\t") ? "tabs" : "'" + d + "'");
+            }
+        }
+        return "";
+    }
+
     private Answered answer(Lines lines, String source, Writer out) throws IOException {
         String header = lines.next();
         if (header == null) {
@@ -277,7 +294,7 @@ public final class PolicyQueries {
         for (int v = 0; v < k; v++) {
             if (colOf[v] < 0) {
                 throw new InvalidInputException(source + ":1: no column for state variable '"
-                        + schema.variable(v).name() + "' (the header must name " + names() + ")");
+                        + schema.variable(v).name() + "' (the header must name " + names() + ")" + otherDelimiter(cols));
             }
         }
         out.write(header);

@@ -120,6 +120,11 @@ class PolicyQueriesTest {
         assertTrue(refused(strict, "x,y,y,boundX,boundY\n").contains("columns 2 and 3 both name state variable 'y'"));
         assertTrue(refused(strict, "x,y,boundX,boundY,action\n").contains("already named 'action'"));
         assertTrue(refused(strict, "x,y,boundX\n1,2,none\n").contains("no column for state variable 'boundY'"));
+        // a European export of the states: the header is one field, and the refusal says why
+        String semi = refused(strict, "x;y;boundX;boundY\n1,5;2;none;none\n");
+        assertTrue(semi.contains("no column for state variable 'x'") && semi.contains("comma-separated")
+                && semi.contains("holds ';'"), semi);
+        assertTrue(refused(strict, "x\ty\tboundX\tboundY\n").contains("holds tabs"));
         assertTrue(refused(strict, header + "1,2,none\n").contains("s.csv:2: 3 fields, the header has 4"));
         assertTrue(refused(strict, header + "1,2,none,none,5\n").contains("5 fields"));
         assertTrue(refused(strict, "").contains("s.csv:1: empty file"));
