@@ -260,7 +260,7 @@ final class LogTable {
     private String didYouMean(String want, String asking) {
         String found = null;
         for (String n : names) {
-            if (!n.equals(want) && !n.equals(asking) && (n.equalsIgnoreCase(want) || want.length() >= 3 && oneEditApart(n, want))) {
+            if (!n.equals(want) && !n.equals(asking) && !spoken(n) && (n.equalsIgnoreCase(want) || want.length() >= 3 && oneEditApart(n, want))) {
                 if (found != null) {
                     return "";
                 }
@@ -268,6 +268,14 @@ final class LogTable {
             }
         }
         return found == null ? "" : "; is it " + LogInput.quote(found) + "?";
+    }
+
+    /** Whether column {@code n} already has a role: the action, the reward, ignored, or one of a pair t / t+1. */
+    private boolean spoken(String n) {
+        List<String> all = List.of(names);
+        return n.equals(format.actionColumn()) || n.equals(format.rewardColumn()) || format.ignoredColumns().contains(n)
+                || n.endsWith(StateVariable.AT_T1) && all.contains(n.substring(0, n.length() - 1))
+                || n.endsWith(StateVariable.AT_T) && all.contains(n + "1");
     }
 
     /** Whether one character replaced, inserted or deleted turns {@code a} into {@code b}. */

@@ -170,6 +170,9 @@ class LogReaderTest {
     void aHeaderTypoIsPointedAt() throws IOException {
         String m = error(file("tl.csv", "y_t,action,y_tl,reward\n1,go,2,0\n"));
         assertTrue(m.contains("'y_t' has no partner 'y_t1'") && m.contains("is it 'y_tl'?"), m);
+        // the typo's neighbour that is already a partner (x_t1 of x_t) is not a candidate
+        m = error(file("tl2.csv", "x_t,y_t,action,x_t1,y_tl,reward\n1,1,go,2,2,0\n"));
+        assertTrue(m.contains("'y_t' has no partner 'y_t1'") && m.contains("is it 'y_tl'?"), m);
         m = error(file("case.csv", "Pose_t1,action,pose_t,reward\n1,go,2,0\n"));
         assertTrue(m.contains("'Pose_t1' has no partner 'Pose_t'") && m.contains("is it 'pose_t'?"), m);
         m = error(file("cmd.csv", "x_t,Cmd,x_t1,reward\n1,go,2,0\n"), new LogFormat("cmd", "reward", null, List.of()));
