@@ -28,6 +28,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import java.util.stream.Stream;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -62,7 +63,7 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Output folder.")
     Path out;
 
-    @Option(names = "--reward-of", paramLabel = "t|t1", converter = RewardOfConverter.class,
+    @Option(names = "--reward-of", paramLabel = "t|t1", converter = RewardOfConverter.class, defaultValue = "t",
             description = "Which state the log's reward belongs to: t, the state left (qualmdp's and the simulator's "
                     + "convention), or t1, the state reached (reward on arrival); warns when the data fit the other "
                     + "much better (default: ${DEFAULT-VALUE}).")
@@ -71,7 +72,9 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--discount", paramLabel = "GAMMA", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
     double discount = Discount.DEFAULT;
 
-    @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--grid-cell", paramLabel = "M", description = "Cell size of the grid baseline, in the units of "
+            + "the log's numeric variables, the same on each (0.5 is 50 cm of a log in metres; say 500 for millimetres) "
+            + "(default: ${DEFAULT-VALUE}).")
     double gridCell = 0.5;
 
     @Option(names = "--grid", negatable = true, defaultValue = "true", fallbackValue = "true",
@@ -136,8 +139,9 @@ public final class LearnCommand implements Callable<Integer> {
         LearnOptions lo = model.options(discount);
         OutputFiles.checkFolder(out);
         TransitionDataset log;
+        List<String> readNotes = new ArrayList<>();
         try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
-            log = TransitionIO.read(data, logFlags.format());
+            log = TransitionIO.read(data, logFlags.format(), readNotes::add);
         }
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
@@ -158,15 +162,20 @@ public final class LearnCommand implements Callable<Integer> {
         files.addAll(List.of(RunFolder.DIAGNOSTICS, RunFolder.REPORT));
         files.addAll(RunFolder.runFigures(false, grid, false, refine != null, true));
         List<String> warnings = new ArrayList<>();
-        for (String rare : rareActions(log)) {
-            warnings.add(rare);
-            spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + rare);
+        for (String warning : Stream.concat(readNotes.stream(), rareActions(log).stream()).toList()) {
+            warnings.add(warning);
+            spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + warning);
             spec.commandLine().getErr().flush();
         }
         RunRecord record;
         List<LearnedModel> models = new ArrayList<>();
         try (RunFolder.Session folder = RunFolder.open(out, "learn", RunFolder.RECORD, files, force, List.of(data))) {
             progress.live();
+            if (!output.quiet) {
+                // once every input is accepted: an input fault stays one line on stderr
+                spec.commandLine().getErr().println("qualmdp: " + logFlags.describe(data.toString(), log));
+                spec.commandLine().getErr().flush();
+            }
             TransitionDataset rewards = rewardOf.rewardSamples(log);
             LearnedModel q = Learner.qualitative(log, rewards, lo.withMotion(null), progress);
             models.add(q);

@@ -14,8 +14,8 @@ import java.util.List;
  * numeric; a state variable's column is nominal when one of its values is not a number (its values
  * in order of first appearance), numeric otherwise — a column that held more than
  * {@link LogTable#UNDECIDED_LIMIT} distinct numbers is numeric from then on, and a later word in it
- * is an error. Every error names the file, the line and the column; an empty field or {@code ?} is a
- * missing value, which is an error.
+ * is an error. Every error names the file, the line and the column; an empty field, {@code ?} or
+ * {@code NaN} (any case) is a missing value, which is an error.
  */
 final class CsvLogReader {
     private final LogInput in;
@@ -33,13 +33,13 @@ final class CsvLogReader {
         this.b = in.buf;
     }
 
-    static TransitionDataset read(Path file, LogFormat format) {
+    static TransitionDataset read(Path file, LogFormat format, java.util.function.Consumer<String> notes) {
         try (LogInput in = new LogInput(file)) {
-            return new CsvLogReader(in).read(format);
+            return new CsvLogReader(in).read(format, notes);
         }
     }
 
-    private TransitionDataset read(LogFormat format) {
+    private TransitionDataset read(LogFormat format, java.util.function.Consumer<String> notes) {
         boolean header = false;
         while (in.nextLine()) {
             if (in.truncated) {
@@ -85,6 +85,8 @@ final class CsvLogReader {
             names.add(name);
         }
         LogTable t = new LogTable(in, names, null, format, "column");
+        t.csvDelimiter = delimiter;
+        t.notes = notes;
         t.headerDone();
         try {
             rows(t);
@@ -130,6 +132,10 @@ final class CsvLogReader {
             if (in.blank()) {
                 continue;
             }
+            if (t.skipIncomplete() && incomplete(t, w)) {
+                t.skipRow(in.line);
+                continue;
+            }
             p = in.pos;
             for (int c = 0; c < w; c++) {
                 boolean more = field(c, t);
@@ -164,6 +170,11 @@ final class CsvLogReader {
             throw t.error(c, len == 0 ? "missing value (an empty field; a transition needs every value)"
                     : "missing value '?' (a transition needs every value)");
         }
+        if (isNaN()) {
+            // a logger's missing number: in a column still undecided it would otherwise become a label
+            throw t.error(c, "missing value " + LogInput.quote(src, off, len) + " (a NaN; a transition needs every "
+                    + "value: drop the row or fill it in)");
+        }
         switch (k) {
             case NUMERIC -> t.rowNum[c] = number(t, c);
             case NOMINAL -> t.rowCode[c] = intern(t, c, problem);
@@ -194,6 +205,37 @@ final class CsvLogReader {
             default -> {
             }
         }
+    }
+
+    /**
+     * Whether the line, of the header's number of fields, has a missing value in a column that is
+     * read; looked at before any value is stored, so that a skipped row adds no label to a column.
+     * A line of another number of fields is not incomplete: it is refused as it would be anyway.
+     */
+    private boolean incomplete(LogTable t, int w) {
+        p = in.pos;
+        boolean missing = false;
+        for (int c = 0; c < w; c++) {
+            boolean more = field(c, t);
+            if (more != (c < w - 1)) {
+                return false;
+            }
+            if (t.kind[c] != LogTable.Kind.SKIPPED && (len == 0 || len == 1 && src[off] == '?' || isNaN())) {
+                missing = true;
+            }
+        }
+        return missing && !in.truncated;
+    }
+
+    /** The field is {@code NaN} in any case, with an optional sign, as loggers write a missing number. */
+    private boolean isNaN() {
+        int i = off;
+        int n = len;
+        if (n == 4 && (src[i] == '-' || src[i] == '+')) {
+            i++;
+            n--;
+        }
+        return n == 3 && (src[i] | 0x20) == 'n' && (src[i + 1] | 0x20) == 'a' && (src[i + 2] | 0x20) == 'n';
     }
 
     private double number(LogTable t, int c) {

@@ -65,6 +65,16 @@ final class LogTable {
     final String[] firstText;
     private long rows;
     private long headerBytes;
+    /** Rows skipped for a missing value ({@link LogFormat#skipIncomplete()}), and the line of the first. */
+    private long skipped;
+    private long firstSkippedLine;
+    /** Where the skipped rows are told, once, when the data set is built. */
+    java.util.function.Consumer<String> notes = s -> {
+    };
+    /** A value of the current row is missing and the format skips such rows (ARFF). */
+    boolean rowMissing;
+    /** CSV: the delimiter the reader uses (0 for ARFF). */
+    char csvDelimiter;
     private final String kindOfColumn;
 
     /**
@@ -94,11 +104,11 @@ final class LogTable {
         Integer r = index.get(format.rewardColumn());
         if (a == null) {
             throw InvalidInputException.at(file, "no " + kindOfColumn + " named " + LogInput.quote(format.actionColumn())
-                    + " for the action (" + listed() + "; name it with --action-col)");
+                    + " for the action" + didYouMean(format.actionColumn(), null) + " (" + listed() + "; name it with --action-col)");
         }
         if (r == null) {
             throw InvalidInputException.at(file, "no " + kindOfColumn + " named " + LogInput.quote(format.rewardColumn())
-                    + " for the reward (" + listed() + "; name it with --reward-col"
+                    + " for the reward" + didYouMean(format.rewardColumn(), null) + " (" + listed() + "; name it with --reward-col"
                     + (declared == null ? ", or give the delimiter with --delimiter" : "") + ")");
         }
         colAction = a;
@@ -114,6 +124,7 @@ final class LogTable {
         kind = new Kind[w];
         List<Integer> ts = new ArrayList<>();
         List<Integer> t1s = new ArrayList<>();
+        List<String> unknown = new ArrayList<>();
         for (int c = 0; c < w; c++) {
             String n = this.names[c];
             var[c] = -1;
@@ -129,7 +140,8 @@ final class LogTable {
                 Integer c1 = index.get(twin);
                 if (c1 == null || format.ignoredColumns().contains(twin)) {
                     throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n) + " has no partner "
-                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
+                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)"
+                            + (c1 == null ? didYouMean(twin, n) : ""));
                 }
                 String base = n.substring(0, n.length() - StateVariable.AT_T.length());
                 if (base.isBlank()) {
@@ -145,14 +157,15 @@ final class LogTable {
                 String twin = n.substring(0, n.length() - 1);
                 if (!index.containsKey(twin) || format.ignoredColumns().contains(twin)) {
                     throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n) + " has no partner "
-                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)");
+                            + LogInput.quote(twin) + " (a state variable needs its value at t and at t+1)"
+                            + (index.containsKey(twin) ? "" : didYouMean(twin, n)));
                 }
             } else {
-                throw InvalidInputException.at(file, kindOfColumn + " " + LogInput.quote(n)
-                        + " is neither a state variable (name_t / name_t1) nor the action "
-                        + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
-                        + "; skip it with --ignore-cols " + n);
+                unknown.add(n);
             }
+        }
+        if (!unknown.isEmpty()) {
+            throw unknownColumns(file, unknown, bases.isEmpty());
         }
         for (int c = 0; c < w; c++) {
             if (role[c] == Role.STATE_T1) {
@@ -205,6 +218,81 @@ final class LogTable {
         rowCode = new int[w];
         firstTextLine = new long[w];
         firstText = new String[w];
+    }
+
+    /**
+     * Every column that is neither a state variable nor the action nor the reward, in one error, so
+     * that one --ignore-cols skips them all; a log without any {@code name_t} column is most likely
+     * one row per time step, which is said, for the user to pair its rows (docs/logs.md).
+     */
+    private InvalidInputException unknownColumns(Path file, List<String> unknown, boolean noStateColumns) {
+        StringBuilder quoted = new StringBuilder();
+        StringBuilder flag = new StringBuilder();
+        for (int i = 0; i < unknown.size(); i++) {
+            String n = unknown.get(i);
+            if (quoted.length() < 120) {
+                quoted.append(i == 0 ? "" : ", ").append(LogInput.quote(n));
+            } else if (quoted.charAt(quoted.length() - 1) != '…') {
+                quoted.append(", …");
+            }
+            if (flag.length() < 120) {
+                flag.append(i == 0 ? "" : ",").append(n);
+            } else if (flag.charAt(flag.length() - 1) != '…') {
+                flag.append(",…");
+            }
+        }
+        String what = unknown.size() == 1 ? kindOfColumn + " " + quoted + " is" : kindOfColumn + "s " + quoted + " are";
+        if (noStateColumns) {
+            return InvalidInputException.at(file, "no " + kindOfColumn + " is a state variable at t and t+1 (name_t / "
+                    + "name_t1): " + what + " not read; a log of one row per time step? Pair each row with the next of "
+                    + "its episode first (docs/logs.md, 'A log of one row per step')");
+        }
+        return InvalidInputException.at(file, what + " neither a state variable (name_t / name_t1) nor the action "
+                + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
+                + "; skip " + (unknown.size() == 1 ? "it" : "them") + " with --ignore-cols " + flag);
+    }
+
+    /**
+     * {@code "; is it 'X'?"} for the one column whose name is {@code want} but for case or for one
+     * character (a header typo: {@code pose_y_tl} for {@code pose_y_t1}), other than {@code asking}
+     * (the column whose partner is missing); empty when there is none or more than one.
+     */
+    private String didYouMean(String want, String asking) {
+        String found = null;
+        for (String n : names) {
+            if (!n.equals(want) && !n.equals(asking) && !spoken(n) && (n.equalsIgnoreCase(want) || want.length() >= 3 && oneEditApart(n, want))) {
+                if (found != null) {
+                    return "";
+                }
+                found = n;
+            }
+        }
+        return found == null ? "" : "; is it " + LogInput.quote(found) + "?";
+    }
+
+    /** Whether column {@code n} already has a role: the action, the reward, ignored, or one of a pair t / t+1. */
+    private boolean spoken(String n) {
+        List<String> all = List.of(names);
+        return n.equals(format.actionColumn()) || n.equals(format.rewardColumn()) || format.ignoredColumns().contains(n)
+                || n.endsWith(StateVariable.AT_T1) && all.contains(n.substring(0, n.length() - 1))
+                || n.endsWith(StateVariable.AT_T) && all.contains(n + "1");
+    }
+
+    /** Whether one character replaced, inserted or deleted turns {@code a} into {@code b}. */
+    static boolean oneEditApart(String a, String b) {
+        int la = a.length();
+        int lb = b.length();
+        if (Math.abs(la - lb) > 1) {
+            return false;
+        }
+        int i = 0;
+        while (i < la && i < lb && a.charAt(i) == b.charAt(i)) {
+            i++;
+        }
+        if (la == lb) {
+            return a.substring(Math.min(i + 1, la)).equals(b.substring(Math.min(i + 1, lb)));
+        }
+        return la < lb ? a.substring(i).equals(b.substring(i + 1)) : a.substring(i + 1).equals(b.substring(i));
     }
 
     private String listed() {
@@ -267,6 +355,19 @@ final class LogTable {
 
     long rows() {
         return rows;
+    }
+
+    /** Whether a row with a missing value is skipped rather than refused. */
+    boolean skipIncomplete() {
+        return format.skipIncomplete();
+    }
+
+    /** Counts the row of {@code line} as skipped for a missing value. */
+    void skipRow(long line) {
+        if (skipped++ == 0) {
+            firstSkippedLine = line;
+        }
+        rowMissing = false;
     }
 
     /** Bytes a row takes in the finished data set, plus the largest column while it is copied out. */
@@ -346,7 +447,12 @@ final class LogTable {
     TransitionDataset build() {
         Path file = in.file();
         if (rows == 0) {
-            throw InvalidInputException.at(file, "holds no data rows");
+            throw InvalidInputException.at(file, skipped == 0 ? "holds no data rows"
+                    : "holds no complete row: each of its " + skipped + " rows has a missing value");
+        }
+        if (skipped > 0) {
+            notes.accept(String.format(Locale.ROOT, "skipped %,d of %,d rows for a missing value (--skip-incomplete), "
+                    + "the first at line %d", skipped, skipped + rows, firstSkippedLine));
         }
         int k = bases.size();
         for (int v = 0; v < k; v++) {
@@ -365,6 +471,9 @@ final class LogTable {
                         + LogInput.quote(names[number]) + " is numeric: both must be numeric or both nominal"
                         + (firstText[text].matches("[+-]?[0-9]+,[0-9]+") ? " (a decimal comma? numbers need a '.')" : ""));
             }
+        }
+        for (int v = 0; v < k; v++) {
+            refuseDecimalCommas(colT[v], colT1[v]);
         }
         List<StateVariable> vars = new ArrayList<>();
         double[][] mapT = new double[k][];
@@ -411,6 +520,40 @@ final class LogTable {
         int[] action = codes[colAction].toArray();
         double[] reward = num[colReward].toArray();
         return TransitionDataset.ofColumns(schema, t, t1, action, reward);
+    }
+
+    /** A number written with a decimal comma, as a European spreadsheet exports it ({@code 8140,5}). */
+    private static final java.util.regex.Pattern DECIMAL_COMMA = java.util.regex.Pattern.compile("[+-]?[0-9]+,[0-9]+");
+
+    /**
+     * Refuses a CSV state column that was read as nominal only because its numbers have decimal
+     * commas (a file separated by {@code ;} or tabs, as a European export writes it): every value of
+     * the variable at t and at t+1 a number, with a dot or with a comma, and its first word one with a
+     * comma. Read as nominal, a position
+     * would become thousands of unordered labels, which no reward tree can split by value.
+     */
+    private void refuseDecimalCommas(int ct, int c1) {
+        if (kind[ct] != Kind.NOMINAL || kind[c1] != Kind.NOMINAL || csvDelimiter == ',') {
+            return;
+        }
+        int c = -1;
+        for (int x : new int[] {ct, c1}) {
+            if (firstText[x] != null && DECIMAL_COMMA.matcher(firstText[x]).matches()
+                    && (c < 0 || firstTextLine[x] < firstTextLine[c])) {
+                c = x;
+            }
+            for (String s : dict[x].texts()) {
+                if (!DECIMAL_COMMA.matcher(s).matches() && Double.isNaN(StrictNumbers.parse(s))) {
+                    return;
+                }
+            }
+        }
+        if (c < 0) {
+            return;
+        }
+        throw InvalidInputException.at(in.file(), firstTextLine[c], kindOfColumn + " " + LogInput.quote(names[c])
+                + ": " + LogInput.quote(firstText[c]) + " has a decimal comma, so the column would be read as nominal "
+                + "labels, not numbers; numbers need a '.' (convert the file's decimal commas first)");
     }
 
     private double[] column(int c, double[] map) {

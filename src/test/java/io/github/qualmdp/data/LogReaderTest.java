@@ -130,6 +130,87 @@ class LogReaderTest {
     }
 
     @Test
+    void everyUnknownColumnIsNamedInOneErrorAndAStepLogIsRecognized() throws IOException {
+        String m = error(file("two.csv", "stamp,x_t,action,x_t1,reward,note\n1,1,go,2,0,ok\n"));
+        assertTrue(m.contains("'stamp', 'note' are neither") && m.contains("--ignore-cols stamp,note"), m);
+        // one row per time step: no name_t column at all, so ignoring what it names would leave no state
+        m = error(file("steps.csv", "stamp,pose_x,pose_y,action,reward\n0.1,1,2,go,0\n0.2,1,3,go,0\n"));
+        assertTrue(m.contains("one row per time step") && m.contains("docs/logs.md") && !m.contains("--ignore-cols"), m);
+        assertTrue(m.contains("'stamp', 'pose_x', 'pose_y'"), m);
+    }
+
+    @Test
+    void aStateColumnOfDecimalCommasIsRefusedNotReadAsLabels() throws IOException {
+        // a European export: ';' between fields, ',' in numbers; both columns of x would be nominal
+        String m = error(file("eu.csv", "x_t;action;x_t1;reward\n1;go;2;0\n1,5;go;2,5;0\n"));
+        assertTrue(m.contains(":3:") && m.contains("'x_t'") && m.contains("'1,5'") && m.contains("decimal comma"), m);
+        m = error(file("eu-tab.csv", "b_t\tx_t\taction\tb_t1\tx_t1\treward\nlo\t0,25\tgo\thi\t-0,5\t0\n"));
+        assertTrue(m.contains(":2:") && m.contains("'x_t'") && m.contains("decimal comma"), m);
+        // labels that merely hold a comma stay labels, and so does a quoted "1,5" in a comma-separated file
+        TransitionDataset d = TransitionIO.read(file("labels.csv", "c_t;action;c_t1;reward\n1,5;go;cell 2;0\n"));
+        assertEquals(List.of("1,5", "cell 2"), d.schema().variable(0).values());
+        d = TransitionIO.read(file("quoted.csv", "c_t,action,c_t1,reward\n\"1,5\",go,\"2,5\",0\n"));
+        assertEquals(List.of("1,5", "2,5"), d.schema().variable(0).values());
+    }
+
+    @Test
+    void aNaNIsAMissingValueEvenBeforeAColumnIsKnownToBeNumeric() throws IOException {
+        // a sensor dropout: NaN in row 1's x_t1 and in row 2's x_t, before either column is decided numeric;
+        // it used to turn x into a nominal variable of one label per position
+        String m = error(file("nan.csv", "x_t,action,x_t1,reward\n1,go,NaN,0\nnan,go,3,0\n2,go,3,0\n"));
+        assertTrue(m.contains(":2:") && m.contains("'x_t1'") && m.contains("missing value 'NaN'"), m);
+        m = error(file("nan2.csv", "b_t,action,b_t1,reward\nlo,go,-NaN,0\n"));
+        assertTrue(m.contains(":2:") && m.contains("'b_t1'") && m.contains("missing value"), m);
+        // an ignored column may hold it
+        LogFormat f = LogFormat.DEFAULT.withIgnored(List.of("battery"));
+        assertEquals(1, TransitionIO.read(file("nan3.csv", "x_t,battery,action,x_t1,reward\n1,NaN,go,2,0\n"), f).size());
+    }
+
+    @Test
+    void aHeaderTypoIsPointedAt() throws IOException {
+        String m = error(file("tl.csv", "y_t,action,y_tl,reward\n1,go,2,0\n"));
+        assertTrue(m.contains("'y_t' has no partner 'y_t1'") && m.contains("is it 'y_tl'?"), m);
+        // the typo's neighbour that is already a partner (x_t1 of x_t) is not a candidate
+        m = error(file("tl2.csv", "x_t,y_t,action,x_t1,y_tl,reward\n1,1,go,2,2,0\n"));
+        assertTrue(m.contains("'y_t' has no partner 'y_t1'") && m.contains("is it 'y_tl'?"), m);
+        m = error(file("case.csv", "Pose_t1,action,pose_t,reward\n1,go,2,0\n"));
+        assertTrue(m.contains("'Pose_t1' has no partner 'Pose_t'") && m.contains("is it 'pose_t'?"), m);
+        m = error(file("cmd.csv", "x_t,Cmd,x_t1,reward\n1,go,2,0\n"), new LogFormat("cmd", "reward", null, List.of()));
+        assertTrue(m.contains("no column named 'cmd' for the action; is it 'Cmd'?"), m);
+        m = error(file("none.csv", "x_t,action,vel_t1,reward\n1,go,2,0\n"));
+        assertTrue(m.contains("has no partner") && !m.contains("is it"), m);
+        assertTrue(LogTable.oneEditApart("ab", "abc") && LogTable.oneEditApart("abc", "ac")
+                && LogTable.oneEditApart("abc", "abd") && !LogTable.oneEditApart("abc", "cab")
+                && !LogTable.oneEditApart("abc", "a"));
+    }
+
+    @Test
+    void skipIncompleteDropsRowsWithAMissingValueAndSaysHowMany() throws IOException {
+        LogFormat skip = LogFormat.DEFAULT.withIgnored(List.of("note")).withSkipIncomplete(true);
+        // the dropped row's label 'mid' and action 'stop' must not become values of the data set
+        Path csv = file("gaps.csv", "b_t,x_t,action,b_t1,x_t1,reward,note\nlo,1,go,hi,2,0,\nmid,NaN,stop,lo,3,0,a\n"
+                + "hi,2,go,lo,,0,b\nhi,3,go,lo,4,1,?\n");
+        List<String> notes = new java.util.ArrayList<>();
+        TransitionDataset d = TransitionIO.read(csv, skip, notes::add);
+        assertEquals(2, d.size());
+        assertArrayEquals(new double[] {1, 3}, d.columnT(1));
+        assertEquals(List.of("lo", "hi"), d.schema().variable(0).values());
+        assertEquals(List.of("go"), d.schema().actions());
+        assertEquals(List.of("skipped 2 of 4 rows for a missing value (--skip-incomplete), the first at line 3"), notes);
+        assertTrue(error(csv, skip.withSkipIncomplete(false)).contains(":3:"));
+        // a row of the wrong number of fields is still refused, not skipped
+        String m = error(file("short.csv", "x_t,action,x_t1,reward\n1,go,2,0\n,go,2\n"), skip.withIgnored(List.of()));
+        assertTrue(m.contains(":3:"), m);
+        Path arff = file("gaps.arff", HEADER + "1,lo,go,2,hi,0\n?,lo,stop,2,hi,0\n{0 2, 2 stop, 4 ?}\n3,hi,go,4,lo,1\n");
+        notes.clear();
+        d = TransitionIO.read(arff, LogFormat.DEFAULT.withSkipIncomplete(true), notes::add);
+        assertArrayEquals(new double[] {1, 3}, d.columnT(0));
+        assertEquals(List.of("skipped 2 of 4 rows for a missing value (--skip-incomplete), the first at line 10"), notes);
+        m = error(file("none.csv", "x_t,action,x_t1,reward\n,go,2,0\n"), skip.withIgnored(List.of()));
+        assertTrue(m.contains("no complete row"), m);
+    }
+
+    @Test
     void nonUtf8AndControlCharactersAreErrorsAndABomIsSkipped() throws IOException {
         byte[] latin1 = "x_t,action,x_t1,reward\n1,caf\u00e9,2,0\n".getBytes(StandardCharsets.ISO_8859_1);
         String m = error(file("l1.csv", latin1));
