@@ -104,7 +104,7 @@ public final class AbstractCommand implements Callable<Integer> {
             WekaExports.writePerAction(qd, out, true);
             OutputFiles.writeString(folder.file(RunFolder.QTREE_TXT), true, QTreeText.format(q));
             QTreeJson.write(q, folder.file(RunFolder.QTREE_JSON), true);
-            folder.commit(RunRecords.abstraction(data.toString(), sha, log.size()));
+            folder.commit(RunRecords.abstraction(data.toString(), sha, log.size(), logFlags.format()));
         }
         w.printf("%d transitions, reward variables %s, %d reward classes, J48 %s%n", log.size(), tree.variables(),
                 tree.classes().size(), j48.wekaOptions());

@@ -215,7 +215,7 @@ public final class LearnCommand implements Callable<Integer> {
             try (Stages.Stage st = progress.begin("figures", 0)) {
                 folder.wrote(Figures.writeRunFigures(out));
             }
-            record = folder.commit(RunRecords.learn(data.toString(), sha, log.size(), seed, discount,
+            record = folder.commit(RunRecords.learn(data.toString(), sha, log.size(), logFlags.format(), seed, discount,
                     grid ? gridCell : null, lo, rewardOf, refine, models));
         }
         if (output.json) {

@@ -1,5 +1,6 @@
 package io.github.qualmdp.eval;
 
+import io.github.qualmdp.data.LogFormat;
 import io.github.qualmdp.files.RunRecord;
 import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
@@ -53,19 +54,19 @@ public final class RunRecords {
         RunRecord.Settings settings = new RunRecord.Settings(st.transitions(), st.episodeLength(), null,
                 o.scenario().discount(), st.gridCell(), st.oracle().toString(), st.evaluation().toString(),
                 st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
-                Provenances.options(o.qualitative().options()));
+                Provenances.options(o.qualitative().options()), null);
         return RunRecord.of("run", List.of(scenario(o.scenario()), data("exploration.arff", explorationSha256,
                 o.data().size())), st.seed(), settings, Provenances.versions(), timingsMillis,
                 new RunRecord.Results(r.oracle().mean(), r.random().mean(), rows));
     }
 
     /**
-     * The record of {@code learn}: the log, settings (the rewards belonging to the states at
-     * {@code rewardOf}, the refinement's options {@code refine}, null for none), the models' sizes
-     * and times (no scores: no simulator), timings.
+     * The record of {@code learn}: the log and how it was read ({@code format}), settings (the
+     * rewards belonging to the states at {@code rewardOf}, the refinement's options {@code refine},
+     * null for none), the models' sizes and times (no scores: no simulator), timings.
      */
-    public static RunRecord learn(String log, String logSha256, int rows, Long seed, double discount, Double gridCell,
-                                  LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
+    public static RunRecord learn(String log, String logSha256, int rows, LogFormat format, Long seed, double discount,
+                                  Double gridCell, LearnOptions options, io.github.qualmdp.learn.RewardTime rewardOf,
                                   io.github.qualmdp.refine.RefineOptions refine, List<LearnedModel> models) {
         Map<String, RunRecord.ModelResult> out = new LinkedHashMap<>();
         Map<String, Long> timings = new LinkedHashMap<>();
@@ -78,14 +79,16 @@ public final class RunRecords {
             timings.put("solve" + cap, m.solveNanos() / 1_000_000);
         }
         RunRecord.Settings settings = new RunRecord.Settings(null, null, null, discount, gridCell, null, null, null,
-                refine == null ? null : refine.toString(), Provenances.options(options, rewardOf));
+                refine == null ? null : refine.toString(), Provenances.options(options, rewardOf), format.toString());
         return RunRecord.of("learn", List.of(data(log, logSha256, rows)), seed, settings, Provenances.versions(),
                 timings, new RunRecord.Results(null, null, out));
     }
 
-    /** The record of {@code abstract}: the log it read. */
-    public static RunRecord abstraction(String log, String logSha256, int rows) {
-        return RunRecord.of("abstract", List.of(data(log, logSha256, rows)), null, null, Provenances.versions(),
+    /** The record of {@code abstract}: the log it read, and how ({@code format}). */
+    public static RunRecord abstraction(String log, String logSha256, int rows, LogFormat format) {
+        RunRecord.Settings settings = new RunRecord.Settings(null, null, null, null, null, null, null, null, null,
+                null, format.toString());
+        return RunRecord.of("abstract", List.of(data(log, logSha256, rows)), null, settings, Provenances.versions(),
                 null, null);
     }
 
@@ -93,7 +96,7 @@ public final class RunRecords {
     public static RunRecord compare(List<Scenario> scenarios, List<Long> seeds, Integer transitions, double gridCell,
                                     int solveRepeats, String refine) {
         RunRecord.Settings settings = new RunRecord.Settings(transitions, null, List.copyOf(seeds), null, gridCell,
-                null, null, solveRepeats, refine, null);
+                null, null, solveRepeats, refine, null, null);
         return RunRecord.of("compare", scenarios.stream().map(RunRecords::scenario).toList(), null, settings,
                 Provenances.versions(), null, null);
     }

@@ -83,11 +83,13 @@ public record RunRecord(String format, String command, String runId, String star
      * @param solveRepeats  solves timed per model
      * @param refine        the refinement's settings (null: none)
      * @param learn         the learning options, as recorded in the models' provenance
+     * @param log           how the log was read (its action and reward columns, delimiter, ignored
+     *                      columns, skipped rows); null for a log the run wrote itself
      */
     @JsonInclude(JsonInclude.Include.NON_NULL)
     public record Settings(Integer transitions, Integer episodeLength, List<Long> seeds, Double discount,
                            Double gridCell, String oracle, String evaluation, Integer solveRepeats, String refine,
-                           Provenance.Options learn) {
+                           Provenance.Options learn, String log) {
     }
 
     /**

@@ -139,6 +139,19 @@ class LearnFromLogsTest {
                 w.get(0).asText(), w.toString());
         assertEquals(999, new ObjectMapper().readTree(dir.resolve("gaps/model.json").toFile())
                 .path("provenance").path("rewardTree").path("rows").asInt());
+        // the run's record says how the log was read, so the run can be repeated from it
+        String read = new ObjectMapper().readTree(dir.resolve("gaps/run.json").toFile()).path("settings")
+                .path("log").asText();
+        for (String part : List.of("actionColumn=cmd", "rewardColumn=r", "ignoredColumns=[stamp, run id]",
+                "skipIncomplete=true")) {
+            assertTrue(read.contains(part), read);
+        }
+        CliHarness.Result a = CliHarness.run(Stream.concat(Stream.of("abstract", "--data", log.toString(), "--out",
+                dir.resolve("gaps-abstract").toString(), "--skip-incomplete"), Stream.of(flags)
+                .filter(f -> !f.equals("--no-grid"))).toArray(String[]::new));
+        assertEquals(0, a.status(), a.err());
+        assertEquals(read, new ObjectMapper().readTree(dir.resolve("gaps-abstract/run.json").toFile())
+                .path("settings").path("log").asText());
     }
 
     @Test
