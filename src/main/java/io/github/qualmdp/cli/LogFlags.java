@@ -39,6 +39,20 @@ public final class LogFlags {
             + "NaN) in a column that is read, instead of refusing the log; says how many and the first one's line.")
     boolean skipIncomplete;
 
+    @Option(names = "--steps", description = "The log (CSV) is one row per time step, not per transition: each row "
+            + "is paired with the next row of its episode into a transition that takes the earlier row's action and "
+            + "reward (--reward-of t: the command sent in that state and that state's reward); an episode's last row "
+            + "starts none, so its action and reward are not read. Every column that is not the action, the reward, the "
+            + "episode or ignored is a state variable of its own name. An episode's rows must be consecutive, in time "
+            + "order (one that starts again later is refused: pairing across another's rows would join a restart to an "
+            + "old run), and an episode of one row is refused (a wrong --episode-col). With --skip-incomplete, a "
+            + "transition that needs a missing value is skipped, never joining the rows around it.")
+    boolean steps;
+
+    @Option(names = "--episode-col", paramLabel = "NAME", description = "With --steps: the column naming each row's "
+            + "episode; no transition crosses from one episode to the next. Without it the whole file is one episode.")
+    String episodeColumn;
+
     /** Most state variables, and most values of a nominal one, that {@link #describe} names. */
     static final int DESCRIBED = 12;
 
@@ -81,9 +95,13 @@ public final class LogFlags {
             throw new InvalidInputException("--delimiter: " + e.getMessage());
         }
         try {
-            return new LogFormat(actionColumn, rewardColumn, d, ignore, skipIncomplete);
+            if (episodeColumn != null && !steps) {
+                throw new IllegalArgumentException("--episode-col names the episode of a log of one row per step: "
+                        + "give --steps too");
+            }
+            return new LogFormat(actionColumn, rewardColumn, d, ignore, skipIncomplete, steps, episodeColumn);
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--action-col/--reward-col/--ignore-cols: " + e.getMessage());
+            throw new InvalidInputException("--action-col/--reward-col/--ignore-cols/--episode-col: " + e.getMessage());
         }
     }
 }

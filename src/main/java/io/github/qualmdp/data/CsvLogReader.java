@@ -84,6 +84,9 @@ final class CsvLogReader {
             }
             names.add(name);
         }
+        if (format.steps()) {
+            return readSteps(format, names, notes);
+        }
         LogTable t = new LogTable(in, names, null, format, "column");
         t.csvDelimiter = delimiter;
         t.notes = notes;
@@ -94,6 +97,254 @@ final class CsvLogReader {
             throw t.outOfMemory();
         }
         return t.build();
+    }
+
+    /** A log of one row per step: the file's column names, set once its header is read (for messages). */
+    private String[] stepNames;
+
+    /** A step row's fields, copied out of its line: field i is {@code buf[off[i] .. off[i] + len[i])}. */
+    private static final class StepRow {
+        byte[] buf = new byte[256];
+        final int[] off;
+        final int[] len;
+        int used;
+        long line;
+
+        StepRow(int w) {
+            off = new int[w];
+            len = new int[w];
+        }
+
+        void set(int i, byte[] from, int at, int n) {
+            if (used + n > buf.length) {
+                buf = java.util.Arrays.copyOf(buf, Math.max(2 * buf.length, used + n));
+            }
+            System.arraycopy(from, at, buf, used, n);
+            off[i] = used;
+            len[i] = n;
+            used += n;
+        }
+
+        boolean sameField(StepRow o, int i) {
+            return java.util.Arrays.equals(buf, off[i], off[i] + len[i], o.buf, o.off[i], o.off[i] + len[i]);
+        }
+    }
+
+    /**
+     * A log of one row per time step ({@link LogFormat#steps()}): every row is paired with the next
+     * row of its episode into one transition, {@code v_t} from the earlier row, {@code v_t1} from the
+     * later, the action and the reward from the earlier (the command sent in that state, and that
+     * state's reward); the last row of an episode starts no transition, so its action and reward are
+     * not read. The transitions go into a {@link LogTable} of the transition columns
+     * {@code v_t…, action, v_t1…, reward}, exactly as the same pairs written as a transition log
+     * would, so that both give the same data set. An episode's rows must be consecutive, and an
+     * episode needs two rows; a row's episode must be given. With {@link LogFormat#skipIncomplete()} a
+     * transition that needs a missing value is skipped, not the row: a row whose state has one starts
+     * and ends no transition, a row whose action or reward has one starts none.
+     */
+    private TransitionDataset readSteps(LogFormat format, List<String> names, java.util.function.Consumer<String> notes) {
+        int w = names.size();
+        java.util.Map<String, Integer> index = new java.util.HashMap<>();
+        for (int c = 0; c < w; c++) {
+            Integer before = index.put(names.get(c), c);
+            if (before != null) {
+                throw in.error("columns " + (before + 1) + " and " + (c + 1) + " are both named "
+                        + LogInput.quote(names.get(c)));
+            }
+        }
+        String listed = "the columns are " + shortList(names);
+        Integer a = index.get(format.actionColumn());
+        Integer r = index.get(format.rewardColumn());
+        String ep = format.episodeColumn();
+        if (a == null) {
+            throw in.error("no column named " + LogInput.quote(format.actionColumn()) + " for the action (" + listed
+                    + "; name it with --action-col)");
+        }
+        if (r == null) {
+            throw in.error("no column named " + LogInput.quote(format.rewardColumn()) + " for the reward (" + listed
+                    + "; name it with --reward-col, or give the delimiter with --delimiter)");
+        }
+        if (ep != null && !index.containsKey(ep)) {
+            throw in.error("--steps: no column named " + LogInput.quote(ep) + " for the episode (" + listed
+                    + "; name it with --episode-col, or leave --episode-col out when the whole file is one episode)");
+        }
+        for (String ig : format.ignoredColumns()) {
+            if (!index.containsKey(ig)) {
+                throw in.error("--ignore-cols: no column named " + LogInput.quote(ig) + " (" + listed + ")");
+            }
+        }
+        int episode = ep == null ? -1 : index.get(ep);
+        List<Integer> state = new ArrayList<>();
+        for (int c = 0; c < w; c++) {
+            if (c != a && c != r && c != episode && !format.ignoredColumns().contains(names.get(c))) {
+                state.add(c);
+            }
+        }
+        if (state.isEmpty()) {
+            throw in.error("--steps: no state variables: every column is the action, the reward, the episode or "
+                    + "ignored (" + listed + ")");
+        }
+        int k = state.size();
+        // the transition columns: v_t…, action, v_t1…, reward; each from a step column of the earlier row or the later
+        List<String> pairNames = new ArrayList<>();
+        int[] from = new int[2 * k + 2];
+        boolean[] earlier = new boolean[2 * k + 2];
+        String[] shown = new String[2 * k + 2];
+        for (int v = 0; v < k; v++) {
+            from[v] = state.get(v);
+            earlier[v] = true;
+            from[k + 1 + v] = state.get(v);
+        }
+        from[k] = a;
+        earlier[k] = true;
+        from[2 * k + 1] = r;
+        earlier[2 * k + 1] = true;
+        for (int c = 0; c < from.length; c++) {
+            String n = names.get(from[c]);
+            shown[c] = n;
+            pairNames.add(c == k || c == 2 * k + 1 ? n : n + (earlier[c] ? StateVariable.AT_T : StateVariable.AT_T1));
+        }
+        stepNames = names.toArray(new String[0]);
+        LogTable t = new LogTable(in, pairNames, null, format.withIgnored(List.of()), "column");
+        t.csvDelimiter = delimiter;
+        t.notes = notes;
+        t.shown = shown;
+        t.valueLine = new long[from.length];
+        t.rowsAre = "transitions";
+        t.headerDone();
+        try {
+            steps(t, w, episode, from, earlier);
+        } catch (OutOfMemoryError e) {
+            throw t.outOfMemory();
+        }
+        return t.build();
+    }
+
+    private static String shortList(List<String> names) {
+        StringBuilder b = new StringBuilder();
+        for (int c = 0; c < names.size() && b.length() < 200; c++) {
+            b.append(c == 0 ? "" : ", ").append(names.get(c));
+        }
+        return b.length() >= 200 ? b + ", …" : b.toString();
+    }
+
+    private void steps(LogTable t, int w, int episode, int[] from, boolean[] earlier) {
+        String[] problem = new String[1];
+        StepRow prev = new StepRow(w);
+        StepRow cur = new StepRow(w);
+        boolean any = false;
+        long rowsOfEpisode = 0;
+        String current = null;
+        java.util.Map<String, Long> ended = new java.util.HashMap<>();
+        while (in.nextLine()) {
+            if (in.blank()) {
+                continue;
+            }
+            cur.used = 0;
+            cur.line = in.line;
+            p = in.pos;
+            for (int c = 0; c < w; c++) {
+                boolean more = field(c, null);
+                if (!more && c < w - 1) {
+                    if (in.truncated) {
+                        throw in.lineTooLong();
+                    }
+                    throw in.error((c + 1) + (c == 0 ? " field" : " fields") + ", the header has " + w
+                            + (c == 0 ? " (is the delimiter " + shownDelimiter() + " right? --delimiter sets it)" : ""));
+                }
+                if (more && c == w - 1) {
+                    throw in.error("more than " + w + " fields, the header has " + w);
+                }
+                if (!more && in.truncated) {
+                    throw in.lineTooLong();
+                }
+                cur.set(c, src, off, len);
+            }
+            if (in.truncated) {
+                throw in.lineTooLong();
+            }
+            if (episode >= 0) {
+                src = cur.buf;
+                off = cur.off[episode];
+                len = cur.len[episode];
+                if (len == 0 || len == 1 && src[off] == '?' || isNaN()) {
+                    throw in.error("column " + LogInput.quote(stepNames[episode]) + ": missing episode "
+                            + LogInput.quote(src, off, len) + " (a step row needs its episode to be paired, even with "
+                            + "--skip-incomplete)");
+                }
+            }
+            if (any && (episode < 0 || prev.sameField(cur, episode))) {
+                rowsOfEpisode++;
+                transition(t, prev, cur, from, earlier, problem);
+            } else {
+                if (any) {
+                    endEpisode(prev, current, rowsOfEpisode, episode);
+                    ended.put(current, prev.line);
+                }
+                if (episode >= 0) {
+                    current = LogInput.text(cur.buf, cur.off[episode], cur.len[episode], problem);
+                    if (current == null) {
+                        throw in.error("column " + LogInput.quote(stepNames[episode]) + ": the value "
+                                + LogInput.quote(cur.buf, cur.off[episode], cur.len[episode]) + " holds " + problem[0]);
+                    }
+                    Long at = ended.get(current);
+                    if (at != null) {
+                        throw in.error("column " + LogInput.quote(stepNames[episode]) + ": episode "
+                                + LogInput.quote(current) + " starts again here after its rows ended at line " + at
+                                + "; an episode's rows must be consecutive, in time order, so that each is paired "
+                                + "with the next step (sort the log by episode, then time)");
+                    }
+                }
+                rowsOfEpisode = 1;
+            }
+            StepRow x = prev;
+            prev = cur;
+            cur = x;
+            any = true;
+        }
+        if (any) {
+            endEpisode(prev, current, rowsOfEpisode, episode);
+        }
+    }
+
+    /** Refuses an episode of one row: it gives no transition, most likely a wrong episode column. */
+    private void endEpisode(StepRow last, String current, long rowsOfEpisode, int episode) {
+        if (rowsOfEpisode > 1) {
+            return;
+        }
+        if (episode < 0) {
+            throw InvalidInputException.at(in.file(), last.line, "--steps: the log holds one step row; a transition "
+                    + "pairs a row with the next one, so it needs two rows or more");
+        }
+        throw InvalidInputException.at(in.file(), last.line, "column " + LogInput.quote(stepNames[episode])
+                + ": episode " + LogInput.quote(current) + " has one row, this one; a transition pairs a row with the "
+                + "next row of its episode, so an episode needs two rows or more (is " + LogInput.quote(stepNames[episode])
+                + " the episode, not a time stamp or a step counter?)");
+    }
+
+    /** Stores the transition from step row {@code a} to step row {@code b} (or skips it for a missing value). */
+    private void transition(LogTable t, StepRow a, StepRow b, int[] from, boolean[] earlier, String[] problem) {
+        if (t.skipIncomplete()) {
+            for (int c = 0; c < from.length; c++) {
+                StepRow r = earlier[c] ? a : b;
+                src = r.buf;
+                off = r.off[from[c]];
+                len = r.len[from[c]];
+                if (len == 0 || len == 1 && src[off] == '?' || isNaN()) {
+                    t.skipRow(b.line);
+                    return;
+                }
+            }
+        }
+        for (int c = 0; c < from.length; c++) {
+            StepRow r = earlier[c] ? a : b;
+            src = r.buf;
+            off = r.off[from[c]];
+            len = r.len[from[c]];
+            t.valueLine[c] = r.line;
+            cell(t, c, problem);
+        }
+        t.commit();
     }
 
     /** The most frequent candidate outside quotes in the header line (the first on a tie). */
@@ -185,7 +436,7 @@ final class CsvLogReader {
                 }
                 if (Double.isNaN(v)) {
                     t.kind[c] = LogTable.Kind.NOMINAL;
-                    t.firstTextLine[c] = in.line;
+                    t.firstTextLine[c] = t.lineOf(c);
                     t.rowCode[c] = intern(t, c, problem);
                     t.firstText[c] = t.dict[c].text(t.rowCode[c]);
                     return;
@@ -365,6 +616,9 @@ final class CsvLogReader {
     private InvalidInputException fieldError(int c, LogTable t, String message) {
         if (t != null && c < t.width()) {
             return t.error(c, message);
+        }
+        if (stepNames != null && c < stepNames.length) {
+            return in.error("column " + LogInput.quote(stepNames[c]) + ": " + message);
         }
         return in.error((t == null ? "header, column " + (c + 1) : "field " + (c + 1)) + ": " + message);
     }

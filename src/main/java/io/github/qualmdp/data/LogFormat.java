@@ -17,9 +17,15 @@ import java.util.Set;
  * @param ignoredColumns columns read past and dropped; each must exist in the log
  * @param skipIncomplete a row with a missing value (an empty CSV field, {@code ?}, a CSV {@code NaN})
  *                       in a column that is read is skipped and counted, instead of being an error
+ * @param steps          the log is one row per time step (CSV only): each row is paired with the next row
+ *                       of its episode into a transition that takes the earlier row's action and reward;
+ *                       every column that is not the action, the reward, the episode or ignored is a state
+ *                       variable of its own name
+ * @param episodeColumn  with {@code steps}, the column that names each row's episode; null: the whole file
+ *                       is one episode
  */
 public record LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns,
-                        boolean skipIncomplete) {
+                        boolean skipIncomplete, boolean steps, String episodeColumn) {
     /** {@code action}, {@code reward}, delimiter detected, nothing ignored. */
     public static final LogFormat DEFAULT = new LogFormat(TransitionSchema.ACTION, TransitionSchema.REWARD, null,
             List.of());
@@ -27,6 +33,12 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
     /** A format that refuses a row with a missing value. */
     public LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns) {
         this(actionColumn, rewardColumn, delimiter, ignoredColumns, false);
+    }
+
+    /** A format of one row per transition. */
+    public LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns,
+                     boolean skipIncomplete) {
+        this(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, false, null);
     }
 
     /** Delimiters tried, in this order of preference, when none is given. */
@@ -50,6 +62,18 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
                         + (c.equals(actionColumn) ? "action" : "reward") + " column");
             }
         }
+        if (episodeColumn != null) {
+            checkName("episode column", episodeColumn);
+            if (!steps) {
+                throw new IllegalArgumentException("an episode column is only read in a log of one row per step");
+            }
+            if (episodeColumn.equals(actionColumn) || episodeColumn.equals(rewardColumn)
+                    || ignoredColumns.contains(episodeColumn)) {
+                throw new IllegalArgumentException("column '" + episodeColumn + "' cannot be the episode: it is the "
+                        + (episodeColumn.equals(actionColumn) ? "action" : episodeColumn.equals(rewardColumn) ? "reward"
+                        : "an ignored") + " column");
+            }
+        }
         if (delimiter != null) {
             char d = delimiter;
             if (d == '"' || d == '\n' || d == '\r' || d == '.' || d == '-' || d == '+' || Character.isLetterOrDigit(d)
@@ -68,17 +92,22 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
 
     /** This format with another delimiter (null: detect). */
     public LogFormat withDelimiter(Character d) {
-        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns, skipIncomplete);
+        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns, skipIncomplete, steps, episodeColumn);
     }
 
     /** This format with the given columns ignored. */
     public LogFormat withIgnored(List<String> columns) {
-        return new LogFormat(actionColumn, rewardColumn, delimiter, columns, skipIncomplete);
+        return new LogFormat(actionColumn, rewardColumn, delimiter, columns, skipIncomplete, steps, episodeColumn);
     }
 
     /** This format, skipping rows with a missing value or not. */
     public LogFormat withSkipIncomplete(boolean skip) {
-        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skip);
+        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skip, steps, episodeColumn);
+    }
+
+    /** This format of one row per time step, episodes named by {@code episode} (null: one episode). */
+    public LogFormat withSteps(String episode) {
+        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, true, episode);
     }
 
     /**

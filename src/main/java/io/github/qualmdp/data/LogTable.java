@@ -76,6 +76,15 @@ final class LogTable {
     /** CSV: the delimiter the reader uses (0 for ARFF). */
     char csvDelimiter;
     private final String kindOfColumn;
+    /**
+     * A log of one row per step, paired into this table's transitions: each column's name as the file
+     * has it (a state variable's column for both its t and t+1 columns), for messages; null otherwise.
+     */
+    String[] shown;
+    /** With {@link #shown}: the line of the step row that each column of the current row came from. */
+    long[] valueLine;
+    /** What a row of the table is in messages: "rows", or for a log of steps "transitions". */
+    String rowsAre = "rows";
 
     /**
      * Assigns the columns' roles.
@@ -244,8 +253,8 @@ final class LogTable {
         String what = unknown.size() == 1 ? kindOfColumn + " " + quoted + " is" : kindOfColumn + "s " + quoted + " are";
         if (noStateColumns) {
             return InvalidInputException.at(file, "no " + kindOfColumn + " is a state variable at t and t+1 (name_t / "
-                    + "name_t1): " + what + " not read; a log of one row per time step? Pair each row with the next of "
-                    + "its episode first (docs/logs.md, 'A log of one row per step')");
+                    + "name_t1): " + what + " not read; a log of one row per time step? Read it with --steps "
+                    + "(and --episode-col NAME; docs/logs.md, 'A log of one row per step')");
         }
         return InvalidInputException.at(file, what + " neither a state variable (name_t / name_t1) nor the action "
                 + LogInput.quote(format.actionColumn()) + " nor the reward " + LogInput.quote(format.rewardColumn())
@@ -317,7 +326,13 @@ final class LogTable {
 
     /** {@code file:line: attribute 'name': message}. */
     InvalidInputException error(int c, String message) {
-        return in.error(kindOfColumn + " " + LogInput.quote(names[c]) + ": " + message);
+        String m = kindOfColumn + " " + LogInput.quote(shown == null ? names[c] : shown[c]) + ": " + message;
+        return valueLine == null ? in.error(m) : InvalidInputException.at(in.file(), valueLine[c], m);
+    }
+
+    /** The line the current row's value of column {@code c} was read from. */
+    long lineOf(int c) {
+        return valueLine == null ? in.line : valueLine[c];
     }
 
     /**
@@ -448,11 +463,12 @@ final class LogTable {
         Path file = in.file();
         if (rows == 0) {
             throw InvalidInputException.at(file, skipped == 0 ? "holds no data rows"
-                    : "holds no complete row: each of its " + skipped + " rows has a missing value");
+                    : "holds no complete " + rowsAre.substring(0, rowsAre.length() - 1) + ": each of its " + skipped
+                    + " " + rowsAre + " has a missing value");
         }
         if (skipped > 0) {
-            notes.accept(String.format(Locale.ROOT, "skipped %,d of %,d rows for a missing value (--skip-incomplete), "
-                    + "the first at line %d", skipped, skipped + rows, firstSkippedLine));
+            notes.accept(String.format(Locale.ROOT, "skipped %,d of %,d %s for a missing value (--skip-incomplete), "
+                    + "the first at line %d", skipped, skipped + rows, rowsAre, firstSkippedLine));
         }
         int k = bases.size();
         for (int v = 0; v < k; v++) {

@@ -145,6 +145,10 @@ public final class TransitionIO {
             return CsvLogReader.read(file, format, notes);
         }
         if (name.endsWith(".arff") || looksLikeArff(file)) {
+            if (format.steps()) {
+                throw InvalidInputException.at(file, "--steps reads a CSV log of one row per step; this is an ARFF "
+                        + "file (write its steps as CSV, or pair them into transitions first: docs/logs.md)");
+            }
             return ArffLogReader.read(file, format, notes);
         }
         return CsvLogReader.read(file, format, notes);
