@@ -482,6 +482,13 @@ final class LogTable {
             if (kind[ct] != kind[c1]) {
                 int text = kind[ct] == Kind.NOMINAL ? ct : c1;
                 int number = text == ct ? c1 : ct;
+                if (shown != null) {
+                    throw InvalidInputException.at(file, firstTextLine[text], kindOfColumn + " "
+                            + LogInput.quote(shown[text]) + " holds " + LogInput.quote(firstText[text])
+                            + ", not a number, while its values in the rows that " + (text == ct ? "end" : "start")
+                            + " a transition are all numbers: a state variable is numeric or nominal"
+                            + (firstText[text].matches("[+-]?[0-9]+,[0-9]+") ? " (a decimal comma? numbers need a '.')" : ""));
+                }
                 throw InvalidInputException.at(file, firstTextLine[text], kindOfColumn + " " + LogInput.quote(names[text])
                         + " holds " + LogInput.quote(firstText[text]) + ", not a number, while "
                         + LogInput.quote(names[number]) + " is numeric: both must be numeric or both nominal"

@@ -390,6 +390,52 @@ class LearnFromLogsTest {
         assertTrue(e.contains("big.csv") && e.contains(" rows (") && e.contains("-Xmx") && e.contains("MB"), e);
     }
 
+    /**
+     * {@code learn --steps} on a log of one row per step learns what {@code learn} learns from the same
+     * steps paired as docs/logs.md's script pairs them: the model files are the same but for the
+     * input's digest.
+     */
+    @Test
+    void learnStepsWritesTheModelsOfTheSameStepsPairedIntoTransitions() throws IOException {
+        Path pairs = robotLog("pairs.csv", ',', 600);
+        List<String> lines = Files.readAllLines(pairs);
+        StringBuilder steps = new StringBuilder("stamp,episode,px,py,cmd,r\n");
+        StringBuilder paired = new StringBuilder("px_t,py_t,cmd,px_t1,py_t1,r\n");
+        for (int i = 1; i < lines.size(); i++) {
+            String[] f = lines.get(i).split(",");
+            steps.append(i).append(",ep").append((i - 1) / 50).append(',').append(f[1]).append(',').append(f[2])
+                    .append(',').append(f[3]).append(',').append(f[7]).append('\n');
+            if (i % 50 == 0) { // the episode's last step: its state, and an action and reward no transition takes
+                steps.append(i).append(",ep").append((i - 1) / 50).append(',').append(f[4]).append(',').append(f[5])
+                        .append(",,\n");
+            }
+            paired.append(f[1]).append(',').append(f[2]).append(',').append(f[3]).append(',').append(f[4]).append(',')
+                    .append(f[5]).append(',').append(f[7]).append('\n');
+        }
+        Files.writeString(dir.resolve("steps.csv"), steps);
+        Files.writeString(dir.resolve("paired.csv"), paired);
+        CliHarness.Result a = CliHarness.run("learn", "--data", dir.resolve("paired.csv").toString(), "--out",
+                dir.resolve("a").toString(), "--action-col", "cmd", "--reward-col", "r", "--quiet");
+        assertEquals(0, a.status(), a.err());
+        CliHarness.Result b = CliHarness.run("learn", "--data", dir.resolve("steps.csv").toString(), "--out",
+                dir.resolve("b").toString(), "--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp",
+                "--steps", "--episode-col", "episode", "--quiet");
+        assertEquals(0, b.status(), b.err());
+        for (String m : List.of("model.json", "grid-model.json")) {
+            String x = Files.readString(dir.resolve("a").resolve(m));
+            String y = Files.readString(dir.resolve("b").resolve(m));
+            assertEquals(x.replaceAll("\"sha256\" : \"[0-9a-f]+\"", "SHA"), y.replaceAll("\"sha256\" : \"[0-9a-f]+\"", "SHA"), m);
+        }
+        // without the episode column the file is one episode: the first episode's last row starts a transition
+        CliHarness.Result c = CliHarness.run("learn", "--data", dir.resolve("steps.csv").toString(), "--out",
+                dir.resolve("c").toString(), "--action-col", "cmd", "--reward-col", "r", "--ignore-cols", "stamp,episode",
+                "--steps", "--no-grid", "--json", "--quiet");
+        assertOneLineError(c, "steps.csv:52: column 'cmd': missing value");
+        CliHarness.Result d = CliHarness.run("learn", "--data", dir.resolve("steps.csv").toString(), "--out",
+                dir.resolve("d").toString(), "--action-col", "cmd", "--reward-col", "r", "--episode-col", "episode");
+        assertOneLineError(d, "--episode-col", "give --steps too");
+    }
+
     private static Instances load(byte[] arff) throws IOException {
         ArffLoader l = new ArffLoader();
         l.setSource(new ByteArrayInputStream(arff));
