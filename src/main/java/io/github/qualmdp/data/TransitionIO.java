@@ -27,7 +27,8 @@ import weka.core.Instances;
  * into the columns of a {@link TransitionDataset}, of the exploration shape with any variable
  * names: state variables as pairs {@code name_t} / {@code name_t1}, a nominal action column and a
  * numeric reward column, named by a {@link LogFormat} (default {@code action} and {@code reward}),
- * in any order, and columns to ignore. A file ending in {@code .csv}, {@code .tsv} or {@code .txt}
+ * in any order, and columns to ignore; or, with {@link LogFormat#steps()}, a CSV of one row per
+ * time step whose rows the CSV reader pairs into transitions within each episode. A file ending in {@code .csv}, {@code .tsv} or {@code .txt}
  * is CSV, {@code .arff} is ARFF, any other is ARFF when its first line that is not blank starts
  * with {@code @} or {@code %}. Missing values are errors; numbers are strict
  * ({@link StrictNumbers}). Every problem is an {@link InvalidInputException} naming the file (and
