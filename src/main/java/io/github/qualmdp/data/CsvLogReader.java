@@ -244,20 +244,7 @@ final class CsvLogReader {
             cur.line = in.line;
             p = in.pos;
             for (int c = 0; c < w; c++) {
-                boolean more = field(c, null);
-                if (!more && c < w - 1) {
-                    if (in.truncated) {
-                        throw in.lineTooLong();
-                    }
-                    throw in.error((c + 1) + (c == 0 ? " field" : " fields") + ", the header has " + w
-                            + (c == 0 ? " (is the delimiter " + shownDelimiter() + " right? --delimiter sets it)" : ""));
-                }
-                if (more && c == w - 1) {
-                    throw in.error("more than " + w + " fields, the header has " + w);
-                }
-                if (!more && in.truncated) {
-                    throw in.lineTooLong();
-                }
+                rowField(c, w, null);
                 cur.set(c, src, off, len);
             }
             if (in.truncated) {
@@ -267,7 +254,7 @@ final class CsvLogReader {
                 src = cur.buf;
                 off = cur.off[episode];
                 len = cur.len[episode];
-                if (len == 0 || len == 1 && src[off] == '?' || isNaN()) {
+                if (missing()) {
                     throw in.error("column " + LogInput.quote(stepNames[episode]) + ": missing episode "
                             + LogInput.quote(src, off, len) + " (a step row needs its episode to be paired, even with "
                             + "--skip-incomplete)");
@@ -330,7 +317,7 @@ final class CsvLogReader {
                 src = r.buf;
                 off = r.off[from[c]];
                 len = r.len[from[c]];
-                if (len == 0 || len == 1 && src[off] == '?' || isNaN()) {
+                if (missing()) {
                     t.skipRow(b.line);
                     return;
                 }
@@ -389,26 +376,31 @@ final class CsvLogReader {
             }
             p = in.pos;
             for (int c = 0; c < w; c++) {
-                boolean more = field(c, t);
-                if (!more && c < w - 1) {
-                    if (in.truncated) {
-                        throw in.lineTooLong();
-                    }
-                    throw in.error((c + 1) + (c == 0 ? " field" : " fields") + ", the header has " + w
-                            + (c == 0 ? " (is the delimiter " + shownDelimiter() + " right? --delimiter sets it)" : ""));
-                }
-                if (more && c == w - 1) {
-                    throw in.error("more than " + w + " fields, the header has " + w);
-                }
-                if (!more && in.truncated) {
-                    throw in.lineTooLong();
-                }
+                rowField(c, w, t);
                 cell(t, c, problem);
             }
             if (in.truncated) {
                 throw in.lineTooLong();
             }
             t.commit();
+        }
+    }
+
+    /** Reads field {@code c} of a data row of {@code w} fields, refusing a row of another number of fields. */
+    private void rowField(int c, int w, LogTable t) {
+        boolean more = field(c, t);
+        if (!more && c < w - 1) {
+            if (in.truncated) {
+                throw in.lineTooLong();
+            }
+            throw in.error((c + 1) + (c == 0 ? " field" : " fields") + ", the header has " + w
+                    + (c == 0 ? " (is the delimiter " + shownDelimiter() + " right? --delimiter sets it)" : ""));
+        }
+        if (more && c == w - 1) {
+            throw in.error("more than " + w + " fields, the header has " + w);
+        }
+        if (!more && in.truncated) {
+            throw in.lineTooLong();
         }
     }
 
@@ -471,11 +463,16 @@ final class CsvLogReader {
             if (more != (c < w - 1)) {
                 return false;
             }
-            if (t.kind[c] != LogTable.Kind.SKIPPED && (len == 0 || len == 1 && src[off] == '?' || isNaN())) {
+            if (t.kind[c] != LogTable.Kind.SKIPPED && missing()) {
                 missing = true;
             }
         }
         return missing && !in.truncated;
+    }
+
+    /** The field is a missing value: empty, {@code ?} or a {@code NaN}. */
+    private boolean missing() {
+        return len == 0 || len == 1 && src[off] == '?' || isNaN();
     }
 
     /** The field is {@code NaN} in any case, with an optional sign, as loggers write a missing number. */
