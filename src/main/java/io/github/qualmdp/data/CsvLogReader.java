@@ -184,6 +184,15 @@ final class CsvLogReader {
             throw in.error("--steps: no state variables: every column is the action, the reward, the episode or "
                     + "ignored (" + listed + ")");
         }
+        for (int c : state) {
+            String n = names.get(c);
+            Integer c1 = index.get(n + "1");
+            if (n.endsWith(StateVariable.AT_T) && c1 != null && state.contains(c1)) {
+                throw in.error("--steps: the columns " + LogInput.quote(n) + " and " + LogInput.quote(n + "1")
+                        + " are a state variable at t and t+1: this is a log of one row per transition; read it "
+                        + "without --steps");
+            }
+        }
         int k = state.size();
         // the transition columns: v_t…, action, v_t1…, reward; each from a step column of the earlier row or the later
         List<String> pairNames = new ArrayList<>();

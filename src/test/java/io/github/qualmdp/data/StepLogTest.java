@@ -170,6 +170,14 @@ class StepLogTest {
     }
 
     @Test
+    void aLogOfTransitionsReadWithStepsSaysSo() throws IOException {
+        String m = error(file("pairs.csv", "x_t,cmd,x_t1,r\n1,go,2,0\n2,go,3,0\n"),
+                new LogFormat("cmd", "r", null, List.of()).withSteps(null));
+        assertTrue(m.contains("pairs.csv:1: --steps: the columns 'x_t' and 'x_t1' are a state variable at t and t+1"),
+                m);
+    }
+
+    @Test
     void aLogOfStepsReadWithoutStepsSaysSo() throws IOException {
         String m = error(file("steps.csv", STEPS), new LogFormat("cmd", "r", null, List.of("stamp")));
         assertTrue(m.contains("one row per time step? Read it with --steps"), m);
