@@ -27,7 +27,8 @@ import weka.core.Instances;
  * into the columns of a {@link TransitionDataset}, of the exploration shape with any variable
  * names: state variables as pairs {@code name_t} / {@code name_t1}, a nominal action column and a
  * numeric reward column, named by a {@link LogFormat} (default {@code action} and {@code reward}),
- * in any order, and columns to ignore. A file ending in {@code .csv}, {@code .tsv} or {@code .txt}
+ * in any order, and columns to ignore; or, with {@link LogFormat#steps()}, a CSV of one row per
+ * time step whose rows the CSV reader pairs into transitions within each episode. A file ending in {@code .csv}, {@code .tsv} or {@code .txt}
  * is CSV, {@code .arff} is ARFF, any other is ARFF when its first line that is not blank starts
  * with {@code @} or {@code %}. Missing values are errors; numbers are strict
  * ({@link StrictNumbers}). Every problem is an {@link InvalidInputException} naming the file (and
@@ -145,6 +146,10 @@ public final class TransitionIO {
             return CsvLogReader.read(file, format, notes);
         }
         if (name.endsWith(".arff") || looksLikeArff(file)) {
+            if (format.steps()) {
+                throw InvalidInputException.at(file, "--steps reads a CSV log of one row per step; this is an ARFF "
+                        + "file (write its steps as CSV, or pair them into transitions first: docs/logs.md)");
+            }
             return ArffLogReader.read(file, format, notes);
         }
         return CsvLogReader.read(file, format, notes);
