@@ -1,5 +1,6 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.data.LogFormat;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.eval.RunRecords;
@@ -72,7 +73,8 @@ public final class AbstractCommand implements Callable<Integer> {
         List<Discretizer.Spec> specs = flags.discretizers();
         Limits limits = flags.limits();
         OutputFiles.checkFolder(out);
-        TransitionDataset log = TransitionIO.read(data, logFlags.format(), note -> {
+        LogFormat format = logFlags.format();
+        TransitionDataset log = TransitionIO.read(data, format, note -> {
             spec.commandLine().getErr().println("qualmdp: warning: " + data + ": " + note);
             spec.commandLine().getErr().flush();
         });
@@ -104,7 +106,7 @@ public final class AbstractCommand implements Callable<Integer> {
             WekaExports.writePerAction(qd, out, true);
             OutputFiles.writeString(folder.file(RunFolder.QTREE_TXT), true, QTreeText.format(q));
             QTreeJson.write(q, folder.file(RunFolder.QTREE_JSON), true);
-            folder.commit(RunRecords.abstraction(data.toString(), sha, log.size(), logFlags.format()));
+            folder.commit(RunRecords.abstraction(data.toString(), sha, log.size(), format));
         }
         w.printf("%d transitions, reward variables %s, %d reward classes, J48 %s%n", log.size(), tree.variables(),
                 tree.classes().size(), j48.wekaOptions());

@@ -1,5 +1,6 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.data.LogFormat;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.files.Hashes;
@@ -140,8 +141,9 @@ public final class LearnCommand implements Callable<Integer> {
         OutputFiles.checkFolder(out);
         TransitionDataset log;
         List<String> readNotes = new ArrayList<>();
+        LogFormat format = logFlags.format();
         try (Stages.Stage st = progress.begin("read " + data.getFileName(), 0)) {
-            log = TransitionIO.read(data, logFlags.format(), readNotes::add);
+            log = TransitionIO.read(data, format, readNotes::add);
         }
         try {
             io.github.qualmdp.qtree.RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
@@ -215,7 +217,7 @@ public final class LearnCommand implements Callable<Integer> {
             try (Stages.Stage st = progress.begin("figures", 0)) {
                 folder.wrote(Figures.writeRunFigures(out));
             }
-            record = folder.commit(RunRecords.learn(data.toString(), sha, log.size(), logFlags.format(), seed, discount,
+            record = folder.commit(RunRecords.learn(data.toString(), sha, log.size(), format, seed, discount,
                     grid ? gridCell : null, lo, rewardOf, refine, models));
         }
         if (output.json) {
