@@ -6,12 +6,13 @@ import java.util.SplittableRandom;
 import java.util.function.LongConsumer;
 
 /**
- * Random exploration of a {@link World} (DESIGN.md §2): episodes of {@code episodeLength} steps,
- * each from a start drawn uniformly over the free area, actions uniform at random, until exactly
- * {@code transitions} rows. One {@link SplittableRandom} is made from the seed and split, in a
- * fixed order, into the streams for starts, actions and moves, so the same world and seed give
- * the same rows. A row holds the state at t (x, y and, with bound sensors, boundX, boundY), the
- * action, the state at t+1 and the reward of the position at t.
+ * Random exploration of a {@link DynamicSystem} (DESIGN.md §2): episodes of {@code episodeLength}
+ * steps (cut short by a terminal state), each from the system's start distribution, actions
+ * uniform at random, until exactly {@code transitions} rows. One {@link SplittableRandom} is made
+ * from the seed and split, in a fixed order, into the streams for starts, actions and moves, so the
+ * same system and seed give the same rows. A row holds the observation at t (for the robot world
+ * x, y and, with bound sensors, boundX, boundY), the action, the observation at t+1 and the reward
+ * of the step.
  */
 public final class Explorer {
     /** Rows between two progress reports. */
@@ -26,6 +27,20 @@ public final class Explorer {
      */
     public static TransitionDataset explore(World w, int transitions, int episodeLength, long seed,
                                             LongConsumer progress) {
+        return explore(new RobotSystem(w), transitions, episodeLength, seed, progress);
+    }
+
+    /**
+     * Explores {@code system}: episodes of {@code episodeLength} steps (or until a terminal state)
+     * from {@link DynamicSystem#start}, actions uniform at random, until exactly {@code transitions}
+     * rows; a row holds the observation at t, the action, the observation at t+1 and the reward of
+     * the step. The starts, the actions and the steps draw from three streams split off the seed in
+     * that order, so the robot world explored through its {@link RobotSystem} gives the rows it
+     * always gave. {@code progress} (may be null) receives the rows done from time to time and at
+     * the end.
+     */
+    public static TransitionDataset explore(DynamicSystem system, int transitions, int episodeLength, long seed,
+                                            LongConsumer progress) {
         if (transitions <= 0) {
             throw new IllegalArgumentException("transitions = " + transitions + " must be > 0");
         }
@@ -36,36 +51,28 @@ public final class Explorer {
         SplittableRandom starts = root.split();
         SplittableRandom actions = root.split();
         SplittableRandom moves = root.split();
-        boolean bounds = w.hasBoundSensors();
-        int k = w.schema().size();
-        int nActions = World.ACTIONS.size();
-        TransitionDataset.Builder b = new TransitionDataset.Builder(w.schema(), transitions);
-        double[] pos = new double[2];
-        double[] next = new double[2];
+        int k = system.schema().size();
+        int nActions = system.schema().actions().size();
+        TransitionDataset.Builder b = new TransitionDataset.Builder(system.schema(), transitions);
+        double[] state = new double[system.dimensions()];
+        double[] next = new double[system.dimensions()];
         double[] t = new double[k];
         double[] t1 = new double[k];
         int step = episodeLength;
         for (int row = 0; row < transitions; row++) {
             if (step == episodeLength) {
-                w.randomFreePosition(starts, pos);
+                system.start(starts, state);
                 step = 0;
             }
             int a = actions.nextInt(nActions);
-            w.move(pos[0], pos[1], a, moves, next);
-            t[0] = pos[0];
-            t[1] = pos[1];
-            t1[0] = next[0];
-            t1[1] = next[1];
-            if (bounds) {
-                t[2] = w.boundX(pos[0]);
-                t[3] = w.boundY(pos[1]);
-                t1[2] = w.boundX(next[0]);
-                t1[3] = w.boundY(next[1]);
-            }
-            b.add(t, a, t1, w.reward(pos[0], pos[1]));
-            pos[0] = next[0];
-            pos[1] = next[1];
-            step++;
+            double r = system.step(state, a, moves, next);
+            system.observe(state, t);
+            system.observe(next, t1);
+            b.add(t, a, t1, r);
+            double[] swap = state;
+            state = next;
+            next = swap;
+            step = system.terminal(state) ? episodeLength : step + 1;
             if (progress != null && (row + 1) % PROGRESS_EVERY == 0) {
                 progress.accept(row + 1);
             }
