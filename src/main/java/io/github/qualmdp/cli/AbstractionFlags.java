@@ -1,11 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.learn.Limits;
-import io.github.qualmdp.qtree.Abstraction;
-import io.github.qualmdp.qtree.Discretizer;
-import io.github.qualmdp.qtree.J48Options;
-import io.github.qualmdp.qtree.RewardTree;
+import io.github.qualmdp.job.AbstractionSettings;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -16,8 +11,8 @@ import picocli.CommandLine.Option;
 
 /**
  * The flags of steps 1–3, shared by every command that abstracts a log: reward variables, the
- * reward-class limit, J48's settings, the discretizers and the size limits. Bad values are
- * {@link InvalidInputException}s naming the flag.
+ * reward-class limit, J48's settings, the discretizers and the size limits, gathered into
+ * {@link AbstractionSettings}, which checks them.
  */
 public final class AbstractionFlags {
     @Option(names = "--reward-vars", split = ",", paramLabel = "VAR",
@@ -27,22 +22,23 @@ public final class AbstractionFlags {
     @Option(names = "--discretize", paramLabel = "VAR=CUTS",
             description = "Discretizer of a numeric variable outside the reward tree: VAR=c1,c2,... (cut points; "
                     + "bins x<=c1, c1<x<=c2, ...) or VAR=#N (N equal-width bins over the observed range). "
-                    + "Repeatable; a variable without one gets #" + Abstraction.DEFAULT_BINS + ".")
+                    + "Repeatable; a variable without one gets #" + AbstractionSettings.DEFAULT_BINS + ".")
     List<String> discretize = new ArrayList<>();
 
     @Option(names = "--j48-min-leaf", paramLabel = "M",
             description = "J48 -M: minimum instances per leaf (default: ${DEFAULT-VALUE}).")
-    int minLeaf = J48Options.DEFAULTS.minLeaf();
+    int minLeaf = AbstractionSettings.DEFAULTS.minLeaf();
 
     @Option(names = "--j48-unpruned", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "J48 -U: unpruned tree (default); --no-j48-unpruned prunes.")
     boolean unpruned;
 
-    @Option(names = "--j48-pruned", description = "Same as --no-j48-unpruned.")
+    /** The old spelling of {@code --no-j48-unpruned}, kept so that old command lines still work; not in the help. */
+    @Option(names = "--j48-pruned", hidden = true, description = "Deprecated: the same as --no-j48-unpruned.")
     boolean pruned;
 
     @Option(names = "--j48-confidence", paramLabel = "C",
-            description = "J48 -C: pruning confidence; giving it prunes (" + J48Options.DEFAULT_CONFIDENCE + " when pruned without it).")
+            description = "J48 -C: pruning confidence; giving it prunes (" + AbstractionSettings.DEFAULT_CONFIDENCE + " when pruned without it).")
     Double confidence;
 
     @Option(names = "--j48-mdl", negatable = true, defaultValue = "false", fallbackValue = "true",
@@ -59,69 +55,22 @@ public final class AbstractionFlags {
     @Option(names = "--j48-sample", paramLabel = "N",
             description = "J48 learns from a stratified, weighted sample of N rows of a larger log; 0: every row "
                     + "(default: ${DEFAULT-VALUE}).")
-    int j48Sample = J48Options.DEFAULT_SAMPLE_LIMIT;
+    int j48Sample = AbstractionSettings.DEFAULTS.j48Sample();
 
     @Option(names = "--reward-classes", paramLabel = "N",
             description = "Most reward classes before binning distinct rewards by 1-D k-means (default: ${DEFAULT-VALUE}).")
-    int rewardClasses = RewardTree.DEFAULT_MAX_CLASSES;
+    int rewardClasses = AbstractionSettings.DEFAULTS.rewardClasses();
 
     @Option(names = "--limit", paramLabel = "NAME=N", mapFallbackValue = "",
             description = "Raises (or lowers) a limit on the model's size, checked before the work: qstates ("
-                    + Limits.DEFAULT_QSTATES + " unless changed), factored-states (" + Limits.DEFAULT_FACTORED_STATES
-                    + "), values (nominal values or bins of one variable, " + Limits.DEFAULT_VALUES + "), reward-classes "
-                    + "(largest --reward-classes, " + Limits.DEFAULT_REWARD_CLASSES + "). Repeatable.")
+                    + AbstractionSettings.DEFAULT_QSTATES + " unless changed), factored-states (" + AbstractionSettings.DEFAULT_FACTORED_STATES
+                    + "), values (nominal values or bins of one variable, " + AbstractionSettings.DEFAULT_VALUES + "), reward-classes "
+                    + "(largest --reward-classes, " + AbstractionSettings.DEFAULT_REWARD_CLASSES + "). Repeatable.")
     Map<String, String> limit = new LinkedHashMap<>();
 
-    /** The limits, the defaults with {@code --limit}'s changes. */
-    public Limits limits() {
-        Limits l = Limits.DEFAULTS;
-        for (Map.Entry<String, String> e : limit.entrySet()) {
-            long v;
-            try {
-                v = Long.parseLong(e.getValue().trim());
-            } catch (NumberFormatException x) {
-                throw new InvalidInputException("--limit " + e.getKey() + "=" + e.getValue() + ": expected a whole number");
-            }
-            l = l.with(e.getKey(), v);
-        }
-        return l;
-    }
-
-    /** J48's settings from the flags. */
-    public J48Options j48() {
-        boolean u = unpruned && !pruned && confidence == null;
-        boolean useMdl = mdl && !noMdl;
-        try {
-            return new J48Options(u, confidence == null ? J48Options.DEFAULT_CONFIDENCE : confidence, minLeaf, useMdl,
-                    splitAtDataValue, j48Sample);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("J48 options: " + e.getMessage());
-        }
-    }
-
-    /** The reward-class limit, checked. */
-    public int rewardClasses() {
-        if (rewardClasses < 1) {
-            throw new InvalidInputException("--reward-classes must be at least 1, got " + rewardClasses);
-        }
-        return rewardClasses;
-    }
-
-    /** The discretizer specifications, parsed. */
-    public List<Discretizer.Spec> discretizers() {
-        List<Discretizer.Spec> specs = new ArrayList<>();
-        for (String d : discretize) {
-            try {
-                specs.add(Discretizer.parse(d));
-            } catch (IllegalArgumentException e) {
-                throw new InvalidInputException("--discretize: " + e.getMessage());
-            }
-        }
-        return specs;
-    }
-
-    /** The reward variables named by {@code --reward-vars} (empty: every numeric one). */
-    public List<String> rewardVars() {
-        return List.copyOf(rewardVars);
+    /** The settings these flags give ({@code --j48-pruned} the same switch as {@code --no-j48-unpruned}). */
+    public AbstractionSettings settings() {
+        return new AbstractionSettings(rewardVars, discretize, minLeaf, !unpruned || pruned, confidence, mdl && !noMdl,
+                splitAtDataValue, j48Sample, rewardClasses, limit);
     }
 }

@@ -1,25 +1,22 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.files.OutputFiles;
-import io.github.qualmdp.learn.ModelJson;
-import io.github.qualmdp.learn.PolicyQueries;
+import io.github.qualmdp.job.ActJob;
 
-import java.io.BufferedWriter;
 import java.io.PrintWriter;
-import java.io.Writer;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.ArgGroup;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp act}: a learned model's policy on given continuous states (DESIGN.md §3), parsed
- * and printed here, answered by {@link PolicyQueries}: a states CSV in, the same rows with an
- * {@code action} column out; or one {@code --state}, answered by the action's name.
+ * {@code qualmdp act}: a learned model's policy on given continuous states, answered by the
+ * {@link ActJob}: a states CSV in, the same rows with an {@code action} column out; or one
+ * {@code --state}, answered by the action's name.
  */
 @Command(name = "act", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Answers a learned policy's action for continuous states.",
@@ -50,8 +47,8 @@ public final class ActCommand implements Callable<Integer> {
             + "written atomically, so nothing is written on an error.")
     Path out;
 
-    @Option(names = "--force", description = "Overwrite an existing --out file.")
-    boolean force;
+    @Mixin
+    ForceFlag force = new ForceFlag();
 
     @Option(names = "--clip", description = "Clip states outside the model's domain to it (and infinite values of "
             + "discretized variables to their outermost bin) instead of refusing them; says how many were clipped.")
@@ -59,35 +56,18 @@ public final class ActCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        if (out != null) {
-            OutputFiles.checkWritable(out, force);
-        }
-        PolicyQueries q = new PolicyQueries(ModelJson.readPolicy(model), clip);
+        ActJob.Result r = new ActJob(new ActJob.Settings(model, input.states, input.state, out, force.force, clip))
+                .run(spec.commandLine().getOut());
+        spec.commandLine().getOut().flush();
         PrintWriter err = spec.commandLine().getErr();
         if (input.state != null) {
-            PolicyQueries.State s = q.parseState(input.state, "--state");
-            String answer = q.action(s.values()) + "\n";
-            if (out == null) {
-                spec.commandLine().getOut().print(answer);
-                spec.commandLine().getOut().flush();
-            } else {
-                OutputFiles.writeString(out, force, answer);
-            }
-            if (s.clipped()) {
+            if (r.clipped() > 0) {
                 err.println("qualmdp: act: clipped the state to the model's domain");
             }
             return 0;
         }
-        PolicyQueries.Answered[] done = new PolicyQueries.Answered[1];
-        if (out == null) {
-            Writer w = new BufferedWriter(spec.commandLine().getOut(), 1 << 16);
-            done[0] = q.answer(input.states, w);
-            spec.commandLine().getOut().flush();
-        } else {
-            OutputFiles.writeText(out, force, w -> done[0] = q.answer(input.states, new BufferedWriter(w, 1 << 16)));
-        }
-        if (done[0].clipped() > 0) {
-            err.printf("qualmdp: act: clipped %d of %d rows to the model's domain%n", done[0].clipped(), done[0].rows());
+        if (r.clipped() > 0) {
+            err.printf("qualmdp: act: clipped %d of %d rows to the model's domain%n", r.clipped(), r.rows());
         }
         err.flush();
         return 0;

@@ -1,16 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.eval.Evaluator;
-import io.github.qualmdp.eval.ModelScenario;
-import io.github.qualmdp.eval.Oracle;
-import io.github.qualmdp.eval.OracleCache;
-import io.github.qualmdp.eval.Returns;
-import io.github.qualmdp.files.RunFolder;
-import io.github.qualmdp.learn.CompiledPolicy;
-import io.github.qualmdp.learn.ModelJson;
-import io.github.qualmdp.learn.Stages;
-import io.github.qualmdp.scenario.Scenario;
-import io.github.qualmdp.sim.World;
+import io.github.qualmdp.job.EvaluateJob;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -25,13 +15,9 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp evaluate}: scores a model file's policy in a scenario's simulator against the
- * oracle and a random walk, with common random numbers. The scenario is the one the model records
- * unless one is given ({@link ModelScenario}); it is named in the output, and a scenario whose
- * variables or area do not fit the model is refused. The oracle comes from the {@code oracle.bin}
- * beside the model when that cache holds this scenario's oracle for these settings (checked by its
- * digests), else it is solved here; the cache is never written, so another run's folder is left as
- * it was.
+ * {@code qualmdp evaluate}: runs the {@link EvaluateJob} (a model file's policy scored in a
+ * scenario's simulator against the oracle and a random walk) and prints the scores, naming the
+ * scenario, or {@code --json}.
  */
 @Command(name = "evaluate", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Scores a learned policy in the simulator: J, normalized score, oracle and random returns.",
@@ -70,48 +56,26 @@ public final class EvaluateCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        PrintWriter w = spec.commandLine().getOut();
-        Progress progress = output.progress(spec);
-        CompiledPolicy policy = ModelJson.readPolicy(model);
-        ModelScenario ms = ModelScenario.resolve(model, policy, scenario);
-        Scenario s = scenarioFlags.apply(ms.scenario());
-        World world = new World(s);
-        Oracle.Options oo = evaluation.oracle(s);
-        Evaluator ev = new Evaluator(world, s.discount(), evaluation.evaluation());
-        progress.live();
-        Oracle oracle = OracleCache.lookup(s, world, s.discount(), oo,
-                model.toAbsolutePath().getParent().resolve(RunFolder.ORACLE));
-        if (oracle == null) {
-            Oracle.requireFeasible(s, oo);
-            try (Stages.Stage st = progress.begin("oracle", 0)) {
-                oracle = Oracle.solve(s, world, s.discount(), oo);
-            }
-        }
-        Returns jo;
-        Returns jr;
-        Returns j;
-        try (Stages.Stage st = progress.begin("evaluate", 3)) {
-            jo = ev.evaluate(oracle);
-            st.progress(1);
-            jr = ev.evaluateRandom();
-            st.progress(2);
-            j = ev.evaluate(ModelScenario.controller(policy, world));
-        }
-        double score = Returns.normalizedScore(j.mean(), jr.mean(), jo.mean());
+        EvaluateJob.Result r = new EvaluateJob(new EvaluateJob.Settings(model, scenario, scenarioFlags.discount,
+                evaluation.settings()), output.progress(spec)).run();
+        var j = r.j();
+        var jo = r.oracle();
+        var jr = r.random();
         if (output.json) {
-            OutputFlags.printJson(spec, new Json(model.toString(), s.name(), ms.source(), ms.learnedIn(), s.discount(),
-                    ev.episodes(), ev.horizon(), j.mean(), j.standardError(), score, jo.mean(), jo.standardError(),
-                    oracle.states(), jr.mean(), jr.standardError()));
+            OutputFlags.printJson(spec, new Json(model.toString(), r.scenario(), r.source(), r.learnedIn(),
+                    r.discount(), r.episodes(), r.horizon(), j.mean(), j.standardError(), r.score(), jo.mean(),
+                    jo.standardError(), r.oracleCells(), jr.mean(), jr.standardError()));
             return 0;
         }
-        w.printf(Locale.ROOT, "scenario %s (%s%s), discount %s%n", s.name(), ms.source(),
-                ms.learnedIn() == null ? "; the model records none"
-                        : ms.learnedIn().equals(s.name()) ? "; the model was learned in it"
-                        : "; the model was learned in " + ms.learnedIn(), s.discount());
-        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %.4f%n", j.mean(), j.standardError(), score);
+        PrintWriter w = spec.commandLine().getOut();
+        w.printf(Locale.ROOT, "scenario %s (%s%s), discount %s%n", r.scenario(), r.source(),
+                r.learnedIn() == null ? "; the model records none"
+                        : r.learnedIn().equals(r.scenario()) ? "; the model was learned in it"
+                        : "; the model was learned in " + r.learnedIn(), r.discount());
+        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %.4f%n", j.mean(), j.standardError(), r.score());
         w.printf(Locale.ROOT, "oracle J = %.4f ± %.4f (%d cells)   random J = %.4f ± %.4f   (%d episodes, horizon %d)%n",
-                jo.mean(), jo.standardError(), oracle.states(), jr.mean(), jr.standardError(), ev.episodes(),
-                ev.horizon());
+                jo.mean(), jo.standardError(), r.oracleCells(), jr.mean(), jr.standardError(), r.episodes(),
+                r.horizon());
         w.flush();
         return 0;
     }

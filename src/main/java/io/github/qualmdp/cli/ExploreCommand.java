@@ -1,28 +1,21 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.data.TransitionDataset;
-import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.OutputFiles;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.job.ExploreJob;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
-import io.github.qualmdp.sim.Explorer;
-import io.github.qualmdp.sim.World;
 
-import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
-/** {@code qualmdp explore}: random exploration of a scenario's world into an exploration ARFF. */
+/** {@code qualmdp explore}: parses the flags, runs the {@link ExploreJob} and says what it wrote. */
 @Command(name = "explore", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         sortOptions = false,
         description = {
@@ -58,8 +51,8 @@ public final class ExploreCommand implements Callable<Integer> {
                     + " (default: the scenario's exploration.episodeLength).")
     Integer episodeLength;
 
-    @Option(names = "--force", description = "Overwrite the output file if it exists.")
-    boolean force;
+    @Mixin
+    ForceFlag force = new ForceFlag();
 
     @Option(names = "--quiet", description = OutputFlags.QUIET)
     boolean quiet;
@@ -67,71 +60,22 @@ public final class ExploreCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         Scenario s = Scenarios.load(scenario);
-        int n = transitions != null ? transitions : s.exploration().transitions();
-        int len = episodeLength != null ? episodeLength : s.exploration().episodeLength();
-        long sd = seed != null ? seed : s.exploration().seed();
-        if (n <= 0) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--transitions must be > 0, got " + n);
-        }
-        if (len <= 0) {
-            throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                    "--episode-length must be > 0, got " + len);
-        }
-        Path file = out != null ? out : defaultOut(s);
-        OutputFiles.checkWritable(file, force);
-        Path dir = file.toAbsolutePath().getParent();
-        boolean created = !Files.isDirectory(dir);
+        ExploreJob.Settings settings;
         try {
-            Files.createDirectories(dir);
-        } catch (IOException e) {
-            throw new InvalidInputException(file + ": cannot create its folder " + dir + ": " + e.getMessage(), e);
+            settings = ExploreJob.Settings.of(s, transitions, episodeLength, seed, out, force.force);
+        } catch (InvalidInputException e) {
+            // a count out of range is a usage error here, as it always was: its line and the help hint
+            throw new picocli.CommandLine.ParameterException(spec.commandLine(), e.getMessage());
         }
-        TransitionDataset data;
-        boolean done = false;
-        try {
-            warnOfStrayTemporaries(dir, file.getFileName().toString());
-            World w = new World(s);
-            try (io.github.qualmdp.learn.Stages.Stage p = Progress.of(spec.commandLine().getErr(), quiet).live()
-                    .begin("explore " + s.name(), n)) {
-                data = Explorer.explore(w, n, len, sd, p::progress);
-            }
-            TransitionIO.write(data, s.name(), file, force);
-            done = true;
-        } finally {
-            if (created && !done) {
-                try {
-                    Files.deleteIfExists(dir);
-                } catch (IOException e) {
-                    // not empty: leave it
-                }
-            }
-        }
-        spec.commandLine().getOut().println("explored " + s.name() + ": " + data.size()
-                + " transitions (episodes of " + len + ", seed " + sd + ") -> " + file);
+        ExploreJob.Result r = new ExploreJob(settings, Progress.of(spec.commandLine().getErr(), quiet)).run();
+        spec.commandLine().getOut().println("explored " + r.scenario() + ": " + r.transitions()
+                + " transitions (episodes of " + r.episodeLength() + ", seed " + r.seed() + ") -> " + r.file());
         spec.commandLine().getOut().flush();
         return 0;
     }
 
-    /**
-     * Names, in one warning line, the files next to the output named like its temporaries. They are
-     * left in place: this process's own write deletes its temporary itself when it fails, and a name
-     * alone does not prove a file a killed explore's rather than a user's.
-     */
-    private void warnOfStrayTemporaries(Path dir, String fileName) {
-        List<String> strays = OutputFiles.temporariesOf(dir, fileName);
-        if (strays.isEmpty()) {
-            return;
-        }
-        String names = String.join(", ", strays.stream().map(n -> dir.resolve(n).toString()).toList());
-        spec.commandLine().getErr().println("qualmdp: warning: " + names + (strays.size() == 1
-                ? ": a temporary a killed run may have left; delete it if it is not yours"
-                : ": temporaries a killed run may have left; delete them if they are not yours"));
-        spec.commandLine().getErr().flush();
-    }
-
-    /** {@code output/<scenario name>/exploration.arff}, the name reduced to letters, digits, '.', '_' and '-'. */
+    /** {@code output/<scenario name>/exploration.arff} ({@link ExploreJob#defaultOut}). */
     static Path defaultOut(Scenario s) {
-        return RunFolder.defaultFolder(s.name()).resolve(RunFolder.EXPLORATION);
+        return ExploreJob.defaultOut(s);
     }
 }

@@ -1,14 +1,10 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.data.LogFormat;
-import io.github.qualmdp.data.StateVariable;
-import io.github.qualmdp.data.TransitionDataset;
-import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 
 import picocli.CommandLine.Option;
 
@@ -52,39 +48,6 @@ public final class LogFlags {
     @Option(names = "--episode-col", paramLabel = "NAME", description = "With --steps: the column naming each row's "
             + "episode; no transition crosses from one episode to the next. Without it the whole file is one episode.")
     String episodeColumn;
-
-    /** Most state variables, and most values of a nominal one, that {@link #describe} names. */
-    static final int DESCRIBED = 12;
-
-    /**
-     * What the reader took each column for, in one line: the state variables (numeric, or nominal with
-     * their first values), the action with its values, the reward and the ignored columns, so that a
-     * column read as something not meant (a battery level as a state variable, a position as labels)
-     * is seen before the model is learned from it.
-     */
-    String describe(String file, TransitionDataset log) {
-        TransitionSchema s = log.schema();
-        StringBuilder b = new StringBuilder(String.format(Locale.ROOT, "read %s: %,d transitions; state", file,
-                log.size()));
-        List<StateVariable> vars = s.variables();
-        for (int i = 0; i < vars.size() && i < DESCRIBED; i++) {
-            StateVariable v = vars.get(i);
-            b.append(i == 0 ? " " : ", ").append(v.name()).append(v.isNumeric() ? " (numeric)"
-                    : " (nominal: " + first(v.values()) + ")");
-        }
-        if (vars.size() > DESCRIBED) {
-            b.append(", … (").append(vars.size()).append(" in all)");
-        }
-        b.append("; action ").append(s.actionName()).append(" (").append(first(s.actions())).append(")");
-        b.append("; reward ").append(s.rewardName());
-        b.append("; ignored ").append(ignore.isEmpty() ? "none" : String.join(", ", ignore));
-        return b.toString();
-    }
-
-    private static String first(List<String> values) {
-        List<String> shown = values.size() > DESCRIBED ? values.subList(0, DESCRIBED) : values;
-        return String.join(", ", shown) + (values.size() > DESCRIBED ? ", … " + values.size() + " values" : "");
-    }
 
     /** The log format the flags describe. */
     public LogFormat format() {

@@ -1,15 +1,7 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.bn.CptPrior;
-import io.github.qualmdp.bn.K2Options;
-import io.github.qualmdp.bn.Score;
-import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.job.ModelSettings;
 import io.github.qualmdp.learn.LearnOptions;
-import io.github.qualmdp.mdp.Sweep;
-import io.github.qualmdp.mdp.ValueIterationOptions;
-import io.github.qualmdp.motion.MotionPrior;
-
-import java.util.Locale;
 
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -17,8 +9,8 @@ import picocli.CommandLine.Option;
 /**
  * The flags of the whole learning pipeline: the abstraction's ({@link AbstractionFlags}), K2's
  * ({@code --max-parents}, {@code --score}, {@code --alpha}), the CPT prior, and the solver's.
- * {@link #options(double)} turns them into validated {@link LearnOptions}; their motion prior is for
- * the grid and refined models (the callers learn the paper's model without it).
+ * {@link #settings()} gathers them into {@link ModelSettings}, which checks them and makes the
+ * {@link LearnOptions}.
  */
 public final class ModelFlags {
     @Mixin
@@ -26,12 +18,12 @@ public final class ModelFlags {
 
     @Option(names = "--max-parents", paramLabel = "U",
             description = "K2: most parents per node (default: ${DEFAULT-VALUE}).")
-    int maxParents = K2Options.DEFAULT_MAX_PARENTS;
+    int maxParents = ModelSettings.DEFAULTS.maxParents();
 
     @Option(names = "--score", paramLabel = "SCORE",
             description = "K2's Bayesian-Dirichlet score: ch (Cooper-Herskovits, alpha = 1; default), "
                     + "dirichlet (alpha per cell, see --alpha) or bdeu (equivalent sample size --alpha).")
-    String score = "ch";
+    String score = ModelSettings.DEFAULTS.score();
 
     @Option(names = "--alpha", paramLabel = "A",
             description = "Pseudo-count of the dirichlet score, or equivalent sample size of bdeu (1 when not given).")
@@ -41,7 +33,7 @@ public final class ModelFlags {
             description = "CPT estimation: <seen|all>:<alpha>[:<stay|marginal>]; seen puts pseudo-counts only on the "
                     + "values seen after a parent configuration, stay keeps an unseen configuration's node value "
                     + "(default: ${DEFAULT-VALUE}).")
-    String cptPrior = CptPrior.defaults().label();
+    String cptPrior = ModelSettings.DEFAULTS.cptPrior();
 
     @Option(names = "--motion-prior", paramLabel = "KAPPA",
             description = "Pseudo-samples of the motion prior in the CPT of Q_t1 of the grid and refined models "
@@ -49,92 +41,31 @@ public final class ModelFlags {
                     + "shows), with Q_t always a parent of Q_t1; 0 leaves K2's DBNs as they are. The paper's "
                     + "qualitative model never has it "
                     + "(default: ${DEFAULT-VALUE}).")
-    double motionPrior = MotionPrior.defaults().kappa();
+    double motionPrior = ModelSettings.DEFAULTS.motionPrior();
 
     @Option(names = "--motion-lattice", paramLabel = "W",
             description = "Weight, in positions, of an even lattice over a state's free box (where the occupancy map "
                     + "shows no obstacle) mixed into the motion prior's starting points, so that a state with few "
                     + "positions does not move by chance where they lie; 0: the log's positions alone "
                     + "(default: ${DEFAULT-VALUE}).")
-    double motionLattice = MotionPrior.defaults().lattice();
+    double motionLattice = ModelSettings.DEFAULTS.motionLattice();
 
     @Option(names = "--epsilon", paramLabel = "EPS",
             description = "Value iteration: the greedy policy is EPS-optimal (default: ${DEFAULT-VALUE}).")
-    double epsilon = ValueIterationOptions.DEFAULT_EPSILON;
+    double epsilon = ModelSettings.DEFAULTS.epsilon();
 
     @Option(names = "--sweep", paramLabel = "SWEEP",
             description = "Value iteration sweep: jacobi or gauss-seidel (default: ${DEFAULT-VALUE}).")
-    String sweep = "gauss-seidel";
+    String sweep = ModelSettings.DEFAULTS.sweep();
 
-    /** The learning options with discount {@code gamma}. */
+    /** The settings these flags give. */
+    public ModelSettings settings() {
+        return new ModelSettings(abstraction.settings(), maxParents, score, alpha, cptPrior, motionPrior, motionLattice,
+                epsilon, sweep);
+    }
+
+    /** The learning options with discount {@code gamma} ({@link ModelSettings#options}). */
     public LearnOptions options(double gamma) {
-        Score s = score();
-        K2Options k2;
-        try {
-            k2 = K2Options.defaults().withMaxParents(maxParents).withScore(s);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--max-parents: " + e.getMessage());
-        }
-        CptPrior prior;
-        try {
-            prior = CptPrior.parse(cptPrior);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--cpt-prior: " + e.getMessage());
-        }
-        ValueIterationOptions vi;
-        try {
-            vi = ValueIterationOptions.defaults().withGamma(gamma).withEpsilon(epsilon).withSweep(sweep());
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("solver: " + e.getMessage());
-        }
-        MotionPrior motion;
-        try {
-            motion = motionPrior == 0 ? null : MotionPrior.defaults().withKappa(motionPrior);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--motion-prior: " + e.getMessage());
-        }
-        try {
-            motion = motion == null ? null : motion.withLattice(motionLattice);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--motion-lattice: " + e.getMessage());
-        }
-        return new LearnOptions(abstraction.rewardVars(), abstraction.rewardClasses(), abstraction.j48(),
-                abstraction.discretizers(), k2, prior, vi, null, abstraction.limits(), motion);
-    }
-
-    private Sweep sweep() {
-        return switch (sweep.toLowerCase(Locale.ROOT)) {
-            case "jacobi" -> Sweep.JACOBI;
-            case "gauss-seidel", "gs", "gauss_seidel" -> Sweep.GAUSS_SEIDEL;
-            default -> throw new InvalidInputException("--sweep: '" + sweep + "', expected jacobi or gauss-seidel");
-        };
-    }
-
-    private Score score() {
-        String kind = score.toLowerCase(Locale.ROOT);
-        try {
-            if (kind.contains(":")) {
-                if (alpha != null) {
-                    throw new InvalidInputException("--alpha: give either --score KIND:VALUE or --alpha, not both");
-                }
-                return Score.parse(kind);
-            }
-            return switch (kind) {
-                case "ch", "k2", "cooper-herskovits" -> {
-                    if (alpha != null) {
-                        throw new InvalidInputException("--alpha: the ch score has alpha = 1; use --score dirichlet");
-                    }
-                    yield Score.parse("ch");
-                }
-                case "dirichlet", "bayes" -> Score.parse("dirichlet:" + (alpha == null ? 1.0 : alpha));
-                case "bdeu" -> Score.parse("bdeu:" + (alpha == null ? 1.0 : alpha));
-                default -> throw new InvalidInputException("--score: '" + score
-                        + "', expected ch, dirichlet or bdeu");
-            };
-        } catch (InvalidInputException e) {
-            throw e;
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--score/--alpha: " + e.getMessage());
-        }
+        return settings().options(gamma);
     }
 }

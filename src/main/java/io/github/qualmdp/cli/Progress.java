@@ -1,6 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.learn.Stages;
+import io.github.qualmdp.job.Reporter;
 
 import java.io.PrintStream;
 import java.io.PrintWriter;
@@ -12,12 +12,12 @@ import me.tongfei.progressbar.ProgressBarBuilder;
 import me.tongfei.progressbar.ProgressBarStyle;
 
 /**
- * The command line's {@link Stages}: on a terminal a bar per stage (on standard error), off one a
+ * The command line's {@link Reporter}: on a terminal a bar per stage (on standard error), off one a
  * line per finished stage on standard error ({@code qualmdp: K2 (qualitative, 4 actions): 0.4 s})
  * once the command is {@linkplain #live live}, nothing with {@code --quiet}. Standard output keeps
  * the results alone.
  */
-final class Progress implements Stages {
+final class Progress implements Reporter {
     private enum Mode { QUIET, BARS, LINES }
 
     private final Mode mode;
@@ -47,7 +47,8 @@ final class Progress implements Stages {
      * From now on, lines are printed: a command calls this once its inputs are checked and its
      * folder is open, so that a refused input is the one line on standard error.
      */
-    Progress live() {
+    @Override
+    public Progress live() {
         live = true;
         return this;
     }
@@ -61,12 +62,20 @@ final class Progress implements Stages {
         };
     }
 
-    /** A line said now (a warning, a note), unless quiet. */
-    void note(String text) {
+    /** A line said now (a note), unless quiet. */
+    @Override
+    public void note(String text) {
         if (mode != Mode.QUIET && (live || mode == Mode.BARS)) {
             err.println("qualmdp: " + text);
             err.flush();
         }
+    }
+
+    /** A warning, {@code qualmdp: warning: TEXT}, even when quiet. */
+    @Override
+    public void warn(String text) {
+        err.println("qualmdp: warning: " + text);
+        err.flush();
     }
 
     private final class Line implements Stage {

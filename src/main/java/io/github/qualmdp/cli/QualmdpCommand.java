@@ -4,6 +4,7 @@ import picocli.CommandLine.Command;
 
 /** The top-level {@code qualmdp} command: a holder of the pipeline's subcommands. */
 @Command(name = "qualmdp", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+        resourceBundle = "io.github.qualmdp.cli.Help",
         description = {
             "Learns qualitative Markov decision processes from exploration data of a continuous world",
             "and solves them (Reyes, Sucar, Morales, Ibarguengoytia: Learning Qualitative MDPs).",

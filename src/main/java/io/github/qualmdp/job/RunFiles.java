@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.job;
 
 import io.github.qualmdp.bn.BifWriter;
 import io.github.qualmdp.bn.DbnLearner;
