@@ -16,6 +16,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -45,11 +46,12 @@ public final class GenerateCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "Folder of the scenario files.")
     Path out;
 
-    @Option(names = "--force", description = "Overwrite world files that exist.")
-    boolean force;
+    @Mixin
+    ForceFlag forceFlag = new ForceFlag();
 
     @Override
     public Integer call() {
+        boolean force = forceFlag.force;
         PrintWriter w = spec.commandLine().getOut();
         WorldFamily f;
         try {
