@@ -43,7 +43,7 @@ public final class AbstractCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        AbstractJob.Settings settings = AbstractJob.Settings.of(data, logFlags.format(), out, force.force,
+        AbstractJob.Settings settings = AbstractJob.Settings.of(data, logFlags.settings(), out, force.force,
                 flags.settings());
         AbstractJob.Result r = new AbstractJob(settings, Progress.of(spec.commandLine().getErr(), false)).run();
         PrintWriter w = spec.commandLine().getOut();

@@ -1,6 +1,7 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.job.AbstractionSettings;
+import io.github.qualmdp.job.Flags;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -25,7 +26,7 @@ public final class AbstractionFlags {
                     + "Repeatable; a variable without one gets #" + AbstractionSettings.DEFAULT_BINS + ".")
     List<String> discretize = new ArrayList<>();
 
-    @Option(names = "--j48-min-leaf", paramLabel = "M",
+    @Option(names = Flags.J48_MIN_LEAF, paramLabel = "M",
             description = "J48 -M: minimum instances per leaf (default: ${DEFAULT-VALUE}).")
     int minLeaf = AbstractionSettings.DEFAULTS.minLeaf();
 

@@ -58,9 +58,9 @@ public final class EvaluateCommand implements Callable<Integer> {
     public Integer call() {
         EvaluateJob.Result r = new EvaluateJob(new EvaluateJob.Settings(model, scenario, scenarioFlags.discount,
                 evaluation.settings()), output.progress(spec)).run();
-        var j = r.j();
-        var jo = r.oracle();
-        var jr = r.random();
+        EvaluateJob.Mean j = r.j();
+        EvaluateJob.Mean jo = r.oracle();
+        EvaluateJob.Mean jr = r.random();
         if (output.json) {
             OutputFlags.printJson(spec, new Json(model.toString(), r.scenario(), r.source(), r.learnedIn(),
                     r.discount(), r.episodes(), r.horizon(), j.mean(), j.standardError(), r.score(), jo.mean(),

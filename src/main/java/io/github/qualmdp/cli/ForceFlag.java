@@ -1,5 +1,6 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.job.Flags;
 import picocli.CommandLine.Option;
 
 /**
@@ -10,7 +11,7 @@ import picocli.CommandLine.Option;
  */
 public final class ForceFlag {
     /** The name of the option. */
-    public static final String NAME = "--force";
+    public static final String NAME = Flags.FORCE;
 
     /** What {@code --force} does for a command that writes a run folder. */
     static final String FOLDER = "Write into a folder that qualmdp did not write (its files are never deleted; those "

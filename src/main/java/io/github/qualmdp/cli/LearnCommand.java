@@ -2,10 +2,7 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.RunRecord;
 import io.github.qualmdp.job.LearnJob;
-import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.RewardTime;
-import io.github.qualmdp.mdp.Discount;
-import io.github.qualmdp.refine.RefineOptions;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -50,7 +47,7 @@ public final class LearnCommand implements Callable<Integer> {
     RewardTime rewardOf = RewardTime.T;
 
     @Option(names = "--discount", paramLabel = "GAMMA", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
-    double discount = Discount.DEFAULT;
+    double discount = LearnJob.DEFAULT_DISCOUNT;
 
     @Mixin
     GridCellFlag gridCell = new GridCellFlag();
@@ -98,17 +95,17 @@ public final class LearnCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        RefineOptions refine = refineFlags.options();
-        LearnJob.Settings settings = LearnJob.Settings.of(data, logFlags.format(), out, force.force, rewardOf,
-                discount, grid, gridCell.cell, seed, model.settings(), refine, exportFlags.exports());
+        LearnJob.Settings settings = LearnJob.Settings.of(data, logFlags.settings(), out, force.force, rewardOf,
+                discount, grid, gridCell.cell, seed, model.settings(), refineFlags.settings(), exportFlags.exports());
         LearnJob.Result r = new LearnJob(settings, output.progress(spec)).run();
         if (output.json) {
             OutputFlags.printJson(spec, new Json(r.folder().toString(), r.record(), r.warnings()));
             return 0;
         }
         PrintWriter w = spec.commandLine().getOut();
-        for (LearnedModel m : r.models()) {
-            report(w, m);
+        for (LearnJob.ModelSummary m : r.models()) {
+            w.printf(Locale.ROOT, "%-12s %5d q-states %6d states %8d transitions, %d sweeps, learn %.2f s, solve %.2e s%n",
+                    m.label(), m.qStates(), m.states(), m.nonZeros(), m.sweeps(), m.learnSeconds(), m.solveSeconds());
         }
         if (r.rewardTreeSummary() != null) {
             w.println(r.rewardTreeSummary());
@@ -116,11 +113,5 @@ public final class LearnCommand implements Callable<Integer> {
         w.printf("wrote %s%n", r.folder());
         w.flush();
         return 0;
-    }
-
-    private static void report(PrintWriter w, LearnedModel m) {
-        w.printf(Locale.ROOT, "%-12s %5d q-states %6d states %8d transitions, %d sweeps, learn %.2f s, solve %.2e s%n",
-                m.kind().label(), m.qStates(), m.states(), m.nonZeros(), m.solution().iterations(),
-                m.learnNanos() / 1e9, m.solveNanos() / 1e9);
     }
 }

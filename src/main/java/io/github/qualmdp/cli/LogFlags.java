@@ -1,7 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.data.LogFormat;
-import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.job.LogSettings;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -10,22 +9,22 @@ import picocli.CommandLine.Option;
 
 /**
  * How to read a transition log from outside (a robot's own): the names of its action and reward
- * columns, the CSV delimiter and the columns to ignore. {@link #format()} is the validated
- * {@link LogFormat}.
+ * columns, the CSV delimiter, the columns to ignore and the shape of the rows, gathered into
+ * {@link LogSettings}, which checks them.
  */
 public final class LogFlags {
     @Option(names = "--action-col", paramLabel = "NAME",
             description = "The log's nominal action column (default: ${DEFAULT-VALUE}).")
-    String actionColumn = LogFormat.DEFAULT.actionColumn();
+    String actionColumn = LogSettings.DEFAULTS.actionColumn();
 
     @Option(names = "--reward-col", paramLabel = "NAME",
             description = "The log's numeric reward column (default: ${DEFAULT-VALUE}).")
-    String rewardColumn = LogFormat.DEFAULT.rewardColumn();
+    String rewardColumn = LogSettings.DEFAULTS.rewardColumn();
 
     @Option(names = "--delimiter", paramLabel = "CHAR",
             description = "CSV field delimiter: one character, tab, comma, semicolon, pipe, or auto: the most frequent "
                     + "of , ; tab | in the header line (default: ${DEFAULT-VALUE}).")
-    String delimiter = "auto";
+    String delimiter = LogSettings.DEFAULTS.delimiter();
 
     @Option(names = "--ignore-cols", split = ",", paramLabel = "NAME",
             description = "Columns of the log to skip (timestamps, ids, …), comma-separated.")
@@ -49,22 +48,8 @@ public final class LogFlags {
             + "episode; no transition crosses from one episode to the next. Without it the whole file is one episode.")
     String episodeColumn;
 
-    /** The log format the flags describe. */
-    public LogFormat format() {
-        Character d;
-        try {
-            d = LogFormat.parseDelimiter(delimiter);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--delimiter: " + e.getMessage());
-        }
-        try {
-            if (episodeColumn != null && !steps) {
-                throw new IllegalArgumentException("--episode-col names the episode of a log of one row per step: "
-                        + "give --steps too");
-            }
-            return new LogFormat(actionColumn, rewardColumn, d, ignore, skipIncomplete, steps, episodeColumn);
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--action-col/--reward-col/--ignore-cols/--episode-col: " + e.getMessage());
-        }
+    /** The settings these flags give. */
+    public LogSettings settings() {
+        return new LogSettings(actionColumn, rewardColumn, delimiter, ignore, skipIncomplete, steps, episodeColumn);
     }
 }

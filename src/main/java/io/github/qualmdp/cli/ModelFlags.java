@@ -1,5 +1,6 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.job.Flags;
 import io.github.qualmdp.job.ModelSettings;
 import io.github.qualmdp.learn.LearnOptions;
 
@@ -16,11 +17,11 @@ public final class ModelFlags {
     @Mixin
     AbstractionFlags abstraction = new AbstractionFlags();
 
-    @Option(names = "--max-parents", paramLabel = "U",
+    @Option(names = Flags.MAX_PARENTS, paramLabel = "U",
             description = "K2: most parents per node (default: ${DEFAULT-VALUE}).")
     int maxParents = ModelSettings.DEFAULTS.maxParents();
 
-    @Option(names = "--score", paramLabel = "SCORE",
+    @Option(names = Flags.SCORE, paramLabel = "SCORE",
             description = "K2's Bayesian-Dirichlet score: ch (Cooper-Herskovits, alpha = 1; default), "
                     + "dirichlet (alpha per cell, see --alpha) or bdeu (equivalent sample size --alpha).")
     String score = ModelSettings.DEFAULTS.score();

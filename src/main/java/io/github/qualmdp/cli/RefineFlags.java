@@ -1,6 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.job.RefineSettings;
 import io.github.qualmdp.refine.RefineOptions;
 
 import picocli.CommandLine.Option;
@@ -8,7 +8,7 @@ import picocli.CommandLine.Option;
 /**
  * The refinement flags: {@code --refine [CRITERION]} (the default combination when given without
  * a value; a criterion label or a comma-separated list) and the stopping rule.
- * {@link #options()} turns them into validated {@link RefineOptions} (null when not refining).
+ * {@link #settings()} gathers them into {@link RefineSettings}, which checks them.
  */
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
@@ -23,7 +23,7 @@ public final class RefineFlags {
 
     @Option(names = "--refine-budget", paramLabel = "N",
             description = "Refinement: most q-states (default: ${DEFAULT-VALUE}).")
-    Integer budget = RefineOptions.defaults().maxQStates();
+    Integer budget = RefineSettings.DEFAULTS.budget();
 
     @Option(names = "--refine-min-samples", paramLabel = "N",
             description = "Refinement: fewest samples on each side of a split (default: 0, from the data's density: "
@@ -32,36 +32,28 @@ public final class RefineFlags {
 
     @Option(names = "--refine-min-gain", paramLabel = "G",
             description = "Refinement: smallest gain of a data-driven split (default: ${DEFAULT-VALUE}).")
-    Double minGain = RefineOptions.defaults().minGain();
+    Double minGain = RefineSettings.DEFAULTS.minGain();
 
     @Option(names = "--refine-rounds", paramLabel = "N", description = "Refinement: most rounds (default: ${DEFAULT-VALUE}).")
-    Integer rounds = RefineOptions.defaults().maxRounds();
+    Integer rounds = RefineSettings.DEFAULTS.rounds();
 
     /** Whether {@code --refine} was given. */
     boolean given() {
         return refine != null;
     }
 
-    /** The refinement options, or null when {@code --refine} was not given. */
+    /** The settings these flags give. */
+    RefineSettings settings() {
+        return new RefineSettings(refine, budget, minSamples, minGain, rounds);
+    }
+
+    /** The refinement options, or null when {@code --refine} was not given ({@link RefineSettings#options}). */
     RefineOptions options() {
-        return refine == null ? null : build(refine);
+        return settings().options();
     }
 
     /** The refinement options, with the default criteria when {@code --refine} was not given. */
     RefineOptions optionsOrDefault() {
-        return build(refine == null ? "default" : refine);
-    }
-
-    private RefineOptions build(String spec) {
-        try {
-            RefineOptions d = RefineOptions.defaults();
-            return new RefineOptions(RefineOptions.parseCriteria(spec), budget != null ? budget : d.maxQStates(),
-                    minSamples != null ? minSamples : d.minSamples(), d.sideShare(),
-                    minGain != null ? minGain : d.minGain(), rounds != null ? rounds : d.maxRounds(),
-                    d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps(),
-                    d.referenceSteps(), d.structureShare(), d.solutionRounds());
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--refine: " + e.getMessage());
-        }
+        return settings().optionsOrDefault();
     }
 }

@@ -3,11 +3,9 @@ package io.github.qualmdp.cli;
 import io.github.qualmdp.eval.ModelScore;
 import io.github.qualmdp.eval.ScenarioResult;
 import io.github.qualmdp.files.RunRecord;
+import io.github.qualmdp.job.Flags;
 import io.github.qualmdp.job.RunJob;
 import io.github.qualmdp.job.SimulatedSystem;
-import io.github.qualmdp.scenario.Scenario;
-import io.github.qualmdp.scenario.ScenarioWriter;
-import io.github.qualmdp.scenario.Scenarios;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -26,7 +24,7 @@ import picocli.CommandLine.Model.CommandSpec;
  * the system), runs the {@link RunJob} (explore, learn, solve, evaluate, write the run folder) and
  * prints the scores, or {@code --json}.
  */
-@Command(name = "run", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
+@Command(name = Flags.RUN, mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Runs the main job on a scenario: explore, learn, solve, evaluate.",
             "%nExplores the scenario at random, learns the qualitative MDP (J48 reward tree -> Q-tree -> one K2 "
                 + "DBN per action -> value iteration) and the uniform-grid baseline from the same samples, solves "
@@ -39,15 +37,15 @@ public final class RunCommand implements Callable<Integer> {
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
             description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
-    String scenario = Scenarios.DEFAULT;
+    String scenario = SimulatedSystem.DEFAULT_SCENARIO;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Output folder (default: output/NAME, NAME the scenario's name).")
+    @Option(names = Flags.OUT, paramLabel = "DIR", description = "Output folder (default: output/NAME, NAME the scenario's name).")
     Path out;
 
-    @Option(names = "--seed", paramLabel = "N", description = "Exploration seed (default: the scenario's).")
+    @Option(names = Flags.SEED, paramLabel = "N", description = "Exploration seed (default: the scenario's).")
     Long seed;
 
-    @Option(names = "--transitions", paramLabel = "N", description = "Transitions to explore (default: the scenario's).")
+    @Option(names = Flags.TRANSITIONS, paramLabel = "N", description = "Transitions to explore (default: the scenario's).")
     Integer transitions;
 
     @Option(names = "--episode-length", paramLabel = "N", description = "Steps per exploration episode (default: the scenario's).")
@@ -89,13 +87,12 @@ public final class RunCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Scenario s = scenarioFlags.apply(Scenarios.load(scenario));
+        // the scenario's text is read now, before the folder is opened: it may be the scenario.json the run replaces
+        SimulatedSystem.Robot system = SimulatedSystem.Robot.load(scenario, scenarioFlags.discount);
         Progress progress = output.progress(spec);
-        // read before the folder is opened: a scenario file may be the scenario.json that the run replaces
-        String scenarioJson = scenarioFlags.discount == null ? Scenarios.text(scenario) : ScenarioWriter.json(s);
-        RunJob.Settings settings = RunJob.Settings.of(new SimulatedSystem.Robot(s, scenarioJson), out, force.force,
-                transitions, episodeLength, seed, gridCell.cell, repeat, model.settings(), evaluation.settings(),
-                refineFlags.options(), ablationFlags.ablation, exportFlags.exports());
+        RunJob.Settings settings = RunJob.Settings.of(system, out, force.force, transitions, episodeLength, seed,
+                gridCell.cell, repeat, model.settings(), evaluation.settings(), refineFlags.settings(),
+                ablationFlags.ablation, exportFlags.exports());
         RunJob.Result r = new RunJob(settings, progress).run();
         if (output.json) {
             OutputFlags.printJson(spec, new Json(r.folder().toString(), r.record()));

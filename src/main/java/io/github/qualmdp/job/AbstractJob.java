@@ -61,12 +61,12 @@ public final class AbstractJob {
         }
 
         /** The settings of abstraction settings {@code a}, each checked. */
-        public static Settings of(Path data, LogFormat format, Path out, boolean force, AbstractionSettings a) {
+        public static Settings of(Path data, LogSettings log, Path out, boolean force, AbstractionSettings a) {
             J48Options j48 = a.j48();
             int classes = a.checkedRewardClasses();
             List<Discretizer.Spec> specs = a.discretizers();
             Limits limits = a.sizeLimits();
-            return new Settings(data, format, out, force, a.rewardVars(), classes, j48, specs, limits);
+            return new Settings(data, log.format(), out, force, a.rewardVars(), classes, j48, specs, limits);
         }
     }
 

@@ -54,7 +54,14 @@ public final class EvaluateJob {
      * oracle's returns and cells and the random walk's returns.
      */
     public record Result(Path model, String scenario, String source, String learnedIn, double discount, int episodes,
-                         int horizon, Returns j, double score, Returns oracle, int oracleCells, Returns random) {
+                         int horizon, Mean j, double score, Mean oracle, int oracleCells, Mean random) {
+    }
+
+    /** A policy's mean discounted return over the episodes and its standard error. */
+    public record Mean(double mean, double standardError) {
+        static Mean of(Returns r) {
+            return new Mean(r.mean(), r.standardError());
+        }
     }
 
     private final Settings st;
@@ -94,7 +101,7 @@ public final class EvaluateJob {
             j = ev.evaluate(ModelScenario.controller(policy, world));
         }
         double score = Returns.normalizedScore(j.mean(), jr.mean(), jo.mean());
-        return new Result(model, s.name(), ms.source(), ms.learnedIn(), s.discount(), ev.episodes(), ev.horizon(), j,
-                score, jo, oracle.states(), jr);
+        return new Result(model, s.name(), ms.source(), ms.learnedIn(), s.discount(), ev.episodes(), ev.horizon(),
+                Mean.of(j), score, Mean.of(jo), oracle.states(), Mean.of(jr));
     }
 }

@@ -50,6 +50,7 @@ public final class ExploreJob {
          */
         public static Settings of(Scenario s, Integer transitions, Integer episodeLength, Long seed, Path out,
                                   boolean force) {
+            Objects.requireNonNull(s, "scenario");
             return new Settings(s, transitions != null ? transitions : s.exploration().transitions(),
                     episodeLength != null ? episodeLength : s.exploration().episodeLength(),
                     seed != null ? seed : s.exploration().seed(), out != null ? out : defaultOut(s), force);

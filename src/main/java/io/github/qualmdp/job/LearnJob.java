@@ -51,6 +51,9 @@ public final class LearnJob {
     /** Most state variables, and most values of a nominal one, that {@link #describe} names. */
     static final int DESCRIBED = 12;
 
+    /** The discount of a log's MDPs unless one is given. */
+    public static final double DEFAULT_DISCOUNT = Discount.DEFAULT;
+
     /**
      * What to learn from and where to write.
      *
@@ -77,24 +80,31 @@ public final class LearnJob {
             Objects.requireNonNull(rewardOf, "rewardOf");
             Objects.requireNonNull(learn, "learn");
             checkDiscount(discount);
-            GridCell.check("--grid-cell", gridCell);
-            if (refine != null && rewardOf != RewardTime.T) {
-                throw new InvalidInputException("--refine needs the reward of the state left (--reward-of t): the "
-                        + "refinement reads each row's reward as that of its state at t");
-            }
+            GridCell.check(Flags.GRID_CELL, gridCell);
+            checkRefine(refine, rewardOf);
         }
 
         /**
          * The settings with learning options {@code model} makes for {@code discount}, the discount
          * checked first (a bad one is named as {@code --discount}, not as the solver's).
          */
-        public static Settings of(Path data, LogFormat format, Path out, boolean force, RewardTime rewardOf,
+        public static Settings of(Path data, LogSettings log, Path out, boolean force, RewardTime rewardOf,
                                   double discount, boolean grid, double gridCell, Long seed, ModelSettings model,
-                                  RefineOptions refine, boolean exports) {
+                                  RefineSettings refine, boolean exports) {
             checkDiscount(discount);
-            GridCell.check("--grid-cell", gridCell);
-            return new Settings(data, format, out, force, rewardOf, discount, grid, gridCell, seed,
-                    model.options(discount), refine, exports);
+            GridCell.check(Flags.GRID_CELL, gridCell);
+            RefineOptions r = refine.options();
+            checkRefine(r, rewardOf);
+            LearnOptions learn = model.options(discount);
+            return new Settings(data, log.format(), out, force, rewardOf, discount, grid, gridCell, seed, learn, r,
+                    exports);
+        }
+
+        private static void checkRefine(RefineOptions refine, RewardTime rewardOf) {
+            if (refine != null && rewardOf != RewardTime.T) {
+                throw new InvalidInputException("--refine needs the reward of the state left (--reward-of t): the "
+                        + "refinement reads each row's reward as that of its state at t");
+            }
         }
 
         private static void checkDiscount(double discount) {
@@ -107,10 +117,22 @@ public final class LearnJob {
     }
 
     /**
+     * A model learned, as a line of the report says it: its label, sizes, value-iteration sweeps and
+     * the seconds spent learning and solving it.
+     */
+    public record ModelSummary(String label, int qStates, int states, long nonZeros, int sweeps, double learnSeconds,
+                               double solveSeconds) {
+        static ModelSummary of(LearnedModel m) {
+            return new ModelSummary(m.kind().label(), m.qStates(), m.states(), m.nonZeros(), m.solution().iterations(),
+                    m.learnNanos() / 1e9, m.solveNanos() / 1e9);
+        }
+    }
+
+    /**
      * What a learn run made: the folder, its record, the warnings about the log, the models learned
      * (the qualitative one first) and the reward tree's summary (null when there is none).
      */
-    public record Result(Path folder, RunRecord record, List<String> warnings, List<LearnedModel> models,
+    public record Result(Path folder, RunRecord record, List<String> warnings, List<ModelSummary> models,
                          String rewardTreeSummary) {
         public Result {
             warnings = List.copyOf(warnings);
@@ -161,8 +183,8 @@ public final class LearnJob {
             reporter.note(describe(data.toString(), log, st.format()));
             record = learnInto(folder, log, sha, models, warnings);
         }
-        return new Result(st.out(), record, warnings,
-                models, models.get(0).rewardTree() == null ? null : models.get(0).rewardTree().summary());
+        return new Result(st.out(), record, warnings, models.stream().map(ModelSummary::of).toList(),
+                models.get(0).rewardTree() == null ? null : models.get(0).rewardTree().summary());
     }
 
     private List<String> files(TransitionDataset log) {

@@ -23,7 +23,6 @@ import io.github.qualmdp.learn.Provenances;
 import io.github.qualmdp.learn.RewardTime;
 import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.qtree.Box;
-import io.github.qualmdp.refine.RefineOptions;
 import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.sim.World;
@@ -73,7 +72,7 @@ public final class RunJob {
          */
         public static Settings of(SimulatedSystem.Robot system, Path out, boolean force, Integer transitions,
                                   Integer episodeLength, Long seed, double gridCell, int repeat, ModelSettings model,
-                                  EvaluationSettings evaluation, RefineOptions refine, boolean ablation,
+                                  EvaluationSettings evaluation, RefineSettings refine, boolean ablation,
                                   boolean exports) {
             Scenario s = system.scenario();
             LearnOptions lo = model.options(s.discount());
@@ -88,8 +87,9 @@ public final class RunJob {
             } catch (IllegalArgumentException e) {
                 throw new InvalidInputException("run: " + e.getMessage());
             }
-            return new Settings(system, out != null ? out : RunFolder.defaultFolder(s.name()), force,
-                    st.withRefine(refine), ablation, exports);
+            st = st.withRefine(refine.options());
+            return new Settings(system, out != null ? out : RunFolder.defaultFolder(s.name()), force, st, ablation,
+                    exports);
         }
 
         /** Refuses an oracle, an abstraction or a grid too large for the scenario, before any work. */
