@@ -1,5 +1,7 @@
 package io.github.qualmdp.viewer;
 
+import io.github.qualmdp.job.Flags;
+
 import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStreamReader;
@@ -12,7 +14,8 @@ import java.util.function.Consumer;
  * {@code qualmdp run} as a child process of the viewer: the same command line as the terminal's,
  * on the viewer's own Java and class path, so a run from the window and one from the shell write
  * the same files; cancelling destroys the process (a cancelled run leaves its folder marked
- * incomplete, and the next run clears it).
+ * incomplete, and the next run clears it). The command line is spelt with the names of
+ * {@link Flags}, the ones the command line's options are declared by.
  */
 public final class PipelineRun {
     private final Process process;
@@ -26,7 +29,7 @@ public final class PipelineRun {
     public static List<String> command(RunRequest r) {
         String java = ProcessHandle.current().info().command().orElse("java");
         List<String> c = new ArrayList<>(List.of(java, "-Djava.awt.headless=true", "-cp",
-                System.getProperty("java.class.path"), "io.github.qualmdp.cli.Main"));
+                System.getProperty("java.class.path"), Flags.MAIN_CLASS));
         c.addAll(r.args());
         return c;
     }

@@ -1,5 +1,7 @@
 package io.github.qualmdp.viewer;
 
+import io.github.qualmdp.job.Flags;
+
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Objects;
@@ -34,9 +36,9 @@ public record RunRequest(String scenario, Path out, long seed, int transitions, 
 
     /** The arguments of {@code qualmdp} for this run ({@code run SCENARIO --out DIR …}). */
     public List<String> args() {
-        return List.of("run", scenario, "--out", out.toString(),
-                "--seed", Long.toString(seed), "--transitions", Integer.toString(transitions),
-                "--j48-min-leaf", Integer.toString(minLeaf), "--max-parents", Integer.toString(maxParents),
-                "--score", score);
+        return List.of(Flags.RUN, scenario, Flags.OUT, out.toString(),
+                Flags.SEED, Long.toString(seed), Flags.TRANSITIONS, Integer.toString(transitions),
+                Flags.J48_MIN_LEAF, Integer.toString(minLeaf), Flags.MAX_PARENTS, Integer.toString(maxParents),
+                Flags.SCORE, score);
     }
 }
