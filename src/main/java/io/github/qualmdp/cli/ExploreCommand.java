@@ -54,8 +54,8 @@ public final class ExploreCommand implements Callable<Integer> {
     @Mixin
     ForceFlag force = new ForceFlag();
 
-    @Option(names = "--quiet", description = OutputFlags.QUIET)
-    boolean quiet;
+    @Mixin
+    QuietFlag quiet = new QuietFlag();
 
     @Override
     public Integer call() {
@@ -67,7 +67,7 @@ public final class ExploreCommand implements Callable<Integer> {
             // a count out of range is a usage error here, as it always was: its line and the help hint
             throw new picocli.CommandLine.ParameterException(spec.commandLine(), e.getMessage());
         }
-        ExploreJob.Result r = new ExploreJob(settings, Progress.of(spec.commandLine().getErr(), quiet)).run();
+        ExploreJob.Result r = new ExploreJob(settings, quiet.progress(spec)).run();
         spec.commandLine().getOut().println("explored " + r.scenario() + ": " + r.transitions()
                 + " transitions (episodes of " + r.episodeLength() + ", seed " + r.seed() + ") -> " + r.file());
         spec.commandLine().getOut().flush();

@@ -31,13 +31,13 @@ public final class FiguresCommand implements Callable<Integer> {
     @Mixin
     ForceFlag force = new ForceFlag();
 
-    @Option(names = "--quiet", description = OutputFlags.QUIET)
-    boolean quiet;
+    @Mixin
+    QuietFlag quiet = new QuietFlag();
 
     @Override
     public Integer call() {
         FiguresJob.Result r = new FiguresJob(new FiguresJob.Settings(dir, force.force),
-                Progress.of(spec.commandLine().getErr(), quiet)).run();
+                quiet.progress(spec)).run();
         for (Path p : r.written()) {
             spec.commandLine().getOut().println("wrote " + p);
         }

@@ -2,6 +2,7 @@ package io.github.qualmdp.cli;
 
 import java.io.PrintWriter;
 
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 
@@ -14,15 +15,15 @@ final class OutputFlags {
     @Option(names = "--json", description = "Print the result as one JSON document on standard output instead of text.")
     boolean json;
 
-    /** The description of {@code --quiet}, the same on every command that has it. */
-    static final String QUIET = "No progress bars or lines (and no notes) on standard error.";
+    /** The description of {@code --quiet} ({@link QuietFlag#DESCRIPTION}). */
+    static final String QUIET = QuietFlag.DESCRIPTION;
 
-    @Option(names = "--quiet", description = QUIET)
-    boolean quiet;
+    @Mixin
+    QuietFlag quiet = new QuietFlag();
 
     /** The progress reporter of a command. */
     Progress progress(CommandSpec spec) {
-        return Progress.of(spec.commandLine().getErr(), quiet);
+        return quiet.progress(spec);
     }
 
     /** Writes a number that is not finite (a score without a spread, NaN) as {@code null}: strict JSON. */
