@@ -1,5 +1,7 @@
 package io.github.qualmdp.eval;
 
+import io.github.qualmdp.sim.DynamicSystem;
+import io.github.qualmdp.sim.RobotSystem;
 import io.github.qualmdp.sim.World;
 
 import java.util.Arrays;
@@ -7,15 +9,17 @@ import java.util.SplittableRandom;
 import java.util.stream.IntStream;
 
 /**
- * Scores controllers in the simulator with common random numbers (DESIGN.md §2): every
- * controller is run from the same uniformly drawn free start positions, and episode {@code i}
- * draws its moves from the same random stream whatever the controller does, so differences in
- * return come from the decisions alone. The return of an episode is {@code Σ γ^t r_t} over a
- * horizon {@code H} with {@code γ^H < 1e-3}, {@code r_t} the reward of the position left at
- * step t. Results depend only on the world, the options and the controller.
+ * Scores controllers in a simulated {@link DynamicSystem} with common random numbers (DESIGN.md
+ * §2): every controller is run from the same start states, drawn from the system's start
+ * distribution (the robot world's: uniform over the free area), and episode {@code i} draws its
+ * dynamics from the same random stream whatever the controller does, so differences in return come
+ * from the decisions alone. The return of an episode is {@code Σ γ^t r_t} over a horizon {@code H}
+ * with {@code γ^H < 1e-3}, {@code r_t} the reward of step t, R(s_t, a_t) (the robot world's: that
+ * of the position left); an episode that reaches a terminal state ends there (absorbing, no reward
+ * after). Results depend only on the system, the options and the controller.
  */
 public final class Evaluator {
-    private final World world;
+    private final DynamicSystem system;
     private final double gamma;
     private final int horizon;
     private final double[][] starts;
@@ -35,29 +39,33 @@ public final class Evaluator {
         }
     }
 
+    /** An evaluator in the robot world {@code world}. */
     public Evaluator(World world, double gamma, Options options) {
-        this(world, gamma, options.episodes(), new SplittableRandom(options.seed()), null);
+        this(new RobotSystem(world), gamma, options);
+    }
+
+    /** An evaluator in {@code system}: {@code options.episodes()} starts drawn from its start distribution. */
+    public Evaluator(DynamicSystem system, double gamma, Options options) {
+        this(system, gamma, options.episodes(), new SplittableRandom(options.seed()), null);
     }
 
     /**
-     * Episode {@code i} starts at {@code given[i]}, or with {@code given} null at a free position
-     * drawn from a stream split off {@code master}; its move stream's seed is {@code master}'s next.
+     * Episode {@code i} starts at {@code given[i]}, or with {@code given} null at a start drawn
+     * from a stream split off {@code master}; its dynamics stream's seed is {@code master}'s next.
      */
-    private Evaluator(World world, double gamma, int episodes, SplittableRandom master, double[][] given) {
+    private Evaluator(DynamicSystem system, double gamma, int episodes, SplittableRandom master, double[][] given) {
         io.github.qualmdp.mdp.Discount.check("discount", gamma);
-        this.world = world;
+        this.system = system;
         this.gamma = gamma;
         this.horizon = horizon(gamma);
         SplittableRandom startRng = given == null ? master.split() : null;
+        int d = system.dimensions();
         starts = new double[episodes][];
         episodeSeeds = new long[episodes];
         for (int i = 0; i < episodes; i++) {
             if (given == null) {
-                starts[i] = new double[2];
-                world.randomFreePosition(startRng, starts[i]);
-            } else if (given[i].length != 2 || !world.isFree(given[i][0], given[i][1])) {
-                throw new IllegalArgumentException("start " + i + " is not a free position: "
-                        + Arrays.toString(given[i]));
+                starts[i] = new double[d];
+                system.start(startRng, starts[i]);
             } else {
                 starts[i] = given[i].clone();
             }
@@ -73,7 +81,13 @@ public final class Evaluator {
         if (starts.length == 0) {
             throw new IllegalArgumentException("no start");
         }
-        return new Evaluator(world, gamma, starts.length, new SplittableRandom(seed), starts);
+        for (int i = 0; i < starts.length; i++) {
+            if (starts[i].length != 2 || !world.isFree(starts[i][0], starts[i][1])) {
+                throw new IllegalArgumentException("start " + i + " is not a free position: "
+                        + Arrays.toString(starts[i]));
+            }
+        }
+        return new Evaluator(new RobotSystem(world), gamma, starts.length, new SplittableRandom(seed), starts);
     }
 
     /** The smallest H with {@code γ^H < 1e-3}. */
@@ -101,7 +115,7 @@ public final class Evaluator {
 
     /** Mean discounted return of the uniformly random controller (its own per-episode stream). */
     public Returns evaluateRandom() {
-        int actions = world.schema().actions().size();
+        int actions = system.schema().actions().size();
         double[] r = IntStream.range(0, starts.length).parallel().mapToDouble(i -> {
             SplittableRandom act = new SplittableRandom(episodeSeeds[i] ^ 0x9E3779B97F4A7C15L);
             return episode(i, s -> act.nextInt(actions));
@@ -111,18 +125,17 @@ public final class Evaluator {
 
     private double episode(int i, Controller controller) {
         SplittableRandom dyn = new SplittableRandom(episodeSeeds[i]);
-        double x = starts[i][0];
-        double y = starts[i][1];
-        double[] next = new double[2];
-        double[] obs = new double[world.schema().size()];
+        double[] state = starts[i].clone();
+        double[] next = new double[state.length];
+        double[] obs = new double[system.schema().size()];
         double ret = 0;
         double disc = 1;
-        for (int t = 0; t < horizon; t++) {
-            ret += disc * world.reward(x, y);
-            world.observe(x, y, obs);
-            world.move(x, y, controller.act(obs), dyn, next);
-            x = next[0];
-            y = next[1];
+        for (int t = 0; t < horizon && !system.terminal(state); t++) {
+            system.observe(state, obs);
+            ret += disc * system.step(state, controller.act(obs), dyn, next);
+            double[] swap = state;
+            state = next;
+            next = swap;
             disc *= gamma;
         }
         return ret;

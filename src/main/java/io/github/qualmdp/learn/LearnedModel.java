@@ -19,7 +19,8 @@ import java.util.Objects;
  */
 public record LearnedModel(ModelKind kind, Abstraction abstraction, RewardTree rewardTree,
                            List<DbnLearner.Learned> dbns, FactoredMdp mdp, long nonZeros, Solution solution,
-                           CompiledPolicy policy, LearnOptions options, long learnNanos, long solveNanos) {
+                           CompiledPolicy policy, LearnOptions options, long learnNanos, long solveNanos,
+                           io.github.qualmdp.motion.MotionCheck motionCheck) {
     public LearnedModel {
         Objects.requireNonNull(kind, "kind");
         Objects.requireNonNull(abstraction, "abstraction");

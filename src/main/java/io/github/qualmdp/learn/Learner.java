@@ -1,5 +1,6 @@
 package io.github.qualmdp.learn;
 
+import io.github.qualmdp.motion.MotionCheck;
 import io.github.qualmdp.bn.DbnLearner;
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.data.StateVariable;
@@ -94,6 +95,38 @@ public final class Learner {
     }
 
     /**
+     * The grid baseline with a cell size of its own on every reward variable: {@code cells[v]} on the
+     * v-th of {@link RewardTree#resolveVariables} (a system whose variables differ in range and
+     * units, where one size in the log's units would give one cell on some variable).
+     *
+     * @throws InvalidInputException when the grid has more cells than the q-state limit or its
+     *         transition table cannot be built
+     */
+    public static LearnedModel grid(TransitionDataset data, TransitionDataset rewardSamples, double[] cells,
+                                    LearnOptions o, Stages stages) {
+        long t0 = System.nanoTime();
+        checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
+        if (cells.length != vars.size()) {
+            throw new IllegalArgumentException(cells.length + " cell sizes for the reward variables " + vars);
+        }
+        Box dom = o.domain() != null ? o.domain()
+                : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
+        long n = 1;
+        for (int v = 0; v < cells.length; v++) {
+            n = saturatedProduct(n, gridCells(dom.lo(v), dom.hi(v), cells[v]));
+        }
+        String sizes = java.util.Arrays.toString(cells);
+        if (n > o.limits().qStates()) {
+            throw Limits.exceeded("a grid of cells " + sizes + " over " + vars + " has " + count(n) + " cells",
+                    o.limits().qStates(), "q-states", "qstates", null);
+        }
+        requireGridFeasible(n, data.schema().actions().size(), sizes);
+        QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cells).withStatistics(rewardSamples);
+        return fromQTree(ModelKind.GRID, data, g, null, o, t0, stages);
+    }
+
+    /**
      * Cells of a uniform grid of {@code cell} over the box {@code lo..hi} (at least one a side),
      * computed without overflow ({@link Long#MAX_VALUE} when beyond).
      */
@@ -122,6 +155,10 @@ public final class Learner {
      * @throws io.github.qualmdp.mdp.ModelTooLargeException when the tables would not fit in the heap
      */
     public static void requireGridFeasible(long cells, int actions, double cell) {
+        requireGridFeasible(cells, actions, String.valueOf(cell));
+    }
+
+    private static void requireGridFeasible(long cells, int actions, String cell) {
         double entries = (double) cells * cells;
         if (entries > Integer.MAX_VALUE - 8) {
             throw new io.github.qualmdp.files.InvalidInputException(String.format(java.util.Locale.ROOT,
@@ -144,6 +181,11 @@ public final class Learner {
         Abstraction ab = Abstraction.build(data, qtree, o.discretize());
         checkAbstraction(ab, o.limits());
         QualifiedDataset qd = ab.qualify(data);
+        // the motion prior assumes a robot's motion: used only where the data shows it holds
+        MotionCheck motionCheck = o.motion() == null ? null : MotionCheck.test(data, qtree.variables());
+        if (motionCheck != null && !motionCheck.holds()) {
+            o = o.withMotion(null);
+        }
         // the motion prior completes Q_t1's CPT from Q_t, so Q_t stays its parent
         DbnLearner learner = new DbnLearner(o.k2(), o.prior(), o.motion() != null);
         List<String> actions = data.schema().actions();
@@ -197,7 +239,8 @@ public final class Learner {
         }
         long solveNanos = System.nanoTime() - s0;
         CompiledPolicy policy = new CompiledPolicy(ab, actions, sol.policy());
-        return new LearnedModel(kind, ab, rt, dbns, mdp, flat.nonZeros(), sol, policy, o, learnNanos, solveNanos);
+        return new LearnedModel(kind, ab, rt, dbns, mdp, flat.nonZeros(), sol, policy, o, learnNanos, solveNanos,
+                motionCheck);
     }
 
     /**

@@ -222,12 +222,30 @@ public final class QTree {
         if (!(cellSize > 0) || !Double.isFinite(cellSize)) {
             throw new IllegalArgumentException("cellSize must be positive and finite, got " + cellSize);
         }
+        double[] sizes = new double[lo.length];
+        Arrays.fill(sizes, cellSize);
+        return uniformGrid(variables, lo, hi, sizes);
+    }
+
+    /**
+     * A uniform grid with a cell size of its own on every variable ({@code cellSizes[v]} on
+     * variable v): the cuts of variable v are the multiples of its size strictly inside
+     * {@code (lo[v], hi[v])}, as {@link #uniformGrid(List, double[], double[], double)} cuts them.
+     */
+    public static QTree uniformGrid(List<String> variables, double[] lo, double[] hi, double[] cellSizes) {
+        for (double c : cellSizes) {
+            if (!(c > 0) || !Double.isFinite(c)) {
+                throw new IllegalArgumentException("cellSize must be positive and finite, got " + c);
+            }
+        }
         Box domain = Box.domain(lo, hi);
-        if (variables.size() != lo.length) {
-            throw new IllegalArgumentException(variables.size() + " variables, " + lo.length + " bounds");
+        if (variables.size() != lo.length || cellSizes.length != lo.length) {
+            throw new IllegalArgumentException(variables.size() + " variables, " + lo.length + " bounds, "
+                    + cellSizes.length + " cell sizes");
         }
         double[][] cuts = new double[lo.length][];
         for (int v = 0; v < lo.length; v++) {
+            double cellSize = cellSizes[v];
             List<Double> c = new ArrayList<>();
             long k = (long) Math.floor(lo[v] / cellSize);
             for (; ; k++) {

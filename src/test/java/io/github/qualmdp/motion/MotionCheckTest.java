@@ -1,0 +1,96 @@
+package io.github.qualmdp.motion;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.StateVariable;
+import io.github.qualmdp.data.TransitionDataset;
+import io.github.qualmdp.data.TransitionSchema;
+import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.DynamicSystem;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.util.List;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+class MotionCheckTest {
+    /** A damped pendulum driven by three torques: its motion follows its state. */
+    record Pendulum() implements DynamicSystem {
+        @Override
+        public String name() {
+            return "pendulum";
+        }
+
+        @Override
+        public List<Variable> variables() {
+            return List.of(Variable.periodic("theta", -Math.PI, Math.PI), Variable.bounded("theta_dot", -8, 8));
+        }
+
+        @Override
+        public TransitionSchema schema() {
+            return new TransitionSchema(List.of(StateVariable.numeric("theta"), StateVariable.numeric("theta_dot")),
+                    List.of("left", "none", "right"));
+        }
+
+        @Override
+        public double discount() {
+            return 0.99;
+        }
+
+        @Override
+        public void start(SplittableRandom rng, double[] s) {
+            s[0] = -Math.PI + 2 * Math.PI * rng.nextDouble();
+            s[1] = -8 + 16 * rng.nextDouble();
+        }
+
+        @Override
+        public double step(double[] s, int a, SplittableRandom rng, double[] next) {
+            double u = 2.0 * (a - 1);
+            double w = Math.max(-8, Math.min(8, s[1] + 0.05 * (9.8 * Math.sin(s[0]) - 0.1 * s[1] + u
+                    + 0.1 * rng.nextGaussian())));
+            next[0] = variables().get(0).fold(s[0] + 0.05 * w);
+            next[1] = w;
+            return -(s[0] * s[0] + 0.1 * s[1] * s[1]);
+        }
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = {"one-goal", "walls-with-gaps", "u-trap", "mixed"})
+    void holdsOnRobotLogs(String name) {
+        Scenario s = Scenarios.load(name);
+        for (int n : new int[] {2000, 20000}) {
+            TransitionDataset d = Explorer.explore(new World(s), n, s.exploration().episodeLength(), 3, null);
+            MotionCheck c = MotionCheck.test(d, List.of("x", "y"));
+            assertTrue(c.holds(), name + " " + n + ": " + c.summary());
+            assertTrue(c.effect() < 0.1, c.summary());
+        }
+    }
+
+    @Test
+    void failsOnAPendulumLog() {
+        TransitionDataset d = Explorer.explore(new Pendulum(), 5000, 100, 1, null);
+        MotionCheck c = MotionCheck.test(d, List.of("theta", "theta_dot"));
+        assertFalse(c.holds(), c.summary());
+        assertEquals("theta_dot", c.variable(), "gravity makes the velocity's change follow the angle");
+        assertTrue(c.summary().startsWith("motion prior off"), c.summary());
+    }
+
+    @Test
+    void theEffectIsTheShareOfRankVarianceTheGroupsExplainLessChance() {
+        // two groups, perfectly separated: all of the rank variance, less chance (1/(n-1))
+        double[] v = {1, 2, 3, 10, 11, 12};
+        int[] g = {0, 0, 0, 1, 1, 1};
+        double raw = (3 * 1.5 * 1.5 * 2) / 17.5; // mean rank 3.5; group means 2 and 5; total SS of 1..6 = 17.5
+        double chance = 1.0 / 5;
+        assertEquals((raw - chance) / (1 - chance), MotionCheck.effect(v, g, 2), 1e-12);
+        // interleaved groups explain nothing beyond chance
+        assertEquals(0, MotionCheck.effect(new double[] {1, 2, 3, 4, 5, 6}, new int[] {0, 1, 0, 1, 1, 0}, 2), 1e-12);
+    }
+}
