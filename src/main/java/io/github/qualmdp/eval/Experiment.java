@@ -12,6 +12,7 @@ import io.github.qualmdp.refine.RefineOptions;
 import io.github.qualmdp.refine.Refinement;
 import io.github.qualmdp.refine.Refiner;
 import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.sim.DynamicSystem;
 import io.github.qualmdp.sim.Explorer;
 import io.github.qualmdp.sim.World;
 
@@ -198,6 +199,25 @@ public final class Experiment {
         ms.put("oracle", solved.millis());
         t = System.nanoTime();
         Evaluator ev = new Evaluator(world, scenario.discount(), st.evaluation());
+        Scores sc = scoreAll(ev, oracle, q, g, rf, st.solveRepeats(), stages);
+        Returns jo = sc.oracle();
+        Returns jr = sc.random();
+        List<ModelScore> scores = sc.models();
+        ms.put("evaluate", millis(t));
+        ScenarioResult r = new ScenarioResult(scenario.name(), st.seed(), data.size(), oracle.states(), jo, jr, scores);
+        return new Outcome(scenario, world, data, q, g, oracle, r, ms, rf);
+    }
+
+    /** The returns of the oracle and the random policy, and every model's score row. */
+    private record Scores(Returns oracle, Returns random, List<ModelScore> models) {
+    }
+
+    /**
+     * Scores the oracle, the random policy and the models (the paper's, the grid, the refined one
+     * when {@code rf} is not null) with {@code ev}, reporting to the stage {@code "evaluate"}.
+     */
+    private static Scores scoreAll(Evaluator ev, Controller oracle, LearnedModel q, LearnedModel g, Refinement rf,
+                                   int solveRepeats, Stages stages) {
         List<ModelScore> scores = new ArrayList<>();
         Returns jo;
         Returns jr;
@@ -207,18 +227,108 @@ public final class Experiment {
             jr = ev.evaluateRandom();
             s.progress(2);
             for (LearnedModel m : List.of(q, g)) {
-                scores.add(score(m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+                scores.add(score(m, ev.evaluate(m::act), jo, jr, solveRepeats));
                 s.progress(scores.size() + 2);
             }
             if (rf != null) {
                 LearnedModel m = rf.model();
-                scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, st.solveRepeats()));
+                scores.add(score(REFINED, m, ev.evaluate(m::act), jo, jr, solveRepeats));
                 s.progress(5);
             }
         }
+        return new Scores(jo, jr, scores);
+    }
+
+    /**
+     * Settings of a run on a simulated system other than a scenario's robot world (a control
+     * task): exploration size, episode length and seed; the grid baseline's cell size on each
+     * continuous variable; the oracle's cells on each variable and its sampling; the evaluation;
+     * the solves to time; the learning options (their discount is replaced by the run's, a missing
+     * domain by the variables' bounds); the refinement (null: none).
+     */
+    public record SystemSettings(int transitions, int episodeLength, long seed, double[] gridCells, int[] oracleCells,
+                                 GridOracle.Options oracle, Evaluator.Options evaluation, int solveRepeats,
+                                 LearnOptions learn, RefineOptions refine) {
+        public SystemSettings {
+            if (transitions < 1 || episodeLength < 1 || solveRepeats < 1) {
+                throw new IllegalArgumentException("transitions, episode length and solve repeats must be >= 1, got "
+                        + transitions + ", " + episodeLength + ", " + solveRepeats);
+            }
+            gridCells = gridCells.clone();
+            oracleCells = oracleCells.clone();
+            for (double c : gridCells) {
+                if (!(c > 0) || !Double.isFinite(c)) {
+                    throw new IllegalArgumentException("grid cells must be finite numbers > 0, got "
+                            + Arrays.toString(gridCells));
+                }
+            }
+        }
+
+        /** The grid baseline's cell size on each variable (a copy). */
+        @Override
+        public double[] gridCells() {
+            return gridCells.clone();
+        }
+
+        /** The oracle's cells on each variable (a copy). */
+        @Override
+        public int[] oracleCells() {
+            return oracleCells.clone();
+        }
+    }
+
+    /**
+     * What a run on a system produced: the data, the models (the refinement null when none was
+     * asked), the oracle, the measurements and timings (ms).
+     */
+    public record SystemOutcome(DynamicSystem system, TransitionDataset data, LearnedModel qualitative,
+                                LearnedModel grid, Refinement refinement, GridOracle oracle, ScenarioResult result,
+                                Map<String, Long> timingsMillis) {
+    }
+
+    /**
+     * Runs every stage on {@code system} with discount {@code gamma}: exploration, the three models
+     * learned from the same samples, the {@link GridOracle}, and every policy scored in the system
+     * with common random numbers; each stage reported to {@code stages}. A function of the system
+     * and the settings, timings aside.
+     */
+    public static SystemOutcome run(DynamicSystem system, double gamma, SystemSettings st, Stages stages) {
+        Map<String, Long> ms = new LinkedHashMap<>();
+        long t = System.nanoTime();
+        TransitionDataset data;
+        try (Stages.Stage s = stages.begin(EXPLORE, st.transitions())) {
+            data = Explorer.explore(system, st.transitions(), st.episodeLength(), st.seed(), s::progress);
+        }
+        ms.put("explore", millis(t));
+        LearnOptions lo = st.learn().withSolver(st.learn().solver().withGamma(gamma));
+        if (lo.domain() == null) {
+            List<DynamicSystem.Variable> vs = system.variables();
+            lo = lo.withDomain(Box.domain(vs.stream().mapToDouble(DynamicSystem.Variable::lo).toArray(),
+                    vs.stream().mapToDouble(DynamicSystem.Variable::hi).toArray()));
+        }
+        LearnedModel q = Learner.qualitative(data, data, lo.withMotion(null), stages);
+        ms.put("learnQualitative", q.learnNanos() / 1_000_000);
+        LearnedModel g = Learner.grid(data, data, st.gridCells(), lo, stages);
+        ms.put("learnGrid", g.learnNanos() / 1_000_000);
+        Refinement rf = null;
+        if (st.refine() != null) {
+            try (Stages.Stage s = stages.begin("refine", 0)) {
+                rf = Refiner.refine(q, data, st.refine(), lo);
+            }
+            ms.put("refine", rf.nanos() / 1_000_000);
+        }
+        t = System.nanoTime();
+        GridOracle oracle;
+        try (Stages.Stage s = stages.begin("oracle", 0)) {
+            oracle = GridOracle.solve(system, st.oracleCells(), gamma, st.oracle());
+        }
+        ms.put("oracle", millis(t));
+        t = System.nanoTime();
+        Scores sc = scoreAll(new Evaluator(system, gamma, st.evaluation()), oracle, q, g, rf, st.solveRepeats(), stages);
         ms.put("evaluate", millis(t));
-        ScenarioResult r = new ScenarioResult(scenario.name(), st.seed(), data.size(), oracle.states(), jo, jr, scores);
-        return new Outcome(scenario, world, data, q, g, oracle, r, ms, rf);
+        ScenarioResult r = new ScenarioResult(system.name(), st.seed(), data.size(), oracle.states(), sc.oracle(),
+                sc.random(), sc.models());
+        return new SystemOutcome(system, data, q, g, rf, oracle, r, ms);
     }
 
     /**

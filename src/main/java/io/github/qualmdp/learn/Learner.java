@@ -60,6 +60,7 @@ public final class Learner {
                                            Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        requireRewardVaries(data);
         RewardTree rt;
         try (Stages.Stage st = stages.begin("reward tree (J48)", 0)) {
             rt = RewardTree.learn(rewardSamples, o.rewardVariables(), o.maxRewardClasses(), o.j48(), o.domain());
@@ -85,6 +86,7 @@ public final class Learner {
                                     LearnOptions o, Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        requireRewardVaries(data);
         List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
         Box dom = o.domain() != null ? o.domain()
                 : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
@@ -92,6 +94,25 @@ public final class Learner {
         requireGridFeasible(gridCells(dom.lo(), dom.hi(), cell), data.schema().actions().size(), cell);
         QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cell).withStatistics(rewardSamples);
         return fromQTree(ModelKind.GRID, data, g, null, o, t0, stages);
+    }
+
+    /**
+     * Refuses a log whose every row has the same reward: no model can tell one policy from another
+     * (every policy has the same value), so any policy it printed would be a tie broken by chance.
+     *
+     * @throws InvalidInputException naming the reward
+     */
+    public static void requireRewardVaries(TransitionDataset data) {
+        double[] r = data.rewards();
+        for (int i = 1; i < r.length; i++) {
+            if (Double.compare(r[i], r[0]) != 0) {
+                return;
+            }
+        }
+        if (r.length > 0) {
+            throw new InvalidInputException("the reward is constant over the log (" + r[0] + " in all " + r.length
+                    + " rows): every policy has the same value");
+        }
     }
 
     /**
@@ -106,6 +127,7 @@ public final class Learner {
                                     LearnOptions o, Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        requireRewardVaries(data);
         List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
         if (cells.length != vars.size()) {
             throw new IllegalArgumentException(cells.length + " cell sizes for the reward variables " + vars);

@@ -322,6 +322,61 @@ public final class QTree {
         return pruned == root ? this : of(variables, domain, pruned);
     }
 
+    /**
+     * This tree cut back to at most {@code maxLeaves} leaves by merging subtrees (at least one leaf):
+     * from the root down, the node that holds the most samples (leaf counts, as
+     * {@link #withStatistics} leaves them; ties in tree order) is split as this tree splits it, as
+     * long as the leaves stay within the limit; every node not split becomes one leaf. So the
+     * splits kept are the tree's top ones where the data is. Leaves are placeholders (reward NaN,
+     * count 0): call {@link #withStatistics}. The tree itself when it has at most {@code maxLeaves}.
+     */
+    public QTree truncated(int maxLeaves) {
+        if (maxLeaves < 1) {
+            throw new IllegalArgumentException("maxLeaves must be >= 1, got " + maxLeaves);
+        }
+        if (size() <= maxLeaves) {
+            return this;
+        }
+        java.util.Map<QNode, Long> counts = new java.util.IdentityHashMap<>();
+        count(root, counts);
+        java.util.Set<QNode> split = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+        java.util.Map<QNode, Integer> order = new java.util.IdentityHashMap<>();
+        java.util.PriorityQueue<QNode> frontier = new java.util.PriorityQueue<>((a, b) -> {
+            int c = Long.compare(counts.get(b), counts.get(a));
+            return c != 0 ? c : Integer.compare(order.get(a), order.get(b));
+        });
+        order.put(root, 0);
+        frontier.add(root);
+        int leaves = 1;
+        while (!frontier.isEmpty() && leaves < maxLeaves) {
+            QNode n = frontier.poll();
+            if (n instanceof QNode.Split sp) {
+                split.add(sp);
+                order.put(sp.le(), order.size());
+                order.put(sp.gt(), order.size());
+                frontier.add(sp.le());
+                frontier.add(sp.gt());
+                leaves++;
+            }
+        }
+        return of(variables, domain, keep(root, split));
+    }
+
+    private static long count(QNode n, java.util.Map<QNode, Long> counts) {
+        long c = n instanceof QNode.Leaf l ? l.state().count()
+                : count(((QNode.Split) n).le(), counts) + count(((QNode.Split) n).gt(), counts);
+        counts.put(n, c);
+        return c;
+    }
+
+    private static QNode keep(QNode n, java.util.Set<QNode> split) {
+        if (!split.contains(n)) {
+            return leaf(Double.NaN, 0);
+        }
+        QNode.Split sp = (QNode.Split) n;
+        return new QNode.Split(sp.var(), sp.threshold(), keep(sp.le(), split), keep(sp.gt(), split));
+    }
+
     /** Whether every reward of {@code thin}'s leaves lies within the range of {@code kept}'s. */
     private static boolean within(QNode thin, QNode kept) {
         double[] t = rewardRange(thin);

@@ -77,6 +77,12 @@ public final class Refiner {
         if (qt != base0) {
             qt = qt.withStatistics(data);
         }
+        // a base tree over the budget (a smooth reward: J48 fits its classes with hundreds of leaves)
+        // is merged back to its top splits, so that the refinement has the budget's other share to split
+        int cap = Math.max(1, (int) (o.maxQStates() * o.structureShare()));
+        if (o.maxRounds() > 0 && qt.size() > o.maxQStates()) {
+            qt = qt.truncated(cap).withStatistics(data);
+        }
         int merged = base0.size() - qt.size();
         if (o.maxRounds() == 0 || (merged == 0 && o.maxQStates() <= base0.size())) {
             String why = o.maxRounds() == 0 ? "max rounds (0)" : "q-state budget (" + o.maxQStates() + ")";

@@ -4,63 +4,20 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionDataset;
-import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
-import io.github.qualmdp.sim.DynamicSystem;
 import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.TestPendulum;
 import io.github.qualmdp.sim.World;
 
 import java.util.List;
-import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
 class MotionCheckTest {
-    /** A damped pendulum driven by three torques: its motion follows its state. */
-    record Pendulum() implements DynamicSystem {
-        @Override
-        public String name() {
-            return "pendulum";
-        }
-
-        @Override
-        public List<Variable> variables() {
-            return List.of(Variable.periodic("theta", -Math.PI, Math.PI), Variable.bounded("theta_dot", -8, 8));
-        }
-
-        @Override
-        public TransitionSchema schema() {
-            return new TransitionSchema(List.of(StateVariable.numeric("theta"), StateVariable.numeric("theta_dot")),
-                    List.of("left", "none", "right"));
-        }
-
-        @Override
-        public double discount() {
-            return 0.99;
-        }
-
-        @Override
-        public void start(SplittableRandom rng, double[] s) {
-            s[0] = -Math.PI + 2 * Math.PI * rng.nextDouble();
-            s[1] = -8 + 16 * rng.nextDouble();
-        }
-
-        @Override
-        public double step(double[] s, int a, SplittableRandom rng, double[] next) {
-            double u = 2.0 * (a - 1);
-            double w = Math.max(-8, Math.min(8, s[1] + 0.05 * (9.8 * Math.sin(s[0]) - 0.1 * s[1] + u
-                    + 0.1 * rng.nextGaussian())));
-            next[0] = variables().get(0).fold(s[0] + 0.05 * w);
-            next[1] = w;
-            return -(s[0] * s[0] + 0.1 * s[1] * s[1]);
-        }
-    }
-
     @ParameterizedTest
     @ValueSource(strings = {"one-goal", "walls-with-gaps", "u-trap", "mixed"})
     void holdsOnRobotLogs(String name) {
@@ -75,7 +32,7 @@ class MotionCheckTest {
 
     @Test
     void failsOnAPendulumLog() {
-        TransitionDataset d = Explorer.explore(new Pendulum(), 5000, 100, 1, null);
+        TransitionDataset d = Explorer.explore(new TestPendulum(), 5000, 100, 1, null);
         MotionCheck c = MotionCheck.test(d, List.of("theta", "theta_dot"));
         assertFalse(c.holds(), c.summary());
         assertEquals("theta_dot", c.variable(), "gravity makes the velocity's change follow the angle");
