@@ -11,8 +11,8 @@ import java.util.TreeMap;
  * (+F_right), to be brought to rest at a target. The state is {@code position} and
  * {@code velocity} in [−vmax, vmax]. One step holds the force for {@code dt} and integrates
  * m v̇ = F − c v exactly, then adds {@code noise * z} to the velocity (one standard normal per
- * step); the walls are inelastic (a puck clipped at a wall stops). A drawn vmax lies above any
- * speed the puck can reach from inside the box, so the clip at ±vmax bounds only noise.
+ * step); the walls are inelastic (a puck clipped at a wall stops). A drawn vmax is a quarter
+ * above the fastest a push from rest can make the puck, so the clip at ±vmax seldom binds.
  *
  * <p>Reward R(s, a) = −((x − target)² + wv v² + wf F²) of the state left and the force applied.
  * No state is terminal; starts are uniform over the whole box.

@@ -11,14 +11,15 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.sim.DynamicSystem.Variable;
 import io.github.qualmdp.sim.Explorer;
 
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
 import java.util.SplittableRandom;
 
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.junit.jupiter.api.Test;
 
 class ControlFamiliesTest {
     static List<String> families() {
@@ -130,7 +131,7 @@ class ControlFamiliesTest {
     private static void assertWithin(ControlSystem s, double[] state) {
         for (int i = 0; i < state.length; i++) {
             Variable v = s.variables().get(i);
-            boolean ok = v.periodic() ? state[i] >= v.lo() && state[i] < v.hi() : state[i] >= v.lo() && state[i] <= v.hi();
+            boolean ok = state[i] >= v.lo() && (v.periodic() ? state[i] < v.hi() : state[i] <= v.hi());
             assertTrue(ok, s.name() + ": " + v.name() + " = " + state[i]);
         }
     }
@@ -177,7 +178,7 @@ class ControlFamiliesTest {
         assertEquals(2000, d.size());
         assertEquals(s.schema(), d.schema());
         List<String> names = s.variables().stream().map(Variable::name).toList();
-        List<String> expected = new java.util.ArrayList<>();
+        List<String> expected = new ArrayList<>();
         names.forEach(n -> expected.add(n + "_t"));
         expected.add("action");
         names.forEach(n -> expected.add(n + "_t1"));
@@ -185,7 +186,8 @@ class ControlFamiliesTest {
         assertEquals(expected, d.schema().attributeNames());
         for (int a = 0; a < s.schema().actions().size(); a++) {
             int action = a;
-            assertTrue(Arrays.stream(d.actions()).filter(x -> x == action).count() > 2000 / 4 / s.schema().actions().size());
+            long count = Arrays.stream(d.actions()).filter(x -> x == action).count();
+            assertTrue(count > 2000 / 4 / s.schema().actions().size(), "action " + action + ": " + count + " rows");
         }
     }
 }

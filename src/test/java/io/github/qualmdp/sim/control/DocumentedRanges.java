@@ -17,7 +17,8 @@ final class DocumentedRanges {
     static Map<String, double[]> of(String family) {
         return switch (family) {
             case "pendulum" -> Map.of("mass", r(0.5, 1.5), "length", r(0.8, 1.2), "gravity", r(9, 10.5),
-                    "friction", r(0, 0.05), "dt", r(0.03, 0.07), "torque", r(0.3 * 0.5 * 9 * 0.8, 0.7 * 1.5 * 10.5 * 1.2),
+                    "friction", r(0, 0.05), "dt", r(0.03, 0.07),
+                    "torque", r(0.3 * 0.5 * 9 * 0.8, 0.7 * 1.5 * 10.5 * 1.2),
                     "w_theta_dot", r(0.05, 0.2), "w_torque", r(0.0005, 0.002), "noise", r(0.01, 0.05));
             case "mountain-car" -> Map.of("force", r(0.0008, 0.0012), "gravity", r(0.0022, 0.0028),
                     "max_speed", r(0.063, 0.091), "goal", r(0.45, 0.55), "noise", r(0.0001, 0.0004));
