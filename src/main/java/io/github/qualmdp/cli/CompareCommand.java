@@ -19,6 +19,7 @@ import io.github.qualmdp.refine.RefineOptions;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.sim.World;
+import io.github.qualmdp.sim.control.ControlSystem;
 
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -75,8 +76,11 @@ public final class CompareCommand implements Callable<Integer> {
     List<String> scenarios = new ArrayList<>();
 
     @Option(names = "--generated", paramLabel = "FAMILY:SEEDS", converter = GeneratedWorlds.Converter.class,
-            description = {"Generated worlds of a family, e.g. standard:1001-1300 or walls:1,5,9 (repeatable; "
-                + "families: standard, open, walls). Each world is explored once, with its own seed, unless --seeds is "
+            description = {"Generated worlds of a family, e.g. standard:1001-1300 or walls:1,5,9, or control systems "
+                + "of a family, e.g. pendulum:101-200 (repeatable; robot families: standard, open, walls; control "
+                + "families: pendulum, mountain-car, double-integrator, cart-pole, each with its own discount, time step, "
+                + "exploration episode length and oracle grid, " + DEFAULT_SYSTEM_TRANSITIONS + " transitions unless "
+                + "--transitions). Each world is explored once, with its own seed, unless --seeds is "
                 + "given; each set gets a summary (summary.md, summary.csv) and one row per world in table.csv."})
     List<GeneratedWorlds> generated = new ArrayList<>();
 
@@ -145,8 +149,14 @@ public final class CompareCommand implements Callable<Integer> {
     @Option(names = "--no-refine", description = "Leave out the refined row (refinement is on by default; --refine CRITERION picks the criteria).")
     boolean noRefine;
 
-    /** A scenario to run, with its exploration seeds and the generated set it belongs to (null: named). */
-    private record Job(Scenario scenario, List<Long> seeds, String set) {
+    /**
+     * A scenario to run, with its exploration seeds and the generated set it belongs to (null:
+     * named); or, with {@code scenario} null, a control system of a generated set.
+     */
+    private record Job(Scenario scenario, ControlSystem system, List<Long> seeds, String set) {
+        String name() {
+            return scenario != null ? scenario.name() : system.name();
+        }
     }
 
     @Override
@@ -155,19 +165,22 @@ public final class CompareCommand implements Callable<Integer> {
         List<String> names = scenarios.isEmpty() && generated.isEmpty() ? Scenarios.paperNames() : scenarios;
         List<Job> jobs = new ArrayList<>();
         for (String n : names) {
-            jobs.add(new Job(scenarioFlags.apply(Scenarios.load(n)), seeds != null ? seeds.seeds() : DEFAULT_SEEDS,
+            jobs.add(new Job(scenarioFlags.apply(Scenarios.load(n)), null, seeds != null ? seeds.seeds() : DEFAULT_SEEDS,
                     null));
         }
         for (GeneratedWorlds g : generated) {
             for (Scenario s : g.worlds()) {
-                jobs.add(new Job(scenarioFlags.apply(s), seeds != null ? seeds.seeds() : List.of(s.exploration().seed()),
-                        g.label()));
+                jobs.add(new Job(scenarioFlags.apply(s), null,
+                        seeds != null ? seeds.seeds() : List.of(s.exploration().seed()), g.label()));
+            }
+            for (ControlSystem c : g.systems()) {
+                jobs.add(new Job(null, c, seeds != null ? seeds.seeds() : List.of(c.seed()), g.label()));
             }
         }
         Set<String> seen = new HashSet<>();
         for (Job j : jobs) {
-            if (!seen.add(j.scenario().name())) {
-                throw new InvalidInputException("compare: scenario " + j.scenario().name()
+            if (!seen.add(j.name())) {
+                throw new InvalidInputException("compare: scenario " + j.name()
                         + " is given twice (its rows and oracle cache would mix)");
             }
         }
@@ -184,6 +197,9 @@ public final class CompareCommand implements Callable<Integer> {
         files.addAll(RunFolder.comparisonFigures());
         for (Job j : jobs) {
             Scenario s = j.scenario();
+            if (s == null) {
+                continue; // a control system's oracle is solved in the run, from its own grid
+            }
             if (oracleCache == null) {
                 files.add(RunFolder.compareOracle(s.name()));
             } else {
@@ -209,6 +225,21 @@ public final class CompareCommand implements Callable<Integer> {
             progress.live();
             for (Job job : jobs) {
                 Scenario s = job.scenario();
+                if (s == null) {
+                    for (long seed : job.seeds()) {
+                        usedSeeds.add(seed);
+                        long t0 = System.nanoTime();
+                        progress.note(job.name() + " seed " + seed);
+                        Experiment.SystemOutcome o = Experiment.run(job.system(), job.system().discount(),
+                                systemSettings(job.system(), seed, solveRepeats(job), refine), progress);
+                        results.add(o.result());
+                        o.timingsMillis().forEach((k, v) -> stageMillis.merge(k, v, Long::sum));
+                        bySet.get(job.set()).add(o.result());
+                        text.println(worldLine(o.result(), (System.nanoTime() - t0) / 1e9));
+                        text.flush();
+                    }
+                    continue;
+                }
                 for (long seed : job.seeds()) {
                     usedSeeds.add(seed);
                     Experiment.Settings st;
@@ -262,7 +293,8 @@ public final class CompareCommand implements Callable<Integer> {
                     folder.wrote(Figures.writeComparisonFigures(folder.file(RunFolder.TABLE_CSV), out));
                 }
             }
-            record = folder.commit(RunRecords.compare(jobs.stream().map(Job::scenario).toList(), List.copyOf(usedSeeds),
+            record = folder.commit(RunRecords.compare(jobs.stream().map(Job::scenario).filter(x -> x != null).toList(),
+                    jobs.stream().map(Job::system).filter(x -> x != null).toList(), List.copyOf(usedSeeds),
                     transitions, gridCell, repeat != null ? repeat : DEFAULT_REPEAT,
                     refine == null ? null : refine.toString()));
         }
@@ -308,6 +340,25 @@ public final class CompareCommand implements Callable<Integer> {
                     + (Files.isSymbolicLink(cache) ? " (a symbolic link)" : "") + "; pass --force to overwrite it");
         }
     }
+
+    /**
+     * The settings of a run on control system {@code c}: its exploration episode length, the
+     * transitions of {@code --transitions} (default {@value #DEFAULT_SYSTEM_TRANSITIONS}), the grid
+     * baseline's cells per variable ({@link Experiment#defaultGridCells}), the system's oracle grid.
+     */
+    private Experiment.SystemSettings systemSettings(ControlSystem c, long seed, int repeats, RefineOptions refine) {
+        try {
+            return new Experiment.SystemSettings(transitions != null ? transitions : DEFAULT_SYSTEM_TRANSITIONS,
+                    c.episodeLength(), seed, Experiment.defaultGridCells(c), c.oracleCells(),
+                    io.github.qualmdp.eval.GridOracle.Options.defaults(), evaluation.evaluation(), repeats,
+                    model.options(c.discount()), refine);
+        } catch (IllegalArgumentException e) {
+            throw new InvalidInputException("compare: " + e.getMessage());
+        }
+    }
+
+    /** Transitions a control system's exploration takes without {@code --transitions}. */
+    static final int DEFAULT_SYSTEM_TRANSITIONS = 20_000;
 
     private int solveRepeats(Job job) {
         return repeat != null ? repeat : job.set() == null ? DEFAULT_REPEAT : DEFAULT_GENERATED_REPEAT;

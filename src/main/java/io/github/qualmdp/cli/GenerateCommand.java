@@ -66,7 +66,7 @@ public final class GenerateCommand implements Callable<Integer> {
             OutputFiles.checkWritable(target, force);
             targets.add(target);
         }
-        List<Scenario> worlds = new GeneratedWorlds(f, seeds).worlds();
+        List<Scenario> worlds = new GeneratedWorlds(f, null, seeds).worlds();
         for (int i = 0; i < worlds.size(); i++) {
             Scenario s = worlds.get(i);
             OutputFiles.writeString(targets.get(i), force, ScenarioWriter.json(s));

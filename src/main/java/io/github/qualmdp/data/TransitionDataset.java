@@ -5,7 +5,9 @@ import java.util.Objects;
 
 /**
  * An immutable transition log in columns: for each state variable its values at t and at t+1
- * (a nominal value as its index, as a double), the action index and the reward of every row.
+ * (a nominal value as its index, as a double), the action index and the reward of every row, and
+ * for an episodic task whether the state at t+1 ended the episode (a terminal state: absorbing,
+ * no reward after it; no row is terminal in a log without the column).
  * Build one with {@link Builder}. The column accessors return the internal arrays for speed:
  * callers must not modify them.
  */
@@ -15,14 +17,32 @@ public final class TransitionDataset {
     private final double[][] atT1;
     private final int[] action;
     private final double[] reward;
+    /** Per row, whether its state at t+1 is terminal; null when no row is. */
+    private final boolean[] terminal;
 
     private TransitionDataset(TransitionSchema schema, double[][] atT, double[][] atT1, int[] action,
                               double[] reward) {
+        this(schema, atT, atT1, action, reward, null);
+    }
+
+    private TransitionDataset(TransitionSchema schema, double[][] atT, double[][] atT1, int[] action,
+                              double[] reward, boolean[] terminal) {
         this.schema = schema;
         this.atT = atT;
         this.atT1 = atT1;
         this.action = action;
         this.reward = reward;
+        this.terminal = terminal;
+    }
+
+    /** Whether the state at t+1 of row {@code row} is terminal (it ended its episode). */
+    public boolean terminal(int row) {
+        return terminal != null && terminal[row];
+    }
+
+    /** Whether some row's state at t+1 is terminal. */
+    public boolean hasTerminals() {
+        return terminal != null;
     }
 
     /**
@@ -113,7 +133,15 @@ public final class TransitionDataset {
             t[v] = Arrays.copyOf(atT[v], n);
             t1[v] = Arrays.copyOf(atT1[v], n);
         }
-        return new TransitionDataset(schema, t, t1, Arrays.copyOf(action, n), Arrays.copyOf(reward, n));
+        boolean[] end = terminal == null ? null : Arrays.copyOf(terminal, n);
+        if (end != null) {
+            boolean any = false;
+            for (boolean e : end) {
+                any |= e;
+            }
+            end = any ? end : null;
+        }
+        return new TransitionDataset(schema, t, t1, Arrays.copyOf(action, n), Arrays.copyOf(reward, n), end);
     }
 
     /** Collects rows one by one, growing as needed; {@link #build()} freezes them. */
@@ -123,6 +151,8 @@ public final class TransitionDataset {
         private double[][] atT1;
         private int[] action;
         private double[] reward;
+        /** Null until a terminal row is added. */
+        private boolean[] terminal;
         private int n;
         /** The arrays belong to a built data set: copy them before the next row. */
         private boolean shared;
@@ -135,6 +165,18 @@ public final class TransitionDataset {
             atT1 = new double[k][cap];
             action = new int[cap];
             reward = new double[cap];
+        }
+
+        /** Appends a row whose state at t+1 is terminal when {@code end} (see {@link #add(double[], int, double[], double)}). */
+        public Builder add(double[] t, int actionIndex, double[] t1, double rewardValue, boolean end) {
+            add(t, actionIndex, t1, rewardValue);
+            if (end) {
+                if (terminal == null) {
+                    terminal = new boolean[reward.length];
+                }
+                terminal[n - 1] = true;
+            }
+            return this;
         }
 
         /** Appends a row; {@code t} and {@code t1} hold one value per state variable, in schema order. */
@@ -168,6 +210,7 @@ public final class TransitionDataset {
                 atT1 = copy(atT1, reward.length);
                 action = action.clone();
                 reward = reward.clone();
+                terminal = terminal == null ? null : terminal.clone();
                 shared = false;
             }
             if (need <= reward.length) {
@@ -180,6 +223,7 @@ public final class TransitionDataset {
             }
             action = Arrays.copyOf(action, cap);
             reward = Arrays.copyOf(reward, cap);
+            terminal = terminal == null ? null : Arrays.copyOf(terminal, cap);
         }
 
         /**
@@ -190,10 +234,10 @@ public final class TransitionDataset {
         public TransitionDataset build() {
             if (n == reward.length) {
                 shared = true;
-                return new TransitionDataset(schema, atT, atT1, action, reward);
+                return new TransitionDataset(schema, atT, atT1, action, reward, terminal);
             }
             return new TransitionDataset(schema, copy(atT, n), copy(atT1, n), Arrays.copyOf(action, n),
-                    Arrays.copyOf(reward, n));
+                    Arrays.copyOf(reward, n), terminal == null ? null : Arrays.copyOf(terminal, n));
         }
 
         private static double[][] copy(double[][] cols, int n) {

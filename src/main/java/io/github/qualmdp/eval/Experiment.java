@@ -239,6 +239,21 @@ public final class Experiment {
         return new Scores(jo, jr, scores);
     }
 
+    /** Cells a side of {@link #defaultGridCells}'s grid over two variables: the robot world's 50 cm cell over 10 m. */
+    public static final int GRID_CELLS_2D = 20;
+
+    /**
+     * The grid baseline's default cell size on each variable of {@code system}: its range over
+     * {@code round(20^(2/d))} cells for d variables, so that the grid keeps the robot world's
+     * resolution (20 cells a side, 400 cells over two variables) whatever the variables' units, and
+     * about 400 cells over any number of them (4 a side over four).
+     */
+    public static double[] defaultGridCells(DynamicSystem system) {
+        List<DynamicSystem.Variable> vs = system.variables();
+        long side = Math.max(2, Math.round(Math.pow(GRID_CELLS_2D, 2.0 / vs.size())));
+        return vs.stream().mapToDouble(v -> v.range() / side).toArray();
+    }
+
     /**
      * Settings of a run on a simulated system other than a scenario's robot world (a control
      * task): exploration size, episode length and seed; the grid baseline's cell size on each

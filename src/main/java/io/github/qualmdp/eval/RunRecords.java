@@ -6,6 +6,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Provenances;
 import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.sim.DynamicSystem;
 import io.github.qualmdp.files.Hashes;
 
 import java.util.ArrayList;
@@ -95,9 +96,16 @@ public final class RunRecords {
     /** The record of {@code compare}: the scenarios and seeds, and the settings common to all. */
     public static RunRecord compare(List<Scenario> scenarios, List<Long> seeds, Integer transitions, double gridCell,
                                     int solveRepeats, String refine) {
+        return compare(scenarios, List.of(), seeds, transitions, gridCell, solveRepeats, refine);
+    }
+
+    /** {@link #compare(List, List, Integer, double, int, String)} with the simulated systems measured beside the scenarios. */
+    public static RunRecord compare(List<Scenario> scenarios, List<? extends DynamicSystem> systems, List<Long> seeds,
+                                    Integer transitions, double gridCell, int solveRepeats, String refine) {
         RunRecord.Settings settings = new RunRecord.Settings(transitions, null, List.copyOf(seeds), null, gridCell,
                 null, null, solveRepeats, refine, null, null);
-        return RunRecord.of("compare", scenarios.stream().map(RunRecords::scenario).toList(), null, settings,
-                Provenances.versions(), null, null);
+        List<RunRecord.Input> inputs = new java.util.ArrayList<>(scenarios.stream().map(RunRecords::scenario).toList());
+        systems.forEach(s -> inputs.add(new RunRecord.Input("system", s.name(), Hashes.sha256(s.toString()), null)));
+        return RunRecord.of("compare", inputs, null, settings, Provenances.versions(), null, null);
     }
 }

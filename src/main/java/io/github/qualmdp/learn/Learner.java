@@ -63,7 +63,8 @@ public final class Learner {
         requireRewardVaries(data);
         RewardTree rt;
         try (Stages.Stage st = stages.begin("reward tree (J48)", 0)) {
-            rt = RewardTree.learn(rewardSamples, o.rewardVariables(), o.maxRewardClasses(), o.j48(), o.domain());
+            rt = RewardTree.learn(Terminals.rewardSamples(rewardSamples, data), o.rewardVariables(),
+                    o.maxRewardClasses(), o.j48(), o.domain());
         }
         return fromQTree(ModelKind.QUALITATIVE, data, rt.qtree(), rt, o, t0, stages);
     }
@@ -97,12 +98,16 @@ public final class Learner {
     }
 
     /**
-     * Refuses a log whose every row has the same reward: no model can tell one policy from another
-     * (every policy has the same value), so any policy it printed would be a tie broken by chance.
+     * Refuses a log whose every row has the same reward and no row ends its episode: no model can
+     * tell one policy from another (every policy has the same value), so any policy it printed would
+     * be a tie broken by chance.
      *
      * @throws InvalidInputException naming the reward
      */
     public static void requireRewardVaries(TransitionDataset data) {
+        if (data.hasTerminals()) {
+            return; // reaching a terminal state sooner or later is what tells policies apart
+        }
         double[] r = data.rewards();
         for (int i = 1; i < r.length; i++) {
             if (Double.compare(r[i], r[0]) != 0) {
@@ -208,8 +213,10 @@ public final class Learner {
         if (motionCheck != null && !motionCheck.holds()) {
             o = o.withMotion(null);
         }
-        // the motion prior completes Q_t1's CPT from Q_t, so Q_t stays its parent
-        DbnLearner learner = new DbnLearner(o.k2(), o.prior(), o.motion() != null);
+        boolean[] terminal = Terminals.of(data, qd, qtree.size());
+        // the motion prior completes Q_t1's CPT from Q_t, and a terminal q-state is absorbing in it,
+        // so Q_t stays its parent
+        DbnLearner learner = new DbnLearner(o.k2(), o.prior(), o.motion() != null || terminal != null);
         List<String> actions = data.schema().actions();
         List<DbnLearner.Learned> dbns;
         try (Stages.Stage st = stages.begin("K2 (" + kind.label() + ", " + actions.size() + " actions)",
@@ -240,12 +247,15 @@ public final class Learner {
                 dbns = o.motion().apply(dbns, data, ab, qd);
             }
         }
+        if (terminal != null) {
+            dbns = Terminals.absorbing(dbns, terminal);
+        }
         List<QState> qs = qtree.states();
         double background = background(qs);
         double[] rq = new double[qs.size()];
         for (int i = 0; i < rq.length; i++) {
             double r = qs.get(i).reward();
-            rq[i] = Double.isFinite(r) ? r : background;
+            rq[i] = terminal != null && terminal[i] ? 0 : Double.isFinite(r) ? r : background;
         }
         List<io.github.qualmdp.bn.Dbn> nets = new ArrayList<>();
         dbns.forEach(l -> nets.add(l.dbn()));

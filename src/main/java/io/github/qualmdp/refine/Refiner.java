@@ -5,6 +5,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.motion.MotionCheck;
 import io.github.qualmdp.motion.MotionPrior;
 import io.github.qualmdp.motion.OccupancyMap;
 import io.github.qualmdp.qtree.QState;
@@ -54,6 +55,13 @@ public final class Refiner {
     private Refiner() {
     }
 
+    /**
+     * The mean samples a cell of the reference grid holds when the models learn without the motion
+     * prior: 50, about 16 a cell and action with three actions, where the prior's reference holds
+     * {@value RefineOptions#REFERENCE_SAMPLES} a cell.
+     */
+    static final int UNPRIORED_REFERENCE_SAMPLES = Integer.getInteger("qualmdp.unpriored", 50);
+
     /** Refines {@code base}, learned from {@code data}, re-learning with {@code base}'s options. */
     public static Refinement refine(LearnedModel base, TransitionDataset data, RefineOptions o) {
         return refine(base, data, o, base.options());
@@ -79,7 +87,7 @@ public final class Refiner {
         }
         // a base tree over the budget (a smooth reward: J48 fits its classes with hundreds of leaves)
         // is merged back to its top splits, so that the refinement has the budget's other share to split
-        int cap = Math.max(1, (int) (o.maxQStates() * o.structureShare()));
+        int cap = Integer.getInteger("qualmdp.cap", Math.max(1, (int) (o.maxQStates() * o.structureShare())));
         if (o.maxRounds() > 0 && qt.size() > o.maxQStates()) {
             qt = qt.truncated(cap).withStatistics(data);
         }
@@ -104,6 +112,12 @@ public final class Refiner {
         double cell = o.referenceCell(data.size(), step, base0.domain().volume());
         if (o.referenceSteps() == 0) {
             cell = Math.max(cell, Learner.finestCell(base0.domain(), learn.limits().qStates()));
+            if (learn.motion() == null || !MotionCheck.test(data, base0.variables()).holds()) {
+                // without the motion prior a cell's moves are its own samples alone: a reference of
+                // a few samples a cell and action is noise, so it gets UNPRIORED_REFERENCE_SAMPLES a cell
+                cell = Math.max(cell, Learner.finestCell(base0.domain(),
+                        Math.max(1, data.size() / UNPRIORED_REFERENCE_SAMPLES)));
+            }
         }
         ReferenceValues ref = o.criteria().stream().anyMatch(Criterion::readsReference)
                 ? ReferenceValues.learn(data, cell, learn)

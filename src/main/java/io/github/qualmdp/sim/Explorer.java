@@ -68,11 +68,12 @@ public final class Explorer {
             double r = system.step(state, a, moves, next);
             system.observe(state, t);
             system.observe(next, t1);
-            b.add(t, a, t1, r);
+            boolean end = system.terminal(next);
+            b.add(t, a, t1, r, end);
             double[] swap = state;
             state = next;
             next = swap;
-            step = system.terminal(state) ? episodeLength : step + 1;
+            step = end ? episodeLength : step + 1;
             if (progress != null && (row + 1) % PROGRESS_EVERY == 0) {
                 progress.accept(row + 1);
             }

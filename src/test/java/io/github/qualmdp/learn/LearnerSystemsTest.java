@@ -64,4 +64,42 @@ class LearnerSystemsTest {
                 && e.getMessage().contains("every policy has the same value"), e.getMessage());
         assertThrows(InvalidInputException.class, () -> Learner.grid(flat, 0.5, LearnOptions.defaults(0.99)));
     }
+
+    /** A walk on [0, 10] by ±1 a step, −1 a step, the goal x ≥ 9 terminal: the log of every episode ends there. */
+    private static TransitionDataset goalWalk(int rows) {
+        io.github.qualmdp.data.TransitionSchema schema = new io.github.qualmdp.data.TransitionSchema(
+                java.util.List.of(io.github.qualmdp.data.StateVariable.numeric("x")), java.util.List.of("left", "right"));
+        TransitionDataset.Builder b = new TransitionDataset.Builder(schema, rows);
+        java.util.SplittableRandom rng = new java.util.SplittableRandom(4);
+        double x = 9 * rng.nextDouble();
+        for (int i = 0; i < rows; i++) {
+            int a = rng.nextInt(2);
+            double next = Math.max(0, Math.min(10, x + (a == 0 ? -1 : 1) + 0.2 * (rng.nextDouble() - 0.5)));
+            boolean end = next >= 9;
+            b.add(new double[] {x}, a, new double[] {next}, -1, end);
+            x = end ? 9 * rng.nextDouble() : next;
+        }
+        return b.build();
+    }
+
+    @Test
+    void aTerminalStateIsAbsorbingWithNoRewardAfterItAndTheConstantRewardIsThenAccepted() {
+        TransitionDataset walk = goalWalk(4000);
+        assertTrue(walk.hasTerminals());
+        LearnOptions o = LearnOptions.defaults(0.9).withDomain(io.github.qualmdp.qtree.Box.domain(
+                new double[] {0}, new double[] {10}));
+        LearnedModel q = Learner.qualitative(walk, o);
+        // the reward tree learns the goal from the ending states, taken as samples of reward 0
+        int goal = q.abstraction().qtree().lookup(new double[] {9.5});
+        assertEquals(0, q.mdp().reward(goal), 1e-12, "no reward after a terminal state");
+        for (int a = 0; a < 2; a++) {
+            io.github.qualmdp.bn.Cpt cpt = q.dbns().get(a).dbn().cptOf(0);
+            assertEquals(1, cpt.p(goal, goal), 1e-12, "absorbing under " + a);
+        }
+        LearnedModel g = Learner.grid(walk, walk, new double[] {0.5}, o, Stages.NONE);
+        for (double x = 0.25; x < 8.5; x += 0.5) {
+            assertEquals(1, g.act(new double[] {x}), "right, towards the goal, at " + x);
+        }
+        assertEquals(0, g.mdp().reward(g.abstraction().qtree().lookup(new double[] {9.75})), 1e-12);
+    }
 }
