@@ -98,6 +98,8 @@ public final class Refiner {
                     : Learner.fromQTree(ModelKind.REFINED, data, base0, base.rewardTree(), learn, t0);
             return new Refinement(m, 0, List.of(), 0, why, System.nanoTime() - r0, o);
         }
+        // a log whose moves follow its state (a control task, not a robot among obstacles)
+        boolean robotMotion = MotionCheck.test(data, base0.variables()).holds();
         double background = Learner.background(base0.states());
         int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
         double minSide = o.minSideSteps() * step;
@@ -112,7 +114,7 @@ public final class Refiner {
         double cell = o.referenceCell(data.size(), step, base0.domain().volume());
         if (o.referenceSteps() == 0) {
             cell = Math.max(cell, Learner.finestCell(base0.domain(), learn.limits().qStates()));
-            if (learn.motion() == null || !MotionCheck.test(data, base0.variables()).holds()) {
+            if (learn.motion() == null || !robotMotion) {
                 // without the motion prior a cell's moves are its own samples alone: a reference of
                 // a few samples a cell and action is noise, so it gets UNPRIORED_REFERENCE_SAMPLES a cell
                 cell = Math.max(cell, Learner.finestCell(base0.domain(),
@@ -130,7 +132,10 @@ public final class Refiner {
             map = OccupancyMap.of(base0.domain(), smp.t, smp.t1, smp.action, mp.visitsPerCell(), mp.cellSteps());
         }
         for (Criterion c : Criterion.values()) {
-            if (o.criteria().contains(c)) {
+            // the closure criteria find obstacles and cut rewards back to a robot's samples: where the
+            // data shows no robot's motion they have nothing to find
+            boolean closure = c.phase() == Criterion.Phase.CLOSURE;
+            if (o.criteria().contains(c) && (robotMotion || !closure)) {
                 phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, density, ref, map));
             }
         }
