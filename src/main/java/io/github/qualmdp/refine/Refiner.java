@@ -5,6 +5,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.ModelKind;
+import io.github.qualmdp.motion.MotionCheck;
 import io.github.qualmdp.motion.MotionPrior;
 import io.github.qualmdp.motion.OccupancyMap;
 import io.github.qualmdp.qtree.QState;
@@ -54,6 +55,13 @@ public final class Refiner {
     private Refiner() {
     }
 
+    /**
+     * The mean samples a cell of the reference grid holds when the models learn without the motion
+     * prior: 50, about 16 a cell and action with three actions, where the prior's reference holds
+     * {@value RefineOptions#REFERENCE_SAMPLES} a cell.
+     */
+    static final int UNPRIORED_REFERENCE_SAMPLES = Integer.getInteger("qualmdp.unpriored", 50);
+
     /** Refines {@code base}, learned from {@code data}, re-learning with {@code base}'s options. */
     public static Refinement refine(LearnedModel base, TransitionDataset data, RefineOptions o) {
         return refine(base, data, o, base.options());
@@ -79,7 +87,7 @@ public final class Refiner {
         }
         // a base tree over the budget (a smooth reward: J48 fits its classes with hundreds of leaves)
         // is merged back to its top splits, so that the refinement has the budget's other share to split
-        int cap = Math.max(1, (int) (o.maxQStates() * o.structureShare()));
+        int cap = Integer.getInteger("qualmdp.cap", Math.max(1, (int) (o.maxQStates() * o.structureShare())));
         if (o.maxRounds() > 0 && qt.size() > o.maxQStates()) {
             qt = qt.truncated(cap).withStatistics(data);
         }
@@ -90,6 +98,8 @@ public final class Refiner {
                     : Learner.fromQTree(ModelKind.REFINED, data, base0, base.rewardTree(), learn, t0);
             return new Refinement(m, 0, List.of(), 0, why, System.nanoTime() - r0, o);
         }
+        // a log whose moves follow its state (a control task, not a robot among obstacles)
+        boolean robotMotion = MotionCheck.test(data, base0.variables()).holds();
         double background = Learner.background(base0.states());
         int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
         double minSide = o.minSideSteps() * step;
@@ -104,6 +114,12 @@ public final class Refiner {
         double cell = o.referenceCell(data.size(), step, base0.domain().volume());
         if (o.referenceSteps() == 0) {
             cell = Math.max(cell, Learner.finestCell(base0.domain(), learn.limits().qStates()));
+            if (learn.motion() == null || !robotMotion) {
+                // without the motion prior a cell's moves are its own samples alone: a reference of
+                // a few samples a cell and action is noise, so it gets UNPRIORED_REFERENCE_SAMPLES a cell
+                cell = Math.max(cell, Learner.finestCell(base0.domain(),
+                        Math.max(1, data.size() / UNPRIORED_REFERENCE_SAMPLES)));
+            }
         }
         ReferenceValues ref = o.criteria().stream().anyMatch(Criterion::readsReference)
                 ? ReferenceValues.learn(data, cell, learn)
@@ -116,7 +132,10 @@ public final class Refiner {
             map = OccupancyMap.of(base0.domain(), smp.t, smp.t1, smp.action, mp.visitsPerCell(), mp.cellSteps());
         }
         for (Criterion c : Criterion.values()) {
-            if (o.criteria().contains(c)) {
+            // the closure criteria find obstacles and cut rewards back to a robot's samples: where the
+            // data shows no robot's motion they have nothing to find
+            boolean closure = c.phase() == Criterion.Phase.CLOSURE;
+            if (o.criteria().contains(c) && (robotMotion || !closure)) {
                 phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, density, ref, map));
             }
         }
