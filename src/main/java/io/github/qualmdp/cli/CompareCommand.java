@@ -192,6 +192,9 @@ public final class CompareCommand implements Callable<Integer> {
         }
         RefineOptions refine = noRefine ? null : refineFlags.optionsOrDefault();
         String legend = ModelLegend.markdown(model.options(0.9), gridCell, refine);
+        if (jobs.stream().anyMatch(j -> j.system() != null)) {
+            legend += SYSTEMS_LEGEND;
+        }
         List<String> files = new ArrayList<>(List.of(RunFolder.TABLE_MD, RunFolder.TABLE_CSV, RunFolder.ABLATION_MD,
                 RunFolder.SUMMARY_MD, RunFolder.SUMMARY_CSV));
         files.addAll(RunFolder.comparisonFigures());
@@ -356,6 +359,13 @@ public final class CompareCommand implements Callable<Integer> {
             throw new InvalidInputException("compare: " + e.getMessage());
         }
     }
+
+    /** What the legend adds when control systems are measured: where their models differ from the robot world's. */
+    static final String SYSTEMS_LEGEND = "- **control systems**: each explored from its own starts for its own episode "
+            + "length, at its family's discount; the grid has round(20^(2/d)) cells a side over each of its d variables' "
+            + "bounds (not --grid-cell); the motion prior and the refinement's obstacle and reward-extent criteria are "
+            + "used only where the log passes the motion check (a move's displacement independent of where it starts), "
+            + "which control logs fail; the oracle is value iteration on the true dynamics over the family's grid.\n";
 
     /** Transitions a control system's exploration takes without {@code --transitions}. */
     static final int DEFAULT_SYSTEM_TRANSITIONS = 20_000;
