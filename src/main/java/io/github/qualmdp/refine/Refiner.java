@@ -60,7 +60,16 @@ public final class Refiner {
      * prior: 50, about 16 a cell and action with three actions, where the prior's reference holds
      * {@value RefineOptions#REFERENCE_SAMPLES} a cell.
      */
-    static final int UNPRIORED_REFERENCE_SAMPLES = Integer.getInteger("qualmdp.unpriored", 50);
+    static final int UNPRIORED_REFERENCE_SAMPLES = 50;
+
+    /**
+     * The leaves a base tree over the q-state budget is merged back to: 1, its root, so that the
+     * reference criteria build the whole partition. On the tuning systems (pendulum and double
+     * integrator seeds 4-11) the root scored above keeping J48's top 16 or 48 splits (pendulum seeds
+     * 4-6: 0.87/0.92/0.96 against 0.87/0.69/0.85 with 48); a robot's tree is far under the budget
+     * and never merged.
+     */
+    static final int OVER_BUDGET_BASE_LEAVES = 1;
 
     /** Refines {@code base}, learned from {@code data}, re-learning with {@code base}'s options. */
     public static Refinement refine(LearnedModel base, TransitionDataset data, RefineOptions o) {
@@ -86,10 +95,9 @@ public final class Refiner {
             qt = qt.withStatistics(data);
         }
         // a base tree over the budget (a smooth reward: J48 fits its classes with hundreds of leaves)
-        // is merged back to its top splits, so that the refinement has the budget's other share to split
-        int cap = Integer.getInteger("qualmdp.cap", Math.max(1, (int) (o.maxQStates() * o.structureShare())));
+        // is merged back, so that the refinement's criteria build the partition within the budget
         if (o.maxRounds() > 0 && qt.size() > o.maxQStates()) {
-            qt = qt.truncated(cap).withStatistics(data);
+            qt = qt.truncated(OVER_BUDGET_BASE_LEAVES).withStatistics(data);
         }
         int merged = base0.size() - qt.size();
         if (o.maxRounds() == 0 || (merged == 0 && o.maxQStates() <= base0.size())) {
