@@ -410,7 +410,8 @@ class LearnFromLogsTest {
      */
     @Test
     void learnStepsWritesTheModelsOfTheSameStepsPairedIntoTransitions() throws IOException {
-        Path pairs = robotLog("pairs.csv", ',', 600);
+        // enough rows that the walk from the centre reaches the rewarded corner (one reward throughout is refused)
+        Path pairs = robotLog("pairs.csv", ',', 3000);
         List<String> lines = Files.readAllLines(pairs);
         StringBuilder steps = new StringBuilder("stamp,episode,px,py,cmd,r\n");
         StringBuilder paired = new StringBuilder("px_t,py_t,cmd,px_t1,py_t1,r\n");

@@ -588,8 +588,13 @@ class MotionPriorTest {
 
     @Test
     void applyIsDeterministicAndIsWhatTheLearnerDoes() {
-        TransitionDataset d = Explorer.explore(new World(scenario(List.of(new Rect(3.9, 4.1, 2, 8)), Noise.defaults(),
-                true)), 4_000, 40, 9L, null);
+        // a goal, so that the reward varies (a log of one reward is refused: every policy has its value)
+        Scenario walled = scenario(List.of(new Rect(3.9, 4.1, 2, 8)), Noise.defaults(), true);
+        walled = new Scenario(walled.name(), walled.description(), walled.area(), walled.step(), walled.noise(),
+                walled.start(), walled.defaultReward(), List.of(new io.github.qualmdp.scenario.Region("goal",
+                new Rect(8, 10, 8, 10), 10)), walled.obstacles(), walled.boundSensors(), walled.discount(),
+                walled.exploration());
+        TransitionDataset d = Explorer.explore(new World(walled), 4_000, 40, 9L, null);
         MotionPrior m = MotionPrior.defaults();
         LearnOptions o = LearnOptions.defaults(0.9).withDomain(Box.domain(LO, HI));
         LearnedModel plain = Learner.grid(d, CELL, o);
