@@ -10,7 +10,7 @@ import java.util.Objects;
  * <ul>
  * <li>{@link Support#SEEN} (default): P(k | j) = (N_ijk + α) / (N_ij + α·s_j) for the s_j values
  * with N_ijk &gt; 0, and 0 for the others: smoothing never moves mass to a value that was never
- * seen after j (DESIGN.md §4: pseudo-counts over all 20 values of a q-state swamp the real ones);</li>
+ * seen after j (docs/architecture.md §4: pseudo-counts over all 20 values of a q-state swamp the real ones);</li>
  * <li>{@link Support#ALL}: P(k | j) = (N_ijk + α) / (N_ij + α·r) over all r values (what Weka's
  * {@code SimpleEstimator} does, with its default α = 0.5).</li>
  * </ul>

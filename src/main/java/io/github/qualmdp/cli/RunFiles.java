@@ -16,7 +16,7 @@ import io.github.qualmdp.qtree.WekaExports;
 import java.util.List;
 
 /**
- * The files that {@code run} and {@code learn} write about learned models (DESIGN.md §3), into
+ * The files that {@code run} and {@code learn} write about learned models (docs/architecture.md §3), into
  * their {@link RunFolder.Session}: the Weka exports and Q-tree of the qualitative model, its DBNs
  * as XML BIF, {@code model.json}, {@code grid-model.json} and {@code refined-model.json}.
  */

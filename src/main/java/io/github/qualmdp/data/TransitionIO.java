@@ -17,7 +17,7 @@ import weka.core.DenseInstance;
 import weka.core.Instances;
 
 /**
- * Reads and writes transition logs (DESIGN.md §3).
+ * Reads and writes transition logs (docs/architecture.md §3).
  *
  * <p>Writing: the exploration ARFF through {@link ArffWriter} (Weka's ArffSaver layout, every
  * number the shortest decimal that reads back exactly), or CSV ({@link #writeCsv}) with the same

@@ -9,7 +9,7 @@ import java.util.Set;
 /**
  * The shape of a transition log: the state variables (each at t and at t+1), the action attribute
  * with its values, and the numeric reward attribute. The attribute order of the exploration ARFF
- * (DESIGN.md §3) is {@code v_t…, action, v_t1…, reward}.
+ * (docs/architecture.md §3) is {@code v_t…, action, v_t1…, reward}.
  */
 public record TransitionSchema(List<StateVariable> variables, String actionName, List<String> actions,
                                String rewardName) {

@@ -8,7 +8,7 @@ import java.util.logging.Level;
 import java.util.logging.Logger;
 
 /**
- * Tames Weka's start-up side effects (DESIGN.md §4) before any Weka class runs: its package
+ * Tames Weka's start-up side effects (docs/architecture.md §4) before any Weka class runs: its package
  * manager's home ({@code WEKA_HOME}) goes to one folder per user under the temporary folder
  * ({@code qualmdp-wekahome-<user>}, reused by every run) instead of {@code ~/wekafiles}, and the
  * netlib ARPACK warnings are silenced. Idempotent and thread-safe;

@@ -38,7 +38,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.databind.util.RawValue;
 
 /**
- * {@code model.json} ({@code "format": "qualmdp-model/1"}, DESIGN.md §3): the schema of the log,
+ * {@code model.json} ({@code "format": "qualmdp-model/1"}, docs/architecture.md §3): the schema of the log,
  * the factors and their values, the q-states with their boxes and rewards, the Q-tree, the
  * discretizers, one DBN per action (nodes, parents, CPT rows), the policy and value of every
  * factored state (action {@code null} where the solver left the state out), the solver's

@@ -25,7 +25,7 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * Policy queries (DESIGN.md §3): continuous states in, the learned policy's actions out, as
+ * Policy queries (docs/architecture.md §3): continuous states in, the learned policy's actions out, as
  * {@code qualmdp act} answers them and as any Java caller may. A states CSV has a header that
  * names every state variable once, by base name or with the {@code _t} suffix, in any order;
  * other columns are kept as they are (RFC 4180 quotes allowed within a line); the answer repeats

@@ -25,7 +25,7 @@ import java.util.Objects;
  * branches, so zero-probability successors are never materialised; successors come in increasing
  * flat index.
  *
- * <p><b>Reward</b> R(s) is the reward of the state being left (DESIGN §2); value iteration solves
+ * <p><b>Reward</b> R(s) is the reward of the state being left (docs/architecture.md §2); value iteration solves
  * V(s) = R(s) + γ max<sub>a</sub> Σ<sub>s'</sub> P(s'|s,a) V(s').
  *
  * <p><b>Unreached states.</b> By default every state is part of the model. States that the data

@@ -15,7 +15,7 @@ import weka.core.DenseInstance;
 import weka.core.Instances;
 
 /**
- * The files for the Weka GUI (DESIGN.md §3), each written atomically by {@link ArffWriter} (Weka's
+ * The files for the Weka GUI (docs/architecture.md §3), each written atomically by {@link ArffWriter} (Weka's
  * ArffSaver layout, numbers with full precision):
  * {@code reward.arff} (step 1's input: reward variables at t and the nominal reward class, last),
  * {@code qualified.arff} (step 4: {@code Q_t, d_t…, action, Q_t1, d_t1…}) and

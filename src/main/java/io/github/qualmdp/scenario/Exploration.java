@@ -1,7 +1,7 @@
 package io.github.qualmdp.scenario;
 
 /**
- * Settings of the random exploration (DESIGN.md §2): {@code transitions > 0} rows collected in
+ * Settings of the random exploration (docs/architecture.md §2): {@code transitions > 0} rows collected in
  * episodes of {@code episodeLength > 0} steps, every random choice from {@code seed}. Defaults
  * when the file omits them: 20,000 transitions, episodes of 40 steps, seed 1.
  */

@@ -1,7 +1,7 @@
 package io.github.qualmdp.scenario;
 
 /**
- * Actuator noise of a move (DESIGN.md §2): {@code slip} is the probability of moving along a
+ * Actuator noise of a move (docs/architecture.md §2): {@code slip} is the probability of moving along a
  * perpendicular direction instead of the intended one (half each way), in {@code [0, 1]};
  * {@code sigma >= 0} is the standard deviation in metres of the Gaussian noise added to x and to y.
  * Defaults when the scenario file omits them: {@link #DEFAULT_SLIP}, {@link #DEFAULT_SIGMA}.

@@ -11,7 +11,7 @@ import java.util.Locale;
  * no obstacle. From a free cell's centre a move goes {@code step} along one of the four actions,
  * perturbed by -1, 0 or +1 cells along and across it (the spread of the move's Gaussian noise),
  * is clipped to the area, and counts when its straight segment meets no obstacle (the rule of
- * DESIGN.md §2, with the same {@link Shape#segmentCrosses} test as the simulator); it links the
+ * docs/architecture.md §2, with the same {@link Shape#segmentCrosses} test as the simulator); it links the
  * cell to the free cell that holds the move's end. The start's cell is the root: a cell is
  * <em>reachable</em> when some chain of moves leads there from the start, and <em>returning</em>
  * when some chain leads from it back to the start.

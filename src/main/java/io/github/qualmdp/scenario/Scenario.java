@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * One simulated world (DESIGN.md §2), as a scenario file describes it. Validated here: every
+ * One simulated world (docs/architecture.md §2), as a scenario file describes it. Validated here: every
  * message starts with the field it is about ({@code step}, {@code regions[2] (pit)}, …), and the
  * reader prefixes the file name. Defaults that the reader applies when a file omits a field:
  * {@code description} "", {@code step} {@value #DEFAULT_STEP}, {@code noise}

@@ -5,7 +5,7 @@ import java.util.Objects;
 
 /**
  * The parameters of a family of generated worlds ({@link WorldGenerator}): square area of side
- * {@code side} metres with the step, noise, discount and exploration of DESIGN.md §2's defaults;
+ * {@code side} metres with the step, noise, discount and exploration of docs/architecture.md §2's defaults;
  * how many goals (positive reward), pits (negative reward) and obstacle structures a world holds
  * and what rewards they carry; the size of a region (side of a rect or diameter of a circle, in
  * metres); the chance that a region lies against an edge of the area or in a corner (else in the
