@@ -43,7 +43,7 @@ import java.util.function.Predicate;
  * its state decides which neighbour a move lands in, and a few positions (3 a 25 cm cell at 5,000
  * transitions) tell that split by chance, while a robot that follows a policy stands anywhere in
  * the state. {@code kappa} = 0 leaves K2's CPTs
- * unchanged. Defaults and their measurements: {@code docs/refinement.md}.
+ * unchanged. Defaults and their measurements: {@code docs/history.md}.
  *
  * @param kappa            pseudo-samples of the prior in every row (finite, ≥ 0)
  * @param visitsPerCell    mean visits of the moves' paths per cell of the occupancy map (> 0)
@@ -92,7 +92,7 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
      * visits make 13 cm cells, and a sixth of a step (the mean displacement of about 0.44 m that
      * slips leave of a 0.5 m move: 7 cm cells, under 2 visits) raised both models there, while
      * from 20,000 transitions (3 cm cells) the bound does not bind; 2 visits at every density cost
-     * the refined model at 20,000 ({@code docs/refinement.md}).
+     * the refined model at 20,000 ({@code docs/history.md}).
      */
     public static MotionPrior defaults() {
         return new MotionPrior(32, 3, 1.0 / 6, 32, 64, LATTICE);
@@ -103,7 +103,7 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
      * cell at 5,000 transitions (3 positions) then takes almost all of its prior from the lattice,
      * a 50 cm cell (12) most of it, a refined q-state half. On the tuning worlds at 5,000
      * transitions 8 and 32 raised the refined model alike and 32 the grid a little more
-     * ({@code docs/refinement.md}).
+     * ({@code docs/history.md}).
      */
     public static final double LATTICE = 32;
 

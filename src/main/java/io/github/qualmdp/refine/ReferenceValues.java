@@ -32,7 +32,7 @@ final class ReferenceValues {
      * The fewest samples a side of a split on the reference keeps: the reference, not the box's own
      * samples, says what the box should do, and the motion prior (or the counts) estimate a small
      * box's moves. Larger minimums (20, the density rule's 40) kept less of the reference's policy on
-     * the tuning worlds (docs/refinement.md).
+     * the tuning worlds (docs/history.md).
      */
     static final int MIN_SAMPLES = 5;
 

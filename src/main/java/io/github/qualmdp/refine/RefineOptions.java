@@ -41,7 +41,7 @@ import java.util.stream.Collectors;
  * </ul>
  *
  * <p>The defaults ({@link #defaults()}) were chosen on generated worlds {@code standard:1-100}
- * and {@code standard:2001-2100} alone; {@code docs/refinement.md} gives what every variant
+ * and {@code standard:2001-2100} alone; {@code docs/history.md} gives what every variant
  * measured there and on the held-out worlds.
  */
 public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamples, double sideShare,
@@ -61,7 +61,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * values; after every split, boxes that hold both sides of an obstacle (by their samples' gap,
      * else by the motion prior's map) are split at it, and rewarded boxes that reach far past their
      * samples into background are cut back to them. Of the combinations measured on the tuning
-     * worlds ({@code docs/refinement.md}) it scored highest; {@link Criterion#WALL} before them
+     * worlds ({@code docs/history.md}) it scored highest; {@link Criterion#WALL} before them
      * spent q-states that the reference phase uses better, {@link Criterion#OBSTACLE} finds the
      * boxes of a few samples that {@link Criterion#GAP}'s test cannot, and {@link Criterion#EXTENT}
      * undoes the reward J48 extrapolates from a few samples (sparse logs).
@@ -78,7 +78,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
     /**
      * The default rounds left for the solution phase: 4 rounds of 4 splits, one re-learned and solved
      * model each. With {@link Criterion#REGRET}, 4 scored higher than 2 and 8 on the tuning worlds
-     * (docs/refinement.md).
+     * (docs/history.md).
      */
     public static final int DEFAULT_SOLUTION_ROUNDS = 4;
 
@@ -179,7 +179,7 @@ public record RefineOptions(Set<Criterion> criteria, int maxQStates, int minSamp
      * at most half a step. Half a step because the motion prior, not a cell's few counts, carries a
      * fine cell's moves (the robot's displacements are known from every sample, and a cell that no
      * sample lies in takes points over its box), while a cell of a whole step is as coarse as the
-     * grid it is to beat (measured at 5,000 transitions: {@code docs/refinement.md}).
+     * grid it is to beat (measured at 5,000 transitions: {@code docs/history.md}).
      */
     public double referenceCell(int rows, double step, double volume) {
         if (referenceSteps > 0) {
