@@ -4,10 +4,10 @@ import io.github.qualmdp.bn.Cpt;
 import io.github.qualmdp.bn.Dbn;
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.mdp.FactoredMdp;
-import io.github.qualmdp.mdp.FactoredValueIteration;
 import io.github.qualmdp.mdp.FlatMdp;
 import io.github.qualmdp.mdp.PolicyIteration;
 import io.github.qualmdp.mdp.Solution;
+import io.github.qualmdp.mdp.Solver;
 import io.github.qualmdp.mdp.Sweep;
 import io.github.qualmdp.mdp.ValueIteration;
 import io.github.qualmdp.mdp.ValueIterationOptions;
@@ -401,9 +401,13 @@ public final class BenchViCommand implements Callable<Integer> {
                 m.stateCount(), bounds > 1 ? "Q " + q + " x boundX 2 x boundY 2" : "Q " + q, f0.nonZeros(),
                 repetitions);
         Solution ref = PolicyIteration.solve(f0, base);
-        String[] names = {"flat VI (fromFactored + Jacobi)", "flat VI (fromFactored + Gauss-Seidel)",
-            "factored VI (Jacobi)", "policy iteration (fromFactored + PI)"};
-        for (int which = 0; which < names.length; which++) {
+        List<SolverRun> runs = List.of(
+                new SolverRun("flat VI (fromFactored + Jacobi)", Solver.VALUE_ITERATION, base),
+                new SolverRun("flat VI (fromFactored + Gauss-Seidel)", Solver.VALUE_ITERATION,
+                        base.withSweep(Sweep.GAUSS_SEIDEL)),
+                new SolverRun("factored VI (Jacobi)", Solver.FACTORED_VALUE_ITERATION, base),
+                new SolverRun("policy iteration (fromFactored + PI)", Solver.POLICY_ITERATION, base));
+        for (SolverRun run : runs) {
             long[] ns = new long[repetitions];
             Solution s = null;
             int warm = Math.min(200, repetitions);
@@ -418,12 +422,7 @@ public final class BenchViCommand implements Callable<Integer> {
                 }
                 long t0 = System.nanoTime();
                 FactoredMdp mm = new FactoredMdp(factors, dbns, rewards);
-                s = switch (which) {
-                    case 0 -> ValueIteration.solve(FlatMdp.fromFactored(mm), base);
-                    case 1 -> ValueIteration.solve(FlatMdp.fromFactored(mm), base.withSweep(Sweep.GAUSS_SEIDEL));
-                    case 2 -> FactoredValueIteration.solve(mm, base);
-                    default -> PolicyIteration.solve(FlatMdp.fromFactored(mm), base);
-                };
+                s = run.solver().solve(mm, run.options());
                 if (rep >= 0) {
                     ns[rep] = System.nanoTime() - t0;
                     done = rep + 1;
@@ -431,9 +430,13 @@ public final class BenchViCommand implements Callable<Integer> {
             }
             long[] m2 = Arrays.copyOf(ns, done);
             Arrays.sort(m2);
-            out.printf("    %-40s %9.1f us median of %4d  (%d iterations, max |V - V_pi| = %.2g)%n", names[which],
+            out.printf("    %-40s %9.1f us median of %4d  (%d iterations, max |V - V_pi| = %.2g)%n", run.label(),
                     m2[m2.length / 2] / 1e3, done, s.iterations(), maxDiff(s.values(), ref.values()));
         }
+    }
+
+    /** One row of the small-model table: its label, the solver and the options it runs with. */
+    private record SolverRun(String label, Solver solver, ValueIterationOptions options) {
     }
 
     private static double median(List<Long> xs) {

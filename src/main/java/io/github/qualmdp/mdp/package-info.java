@@ -7,7 +7,8 @@
  * fastest. Semantics: V(s) = R(s) + γ max<sub>a</sub> Σ P(s'|s,a) V(s') with R the reward of the
  * state being left. Solvers: {@link io.github.qualmdp.mdp.ValueIteration} (flat, threaded Jacobi
  * or Gauss–Seidel), {@link io.github.qualmdp.mdp.FactoredValueIteration} (through the DBN
- * factors, no flat matrix) and {@link io.github.qualmdp.mdp.PolicyIteration}; all return a
+ * factors, no flat matrix) and {@link io.github.qualmdp.mdp.PolicyIteration}, the three behind one
+ * interface, {@link io.github.qualmdp.mdp.Solver}; all return a
  * {@link io.github.qualmdp.mdp.Solution} with the same tie-break (lowest action index within
  * 1e-12·max(1,|Q|) of the best).
  */

@@ -72,6 +72,27 @@ class SolverAgreementTest {
     }
 
     @Test
+    void theSolverInterfaceGivesEachSolversOwnSolutionAndTheyAgree() {
+        SplittableRandom root = new SplittableRandom(20261225);
+        for (int i = 0; i < 20; i++) {
+            SplittableRandom rnd = root.split();
+            FactoredMdp m = RandomMdps.mdp(rnd);
+            ValueIterationOptions o = opts(0.5 + 0.45 * rnd.nextDouble(), Sweep.JACOBI, 1);
+            FlatMdp flat = FlatMdp.fromFactored(m);
+            Solution[] direct = {ValueIteration.solve(flat, o), FactoredValueIteration.solve(m, o),
+                PolicyIteration.solve(flat, o)};
+            for (int k = 0; k < Solver.ALL.size(); k++) {
+                Solver solver = Solver.ALL.get(k);
+                Solution s = solver.solve(m, o);
+                String label = "case " + i + " " + solver.name();
+                assertArrayEquals(direct[k].values(), s.values(), 0.0, label);
+                assertArrayEquals(direct[k].policy(), s.policy(), label);
+                assertArrayEquals(direct[2].values(), s.values(), TOL, label + " against policy iteration");
+            }
+        }
+    }
+
+    @Test
     void solversAgreeOnRandomFactoredMdps() {
         SplittableRandom root = new SplittableRandom(20240501);
         for (int i = 0; i < 60; i++) {
