@@ -3,6 +3,7 @@ package io.github.qualmdp.cli;
 import io.github.qualmdp.bn.Cpt;
 import io.github.qualmdp.bn.Dbn;
 import io.github.qualmdp.data.DiscreteVariable;
+import io.github.qualmdp.files.Json;
 import io.github.qualmdp.mdp.FactoredMdp;
 import io.github.qualmdp.mdp.FlatMdp;
 import io.github.qualmdp.mdp.PolicyIteration;
@@ -27,7 +28,6 @@ import java.util.Map;
 import java.util.SplittableRandom;
 import java.util.concurrent.Callable;
 
-import com.fasterxml.jackson.databind.ObjectMapper;
 
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -314,7 +314,7 @@ public final class BenchViCommand implements Callable<Integer> {
             throw new InvalidInputException(exe + ": exit " + rc + ", expected one JSON line, got: " + last);
         }
         @SuppressWarnings("unchecked")
-        Map<String, Object> m = new ObjectMapper().readValue(last, Map.class);
+        Map<String, Object> m = Json.MAPPER.readValue(last, Map.class);
         return m;
     }
 

@@ -1,5 +1,7 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.files.Json;
+
 import java.io.PrintWriter;
 
 import picocli.CommandLine.Model.CommandSpec;
@@ -25,31 +27,10 @@ final class OutputFlags {
         return Progress.of(spec.commandLine().getErr(), quiet);
     }
 
-    /** Writes a number that is not finite (a score without a spread, NaN) as {@code null}: strict JSON. */
-    private static final class FiniteOrNull extends com.fasterxml.jackson.databind.JsonSerializer<Double> {
-        @Override
-        public void serialize(Double v, com.fasterxml.jackson.core.JsonGenerator g,
-                              com.fasterxml.jackson.databind.SerializerProvider p) throws java.io.IOException {
-            if (v == null || !Double.isFinite(v)) {
-                g.writeNull();
-            } else {
-                g.writeNumber(v);
-            }
-        }
-    }
-
-    private static final com.fasterxml.jackson.databind.ObjectMapper MAPPER =
-            com.fasterxml.jackson.databind.json.JsonMapper.builder()
-                    .enable(com.fasterxml.jackson.databind.SerializationFeature.INDENT_OUTPUT)
-                    .addModule(new com.fasterxml.jackson.databind.module.SimpleModule()
-                            .addSerializer(Double.class, new FiniteOrNull())
-                            .addSerializer(double.class, new FiniteOrNull()))
-                    .build();
-
     /** {@code document} as strict JSON (numbers that are not finite as {@code null}), indented. */
     static String json(Object document) {
         try {
-            return MAPPER.writeValueAsString(document) + "\n";
+            return Json.STANDARD_OUTPUT.writeValueAsString(document) + "\n";
         } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
             throw new IllegalStateException(e);
         }

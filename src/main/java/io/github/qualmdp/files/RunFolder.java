@@ -21,10 +21,7 @@ import java.util.concurrent.atomic.AtomicLong;
 import java.util.regex.Pattern;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.json.JsonMapper;
 
 /**
  * The output folder of a command that writes several files ({@code run}, {@code learn},
@@ -148,10 +145,7 @@ public final class RunFolder {
     private static final Pattern SHA256 = Pattern.compile("[0-9a-f]{64}");
     private static final long MAX_RECORD_BYTES = 64L << 20;
     private static final AtomicLong RUNS = new AtomicLong();
-    private static final ObjectMapper MAPPER = JsonMapper.builder()
-            .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
-            .enable(SerializationFeature.INDENT_OUTPUT)
-            .build();
+    private static final ObjectMapper MAPPER = Json.MAPPER;
     /** How every in-progress marker begins as written, through its format tag. */
     private static final String MARKER_HEAD = head(new InProgress(InProgress.FORMAT, "", "", 0, "", List.of()),
             InProgress.FORMAT);

@@ -9,6 +9,7 @@ import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.Json;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.qtree.QState;
 import io.github.qualmdp.qtree.QualifiedDataset;
@@ -22,10 +23,7 @@ import java.util.List;
 import java.util.Objects;
 
 import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.json.JsonMapper;
 
 /**
  * What the data says about a learned qualitative model ({@code diagnostics.json}, format
@@ -277,11 +275,7 @@ public record Diagnostics(String format, int rows, RewardTime.Fit rewardFit, Lis
 
     // ------------------------------------------------------------------------------------ files
 
-    private static final ObjectMapper MAPPER = JsonMapper.builder()
-            .enable(SerializationFeature.INDENT_OUTPUT)
-            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-            .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
-            .build();
+    private static final ObjectMapper MAPPER = Json.MAPPER;
 
     /** Writes these diagnostics to {@code file} atomically. */
     public void write(Path file, boolean force) {
@@ -308,7 +302,7 @@ public record Diagnostics(String format, int rows, RewardTime.Fit rewardFit, Lis
             if (Files.size(file) > 64L << 20) {
                 throw new InvalidInputException(file + ": larger than 64 MiB, not a " + FORMAT + " file");
             }
-            d = MAPPER.readValue(file.toFile(), Diagnostics.class);
+            d = Json.strictPrimitives(Diagnostics.class).readValue(file.toFile());
         } catch (IOException | RuntimeException e) {
             if (e instanceof InvalidInputException ie) {
                 throw ie;

@@ -7,6 +7,7 @@ import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.Json;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.Provenance;
 import io.github.qualmdp.files.Quote;
@@ -28,11 +29,9 @@ import java.util.Map;
 
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
-import com.fasterxml.jackson.databind.json.JsonMapper;
+import com.fasterxml.jackson.databind.ObjectReader;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.databind.util.RawValue;
@@ -49,10 +48,8 @@ import com.fasterxml.jackson.databind.util.RawValue;
 public final class ModelJson {
     /** The format tag. */
     public static final String FORMAT = "qualmdp-model/1";
-    private static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
-    private static final ObjectMapper READER = JsonMapper.builder()
-            .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
-            .build();
+    private static final ObjectMapper MAPPER = Json.MAPPER;
+    private static final ObjectReader READER = Json.strictTrees();
 
     private ModelJson() {
     }

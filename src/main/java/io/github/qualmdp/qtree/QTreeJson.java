@@ -1,6 +1,7 @@
 package io.github.qualmdp.qtree;
 
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.Json;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.Quote;
 
@@ -14,7 +15,6 @@ import java.util.List;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
@@ -39,7 +39,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 public final class QTreeJson {
     /** The format tag. */
     public static final String FORMAT = "qualmdp-qtree/1";
-    private static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+    private static final ObjectMapper MAPPER = Json.MAPPER;
 
     private QTreeJson() {
     }

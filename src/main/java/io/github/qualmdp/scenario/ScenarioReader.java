@@ -1,6 +1,7 @@
 package io.github.qualmdp.scenario;
 
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.files.Json;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -15,18 +16,11 @@ import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonToken;
 import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.exc.StreamReadException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
-import com.fasterxml.jackson.databind.MapperFeature;
 import com.fasterxml.jackson.databind.ObjectReader;
-import com.fasterxml.jackson.databind.cfg.CoercionAction;
-import com.fasterxml.jackson.databind.cfg.CoercionInputShape;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
-import com.fasterxml.jackson.databind.json.JsonMapper;
-import com.fasterxml.jackson.databind.type.LogicalType;
 
 /**
  * Reads a scenario file with Jackson into plain JSON records (unknown fields, duplicate keys,
@@ -35,25 +29,7 @@ import com.fasterxml.jackson.databind.type.LogicalType;
  * ({@code regions[1].reward}); JSON errors also name the line and column.
  */
 final class ScenarioReader {
-    private static final ObjectReader READER = mapper().readerFor(ScenarioJson.class);
-
-    /** Jackson set to refuse what a hand-edited file gets wrong rather than guess. */
-    private static JsonMapper mapper() {
-        JsonMapper m = JsonMapper.builder()
-                .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
-                .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
-                .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-                .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
-                .disable(MapperFeature.ALLOW_COERCION_OF_SCALARS)
-                .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
-                .build();
-        // "name": 42 is not a name: no number or boolean becomes a string
-        m.coercionConfigFor(LogicalType.Textual)
-                .setCoercion(CoercionInputShape.Integer, CoercionAction.Fail)
-                .setCoercion(CoercionInputShape.Float, CoercionAction.Fail)
-                .setCoercion(CoercionInputShape.Boolean, CoercionAction.Fail);
-        return m;
-    }
+    private static final ObjectReader READER = Json.HAND_EDITED.readerFor(ScenarioJson.class);
 
     /** The largest scenario file read, in bytes. */
     static final int MAX_BYTES = 16 << 20;
