@@ -27,7 +27,15 @@ public final class Cli {
 
     /** A fresh command line for {@link QualmdpCommand}. */
     public static CommandLine commandLine() {
-        CommandLine cl = new CommandLine(new QualmdpCommand());
+        return commandLine(new QualmdpCommand());
+    }
+
+    /**
+     * A fresh command line for {@code command} (qualmdp's, or another entry point's such as the
+     * benchmarks') with qualmdp's exit-code rules and error messages.
+     */
+    public static CommandLine commandLine(Object command) {
+        CommandLine cl = new CommandLine(command);
         cl.setExitCodeExceptionMapper(t -> t instanceof InvalidInputException ? BAD_INPUT : INTERNAL_ERROR);
         cl.setParameterExceptionHandler((ex, args) -> {
             PrintWriter err = ex.getCommandLine().getErr();

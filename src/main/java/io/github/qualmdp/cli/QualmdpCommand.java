@@ -20,7 +20,6 @@ import picocli.CommandLine.Command;
             GenerateCommand.class,
             ViewCommand.class,
             FiguresCommand.class,
-            BenchCommand.class,
         })
 public final class QualmdpCommand implements Runnable {
     @picocli.CommandLine.Spec

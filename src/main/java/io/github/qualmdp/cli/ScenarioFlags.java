@@ -12,9 +12,9 @@ import picocli.CommandLine.Option;
  * {@code --discount} overrides its discount (one name, one default, one range check:
  * {@link Discount}). A mixin of run, compare and evaluate.
  */
-final class ScenarioFlags {
+public final class ScenarioFlags {
     /** The description of a positional SCENARIO. */
-    static final String SCENARIO = "Scenario file or bundled name (one-goal, multi-goal, goals-and-pits, mixed, u-trap, "
+    public static final String SCENARIO = "Scenario file or bundled name (one-goal, multi-goal, goals-and-pits, mixed, u-trap, "
             + "many-goals, walls-with-gaps)";
 
     @Option(names = "--discount", paramLabel = "GAMMA",

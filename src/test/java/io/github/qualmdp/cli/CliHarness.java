@@ -15,7 +15,11 @@ final class CliHarness {
     }
 
     static Result run(String... args) {
-        CommandLine cl = Cli.commandLine();
+        return run(Cli.commandLine(), args);
+    }
+
+    /** Runs {@code args} on the command line {@code cl} (qualmdp's, or the benchmarks'). */
+    static Result run(CommandLine cl, String... args) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         cl.setOut(new PrintWriter(out, true));

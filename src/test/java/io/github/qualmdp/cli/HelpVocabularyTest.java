@@ -3,6 +3,7 @@ package io.github.qualmdp.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.qualmdp.bench.BenchMain;
 import io.github.qualmdp.scenario.Scenarios;
 
 import java.util.ArrayList;
@@ -46,6 +47,23 @@ class HelpVocabularyTest {
         return out;
     }
 
+    /** Every command a user or a developer runs: qualmdp's and the benchmarks' ({@link BenchMain}). */
+    static List<CommandLine> everyCommand() {
+        List<CommandLine> out = new ArrayList<>(all(Cli.commandLine()));
+        out.addAll(all(BenchMain.commandLine()));
+        return out;
+    }
+
+    /** {@code c --help}, run through the entry point that holds {@code c}. */
+    static CliHarness.Result help(CommandLine c) {
+        List<String> args = new ArrayList<>(List.of(name(c).split(" ")));
+        String root = args.remove(0);
+        args.add("--help");
+        CommandLine entry = root.equals(BenchMain.commandLine().getCommandName()) ? BenchMain.commandLine()
+                : Cli.commandLine();
+        return CliHarness.run(entry, args.toArray(String[]::new));
+    }
+
     static String name(CommandLine c) {
         return c.getCommandSpec().qualifiedName();
     }
@@ -54,11 +72,8 @@ class HelpVocabularyTest {
     void everyHelpRunsAndStatesNoDefaultTheCodeDoesNotHave() {
         List<String> problems = new ArrayList<>();
         int checked = 0;
-        for (CommandLine c : all(Cli.commandLine())) {
-            List<String> args = new ArrayList<>(List.of(name(c).split(" ")));
-            args.remove(0);
-            args.add("--help");
-            CliHarness.Result r = CliHarness.run(args.toArray(String[]::new));
+        for (CommandLine c : everyCommand()) {
+            CliHarness.Result r = help(c);
             assertEquals(0, r.status(), name(c) + " --help: " + r.err());
             assertTrue(r.out().contains("Usage:"), name(c) + " --help prints its usage");
             assertTrue(!r.out().contains("${DEFAULT-VALUE}") && !r.out().contains("%n"), r.out());
@@ -118,7 +133,7 @@ class HelpVocabularyTest {
         Map<String, String> kinds = new LinkedHashMap<>();
         Map<String, String> where = new LinkedHashMap<>();
         List<String> problems = new ArrayList<>();
-        for (CommandLine c : all(Cli.commandLine())) {
+        for (CommandLine c : everyCommand()) {
             for (OptionSpec o : c.getCommandSpec().options()) {
                 for (String n : o.names()) {
                     if (RETIRED.containsKey(n)) {
@@ -164,7 +179,7 @@ class HelpVocabularyTest {
             CommandSpec s = Cli.commandLine().getSubcommands().get(cmd).getCommandSpec();
             assertTrue(s.findOption("--json") != null && s.findOption("--quiet") != null, cmd + " has --json, --quiet");
         }
-        assertTrue(Cli.commandLine().getSubcommands().get("bench").getSubcommands().get("vi").getCommandSpec()
+        assertTrue(BenchMain.commandLine().getSubcommands().get("vi").getCommandSpec()
                 .findOption("--discount") != null, "bench vi's discount is --discount");
     }
 }

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import io.github.qualmdp.bench.ChildRun;
 import io.github.qualmdp.data.WekaSupport;
 
 import java.io.ByteArrayInputStream;

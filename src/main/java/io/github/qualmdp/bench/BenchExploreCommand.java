@@ -1,5 +1,7 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
+import io.github.qualmdp.cli.ScenarioFlags;
+import io.github.qualmdp.cli.VersionProvider;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.scenario.Scenario;
@@ -23,7 +25,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp bench explore}: speed of random exploration and of writing its ARFF in this JVM;
+ * {@code BenchMain explore}: speed of random exploration and of writing its ARFF in this JVM;
  * with {@code --baseline-jar}, the whole {@code explore} command in child JVMs, this build and the
  * baseline alternately, measured from outside ({@link ChildRun}: CPU time of every thread).
  */

@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

@@ -1,5 +1,6 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
+import io.github.qualmdp.cli.VersionProvider;
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
@@ -29,7 +30,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp bench act}: the speed of policy queries. Draws states uniformly inside a model's
+ * {@code BenchMain act}: the speed of policy queries. Draws states uniformly inside a model's
  * domain into a temporary CSV, then times in this JVM reading the model and answering the file:
  * the first (cold) call, which is what one {@code act} call pays after the JVM starts, and the
  * median of warm repetitions, beside the time to read the same file's lines alone. The thread's CPU

@@ -1,5 +1,7 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
+import io.github.qualmdp.cli.ScenarioFlags;
+import io.github.qualmdp.cli.VersionProvider;
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionSchema;
@@ -31,7 +33,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp bench qtree}: time and peak heap of making the log, J48 (step 1), the Q-tree
+ * {@code BenchMain qtree}: time and peak heap of making the log, J48 (step 1), the Q-tree
  * conversion with its statistics (step 2) and qualification (steps 3–6). The log comes from the
  * simulator's random exploration of a scenario (its SCENARIO, the scenario's episode length,
  * {@code --seed} or the scenario's exploration seed; the Q-tree's domain is the scenario's area),
@@ -69,14 +71,14 @@ public final class BenchQtreeCommand implements Callable<Integer> {
         Box domain;
         if (synthetic) {
             long s = seed == null ? 1 : seed;
-            out.printf("qualmdp bench qtree: %,d synthetic transitions, seed %d, J48 %s, max heap %d MB%n",
+            out.printf("bench qtree: %,d synthetic transitions, seed %d, J48 %s, max heap %d MB%n",
                     transitions, s, J48Options.DEFAULTS.wekaOptions(), Runtime.getRuntime().maxMemory() >> 20);
             data = stage(out, "generate log", () -> log(transitions, s));
             domain = null;
         } else {
             Scenario sc = Scenarios.load(scenario);
             long s = seed == null ? sc.exploration().seed() : seed;
-            out.printf("qualmdp bench qtree: %,d transitions explored in %s, seed %d, J48 %s, max heap %d MB%n",
+            out.printf("bench qtree: %,d transitions explored in %s, seed %d, J48 %s, max heap %d MB%n",
                     transitions, sc.name(), s, J48Options.DEFAULTS.wekaOptions(), Runtime.getRuntime().maxMemory() >> 20);
             World world = new World(sc);
             data = stage(out, "explore (simulator)", () -> Explorer.explore(world, transitions,

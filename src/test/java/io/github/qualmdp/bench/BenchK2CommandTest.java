@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import org.junit.jupiter.api.Test;
 
@@ -8,14 +8,14 @@ import java.io.StringWriter;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** {@code qualmdp bench k2} runs both searches and reports identical structures (no timing asserted). */
+/** {@code BenchMain k2} runs both searches and reports identical structures (no timing asserted). */
 class BenchK2CommandTest {
     @Test
     void smallBenchRunsAndFindsIdenticalStructures() {
-        var cl = Cli.commandLine();
+        var cl = BenchMain.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out));
-        int code = cl.execute("bench", "k2", "--rows", "5000", "--repeat", "2", "--warmups", "1");
+        int code = cl.execute("k2", "--rows", "5000", "--repeat", "2", "--warmups", "1");
         assertEquals(0, code, out.toString());
         assertTrue(out.toString().contains("identical"), out.toString());
         assertTrue(out.toString().contains("Q_t1 <- Q_t"), out.toString());

@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import io.github.qualmdp.bn.CptEstimator;
 import io.github.qualmdp.bn.CptPrior;
@@ -7,6 +7,7 @@ import io.github.qualmdp.bn.K2Options;
 import io.github.qualmdp.bn.Score;
 import io.github.qualmdp.bn.Structure;
 import io.github.qualmdp.bn.SyntheticQualifiedData;
+import io.github.qualmdp.cli.VersionProvider;
 import io.github.qualmdp.data.DiscreteDataset;
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.data.WekaSupport;
@@ -21,7 +22,7 @@ import java.util.SplittableRandom;
 import java.util.concurrent.Callable;
 
 /**
- * {@code qualmdp bench k2}: our K2 against Weka's K2 (BayesNet + K2 -N -P u, class index 0,
+ * {@code BenchMain k2}: our K2 against Weka's K2 (BayesNet + K2 -N -P u, class index 0,
  * SimpleEstimator) on synthetic qualified-like data (or, given a SCENARIO, the pipeline's
  * qualified data of a scenario's exploration) of each size, in one run: checks the parent sets are
  * identical and prints, for the same warm-ups and the same number of timed runs on both sides

@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -19,7 +19,7 @@ class BenchExploreCommandTest {
         Files.writeString(work.resolve("this.arff"), "my log\n");
         Files.writeString(work.resolve("baseline.arff"), "my other log\n");
         Path jar = Files.writeString(tmp.resolve("not-a.jar"), "no jar: its child fails"); // this build's still runs
-        CliHarness.Result r = CliHarness.run("bench", "explore", "one-goal", "--transitions", "200", "--repeat", "1",
+        BenchHarness.Result r = BenchHarness.run("explore", "one-goal", "--transitions", "200", "--repeat", "1",
                 "--no-write", "--baseline-jar", jar.toString(), "--work", work.toString());
         assertEquals(1, r.status(), r.out() + r.err());
         assertTrue(r.out().contains("explore this     run 1:") && r.out().contains("exit 0"), r.out());

@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import java.util.ArrayList;
 import java.util.Arrays;

@@ -1,4 +1,4 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -8,15 +8,15 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** {@code qualmdp bench act} answers its random states (every one inside the domain) and prints its figures. */
+/** {@code BenchMain act} answers its random states (every one inside the domain) and prints its figures. */
 class BenchActCommandTest {
     @Test
     void aSmallBenchAnswersEveryState(@TempDir Path dir) {
         Path log = dir.resolve("e.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "1000", "--out", log.toString()).status());
-        assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", dir.resolve("m").toString(),
+        assertEquals(0, BenchHarness.qualmdp("explore", "one-goal", "--transitions", "1000", "--out", log.toString()).status());
+        assertEquals(0, BenchHarness.qualmdp("learn", "--data", log.toString(), "--out", dir.resolve("m").toString(),
                 "--no-grid").status());
-        CliHarness.Result r = CliHarness.run("bench", "act", "--model", dir.resolve("m/model.json").toString(),
+        BenchHarness.Result r = BenchHarness.run("act", "--model", dir.resolve("m/model.json").toString(),
                 "--rows", "2000", "--repeat", "1");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("answer 2,000 states") && r.out().contains("answering / reading"), r.out());

@@ -1,4 +1,6 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
+
+import io.github.qualmdp.cli.Cli;
 
 import org.junit.jupiter.api.Test;
 
@@ -22,14 +24,14 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** {@code qualmdp bench vi} runs on a small grid and prints its figures; the grid rows are right. */
+/** {@code BenchMain vi} runs on a small grid and prints its figures; the grid rows are right. */
 class BenchViCommandTest {
     @Test
     void smallRunPrintsBothParts() {
-        CommandLine cl = Cli.commandLine();
+        CommandLine cl = BenchMain.commandLine();
         StringWriter out = new StringWriter();
         cl.setOut(new PrintWriter(out));
-        int rc = cl.execute("bench", "vi", "--grid-side", "20", "--repeat", "3", "--max-seconds", "1", "--probe-mb", "2",
+        int rc = cl.execute("vi", "--grid-side", "20", "--repeat", "3", "--max-seconds", "1", "--probe-mb", "2",
                 "--probe-passes", "2", "--rounds", "1");
         assertEquals(0, rc, out.toString());
         String s = out.toString();
@@ -46,9 +48,9 @@ class BenchViCommandTest {
         Path stream = script(tmp.resolve("stream.sh"), "{\"bench\": \"stream\", \"read_best\": 10.0, \"read_med\": 9.5}");
         Path csr = script(tmp.resolve("csr.sh"), "{\"peer\": \"c_csr_f64\", \"sweeps\": 7, \"s_per_sweep\": 2.0e-4}");
         StringWriter out = new StringWriter();
-        CommandLine cl = Cli.commandLine();
+        CommandLine cl = BenchMain.commandLine();
         cl.setOut(new PrintWriter(out));
-        int rc = cl.execute("bench", "vi", "--grid-side", "3", "--repeat", "1", "--max-seconds", "1", "--probe-mb", "1",
+        int rc = cl.execute("vi", "--grid-side", "3", "--repeat", "1", "--max-seconds", "1", "--probe-mb", "1",
                 "--probe-passes", "1", "--rounds", "2", "--threads", "1", "--export-csr", dir.toString(),
                 "--peer-stream", stream.toString(), "--peer-csr", csr.toString());
         assertEquals(0, rc, out.toString());
@@ -74,7 +76,7 @@ class BenchViCommandTest {
             }
         }
         // the files exist now: not overwritten without --force (refused for that reason, naming a file)
-        CliHarness.Result again = CliHarness.run("bench", "vi", "--grid-side", "3", "--probe-mb", "1",
+        BenchHarness.Result again = BenchHarness.run("vi", "--grid-side", "3", "--probe-mb", "1",
                 "--export-csr", dir.toString());
         assertEquals(Cli.BAD_INPUT, again.status(), again.err());
         assertTrue(again.err().contains("indptr.i32") && again.err().contains("--force"), again.err());
@@ -85,7 +87,7 @@ class BenchViCommandTest {
     void anExportIntoAFolderHoldingOneOfItsFilesWritesNothing(@TempDir Path tmp) throws IOException {
         Path dir = Files.createDirectories(tmp.resolve("csr"));
         Files.writeString(dir.resolve("indices.i32"), "mine");
-        CliHarness.Result r = CliHarness.run("bench", "vi", "--grid-side", "3", "--probe-mb", "1", "--export-csr",
+        BenchHarness.Result r = BenchHarness.run("vi", "--grid-side", "3", "--probe-mb", "1", "--export-csr",
                 dir.toString());
         assertEquals(Cli.BAD_INPUT, r.status(), r.err());
         assertTrue(r.err().contains(dir.resolve("indices.i32") + ": exists; pass --force"), r.err());
@@ -99,9 +101,9 @@ class BenchViCommandTest {
     @Test
     void aPeerThatIsNotAProgramIsBadInput(@TempDir Path tmp) {
         StringWriter err = new StringWriter();
-        CommandLine cl = Cli.commandLine();
+        CommandLine cl = BenchMain.commandLine();
         cl.setErr(new PrintWriter(err));
-        int rc = cl.execute("bench", "vi", "--grid-side", "3", "--probe-mb", "1", "--probe-passes", "1",
+        int rc = cl.execute("vi", "--grid-side", "3", "--probe-mb", "1", "--probe-passes", "1",
                 "--peer-stream", tmp.resolve("missing").toString());
         assertEquals(Cli.BAD_INPUT, rc);
         assertTrue(err.toString().contains("missing") && err.toString().contains("cannot run"), err.toString());
@@ -122,7 +124,7 @@ class BenchViCommandTest {
 
     @Test
     void badGridIsBadInput() {
-        assertEquals(Cli.BAD_INPUT, Cli.commandLine().execute("bench", "vi", "--grid-side", "1"));
+        assertEquals(Cli.BAD_INPUT, BenchMain.commandLine().execute("vi", "--grid-side", "1"));
     }
 
     @Test

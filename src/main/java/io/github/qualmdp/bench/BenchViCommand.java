@@ -1,7 +1,8 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
 import io.github.qualmdp.bn.Cpt;
 import io.github.qualmdp.bn.Dbn;
+import io.github.qualmdp.cli.VersionProvider;
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.files.Json;
 import io.github.qualmdp.mdp.FactoredMdp;
@@ -35,7 +36,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp bench vi}: (a) value iteration on an N×N grid (default 1000×1000: 1M states, 4
+ * {@code BenchMain vi}: (a) value iteration on an N×N grid (default 1000×1000: 1M states, 4
  * actions, move 0.8 along the action and 0.1 along each perpendicular, walls keep the robot in
  * place) built through {@link FlatMdp#builder}: seconds per Jacobi sweep (mean over the sweeps to
  * converge, best of {@code --rounds}) at each thread count, beside the memory-bandwidth bound (the

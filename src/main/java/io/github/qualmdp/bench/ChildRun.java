@@ -1,4 +1,6 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
+
+import io.github.qualmdp.cli.Main;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -17,11 +19,11 @@ import java.util.Locale;
  * resident memory, through {@code /usr/bin/time} when it exists, else by polling the child's CPU
  * time (peak memory then unknown). What the benchmarks compare two builds by.
  */
-final class ChildRun {
+public final class ChildRun {
     private static final Path TIME = Path.of("/usr/bin/time");
 
     /** One run: exit status, CPU and wall seconds, peak resident set (bytes, -1 when unknown), its output. */
-    record Result(int status, double cpuSeconds, double wallSeconds, long maxRssBytes, String out, String err) {
+    public record Result(int status, double cpuSeconds, double wallSeconds, long maxRssBytes, String out, String err) {
         String figures() {
             return String.format(Locale.ROOT, "cpu %6.2f s  wall %6.2f s  peak RSS %s  exit %d", cpuSeconds, wallSeconds,
                     maxRssBytes < 0 ? "?" : (maxRssBytes >> 20) + " MB", status);
@@ -32,7 +34,7 @@ final class ChildRun {
     }
 
     /** {@code java [jvmArgs] -cp <this build> io.github.qualmdp.cli.Main args…}. */
-    static List<String> self(List<String> jvmArgs, List<String> args) {
+    public static List<String> self(List<String> jvmArgs, List<String> args) {
         List<String> c = new ArrayList<>();
         c.add(javaBinary());
         c.addAll(jvmArgs);
@@ -59,7 +61,7 @@ final class ChildRun {
     }
 
     /** Runs {@code command} to its end, its output captured in files under {@code work}. */
-    static Result run(List<String> command, Path work) {
+    public static Result run(List<String> command, Path work) {
         try {
             Files.createDirectories(work);
             Path out = Files.createTempFile(work, "child-", ".out");

@@ -1,5 +1,7 @@
-package io.github.qualmdp.cli;
+package io.github.qualmdp.bench;
 
+import io.github.qualmdp.cli.ScenarioFlags;
+import io.github.qualmdp.cli.VersionProvider;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.scenario.Scenario;
@@ -23,7 +25,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp bench learn}: {@code learn} on a large log, in child JVMs measured from outside
+ * {@code BenchMain learn}: {@code learn} on a large log, in child JVMs measured from outside
  * (CPU time of the whole JVM, peak memory; {@link ChildRun}), optionally side by side with another
  * build's jar ({@code --baseline-jar}), alternating the two, the same number of runs each. The log
  * is explored once with this build and kept in the work folder for the next call.
