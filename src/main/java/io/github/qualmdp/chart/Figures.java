@@ -74,14 +74,14 @@ public final class Figures {
         ModelView q = run.qualitative();
         ModelView g = run.grid();
         ModelView r = run.refined();
-        double[] rewards = AreaCharts.rewardRange(run);
+        double[] rewards = AreaGeometry.rewardRange(run);
         if (run.plane() == null) {
             f.add(() -> new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
                     "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
             return f;
         }
-        double aspect = AreaCharts.aspect(run);
-        double[] range = AreaCharts.valueRange(run);
+        double aspect = AreaGeometry.aspect(run);
+        double[] range = AreaGeometry.valueRange(run);
         if (run.scenario() != null) {
             f.add(() -> new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
         }

@@ -64,7 +64,7 @@ public record Plane(String x, String y, Area area, int xIndex, int yIndex, doubl
             }
             Diagnostics.Variable dv = d == null ? null : d.variable(name);
             base[v] = dv != null ? dv.typical() : 0;
-            fixed.add(name + " = " + (schema.variable(v).isNumeric() ? AreaCharts.number(base[v])
+            fixed.add(name + " = " + (schema.variable(v).isNumeric() ? AreaGeometry.number(base[v])
                     : schema.variable(v).values().get((int) base[v])));
         }
         double[] rx = range(axes.get(0), t, d);

@@ -49,7 +49,7 @@ public final class RewardTreeFigure {
 
     /** The reward tree of model {@code m} (its Q-tree), about {@code width} x {@code height} pixels. */
     public static BufferedImage render(ModelView m, Scenario s, String title, int width, int height) {
-        return render(m, AreaCharts.rewardRange(s), title, width, height);
+        return render(m, AreaGeometry.rewardRange(s), title, width, height);
     }
 
     /** The reward tree of model {@code m}, its leaves coloured on the reward scale {@code rewardRange} ({@code {lo, hi}}). */
@@ -181,7 +181,7 @@ public final class RewardTreeFigure {
     }
 
     private String[] leafText(QState q) {
-        return new String[] {q.name(), Double.isNaN(q.reward()) ? "no data" : "r " + AreaCharts.signed(q.reward())};
+        return new String[] {q.name(), Double.isNaN(q.reward()) ? "no data" : "r " + AreaGeometry.signed(q.reward())};
     }
 
     private double nodeWidth(QNode n) {

@@ -1,6 +1,6 @@
 package io.github.qualmdp.viewer;
 
-import io.github.qualmdp.chart.AreaCharts;
+import io.github.qualmdp.chart.AreaGeometry;
 import io.github.qualmdp.chart.RunData;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.sim.World;
@@ -25,13 +25,13 @@ public final class HoverInfo {
         ModelView m = model == null ? run.qualitative() : model;
         World w = run.world();
         StringBuilder b = new StringBuilder(w != null ? String.format(Locale.ROOT, "x %.2f m, y %.2f m", x, y)
-                : String.format(Locale.ROOT, "%s %s, %s %s", run.plane().x(), AreaCharts.number(x), run.plane().y(),
-                AreaCharts.number(y)));
+                : String.format(Locale.ROOT, "%s %s, %s %s", run.plane().x(), AreaGeometry.number(x), run.plane().y(),
+                AreaGeometry.number(y)));
         if (w != null && !w.isFree(x, y)) {
             return b.append("  |  obstacle").toString();
         }
         if (w != null) {
-            b.append(String.format(Locale.ROOT, "  |  reward %s", AreaCharts.rewardLabel(w.reward(x, y))));
+            b.append(String.format(Locale.ROOT, "  |  reward %s", AreaGeometry.rewardLabel(w.reward(x, y))));
             if (w.hasBoundSensors()) {
                 b.append("  |  boundX ").append(World.BOUND_VALUES.get(w.boundX(x)))
                         .append(", boundY ").append(World.BOUND_VALUES.get(w.boundY(y)));
@@ -40,7 +40,7 @@ public final class HoverInfo {
             b.append("  |  ").append(run.plane().fixed());
         }
         double[] s = run.observe(x, y);
-        b.append("  |  ").append(m.kind()).append(": ").append(AreaCharts.qstateAt(run, m, x, y))
+        b.append("  |  ").append(m.kind()).append(": ").append(AreaGeometry.qstateAt(run, m, x, y))
                 .append(", action ").append(m.actionName(s))
                 .append(String.format(Locale.ROOT, ", value %.3f", m.value(s)));
         if (run.oracle() != null) {

@@ -118,7 +118,7 @@ class FiguresTest {
         io.github.qualmdp.scenario.Area a = run.scenario().area();
         io.github.qualmdp.eval.LossMap m = new io.github.qualmdp.eval.LossMap(a, loss, 1);
         Rendered r = Rendered.of(AreaCharts.loss(run, run.grid(), m, 8, "loss"), 800, 800,
-                AreaCharts.aspect(run.scenario()));
+                AreaGeometry.aspect(run.scenario()));
         Color top = medianAlong(r, a.xMin() + 0.125 * a.width());
         Color some = medianAlong(r, a.xMin() + 0.375 * a.width());
         Color none = medianAlong(r, a.xMin() + 0.625 * a.width());
@@ -134,7 +134,7 @@ class FiguresTest {
 
     @Test
     void areaShowsGoalsInBlueDarkerForHigherRewardAndZonesInYellowDarkerForMoreNegative() {
-        Rendered r = Rendered.of(AreaCharts.area(run), 800, 800, AreaCharts.aspect(run.scenario()));
+        Rendered r = Rendered.of(AreaCharts.area(run), 800, 800, AreaGeometry.aspect(run.scenario()));
         Color high = r.colourAt(inside(region("goal-high"))[0], inside(region("goal-high"))[1]);
         Color low = r.colourAt(inside(region("goal-low"))[0], inside(region("goal-low"))[1]);
         Color deep = r.colourAt(inside(region("pit-deep"))[0], inside(region("pit-deep"))[1]);
@@ -162,12 +162,12 @@ class FiguresTest {
         QState best = m.qstates().stream().max(Comparator.comparingDouble(QState::reward)).orElseThrow();
         QState worst = m.qstates().stream().min(Comparator.comparingDouble(QState::reward)).orElseThrow();
         assertTrue(best.reward() > 0 && worst.reward() < 0);
-        double[] b = AreaCharts.xy(m, best, run.scenario().area());
-        double[] w = AreaCharts.xy(m, worst, run.scenario().area());
+        double[] b = AreaGeometry.xy(m, best, run.scenario().area());
+        double[] w = AreaGeometry.xy(m, worst, run.scenario().area());
         assertTrue(bluish(r.colourAt((b[0] + b[1]) / 2, b[2] + 0.15 * (b[3] - b[2]))));
         assertTrue(yellowish(r.colourAt((w[0] + w[1]) / 2, w[2] + 0.15 * (w[3] - w[2]))));
         // every box is outlined: the pixel on a shared edge between two boxes is dark
-        double[] e = AreaCharts.xy(m, m.qstates().get(0), run.scenario().area());
+        double[] e = AreaGeometry.xy(m, m.qstates().get(0), run.scenario().area());
         double edgeX = e[1];
         Point2D px = r.toPixel(edgeX, (e[2] + e[3]) / 2);
         double min = 255;
@@ -196,7 +196,7 @@ class FiguresTest {
         Rendered r = Rendered.of(AreaCharts.policy(run, m, "p"), 800, 800, 1);
         double ppm = r.dataArea().getWidth() / run.scenario().area().width();
         int checked = 0;
-        for (AreaCharts.PolicyArrow a : AreaCharts.arrows(run, m)) {
+        for (AreaGeometry.PolicyArrow a : AreaGeometry.arrows(run, m)) {
             double fromStart = Math.hypot(a.x() - run.scenario().start().x(), a.y() - run.scenario().start().y());
             if (!a.main() || a.length() * ppm < 20 || checked >= maxChecked || fromStart < 0.6) {
                 continue;
@@ -257,7 +257,7 @@ class FiguresTest {
 
     @Test
     void heatMapsAreBrighterAtTheBestGoalThanAtTheWorstZone() {
-        double[] range = AreaCharts.valueRange(run);
+        double[] range = AreaGeometry.valueRange(run);
         double[] goal = inside(region("goal-high"));
         double[] pit = inside(region("pit-deep"));
         for (Rendered r : List.of(
