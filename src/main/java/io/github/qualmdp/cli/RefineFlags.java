@@ -1,6 +1,7 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.InvalidInputException;
+import io.github.qualmdp.refine.Criterion;
 import io.github.qualmdp.refine.RefineOptions;
 
 import picocli.CommandLine.Option;
@@ -12,12 +13,13 @@ import picocli.CommandLine.Option;
  */
 public final class RefineFlags {
     @Option(names = "--refine", arity = "0..1", fallbackValue = "default", paramLabel = "CRITERION",
+            completionCandidates = Criterion.Labels.class,
             description = "Refine the q-states: default (gap,obstacle,extent,reference,spread,regret: splits that keep most of the "
                 + "policy of a finer grid learned from the same samples (12 samples a cell on average, at most half a "
                 + "step and no more cells than --limit qstates; a sample's loss weighed by how much that grid's policy visits it), in turn with splits "
                 + "where its values spread most inside a box, then rounds that split where the refined model's own policy loses most by that grid's values; after "
                 + "every split a box that holds both sides of an obstacle, by its samples' gap or by the motion prior's map "
-                + "of the free space, is split at it, and a rewarded box that reaches far past its samples into background is cut back to them), or reward-size, wall, gap, obstacle, extent, size-cap, reference, spread, regret, value, policy, blocked, gradient, or a comma-separated list "
+                + "of the free space, is split at it, and a rewarded box that reaches far past its samples into background is cut back to them), or ${COMPLETION-CANDIDATES}, or a comma-separated list "
                 + "(default when given without a value).")
     String refine;
 

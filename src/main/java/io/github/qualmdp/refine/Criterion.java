@@ -2,50 +2,100 @@ package io.github.qualmdp.refine;
 
 import io.github.qualmdp.motion.OccupancyMap;
 
+import java.util.Arrays;
+import java.util.Iterator;
+import java.util.List;
 import java.util.Locale;
+import java.util.function.Function;
 
 /**
- * Why a q-state is split: the names of the criteria a refinement can use, each implemented by one
- * {@link SplitCriterion}, and the {@link Phase} of the refinement each runs in. See each class for
- * what it measures and the unit of its gain.
+ * Why a q-state is split: the registry of the criteria a refinement can use. Each constant is one
+ * entry, its label, the {@link Phase} it runs in, what it {@link Reads reads} and the factory of
+ * its {@link SplitCriterion}, so that adding a criterion touches this one place (its class aside);
+ * the labels {@link #parse} names and the {@code --refine} help lists come from here. See each class
+ * for what it measures and the unit of its gain.
  */
 public enum Criterion {
     /** Rewarded q-states halved until "stay inside" is representable ({@link RewardSize}). */
-    REWARD_SIZE("reward-size"),
+    REWARD_SIZE("reward-size", Phase.STRUCTURE, Reads.NOTHING, c -> new RewardSize(c.options().rewardSteps() * c.step(),
+            c.background())),
     /** Obstacle faces and ends found from blocked moves ({@link WallSplit}). */
-    WALL("wall"),
+    WALL("wall", Phase.STRUCTURE, Reads.NOTHING, c -> new WallSplit()),
     /** Boxes that hold both sides of an obstacle, split at it after every split ({@link ObstacleGap}). */
-    GAP("gap"),
+    GAP("gap", Phase.CLOSURE, Reads.NOTHING, c -> new ObstacleGap(2 * c.noise())),
     /** Boxes that an obstacle of the occupancy map crosses, split at it after every split ({@link MapObstacle}). */
-    OBSTACLE("obstacle"),
+    OBSTACLE("obstacle", Phase.CLOSURE, Reads.MAP, c -> new MapObstacle(c.map())),
     /** Rewarded boxes cut back to their samples' extent, after every split ({@link RewardExtent}). */
-    EXTENT("extent"),
+    EXTENT("extent", Phase.CLOSURE, Reads.NOTHING, c -> new RewardExtent(c.background(), c.density())),
     /** A cap on a q-state's side ({@link SizeCap}). */
-    SIZE_CAP("size-cap"),
+    SIZE_CAP("size-cap", Phase.STRUCTURE, Reads.NOTHING, c -> new SizeCap(c.options().capSteps() * c.step())),
     /** The policy of a finer reference model kept ({@link ReferencePolicy}). */
-    REFERENCE("reference"),
+    REFERENCE("reference", Phase.REFERENCE, Reads.REFERENCE, c -> new ReferencePolicy(c.reference(), c.minSide())),
     /** The values of that reference kept where they spread inside a box ({@link ReferenceSpread}). */
-    SPREAD("spread"),
+    SPREAD("spread", Phase.REFERENCE, Reads.REFERENCE, c -> new ReferenceSpread(c.reference(), c.minSide())),
     /** The refined model's own policy's regret by the reference's values ({@link ReferenceRegret}). */
-    REGRET("regret"),
+    REGRET("regret", Phase.SOLUTION, Reads.REFERENCE, c -> new ReferenceRegret(c.reference(), c.minSide())),
     /** Value disagreement of the one-step lookahead targets ({@link ValueSplit}). */
-    VALUE("value"),
+    VALUE("value", Phase.SOLUTION, Reads.NOTHING, c -> new ValueSplit(c.options().minGain())),
     /** Policy disagreement of the one-step lookahead targets ({@link PolicySplit}). */
-    POLICY("policy"),
+    POLICY("policy", Phase.SOLUTION, Reads.NOTHING, c -> new PolicySplit(c.options().minGain())),
     /** Blocked-move boundaries ({@link BlockedSplit}). */
-    BLOCKED("blocked"),
+    BLOCKED("blocked", Phase.SOLUTION, Reads.NOTHING, c -> new BlockedSplit(c.options().minGain())),
     /** Value-gradient halvings, an adaptive quadtree on V ({@link Gradient}). */
-    GRADIENT("gradient");
+    GRADIENT("gradient", Phase.SOLUTION, Reads.NOTHING, c -> new Gradient());
 
     private final String label;
+    private final Phase phase;
+    private final Reads reads;
+    private final Function<Context, SplitCriterion> factory;
 
-    Criterion(String label) {
+    Criterion(String label, Phase phase, Reads reads, Function<Context, SplitCriterion> factory) {
         this.label = label;
+        this.phase = phase;
+        this.reads = reads;
+        this.factory = factory;
     }
 
     /** The name used on the command line, in files and tables. */
     public String label() {
         return label;
+    }
+
+    /** The labels of every criterion, in declaration order: the values {@code --refine} accepts. */
+    public static List<String> labels() {
+        return Arrays.stream(values()).map(Criterion::label).toList();
+    }
+
+    /** {@link #labels()} for picocli's {@code ${COMPLETION-CANDIDATES}} in the {@code --refine} help. */
+    public static final class Labels implements Iterable<String> {
+        @Override
+        public Iterator<String> iterator() {
+            return labels().iterator();
+        }
+    }
+
+    /** What a criterion reads besides the samples and the current partition. */
+    public enum Reads {
+        /** Nothing more. */
+        NOTHING,
+        /** The reference model ({@link ReferenceValues}) that the reference criteria share. */
+        REFERENCE,
+        /** The motion prior's {@link OccupancyMap}. */
+        MAP
+    }
+
+    /**
+     * What a criterion is built from: the refinement's options, its move of {@code step} metres with
+     * a noise of {@code noise} metres, the background reward ({@link io.github.qualmdp.learn.Learner#background}
+     * of the base Q-tree), the log's samples per unit volume, and the reference and the occupancy
+     * map (each null unless a chosen criterion reads it).
+     */
+    public record Context(RefineOptions options, double step, double noise, double background, double density,
+                          ReferenceValues reference, OccupancyMap map) {
+        /** The narrowest side a reference split leaves: half of the options' least side. */
+        double minSide() {
+            return options.minSideSteps() * step / 2;
+        }
     }
 
     /** When a criterion runs. */
@@ -68,50 +118,22 @@ public enum Criterion {
 
     /** The phase the criterion runs in. */
     public Phase phase() {
-        return switch (this) {
-            case REWARD_SIZE, WALL, SIZE_CAP -> Phase.STRUCTURE;
-            case GAP, OBSTACLE, EXTENT -> Phase.CLOSURE;
-            case REFERENCE, SPREAD -> Phase.REFERENCE;
-            case REGRET, VALUE, POLICY, BLOCKED, GRADIENT -> Phase.SOLUTION;
-        };
+        return phase;
     }
 
-    /**
-     * The criterion's implementation for a refinement with options {@code o} whose move is
-     * {@code step} metres with a noise of {@code noise} metres, whose background reward
-     * ({@link io.github.qualmdp.learn.Learner#background} of the base Q-tree) is {@code background}
-     * and whose log holds {@code density} samples per unit volume; {@code reference} gives the
-     * reference model that the reference criteria share (null unless one of them
-     * {@link #readsReference() reads it}), {@code map} the motion prior's occupancy map (null unless
-     * one {@link #readsMap() reads it}).
-     */
-    SplitCriterion instance(RefineOptions o, double step, double noise, double background, double density,
-                            ReferenceValues reference, OccupancyMap map) {
-        return switch (this) {
-            case REWARD_SIZE -> new RewardSize(o.rewardSteps() * step, background);
-            case WALL -> new WallSplit();
-            case GAP -> new ObstacleGap(2 * noise);
-            case OBSTACLE -> new MapObstacle(map);
-            case EXTENT -> new RewardExtent(background, density);
-            case SIZE_CAP -> new SizeCap(o.capSteps() * step);
-            case REFERENCE -> new ReferencePolicy(reference, o.minSideSteps() * step / 2);
-            case SPREAD -> new ReferenceSpread(reference, o.minSideSteps() * step / 2);
-            case REGRET -> new ReferenceRegret(reference, o.minSideSteps() * step / 2);
-            case VALUE -> new ValueSplit(o.minGain());
-            case POLICY -> new PolicySplit(o.minGain());
-            case BLOCKED -> new BlockedSplit(o.minGain());
-            case GRADIENT -> new Gradient();
-        };
+    /** The criterion's implementation for a refinement of context {@code c}. */
+    SplitCriterion instance(Context c) {
+        return factory.apply(c);
     }
 
     /** Whether the criterion reads the motion prior's {@link OccupancyMap}. */
     public boolean readsMap() {
-        return this == OBSTACLE;
+        return reads == Reads.MAP;
     }
 
     /** Whether the criterion reads the reference model ({@link ReferenceValues}). */
     public boolean readsReference() {
-        return this == REFERENCE || this == SPREAD || this == REGRET;
+        return reads == Reads.REFERENCE;
     }
 
     /** The criterion of {@code label} (case-insensitive; {@code _} accepted for {@code -}). */
@@ -123,6 +145,6 @@ public enum Criterion {
             }
         }
         throw new IllegalArgumentException("unknown refinement criterion '" + label + "', expected one of "
-                + "reward-size, wall, gap, obstacle, extent, size-cap, reference, spread, regret, value, policy, blocked, gradient");
+                + String.join(", ", labels()));
     }
 }

@@ -109,9 +109,10 @@ public final class Refiner {
             MotionPrior mp = learn.motion() != null ? learn.motion() : MotionPrior.defaults();
             map = OccupancyMap.of(base0.domain(), smp.t, smp.t1, smp.action, mp.visitsPerCell(), mp.cellSteps());
         }
+        Criterion.Context context = new Criterion.Context(o, step, smp.noise(), background, density, ref, map);
         for (Criterion c : Criterion.values()) {
             if (o.criteria().contains(c)) {
-                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, density, ref, map));
+                phases.get(c.phase()).add(c.instance(context));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
