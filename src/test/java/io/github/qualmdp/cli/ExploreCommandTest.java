@@ -26,72 +26,115 @@ class ExploreCommandTest {
         return CliHarness.run(args);
     }
 
-    static Path bad(String name) {
+    /** The scenario every bad case edits: valid as it is (the scenarios-bad cases change one field each). */
+    static final String BASE = resource("/scenarios-bad/base.json");
+
+    static String resource(String name) {
         try {
-            return Path.of(ExploreCommandTest.class.getResource("/scenarios-bad/" + name).toURI());
-        } catch (URISyntaxException e) {
+            return Files.readString(Path.of(ExploreCommandTest.class.getResource(name).toURI()));
+        } catch (IOException | URISyntaxException e) {
             throw new IllegalStateException(e);
         }
     }
 
+    /** {@link #BASE} with its one occurrence of {@code field} replaced by {@code edited}. */
+    static String edit(String field, String edited) {
+        int at = BASE.indexOf(field);
+        if (at < 0 || BASE.indexOf(field, at + 1) >= 0) {
+            throw new IllegalArgumentException("not one '" + field + "' in the base scenario");
+        }
+        return BASE.substring(0, at) + edited + BASE.substring(at + field.length());
+    }
+
+    /** The bad scenario {@code name} written into {@code dir}: its text, and the fault its message names. */
+    static Path bad(Path dir, String name, String text) {
+        try {
+            return Files.writeString(dir.resolve(name), text);
+        } catch (IOException e) {
+            throw new IllegalStateException(e);
+        }
+    }
+
+    static Arguments badCase(String name, String field, String edited, String expected) {
+        return Arguments.of(name, edit(field, edited), expected);
+    }
+
+    static final String STEP = "\"step\": 0.5,";
+    static final String NOISE = "\"noise\": {\"slip\": 0.1, \"sigma\": 0.05}";
+    static final String AREA = "\"area\": {\"xMin\": 0, \"xMax\": 10, \"yMin\": 0, \"yMax\": 10}";
+    static final String START = "\"start\": {\"x\": 0.25, \"y\": 0.25}";
+    static final String GOAL = "\"name\": \"goal\", \"shape\": \"rect\", \"xMin\": 7.3, \"xMax\": 9.1, \"yMin\": 7.7, \"yMax\": 9.4, \"reward\": 10";
+    static final String WALL = "{\"shape\": \"rect\", \"xMin\": 4.1, \"xMax\": 4.15, \"yMin\": 3.9, \"yMax\": 10}";
+    static final String EXPLORATION = "\"transitions\": 200, \"episodeLength\": 40";
+    static final String NAME = "\"name\": \"bad\"";
+
     static Stream<Arguments> badScenarios() {
         return Stream.of(
-                Arguments.of("malformed.json", "malformed JSON"),
-                Arguments.of("malformed-nested.json", "malformed-nested.json:3:89: malformed JSON"),
-                Arguments.of("empty.json", "empty file"),
-                Arguments.of("unknown-field.json", "unknown field 'stpe'"),
-                Arguments.of("unknown-region-field.json", "unknown field 'regions[0].colour'"),
-                Arguments.of("missing-area.json", "area: missing"),
-                Arguments.of("x-min-not-below-max.json", "area: xMin"),
-                Arguments.of("y-min-not-below-max.json", "area: yMin"),
-                Arguments.of("step-zero.json", "step = 0"),
-                Arguments.of("step-negative.json", "step = -0.5"),
-                Arguments.of("step-not-a-number.json", "field 'step': expected a number"),
-                Arguments.of("slip-above-one.json", "noise: slip = 1.5"),
-                Arguments.of("slip-negative.json", "noise: slip = -0.1"),
-                Arguments.of("sigma-negative.json", "noise: sigma = -0.05"),
-                Arguments.of("discount-one.json", "discount = 1"),
-                Arguments.of("discount-zero.json", "discount = 0"),
-                Arguments.of("region-outside.json", "regions[0] (goal)"),
-                Arguments.of("region-unknown-shape.json", "regions[0].shape"),
-                Arguments.of("region-missing-reward.json", "regions[0].reward: missing"),
-                Arguments.of("obstacle-outside.json", "obstacles[0]"),
-                Arguments.of("start-in-obstacle.json", "start (4.12, 5.0) is inside obstacles[0]"),
-                Arguments.of("start-outside.json", "start (-1.0, 5.0) is outside the area"),
-                Arguments.of("no-free-space.json", "obstacles cover the whole area"),
-                Arguments.of("transitions-zero.json", "exploration: transitions = 0"),
-                Arguments.of("transitions-not-integer.json", "field 'exploration.transitions': expected an integer"),
-                Arguments.of("episode-length-negative.json", "exploration: episodeLength = -3"),
+                badCase("malformed.json", STEP, "\"step\": 0.5", "malformed JSON"),
+                // a fault inside a nested object, named by its own line and column
+                Arguments.of("malformed-nested.json", "{\n  \"area\": {\"xMin\": 0, \"xMax\": 10, \"yMin\": 0, \"yMax\": 10},\n"
+                        + "  \"regions\": [{\"shape\": \"rect\", \"xMin\": 1, \"xMax\": 3, \"yMin\": 1, \"yMax\": 3, \"reward\": 1,}]\n}\n",
+                        "malformed-nested.json:3:89: malformed JSON"),
+                Arguments.of("empty.json", "", "empty file"),
+                badCase("unknown-field.json", STEP, "\"stpe\": 0.5,", "unknown field 'stpe'"),
+                badCase("unknown-region-field.json", GOAL, GOAL + ", \"colour\": \"blue\"", "unknown field 'regions[0].colour'"),
+                badCase("missing-area.json", "  " + AREA + ",\n", "", "area: missing"),
+                badCase("x-min-not-below-max.json", AREA, AREA.replace("\"xMin\": 0", "\"xMin\": 10"), "area: xMin"),
+                badCase("y-min-not-below-max.json", AREA, AREA.replace("\"yMin\": 0", "\"yMin\": 11"), "area: yMin"),
+                badCase("step-zero.json", STEP, "\"step\": 0,", "step = 0"),
+                badCase("step-negative.json", STEP, "\"step\": -0.5,", "step = -0.5"),
+                badCase("step-not-a-number.json", STEP, "\"step\": \"half a metre\",", "field 'step': expected a number"),
+                badCase("slip-above-one.json", NOISE, NOISE.replace("0.1", "1.5"), "noise: slip = 1.5"),
+                badCase("slip-negative.json", NOISE, NOISE.replace("0.1", "-0.1"), "noise: slip = -0.1"),
+                badCase("sigma-negative.json", NOISE, NOISE.replace("0.05", "-0.05"), "noise: sigma = -0.05"),
+                badCase("discount-one.json", "\"discount\": 0.9", "\"discount\": 1", "discount = 1"),
+                badCase("discount-zero.json", "\"discount\": 0.9", "\"discount\": 0", "discount = 0"),
+                badCase("region-outside.json", GOAL, GOAL.replace("9.1", "10.1"), "regions[0] (goal)"),
+                badCase("region-unknown-shape.json", GOAL, GOAL.replace("rect", "box"), "regions[0].shape"),
+                badCase("region-missing-reward.json", GOAL, GOAL.replace(", \"reward\": 10", ""), "regions[0].reward: missing"),
+                badCase("obstacle-outside.json", WALL, WALL.replace("\"yMax\": 10", "\"yMax\": 10.5"), "obstacles[0]"),
+                badCase("start-in-obstacle.json", START, "\"start\": {\"x\": 4.12, \"y\": 5}", "start (4.12, 5.0) is inside obstacles[0]"),
+                badCase("start-outside.json", START, "\"start\": {\"x\": -1, \"y\": 5}", "start (-1.0, 5.0) is outside the area"),
+                badCase("no-free-space.json", WALL, "{\"shape\": \"rect\", \"xMin\": 0, \"xMax\": 6, \"yMin\": 0, \"yMax\": 10}, "
+                        + "{\"shape\": \"circle\", \"cx\": 8, \"cy\": 5, \"r\": 0.5}, "
+                        + "{\"shape\": \"rect\", \"xMin\": 5.5, \"xMax\": 10, \"yMin\": 0, \"yMax\": 10}", "obstacles cover the whole area"),
+                badCase("transitions-zero.json", EXPLORATION, "\"transitions\": 0, \"episodeLength\": 40", "exploration: transitions = 0"),
+                badCase("transitions-not-integer.json", EXPLORATION, "\"transitions\": 200.5, \"episodeLength\": 40",
+                        "field 'exploration.transitions': expected an integer"),
+                badCase("episode-length-negative.json", EXPLORATION, "\"transitions\": 200, \"episodeLength\": -3",
+                        "exploration: episodeLength = -3"),
                 // issue 13, items 2, 10 and 14
-                Arguments.of("name-climbs-out.json", "name '../../../../esc' must be a plain file name"),
-                Arguments.of("name-a-number.json", "field 'name': expected a string"),
-                Arguments.of("name-with-nul.json", "name 'a\\u0000b' must be a plain file name"),
-                Arguments.of("name-dot-dot.json", "name '..' must be a plain file name"),
-                Arguments.of("step-null.json", "field 'step' is null; give a value or leave the field out"),
-                Arguments.of("step-larger-than-area.json", "step = 50.0 must be smaller than the area's sides"),
-                Arguments.of("step-1e308.json", "step = 1.0E308 must be smaller than the area's sides"),
-                Arguments.of("sigma-huge.json", "noise.sigma = 1000000.0 must be at most the step"),
-                Arguments.of("area-1e308.json", "the area's sides Infinity x Infinity m must be finite"),
-                Arguments.of("step-nan.json", "'NaN' is not a number JSON allows"),
-                Arguments.of("sigma-infinity.json", "'Infinity' is not a number JSON allows"));
+                badCase("name-climbs-out.json", NAME, "\"name\": \"../../../../esc\"", "name '../../../../esc' must be a plain file name"),
+                badCase("name-a-number.json", NAME, "\"name\": 42", "field 'name': expected a string"),
+                badCase("name-with-nul.json", NAME, "\"name\": \"a\\u0000b\"", "name 'a\\u0000b' must be a plain file name"),
+                badCase("name-dot-dot.json", NAME, "\"name\": \"..\"", "name '..' must be a plain file name"),
+                badCase("step-null.json", STEP, "\"step\": null,", "field 'step' is null; give a value or leave the field out"),
+                badCase("step-larger-than-area.json", STEP, "\"step\": 50,", "step = 50.0 must be smaller than the area's sides"),
+                badCase("step-1e308.json", STEP, "\"step\": 1e308,", "step = 1.0E308 must be smaller than the area's sides"),
+                badCase("sigma-huge.json", NOISE, NOISE.replace("0.05", "1000000"), "noise.sigma = 1000000.0 must be at most the step"),
+                badCase("area-1e308.json", AREA, "\"area\": {\"xMin\": -1e308, \"xMax\": 1e308, \"yMin\": -1e308, \"yMax\": 1e308}",
+                        "the area's sides Infinity x Infinity m must be finite"),
+                badCase("step-nan.json", STEP, "\"step\": NaN,", "'NaN' is not a number JSON allows"),
+                badCase("sigma-infinity.json", NOISE, NOISE.replace("0.05", "Infinity"), "'Infinity' is not a number JSON allows"));
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("badScenarios")
-    void aBadScenarioIsBadInputNamingFileAndField(String file, String expected, @TempDir Path dir) {
+    void aBadScenarioIsBadInputNamingFileAndField(String file, String text, String expected, @TempDir Path dir) {
         Path out = dir.resolve("e.arff");
-        CliHarness.Result r = run("explore", bad(file).toString(), "--out", out.toString());
+        Path scenario = bad(dir, file, text);
+        CliHarness.Result r = run("explore", scenario.toString(), "--out", out.toString());
         assertEquals(Cli.BAD_INPUT, r.status(), r.err());
         String line = r.err().strip();
         assertEquals(1, line.lines().count(), "one line: " + line);
-        assertTrue(line.startsWith("qualmdp: " + bad(file)), line);
+        assertTrue(line.startsWith("qualmdp: " + scenario), line);
         assertTrue(line.contains(expected), "expected '" + expected + "' in: " + line);
         assertFalse(Files.exists(out));
     }
 
     @Test
-    void malformedJsonNamesLineAndColumn() {
-        CliHarness.Result r = run("explore", bad("malformed.json").toString());
+    void malformedJsonNamesLineAndColumn(@TempDir Path dir) {
+        CliHarness.Result r = run("explore", bad(dir, "malformed.json", edit(STEP, "\"step\": 0.5")).toString());
         assertTrue(r.err().matches("(?s)qualmdp: .*malformed\\.json:\\d+:\\d+: malformed JSON.*"), r.err());
     }
 

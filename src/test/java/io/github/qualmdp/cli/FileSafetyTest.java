@@ -316,15 +316,14 @@ class FileSafetyTest {
         Path sc = tmp.resolve("huge.json");
         Files.writeString(sc, "{\"name\": \"huge\", \"area\": {\"xMin\": 0, \"xMax\": 1000000, \"yMin\": 0, "
                 + "\"yMax\": 1000000}}");
-        long t0 = System.nanoTime();
         CliHarness.Result r = CliHarness.run("run", sc.toString(), "--out", tmp.resolve("huge").toString());
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("4.00e+14 cells") && r.err().contains("--oracle-cell"), r.err());
         r = CliHarness.run("run", sc.toString(), "--out", tmp.resolve("huge").toString(), "--oracle-cell", "10000");
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("--grid-cell"), r.err());
+        // refused before any work: one line and no stage's progress line, and no folder made
         assertEquals(1, r.err().lines().count(), r.err());
-        assertTrue((System.nanoTime() - t0) / 1e9 < 20, "refused before any work");
         assertFalse(Files.exists(tmp.resolve("huge")));
         r = CliHarness.run("run", "one-goal", "--out", tmp.resolve("fine").toString(), "--oracle-cell", "0.0005");
         assertEquals(1, r.status(), r.err());
