@@ -147,8 +147,7 @@ class AbstractCommandTest {
     /** The motion prior's lattice: its weight reaches the grid's CPTs, 0 is the positions alone, a bad one is exit 2. */
     @Test
     void motionLatticeChangesTheGridsMovesAndRejectsABadWeight(@TempDir Path dir) throws Exception {
-        Path data = dir.resolve("log.arff");
-        assertEquals(0, run("explore", "one-goal", "--transitions", "2000", "--out", data.toString()).status());
+        Path data = OneGoalLog.explore(dir.resolve("log.arff"), 2000);
         List<String> dbns = new java.util.ArrayList<>();
         for (String w : new String[] {"0", "32", null}) {
             Path out = dir.resolve("m" + w);

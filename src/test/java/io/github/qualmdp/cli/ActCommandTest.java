@@ -22,8 +22,7 @@ class ActCommandTest {
 
     @BeforeAll
     static void learnOnce() {
-        Path log = tmp.resolve("e.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "2000", "--out", log.toString()).status());
+        Path log = OneGoalLog.explore(tmp.resolve("e.arff"), 2000);
         CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", tmp.resolve("m").toString(),
                 "--no-grid");
         assertEquals(0, r.status(), r.err());

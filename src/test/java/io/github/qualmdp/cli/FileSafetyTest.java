@@ -56,9 +56,7 @@ class FileSafetyTest {
 
     @BeforeAll
     static void explore() {
-        log = tmp.resolve("log.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--out", log.toString(), "--transitions", "2000")
-                .status());
+        log = OneGoalLog.explore(tmp.resolve("log.arff"), 2000);
     }
 
     /** Item 1: a run.json of another tool does not make a folder qualmdp's. */
@@ -319,6 +317,7 @@ class FileSafetyTest {
         CliHarness.Result r = CliHarness.run("run", sc.toString(), "--out", tmp.resolve("huge").toString());
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("4.00e+14 cells") && r.err().contains("--oracle-cell"), r.err());
+        assertEquals(1, r.err().lines().count(), r.err());
         r = CliHarness.run("run", sc.toString(), "--out", tmp.resolve("huge").toString(), "--oracle-cell", "10000");
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("--grid-cell"), r.err());

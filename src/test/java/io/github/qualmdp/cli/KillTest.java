@@ -51,9 +51,7 @@ class KillTest {
     @BeforeAll
     static void logs() {
         for (int i = 0; i < 2; i++) {
-            logs[i] = tmp.resolve("log" + (i + 1) + ".arff");
-            assertEquals(0, CliHarness.run("explore", "one-goal", "--out", logs[i].toString(), "--transitions", "1500",
-                    "--seed", String.valueOf(i + 1)).status());
+            logs[i] = OneGoalLog.explore(tmp.resolve("log" + (i + 1) + ".arff"), 1500, "--seed", String.valueOf(i + 1));
         }
     }
 

@@ -212,8 +212,7 @@ class LearnFromLogsTest {
         Path csv = dir.resolve("e.csv");
         Path arff = dir.resolve("e.arff");
         for (Path p : List.of(csv, arff)) {
-            CliHarness.Result r = CliHarness.run("explore", "one-goal", "--transitions", "3000", "--out", p.toString());
-            assertEquals(0, r.status(), r.err());
+            OneGoalLog.explore(p, 3000);
         }
         assertTrue(Files.readString(csv).startsWith("x_t,y_t,boundX_t,boundY_t,action,x_t1,y_t1,boundX_t1,boundY_t1,reward\n"));
         assertTrue(Files.readString(arff).startsWith("@relation one-goal"));
@@ -264,8 +263,7 @@ class LearnFromLogsTest {
 
     @Test
     void learnRefinesALogsQStatesWithoutASimulatorAndTheRefinedPolicyScoresAboveThePapersModel() throws IOException {
-        Path log = dir.resolve("e.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "5000", "--out", log.toString()).status());
+        Path log = OneGoalLog.explore(dir.resolve("e.arff"), 5000);
         Path out = dir.resolve("refined");
         CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
                 "--refine-budget", "40", "--no-exports");
@@ -308,8 +306,7 @@ class LearnFromLogsTest {
 
     @Test
     void refiningALogRefusesWhatItCannotDoInOneLine() throws IOException {
-        Path log = dir.resolve("e.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--transitions", "2000", "--out", log.toString()).status());
+        Path log = OneGoalLog.explore(dir.resolve("e.arff"), 2000);
         Path out = dir.resolve("o");
         assertOneLineError(CliHarness.run("learn", "--data", log.toString(), "--out", out.toString(), "--refine",
                 "--reward-of", "t1"), "--refine", "--reward-of t");

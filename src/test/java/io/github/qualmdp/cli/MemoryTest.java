@@ -20,9 +20,7 @@ class MemoryTest {
 
     @Test
     void anOutOfMemoryIsOneLineWithTheRemedyAndTheFolderSaysIncomplete() throws Exception {
-        Path log = tmp.resolve("log.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--out", log.toString(), "--transitions", "20000")
-                .status());
+        Path log = OneGoalLog.explore(tmp.resolve("log.arff"), 20000);
         Path out = tmp.resolve("out");
         ChildJvm.Result r = ChildJvm.run(tmp.resolve("learn.log"), 120, List.of("-Xmx8m"), "learn", "--data",
                 log.toString(), "--out", out.toString());
