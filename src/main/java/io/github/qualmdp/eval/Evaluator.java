@@ -9,8 +9,8 @@ import java.util.SplittableRandom;
 import java.util.stream.IntStream;
 
 /**
- * Scores controllers in a simulated {@link DynamicSystem} with common random numbers (DESIGN.md
- * §2): every controller is run from the same start states, drawn from the system's start
+ * Scores controllers in a simulated {@link DynamicSystem} with common random numbers
+ * (docs/architecture.md §2): every controller is run from the same start states, drawn from the system's start
  * distribution (the robot world's: uniform over the free area), and episode {@code i} draws its
  * dynamics from the same random stream whatever the controller does, so differences in return come
  * from the decisions alone. The return of an episode is {@code Σ γ^t r_t} over a horizon {@code H}

@@ -6,7 +6,7 @@ import io.github.qualmdp.sim.World;
 
 
 /**
- * The yardstick of every learned policy (DESIGN.md §2): value iteration on a fine uniform grid
+ * The yardstick of every learned policy (docs/architecture.md §2): value iteration on a fine uniform grid
  * over the area (default cell = step / 10) whose transitions are those of the true dynamics from
  * a start point uniform in the cell's free part: computed exactly where no move can meet an
  * obstacle and applied as x and y stencils, and estimated from {@code samples} moves per cell and

@@ -16,7 +16,7 @@ import org.apache.commons.math3.special.Erf;
 /**
  * The oracle's grid MDP: cells of side {@code cell} over the area (the last column and row may be
  * narrower), cell index {@code ix · ny + iy}, the reward of a cell taken at its centre, and the
- * transitions of the true dynamics (DESIGN.md §2) from a start point uniform in the cell's free part.
+ * transitions of the true dynamics (docs/architecture.md §2) from a start point uniform in the cell's free part.
  *
  * <p>Row (cell, action) = Σ<sub>o</sub> P(o) · T(cell, direction(action, o)) over the three move
  * outcomes, where T(cell, d) is the distribution of the end cell of a displacement along direction

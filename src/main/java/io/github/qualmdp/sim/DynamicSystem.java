@@ -6,7 +6,7 @@ import java.util.List;
 import java.util.SplittableRandom;
 
 /**
- * The seam every simulated system passes through (DESIGN.md §2b): its state,
+ * The seam every simulated system passes through (docs/architecture.md §2b): its state,
  * its actions, its dynamics, its reward, which states end an episode, where episodes start, and
  * the grid its oracle solves on. Exploration ({@link Explorer}), the oracle, the evaluation and
  * {@code compare --generated} take a system through this interface only; the robot world is one

@@ -6,7 +6,7 @@ import java.util.SplittableRandom;
 import java.util.function.LongConsumer;
 
 /**
- * Random exploration of a {@link DynamicSystem} (DESIGN.md §2): episodes of {@code episodeLength}
+ * Random exploration of a {@link DynamicSystem} (docs/architecture.md §2): episodes of {@code episodeLength}
  * steps (cut short by a terminal state), each from the system's start distribution, actions
  * uniform at random, until exactly {@code transitions} rows. One {@link SplittableRandom} is made
  * from the seed and split, in a fixed order, into the streams for starts, actions and moves, so the

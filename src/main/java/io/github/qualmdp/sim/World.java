@@ -13,7 +13,7 @@ import java.util.Objects;
 import java.util.SplittableRandom;
 
 /**
- * The continuous robot world of a {@link Scenario}, with the fixed semantics of DESIGN.md §2:
+ * The continuous robot world of a {@link Scenario}, with the fixed semantics of docs/architecture.md §2:
  * the reward of a position, the bound sensors, and the noisy move. Immutable and thread-safe;
  * every random draw comes from the generator the caller passes in.
  *

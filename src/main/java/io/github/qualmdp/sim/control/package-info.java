@@ -1,5 +1,5 @@
 /**
- * Control tasks behind the {@link io.github.qualmdp.sim.DynamicSystem} seam (DESIGN.md §2b):
+ * Control tasks behind the {@link io.github.qualmdp.sim.DynamicSystem} seam (docs/architecture.md §2b):
  * pendulum swing-up, mountain car, a double integrator and cart-pole, each a family of systems
  * whose constants one seed draws ({@link io.github.qualmdp.sim.control.ControlFamilies}). A
  * {@link io.github.qualmdp.sim.control.ControlSystem} adds what a run needs around the dynamics:
