@@ -50,6 +50,26 @@ public record MotionCheck(boolean holds, double effect, String action, String va
      * A log with no move that changed the state holds trivially (effect 0).
      */
     public static MotionCheck test(TransitionDataset data, List<String> variables) {
+        // a data set is immutable and the test a function of it: the learner asks once per model and
+        // the refinement once per round, so a log's answer is kept while the log lives
+        synchronized (CACHE) {
+            MotionCheck known = CACHE.computeIfAbsent(data, k -> new java.util.HashMap<>()).get(variables);
+            if (known != null) {
+                return known;
+            }
+        }
+        MotionCheck c = compute(data, List.copyOf(variables));
+        synchronized (CACHE) {
+            CACHE.get(data).put(List.copyOf(variables), c);
+        }
+        return c;
+    }
+
+    /** Answers already computed, per data set (weakly held) and variables. */
+    private static final java.util.Map<TransitionDataset, java.util.Map<List<String>, MotionCheck>> CACHE =
+            new java.util.WeakHashMap<>();
+
+    private static MotionCheck compute(TransitionDataset data, List<String> variables) {
         int d = variables.size();
         int[] col = variables.stream().mapToInt(data.schema()::indexOf).toArray();
         double[] lo = new double[d];
