@@ -139,12 +139,13 @@ public final class Refiner {
             MotionPrior mp = learn.motion() != null ? learn.motion() : MotionPrior.defaults();
             map = OccupancyMap.of(base0.domain(), smp.t, smp.t1, smp.action, mp.visitsPerCell(), mp.cellSteps());
         }
+        Criterion.Context context = new Criterion.Context(o, step, smp.noise(), background, density, ref, map);
         for (Criterion c : Criterion.values()) {
             // the closure criteria find obstacles and cut rewards back to a robot's samples: where the
             // data shows no robot's motion they have nothing to find
             boolean closure = c.phase() == Criterion.Phase.CLOSURE;
             if (o.criteria().contains(c) && (robotMotion || !closure)) {
-                phases.get(c.phase()).add(c.instance(o, step, smp.noise(), background, density, ref, map));
+                phases.get(c.phase()).add(c.instance(context));
             }
         }
         List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
