@@ -4,7 +4,6 @@ import io.github.qualmdp.data.LogFormat;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.eval.RunRecords;
-import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
@@ -98,7 +97,7 @@ public final class AbstractCommand implements Callable<Integer> {
         List<String> files = new ArrayList<>(List.of(RunFolder.REWARD_ARFF, RunFolder.QUALIFIED_ARFF));
         qd.actions().forEach(a -> files.add(RunFolder.qualified(a)));
         files.addAll(List.of(RunFolder.QTREE_TXT, RunFolder.QTREE_JSON));
-        String sha = Hashes.sha256(data);
+        String sha = TransitionIO.sha256(data);
         try (RunFolder.Session folder = RunFolder.open(out, "abstract", RunFolder.RECORD, files, force, List.of(data))) {
             WekaExports.writeReward(tree, folder.file(RunFolder.REWARD_ARFF), true);
             WekaExports.writeQualified(qd, folder.file(RunFolder.QUALIFIED_ARFF), true);

@@ -3,7 +3,6 @@ package io.github.qualmdp.cli;
 import io.github.qualmdp.data.LogFormat;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
-import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.files.OutputFiles;
@@ -154,7 +153,7 @@ public final class LearnCommand implements Callable<Integer> {
             Learner.checkGrid(log, gridCell, lo);
             Learner.requireGridFeasible(Learner.gridCells(log, gridCell, lo), log.schema().actions().size(), gridCell);
         }
-        String sha = Hashes.sha256(data);
+        String sha = TransitionIO.sha256(data);
         List<String> files;
         try {
             files = new ArrayList<>(RunFolder.modelFiles(log.schema().actions(), grid, refine != null));

@@ -5,7 +5,6 @@ import io.github.qualmdp.files.InvalidInputException;
 import java.io.Closeable;
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
@@ -45,19 +44,14 @@ final class LogInput implements Closeable {
         this.file = file;
         long size;
         try {
-            size = Files.size(file);
+            // a compressed file's lines may be longer than the file
+            size = Compression.isGzip(file) ? MAX_LINE : Files.size(file);
         } catch (IOException e) {
             size = MAX_LINE;
         }
         this.cap = (int) Math.min(MAX_LINE, Math.max(size + 1, 1 << 12));
         this.buf = new byte[cap + 1];
-        try {
-            this.in = Files.newInputStream(file);
-        } catch (AccessDeniedException e) {
-            throw InvalidInputException.at(file, "cannot read it: permission denied");
-        } catch (IOException e) {
-            throw InvalidInputException.at(file, "cannot read it: " + e.getMessage());
-        }
+        this.in = Compression.open(file);
         fill();
         if (lim >= 3 && (buf[0] & 0xff) == 0xEF && (buf[1] & 0xff) == 0xBB && (buf[2] & 0xff) == 0xBF) {
             next = 3;
@@ -97,7 +91,8 @@ final class LogInput implements Closeable {
         line++;
         if (nl >= 0) {
             end = nl;
-            next = nl + 1;
+            // a line ends in \n, \r\n or a lone \r (old Mac files, and files that mix them)
+            next = buf[nl] == '\r' && nl + 1 < lim && buf[nl + 1] == '\n' ? nl + 2 : nl + 1;
         } else if (eof) {
             end = lim;
             next = lim;
@@ -105,9 +100,6 @@ final class LogInput implements Closeable {
             end = lim;
             next = lim;
             truncated = true;
-        }
-        if (end > pos && buf[end - 1] == '\r') {
-            end--;
         }
         return true;
     }
@@ -117,11 +109,19 @@ final class LogInput implements Closeable {
         return error("the line is longer than " + MAX_LINE + " bytes");
     }
 
+    /**
+     * The first line end ('\n' or '\r') from {@code from}, or -1; a '\r' last in the buffer before the
+     * end of the file counts only once the next byte (perhaps its '\n') is in.
+     */
     private int find(int from) {
         byte[] b = buf;
         for (int i = from; i < lim; i++) {
-            if (b[i] == '\n') {
+            byte c = b[i];
+            if (c == '\n') {
                 return i;
+            }
+            if (c == '\r') {
+                return i + 1 < lim || eof ? i : -1;
             }
         }
         return -1;
@@ -146,7 +146,7 @@ final class LogInput implements Closeable {
                 }
             }
         } catch (IOException e) {
-            throw InvalidInputException.at(file, "cannot read it: " + e.getMessage());
+            throw InvalidInputException.at(file, Compression.readError(file, e));
         }
     }
 

@@ -27,7 +27,7 @@ import weka.core.Instances;
  * into the columns of a {@link TransitionDataset}, of the exploration shape with any variable
  * names: state variables as pairs {@code name_t} / {@code name_t1}, a nominal action column and a
  * numeric reward column, named by a {@link LogFormat} (default {@code action} and {@code reward}),
- * in any order, and columns to ignore; or, with {@link LogFormat#steps()}, a CSV of one row per
+ * in any order, and columns to ignore (a gzip file, told by its first bytes, is read as it is; lines end in \n, \r\n or \r); or, with {@link LogFormat#steps()}, a CSV of one row per
  * time step whose rows the CSV reader pairs into transitions within each episode. A file ending in {@code .csv}, {@code .tsv} or {@code .txt}
  * is CSV, {@code .arff} is ARFF, any other is ARFF when its first line that is not blank starts
  * with {@code @} or {@code %}. Missing values are errors; numbers are strict
@@ -112,7 +112,7 @@ public final class TransitionIO {
     }
 
     private static boolean isCsvName(Path file) {
-        String name = file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name = plainName(file);
         return name.endsWith(".csv") || name.endsWith(".tsv") || name.endsWith(".txt");
     }
 
@@ -141,7 +141,7 @@ public final class TransitionIO {
         if (!Files.isRegularFile(file)) {
             throw InvalidInputException.at(file, "is not a regular file, expected a log file (ARFF or CSV)");
         }
-        String name = file.getFileName().toString().toLowerCase(Locale.ROOT);
+        String name = plainName(file);
         if (isCsvName(file)) {
             return CsvLogReader.read(file, format, notes);
         }
@@ -169,7 +169,7 @@ public final class TransitionIO {
 
     /** True when the first line that is not blank starts with '@' or '%' (after a UTF-8 byte-order mark). */
     private static boolean looksLikeArff(Path file) {
-        try (InputStream in = Files.newInputStream(file)) {
+        try (InputStream in = Compression.open(file)) {
             byte[] b = in.readNBytes(1 << 16);
             String s = new String(b, StandardCharsets.ISO_8859_1);
             if (s.startsWith("\u00EF\u00BB\u00BF")) {
@@ -178,7 +178,35 @@ public final class TransitionIO {
             s = s.stripLeading();
             return s.startsWith("@") || s.startsWith("%");
         } catch (IOException e) {
-            throw InvalidInputException.at(file, "cannot read it: " + e.getMessage());
+            throw InvalidInputException.at(file, Compression.readError(file, e));
+        }
+    }
+
+    /** The file's name in lower case without a ".gz" (a gzip log is read as what it holds). */
+    private static String plainName(Path file) {
+        String name = file.getFileName() == null ? "" : file.getFileName().toString().toLowerCase(Locale.ROOT);
+        return name.endsWith(".gz") ? name.substring(0, name.length() - 3) : name;
+    }
+
+    /**
+     * The SHA-256 of a log's content, as the readers read it: a gzip log's decompressed bytes, so that
+     * a log and its gzip copy learn to the same model files.
+     */
+    public static String sha256(Path file) {
+        if (!Compression.isGzip(file)) {
+            return io.github.qualmdp.files.Hashes.sha256(file);
+        }
+        try (InputStream in = Compression.open(file)) {
+            java.security.MessageDigest md = java.security.MessageDigest.getInstance("SHA-256");
+            byte[] buf = new byte[1 << 16];
+            for (int n; (n = in.read(buf)) > 0; ) {
+                md.update(buf, 0, n);
+            }
+            return java.util.HexFormat.of().formatHex(md.digest());
+        } catch (IOException e) {
+            throw InvalidInputException.at(file, Compression.readError(file, e));
+        } catch (java.security.NoSuchAlgorithmException e) {
+            throw new IllegalStateException("SHA-256 missing from this JVM", e);
         }
     }
 }
