@@ -104,7 +104,7 @@ public final class Cli {
         CommandLine.ParseResult pr = c.getParseResult();
         if (pr != null) {
             for (CommandLine.Model.PositionalParamSpec p : pr.matchedPositionals()) {
-                b.append(' ').append(String.valueOf(p.getValue()));
+                b.append(' ').append(String.valueOf((Object) p.getValue()));
             }
             for (CommandLine.Model.OptionSpec o : pr.matchedOptions()) {
                 Object v = o.getValue();

@@ -37,6 +37,9 @@ public final class Experiment {
     private Experiment() {
     }
 
+    /** The most solves per model that a run times. */
+    public static final int MAX_SOLVE_REPEATS = 1_000;
+
     /**
      * Settings of a run: exploration size, episode length and seed; the grid baseline's cell;
      * the oracle and evaluation settings; how many times each model is solved to time it (the
@@ -68,8 +71,10 @@ public final class Experiment {
             if (!(gridCell > 0) || !Double.isFinite(gridCell)) {
                 throw new IllegalArgumentException("grid cell must be a finite number > 0, got " + gridCell);
             }
-            if (solveRepeats < 1) {
-                throw new IllegalArgumentException("solve repeats must be >= 1, got " + solveRepeats);
+            if (solveRepeats < 1 || solveRepeats > MAX_SOLVE_REPEATS) {
+                // each repeat is a full solve, timed into an array: a billion is hours and gigabytes
+                throw new IllegalArgumentException("--repeat (solves per model to time) must be 1 to "
+                        + MAX_SOLVE_REPEATS + ", got " + solveRepeats);
             }
         }
 
