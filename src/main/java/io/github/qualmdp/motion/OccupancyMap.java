@@ -107,6 +107,11 @@ public final class OccupancyMap {
         if (moves.step() > 0 && cellSteps * moves.step() < h) {
             h = cellSteps * moves.step();
         }
+        if (!(h >= Double.MIN_NORMAL)) {
+            // a log of tiny magnitudes (1e-300) underflows the volume to 0 and h with it, and a
+            // subnormal h never grows by 1.25: start the coarsening from the smallest normal side
+            h = Double.MIN_NORMAL;
+        }
         int[] cnt = counts(domain, h);
         while (cells(cnt) > MAX_CELLS) {
             h *= 1.25;
