@@ -69,7 +69,9 @@ public final class AbstractionFlags {
             description = "Raises (or lowers) a limit on the model's size, checked before the work: qstates ("
                     + Limits.DEFAULT_QSTATES + " unless changed), factored-states (" + Limits.DEFAULT_FACTORED_STATES
                     + "), values (nominal values or bins of one variable, " + Limits.DEFAULT_VALUES + "), reward-classes "
-                    + "(largest --reward-classes, " + Limits.DEFAULT_REWARD_CLASSES + "). Repeatable.")
+                    + "(largest --reward-classes, " + Limits.DEFAULT_REWARD_CLASSES + "), horizon (steps H with "
+                    + "discount^H < 1e-3, " + Limits.DEFAULT_HORIZON + "), shapes (regions and obstacles of a scenario run, "
+                    + io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES + "). Repeatable.")
     Map<String, String> limit = new LinkedHashMap<>();
 
     /** The limits, the defaults with {@code --limit}'s changes. */

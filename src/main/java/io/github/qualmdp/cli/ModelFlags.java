@@ -98,6 +98,7 @@ public final class ModelFlags {
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException("--motion-lattice: " + e.getMessage());
         }
+        abstraction.limits().requireHorizon("the discount", gamma);
         return new LearnOptions(abstraction.rewardVars(), abstraction.rewardClasses(), abstraction.j48(),
                 abstraction.discretizers(), k2, prior, vi, null, abstraction.limits(), motion);
     }

@@ -151,7 +151,26 @@ public final class RunFolder {
     private static final ObjectMapper MAPPER = JsonMapper.builder()
             .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(SerializationFeature.INDENT_OUTPUT)
+            .addModule(new com.fasterxml.jackson.databind.module.SimpleModule()
+                    .addSerializer(Double.class, new FiniteOrNull())
+                    .addSerializer(double.class, new FiniteOrNull()))
             .build();
+
+    /**
+     * An undefined number (a NaN score, an infinite spread) as {@code null}, as {@code --json} writes it,
+     * not as the string {@code "NaN"} that strict JSON readers take for text.
+     */
+    private static final class FiniteOrNull extends com.fasterxml.jackson.databind.JsonSerializer<Double> {
+        @Override
+        public void serialize(Double v, com.fasterxml.jackson.core.JsonGenerator g,
+                              com.fasterxml.jackson.databind.SerializerProvider p) throws java.io.IOException {
+            if (v == null || !Double.isFinite(v)) {
+                g.writeNull();
+            } else {
+                g.writeNumber(v);
+            }
+        }
+    }
     /** How every in-progress marker begins as written, through its format tag. */
     private static final String MARKER_HEAD = head(new InProgress(InProgress.FORMAT, "", "", 0, "", List.of()),
             InProgress.FORMAT);

@@ -19,27 +19,44 @@ import java.util.Locale;
  * <li>{@code values} (default {@value #DEFAULT_VALUES}): values of one factor other than
  *     {@code Q}, that is nominal values of a state variable or bins of a discretizer;</li>
  * <li>{@code reward-classes} (default {@value #DEFAULT_REWARD_CLASSES}): the largest
- *     {@code --reward-classes}.</li>
+ *     {@code --reward-classes};</li>
+ * <li>{@code horizon} (default {@value #DEFAULT_HORIZON}): steps of the horizon H with
+ *     γ<sup>H</sup> &lt; 1e-3 that the discount implies: an evaluation episode is H steps long and value
+ *     iteration needs a few H sweeps, so a discount of 0.999999 (H near 7 million) is refused
+ *     rather than left to run for hours;</li>
+ * <li>{@code shapes} (default {@value io.github.qualmdp.scenario.Scorable#DEFAULT_MAX_SHAPES}): regions
+ *     and obstacles of a scenario that is run or evaluated, each checked per move and per oracle cell.</li>
  * </ul>
  *
  * @param qStates        most q-states
  * @param factoredStates most factored states
  * @param values         most values of a factor other than {@code Q}
  * @param rewardClasses  most reward classes
+ * @param horizon        most steps of the discount's horizon
+ * @param shapes         most regions and obstacles of a scenario
  */
-public record Limits(int qStates, long factoredStates, int values, int rewardClasses) {
+public record Limits(int qStates, long factoredStates, int values, int rewardClasses, int horizon, int shapes) {
     public static final int DEFAULT_QSTATES = 4_096;
     public static final long DEFAULT_FACTORED_STATES = 1_000_000;
     public static final int DEFAULT_VALUES = 1_000;
     public static final int DEFAULT_REWARD_CLASSES = 1_000;
+    /** γ = 0.9993 has a horizon of 9,865 steps; 0.999 of 6,905. */
+    public static final int DEFAULT_HORIZON = 10_000;
     /** The defaults. */
     public static final Limits DEFAULTS = new Limits(DEFAULT_QSTATES, DEFAULT_FACTORED_STATES, DEFAULT_VALUES,
-            DEFAULT_REWARD_CLASSES);
+            DEFAULT_REWARD_CLASSES, DEFAULT_HORIZON, io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES);
     /** The names of the limits, as {@code --limit NAME=N} spells them. */
-    public static final List<String> NAMES = List.of("qstates", "factored-states", "values", "reward-classes");
+    public static final List<String> NAMES = List.of("qstates", "factored-states", "values", "reward-classes",
+            "horizon", "shapes");
+
+    /** Limits with the default horizon and shape limits. */
+    public Limits(int qStates, long factoredStates, int values, int rewardClasses) {
+        this(qStates, factoredStates, values, rewardClasses, DEFAULT_HORIZON,
+                io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES);
+    }
 
     public Limits {
-        if (qStates < 1 || factoredStates < 1 || values < 1 || rewardClasses < 1) {
+        if (qStates < 1 || factoredStates < 1 || values < 1 || rewardClasses < 1 || horizon < 1 || shapes < 1) {
             throw new IllegalArgumentException("limits must be at least 1, got " + this);
         }
     }
@@ -61,11 +78,32 @@ public record Limits(int qStates, long factoredStates, int values, int rewardCla
         }
         int v = (int) Math.min(value, Integer.MAX_VALUE);
         return switch (n) {
-            case "qstates" -> new Limits(v, factoredStates, values, rewardClasses);
-            case "factored-states" -> new Limits(qStates, value, values, rewardClasses);
-            case "values" -> new Limits(qStates, factoredStates, v, rewardClasses);
-            default -> new Limits(qStates, factoredStates, values, v);
+            case "qstates" -> new Limits(v, factoredStates, values, rewardClasses, horizon, shapes);
+            case "factored-states" -> new Limits(qStates, value, values, rewardClasses, horizon, shapes);
+            case "values" -> new Limits(qStates, factoredStates, v, rewardClasses, horizon, shapes);
+            case "horizon" -> new Limits(qStates, factoredStates, values, rewardClasses, v, shapes);
+            case "shapes" -> new Limits(qStates, factoredStates, values, rewardClasses, horizon, v);
+            default -> new Limits(qStates, factoredStates, values, v, horizon, shapes);
         };
+    }
+
+    /** The smallest H with γ<sup>H</sup> &lt; 1e-3 (the evaluation's horizon), as a long. */
+    public static long horizonOf(double gamma) {
+        return (long) Math.floor(Math.log(1e-3) / Math.log(gamma)) + 1;
+    }
+
+    /**
+     * Refuses a discount whose horizon exceeds the {@code horizon} limit, before any work.
+     *
+     * @param what the option or field that gave the discount ({@code --discount}, {@code discount of scenario X})
+     */
+    public void requireHorizon(String what, double gamma) {
+        long h = horizonOf(gamma);
+        if (h > horizon) {
+            throw exceeded(what + " = " + gamma + " has a horizon (gamma^H < 1e-3) of " + String.format(
+                    Locale.ROOT, "%,d", h) + " steps, each evaluation episode that long and value iteration a few "
+                    + "times as many sweeps", horizon, "steps", "horizon", "or give a discount nearer 0");
+        }
     }
 
     /** {@code "what, more than the limit of L noun (--limit name=N raises it)"}. */
