@@ -1,0 +1,341 @@
+package io.github.qualmdp.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import io.github.qualmdp.data.TransitionIO;
+import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.Explorer;
+import io.github.qualmdp.sim.World;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.function.UnaryOperator;
+import java.util.zip.GZIPOutputStream;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Issue 36, one test per numbered case: every input gets an answer (the right result, or exit 2
+ * with one line naming the input and what was expected), within seconds, never a trace, an exit 1
+ * for the user's input, or {@code NaN} printed as a result.
+ */
+class EveryInputAnsweredTest {
+    /** The issue's {@code FAST}, a little faster still. */
+    static final String[] FAST = {"--transitions", "1000", "--eval-episodes", "20", "--repeat", "1", "--oracle-samples",
+        "4"};
+    static final ObjectMapper JSON = new ObjectMapper();
+
+    @TempDir
+    static Path tmp;
+    /** A 2,000-row one-goal exploration as CSV. */
+    static Path log;
+    static String logText;
+
+    @BeforeAll
+    static void makeLog() throws IOException {
+        log = tmp.resolve("log.csv");
+        TransitionIO.writeCsv(Explorer.explore(new World(Scenarios.load("one-goal")), 2000, 40, 1, null), log, false);
+        logText = Files.readString(log);
+    }
+
+    /** One-goal with {@code edit} applied, written as NAME.json. */
+    static Path scenario(String name, UnaryOperator<ObjectNode> edit) throws IOException {
+        ObjectNode s = (ObjectNode) JSON.readTree(Scenarios.text("one-goal"));
+        s.put("name", name);
+        s = edit.apply(s);
+        Path f = tmp.resolve(name.replaceAll("[^A-Za-z0-9-]", "_") + ".json");
+        Files.writeString(f, JSON.writeValueAsString(s));
+        return f;
+    }
+
+    static String[] with(String[] base, String... more) {
+        List<String> l = new ArrayList<>(List.of(more));
+        l.addAll(List.of(base));
+        return l.toArray(String[]::new);
+    }
+
+    static CliHarness.Result within(int seconds, String... args) {
+        return assertTimeoutPreemptively(Duration.ofSeconds(seconds), () -> CliHarness.run(args),
+                () -> "no answer within " + seconds + " s: " + String.join(" ", args));
+    }
+
+    /** Exit 2, one line starting with {@code qualmdp: }, containing every one of {@code words}. */
+    static void refused(CliHarness.Result r, String... words) {
+        assertEquals(2, r.status(), () -> "exit " + r.status() + ": " + r.err());
+        String err = r.err();
+        assertEquals(1, err.lines().count(), () -> "one line: " + err);
+        assertTrue(err.startsWith("qualmdp: "), err);
+        assertFalse(err.contains("Exception") || err.contains("internal error") || err.contains("\tat "), err);
+        assertFalse(err.matches("(?s).*\\b[A-Z][A-Za-z]+\\[[a-zA-Z]+=.*"), () -> "a Java record in: " + err);
+        for (String w : words) {
+            assertTrue(err.contains(w), () -> "does not say '" + w + "': " + err);
+        }
+    }
+
+    static ObjectNode rect(ObjectNode parent, double xMin, double xMax, double yMin, double yMax) {
+        ObjectNode r = parent.objectNode();
+        r.put("shape", "rect").put("xMin", xMin).put("xMax", xMax).put("yMin", yMin).put("yMax", yMax);
+        return r;
+    }
+
+    // ------------------------------------------------------------------------------------ hangs
+
+    /** Case 1: 10,000 goals, or 10,000 small obstacles, are refused at once, naming the limit and --limit. */
+    @Test
+    void case01ThousandsOfRegionsAreRefusedNamingTheLimit() throws IOException {
+        Path goals = scenario("goals10k", s -> {
+            ArrayNode a = s.putArray("regions");
+            for (int i = 0; i < 10_000; i++) {
+                a.add(rect(s, (i % 100) * 0.1, (i % 100) * 0.1 + 0.05, (i / 100) * 0.1, (i / 100) * 0.1 + 0.05)
+                        .put("reward", 1));
+            }
+            return s;
+        });
+        Path obstacles = scenario("obstacles10k", s -> {
+            ArrayNode a = s.putArray("obstacles");
+            for (int i = 0; i < 10_000; i++) {
+                a.add(rect(s, (i % 100) * 0.1 + 0.02, (i % 100) * 0.1 + 0.03, (i / 100) * 0.1 + 0.02,
+                        (i / 100) * 0.1 + 0.03));
+            }
+            return s;
+        });
+        for (Path f : List.of(goals, obstacles)) {
+            Path out = tmp.resolve("o1-" + f.getFileName());
+            refused(within(20, with(FAST, "run", f.toString(), "--quiet", "--out", out.toString())), "10,000",
+                    "--limit shapes=N");
+            assertFalse(Files.exists(out));
+        }
+    }
+
+    /** Case 2: a log of x, y scaled by 1e-300 or 1e-320 (subnormal) learns, grid on, in seconds. */
+    @Test
+    void case02LogsOfTinyMagnitudesLearn() throws IOException {
+        for (double f : new double[] {1e-300, 1e-320}) {
+            Path scaled = tmp.resolve("scaled-" + f + ".csv");
+            Files.writeString(scaled, scale(logText, f));
+            Path out = tmp.resolve("o2-" + f);
+            CliHarness.Result r = within(30, "learn", "--data", scaled.toString(), "--out", out.toString(), "--quiet");
+            assertEquals(0, r.status(), r.err());
+            assertTrue(Files.exists(out.resolve("grid-model.json")));
+        }
+    }
+
+    /** x_t, y_t, x_t1, y_t1 (columns 0, 1, 5, 6) times {@code f}. */
+    static String scale(String csv, double f) {
+        StringBuilder b = new StringBuilder();
+        for (String line : csv.split("\n")) {
+            if (b.length() == 0) {
+                b.append(line).append('\n');
+                continue;
+            }
+            String[] c = line.split(",", -1);
+            for (int i : new int[] {0, 1, 5, 6}) {
+                c[i] = Double.toString(Double.parseDouble(c[i]) * f);
+            }
+            b.append(String.join(",", c)).append('\n');
+        }
+        return b.toString();
+    }
+
+    /** Case 3: a discount of 0.999999 is refused before the work, naming the horizon and --limit. */
+    @Test
+    void case03ADiscountNearOneIsRefusedNamingTheHorizonLimit() {
+        Path out = tmp.resolve("o3");
+        refused(within(20, with(FAST, "run", "one-goal", "--discount", "0.999999", "--quiet", "--out", out.toString())),
+                "0.999999", "6,907,752 steps", "--limit horizon=N");
+        assertFalse(Files.exists(out));
+        refused(within(20, "learn", "--data", log.toString(), "--discount", "0.999999", "--out", out.toString()),
+                "--limit horizon=N");
+        // a horizon under the limit still runs
+        CliHarness.Result r = within(60, with(FAST, "run", "one-goal", "--discount", "0.99", "--quiet", "--out",
+                tmp.resolve("o3-ok").toString(), "--oracle-cell", "0.25"));
+        assertEquals(0, r.status(), r.err());
+    }
+
+    // ------------------------------------------------------------------------------ stack traces
+
+    /** Case 4: a huge --repeat is refused up front; the out-of-memory line itself no longer throws. */
+    @Test
+    void case04AHugeRepeatIsRefusedAndTheOutOfMemoryLineIsOneLine() {
+        Path out = tmp.resolve("o4");
+        refused(within(20, "run", "one-goal", "--transitions", "1000", "--eval-episodes", "20", "--repeat",
+                "1000000000", "--out", out.toString()), "--repeat", "1 to 1000");
+        assertFalse(Files.exists(out));
+        // the handler's summary of a command with a positional parameter (it read it as a char[])
+        picocli.CommandLine cl = new picocli.CommandLine(new OutOfMemoryProbe());
+        java.io.StringWriter err = new java.io.StringWriter();
+        picocli.CommandLine real = Cli.commandLine();
+        cl.setExecutionStrategy(real.getExecutionStrategy());
+        cl.setExecutionExceptionHandler(real.getExecutionExceptionHandler());
+        cl.setErr(new java.io.PrintWriter(err, true));
+        int status = cl.execute("one-goal", "--transitions", "2000000000");
+        assertEquals(Cli.INTERNAL_ERROR, status, err.toString());
+        assertTrue(err.toString().startsWith("qualmdp: out of memory: 'probe one-goal --transitions 2000000000'"),
+                err.toString());
+        assertEquals(1, err.toString().lines().count(), err.toString());
+    }
+
+    /** A command with a positional parameter that runs out of memory. */
+    @picocli.CommandLine.Command(name = "probe")
+    static final class OutOfMemoryProbe implements java.util.concurrent.Callable<Integer> {
+        @picocli.CommandLine.Parameters(index = "0")
+        String scenario;
+
+        @picocli.CommandLine.Option(names = "--transitions")
+        int transitions;
+
+        @Override
+        public Integer call() {
+            throw new OutOfMemoryError("Java heap space");
+        }
+    }
+
+    // ------------------------------------------------------------------------- silently wrong
+
+    /** Case 5: every degenerate scenario, and an oracle coarser than a step, is refused, never scored NaN. */
+    @Test
+    void case05DegenerateScenariosAreRefusedNotScoredNaN() throws IOException {
+        Path out = tmp.resolve("o5");
+        refused(within(20, with(FAST, "run", "one-goal", "--oracle-cell", "100", "--out", out.toString())),
+                "--oracle-cell", "coarser than the step");
+        Path inside = scenario("goal-in-obstacle", s -> {
+            s.putArray("obstacles").add(rect(s, 7, 9.5, 7.5, 9.5));
+            return s;
+        });
+        Path none = scenario("no-regions", s -> {
+            s.putArray("regions");
+            return s;
+        });
+        Path constant = scenario("constant", s -> {
+            s.put("defaultReward", 10);
+            return s;
+        });
+        Path whole = scenario("whole", s -> {
+            s.putArray("regions").add(rect(s, 0, 10, 0, 10).put("reward", 10));
+            return s;
+        });
+        for (Path f : List.of(inside, none, constant, whole)) {
+            CliHarness.Result r = within(20, with(FAST, "run", f.toString(), "--out", out.toString()));
+            refused(r, "scenario", "the normalized score is undefined");
+            assertFalse(r.out().contains("NaN"), r.out());
+            assertFalse(Files.exists(out));
+        }
+        // evaluate in a scenario with no regions
+        Path model = tmp.resolve("o5-model");
+        assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", model.toString(), "--quiet",
+                "--no-grid", "--no-exports").status());
+        CliHarness.Result r = within(20, "evaluate", none.toString(), "--model", model.resolve("model.json").toString(),
+                "--eval-episodes", "20");
+        refused(r, "no regions", "the normalized score is undefined");
+        assertFalse(r.out().contains("NaN"), r.out());
+    }
+
+    /** Case 5, run.json: an undefined number is stored as null, as --json prints it, never the string "NaN". */
+    @Test
+    void case05UndefinedNumbersInTheRunRecordAreNull() throws IOException {
+        io.github.qualmdp.files.RunRecord rec = io.github.qualmdp.files.RunRecord.of("run", List.of(), null, null,
+                null, null, new io.github.qualmdp.files.RunRecord.Results(Double.NaN, 1.0, java.util.Map.of("grid",
+                        new io.github.qualmdp.files.RunRecord.ModelResult(1, 9, 9, 1, 0, Double.POSITIVE_INFINITY,
+                                1.0, Double.NaN))));
+        Path dir = tmp.resolve("o5-record");
+        try (io.github.qualmdp.files.RunFolder.Session s = io.github.qualmdp.files.RunFolder.open(dir, "run",
+                io.github.qualmdp.files.RunFolder.RECORD, List.of(), false)) {
+            s.commit(rec);
+        }
+        String json = Files.readString(dir.resolve(io.github.qualmdp.files.RunFolder.RECORD));
+        assertFalse(json.contains("NaN") || json.contains("Infinity"), json);
+        assertTrue(json.contains("\"score\" : null") && json.contains("\"oracleJ\" : null"), json);
+    }
+
+    // ------------------------------------------------------------------ valid input refused
+
+    /** Case 12: CR-only line endings, and a mix of \n, \r\n and \r, read as the same log. */
+    @Test
+    void case12CrOnlyAndMixedLineEndingsAreRead() throws IOException {
+        Path cr = tmp.resolve("cr.csv");
+        Files.writeString(cr, logText.replace("\n", "\r"));
+        Path mixed = tmp.resolve("mixed.csv");
+        StringBuilder b = new StringBuilder();
+        String[] ends = {"\n", "\r\n", "\r"};
+        String[] lines = logText.split("\n");
+        for (int i = 0; i < lines.length; i++) {
+            b.append(lines[i]).append(ends[i % 3]);
+        }
+        Files.writeString(mixed, b.toString());
+        var base = TransitionIO.read(log);
+        for (Path f : List.of(cr, mixed)) {
+            var d = TransitionIO.read(f);
+            assertEquals(base.size(), d.size(), f.toString());
+            for (int v = 0; v < base.schema().size(); v++) {
+                assertTrue(java.util.Arrays.equals(base.columnT(v), d.columnT(v)), f + " column " + v);
+                assertTrue(java.util.Arrays.equals(base.columnT1(v), d.columnT1(v)), f + " column " + v);
+            }
+            assertTrue(java.util.Arrays.equals(base.rewards(), d.rewards()), f.toString());
+            CliHarness.Result r = within(30, "learn", "--data", f.toString(), "--out",
+                    tmp.resolve("o12-" + f.getFileName()).toString(), "--quiet", "--no-grid", "--no-exports");
+            assertEquals(0, r.status(), r.err());
+        }
+    }
+
+    // -------------------------------------------------------------------------------- unclear
+
+    /** Case 16: a gzip log (named .csv.gz, or .csv) learns to the same model files; xz, zstd, bzip2 are named. */
+    @Test
+    void case16GzipLogsAreReadByContentAndOtherCompressionsNamed() throws IOException {
+        ByteArrayOutputStream z = new ByteArrayOutputStream();
+        try (GZIPOutputStream g = new GZIPOutputStream(z)) {
+            g.write(logText.getBytes(StandardCharsets.UTF_8));
+        }
+        Path gz = tmp.resolve("log.csv.gz");
+        Files.write(gz, z.toByteArray());
+        Path named = tmp.resolve("gz-named.csv");
+        Files.write(named, z.toByteArray());
+        Path plainOut = tmp.resolve("o16-plain");
+        assertEquals(0, CliHarness.run("learn", "--data", log.toString(), "--out", plainOut.toString(), "--quiet")
+                .status());
+        for (Path f : List.of(gz, named)) {
+            Path out = tmp.resolve("o16-" + f.getFileName());
+            CliHarness.Result r = within(30, "learn", "--data", f.toString(), "--out", out.toString(), "--quiet");
+            assertEquals(0, r.status(), r.err());
+            for (String m : List.of("model.json", "grid-model.json", "dbn-up.xml", "qtree.json", "qualified.arff")) {
+                assertEquals(Files.readString(plainOut.resolve(m)), Files.readString(out.resolve(m)), m);
+            }
+        }
+        byte[][] magic = {{(byte) 0xfd, 0x37, 0x7a, 0x58, 0x5a, 0x00}, {0x28, (byte) 0xb5, 0x2f, (byte) 0xfd},
+            {0x42, 0x5a, 0x68, 0x39}};
+        String[] names = {"xz", "zstd", "bzip2"};
+        for (int i = 0; i < magic.length; i++) {
+            Path f = tmp.resolve("log-" + names[i] + ".csv");
+            byte[] b = new byte[64];
+            System.arraycopy(magic[i], 0, b, 0, magic[i].length);
+            Files.write(f, b);
+            refused(within(20, "learn", "--data", f.toString(), "--out", tmp.resolve("o16x").toString()), f.toString(),
+                    "compressed with " + names[i]);
+        }
+        // a damaged gzip log is named as such
+        Path cut = tmp.resolve("cut.csv.gz");
+        Files.write(cut, java.util.Arrays.copyOf(z.toByteArray(), z.size() / 2));
+        refused(within(20, "learn", "--data", cut.toString(), "--out", tmp.resolve("o16c").toString()), cut.toString(),
+                "gzip");
+    }
+
+    static String lower(String s) {
+        return s.toLowerCase(Locale.ROOT);
+    }
+}
