@@ -93,8 +93,9 @@ public record RunData(Path dir, Scenario scenario, World world, ModelView qualit
             if (m != null && !m.policy().abstraction().schema().variables()
                     .equals(q.policy().abstraction().schema().variables())) {
                 throw new InvalidInputException(dir + ": the " + m.kind() + " model's state variables "
-                        + m.policy().abstraction().schema().variables() + " are not the qualitative model's "
-                        + q.policy().abstraction().schema().variables());
+                        + io.github.qualmdp.data.StateVariable.describe(m.policy().abstraction().schema().variables())
+                        + " are not the qualitative model's "
+                        + io.github.qualmdp.data.StateVariable.describe(q.policy().abstraction().schema().variables()));
             }
         }
         if (!Files.isRegularFile(sc)) {
@@ -107,8 +108,8 @@ public record RunData(Path dir, Scenario scenario, World world, ModelView qualit
         for (ModelView m : new ModelView[] {q, g, r}) {
             if (m != null && !m.policy().abstraction().schema().variables().equals(w.schema().variables())) {
                 throw new InvalidInputException(dir + ": the " + m.kind() + " model's state variables "
-                        + m.policy().abstraction().schema().variables() + " are not the scenario's "
-                        + w.schema().variables());
+                        + io.github.qualmdp.data.StateVariable.describe(m.policy().abstraction().schema().variables())
+                        + " are not the scenario's " + io.github.qualmdp.data.StateVariable.describe(w.schema().variables()));
             }
         }
         return new RunData(dir, s, w, q, g, r, o).withDiagnostics(d);

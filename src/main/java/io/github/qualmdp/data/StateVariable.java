@@ -25,6 +25,21 @@ public record StateVariable(String name, List<String> values) {
         }
     }
 
+    /**
+     * The variables for a message: {@code x, y (numeric), boundX {none, low, high}}, never the
+     * record's own {@code StateVariable[name=x, values=[]]}.
+     */
+    public static String describe(List<StateVariable> variables) {
+        StringBuilder b = new StringBuilder();
+        for (StateVariable v : variables) {
+            if (b.length() > 0) {
+                b.append(", ");
+            }
+            b.append(v.name()).append(v.values().isEmpty() ? " (numeric)" : " {" + String.join(", ", v.values()) + "}");
+        }
+        return b.toString();
+    }
+
     /** A continuous variable. */
     public static StateVariable numeric(String name) {
         return new StateVariable(name, List.of());

@@ -28,7 +28,7 @@ import com.fasterxml.jackson.databind.JsonNode;
  * of that digest; a model that records none (learned from a log) needs one given, unless its folder
  * holds a {@code scenario.json}. A scenario fits when its state variables and actions are the
  * model's and its area matches the model's domain: the domain lies within the area widened by a
- * step, and covers at least half of it.
+ * step, and reaches to within a step of each of the area's sides.
  *
  * @param scenario  the scenario
  * @param source    where it came from ({@code given}, the path of the {@code scenario.json}, {@code bundled})
@@ -173,10 +173,11 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
     public static void check(Path model, CompiledPolicy policy, Scenario s) {
         World w = new World(s);
         if (ByName.of(w.schema(), policy.abstraction().schema()) == null) {
-            throw new InvalidInputException(model + ": the model's state variables and actions "
-                    + policy.abstraction().schema().variables() + " " + policy.actionNames()
-                    + " are not those of scenario " + s.name() + " " + w.schema().variables() + " "
-                    + w.schema().actions());
+            throw new InvalidInputException(model + ": the model's state variables "
+                    + StateVariable.describe(policy.abstraction().schema().variables()) + " and actions "
+                    + String.join(", ", policy.actionNames()) + " are not those of scenario " + s.name() + " ("
+                    + StateVariable.describe(w.schema().variables()) + "; actions "
+                    + String.join(", ", w.schema().actions()) + ")");
         }
         QTree t = policy.abstraction().qtree();
         int ix = t.variables().indexOf("x");
@@ -189,7 +190,10 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
                 && hi[1] <= a.yMax() + slack;
         double overlap = Math.max(0, Math.min(hi[0], a.xMax()) - Math.max(lo[0], a.xMin()))
                 * Math.max(0, Math.min(hi[1], a.yMax()) - Math.max(lo[1], a.yMin()));
-        if (!inside || overlap < 0.5 * a.width() * a.height()) {
+        // the other way round too: a policy learned on part of the area would act blind on the rest
+        boolean covers = lo[0] <= a.xMin() + slack && hi[0] >= a.xMax() - slack && lo[1] <= a.yMin() + slack
+                && hi[1] >= a.yMax() - slack;
+        if (!inside || !covers || overlap < 0.5 * a.width() * a.height()) {
             throw new InvalidInputException(String.format(java.util.Locale.ROOT, "%s: the model's domain x [%s, %s] "
                     + "y [%s, %s] does not match the area of scenario %s (x [%s, %s], y [%s, %s])", model, lo[0], hi[0],
                     lo[1], hi[1], s.name(), a.xMin(), a.xMax(), a.yMin(), a.yMax()));

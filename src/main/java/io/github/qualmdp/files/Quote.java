@@ -32,4 +32,24 @@ public final class Quote {
     public static String oneLine(String s) {
         return text(s, MAX);
     }
+
+    /**
+     * A limit of the JSON parser in words, without the name of the Jackson method that sets it
+     * ({@code StreamReadConstraints.getMaxNestingDepth()}), which means nothing to the file's author.
+     */
+    public static String jsonLimit(String jackson) {
+        String m = jackson == null ? "" : jackson;
+        java.util.regex.Matcher max = java.util.regex.Pattern.compile("maximum allowed \\((\\d+)").matcher(m);
+        String limit = max.find() ? max.group(1) : "the parser's limit";
+        if (m.contains("nesting depth")) {
+            return "arrays and objects nested more than " + limit + " deep";
+        }
+        if (m.contains("Number value length") || m.contains("Number length")) {
+            return "a number of more than " + limit + " digits; expected a number such as 0.5 or 1e-3";
+        }
+        if (m.contains("String value length") || m.contains("Name length")) {
+            return "a string of more than " + limit + " characters";
+        }
+        return "beyond the JSON parser's limits: " + m.replaceAll(",? *from `[^`]*`", "");
+    }
 }

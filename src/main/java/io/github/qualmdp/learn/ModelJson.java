@@ -271,7 +271,13 @@ public final class ModelJson {
         }
         JsonNode o;
         try (JsonParser p = READER.createParser(file.toFile())) {
-            o = READER.readTree(p);
+            try {
+                o = READER.readTree(p);
+            } catch (com.fasterxml.jackson.core.exc.StreamConstraintsException e) {
+                throw InvalidInputException.at(file, "not valid JSON: " + Quote.jsonLimit(e.getOriginalMessage())
+                        + " (line " + p.currentLocation().getLineNr() + ", column " + p.currentLocation().getColumnNr()
+                        + ")");
+            }
             if (o != null && p.nextToken() != null) {
                 throw InvalidInputException.at(file, "not valid JSON: text after the end of the document (line "
                         + p.currentLocation().getLineNr() + ", column " + p.currentLocation().getColumnNr() + ")");

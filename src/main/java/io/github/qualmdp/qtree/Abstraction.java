@@ -172,8 +172,9 @@ public final class Abstraction {
     /** Steps 4 to 6: every transition of {@code data} in factor values. */
     public QualifiedDataset qualify(TransitionDataset data) {
         if (!data.schema().variables().equals(schema.variables())) {
-            throw new IllegalArgumentException("the data's state variables " + data.schema().variables()
-                    + " differ from the abstraction's " + schema.variables());
+            throw new IllegalArgumentException("the data's state variables "
+                    + io.github.qualmdp.data.StateVariable.describe(data.schema().variables())
+                    + " differ from the abstraction's " + io.github.qualmdp.data.StateVariable.describe(schema.variables()));
         }
         int n = data.size();
         int w = factors.size();

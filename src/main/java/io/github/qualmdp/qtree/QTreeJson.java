@@ -108,7 +108,9 @@ public final class QTreeJson {
         try {
             root = MAPPER.readTree(Files.readString(file));
         } catch (JsonProcessingException e) {
-            throw InvalidInputException.at(file, "not valid JSON: " + oneLine(e.getOriginalMessage()));
+            throw InvalidInputException.at(file, "not valid JSON: "
+                    + (e instanceof com.fasterxml.jackson.core.exc.StreamConstraintsException
+                    ? io.github.qualmdp.files.Quote.jsonLimit(e.getOriginalMessage()) : oneLine(e.getOriginalMessage())));
         } catch (IOException e) {
             throw InvalidInputException.at(file, "cannot read: " + oneLine(String.valueOf(e.getMessage())));
         }

@@ -25,4 +25,14 @@ public record Area(double xMin, double xMax, double yMin, double yMax) {
     public double height() {
         return yMax - yMin;
     }
+
+    /** The area for a message: {@code x [0, 10] y [0, 10]}. */
+    public String describe() {
+        return "x [" + num(xMin) + ", " + num(xMax) + "] y [" + num(yMin) + ", " + num(yMax) + "]";
+    }
+
+    /** A number for a message: whole numbers without ".0", others as Java prints them. */
+    static String num(double v) {
+        return v == Math.rint(v) && Math.abs(v) < 1e15 ? Long.toString((long) v) : Double.toString(v);
+    }
 }

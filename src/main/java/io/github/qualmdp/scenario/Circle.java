@@ -53,4 +53,9 @@ public record Circle(double cx, double cy, double r) implements Shape {
     public double maxY() {
         return cy + r;
     }
+
+    @Override
+    public String describe() {
+        return "circle (" + Area.num(cx) + ", " + Area.num(cy) + ") r " + Area.num(r);
+    }
 }

@@ -68,4 +68,10 @@ public record Rect(double xMin, double xMax, double yMin, double yMax) implement
     public double maxY() {
         return yMax;
     }
+
+    @Override
+    public String describe() {
+        return "rect x [" + Area.num(xMin) + ", " + Area.num(xMax) + "] y [" + Area.num(yMin) + ", " + Area.num(yMax)
+                + "]";
+    }
 }

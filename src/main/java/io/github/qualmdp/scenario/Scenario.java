@@ -70,14 +70,14 @@ public record Scenario(String name, String description, Area area, double step, 
         for (int i = 0; i < regions.size(); i++) {
             Region r = regions.get(i);
             if (!r.shape().within(area)) {
-                throw new IllegalArgumentException("regions[" + i + "] (" + r.name() + ") " + r.shape()
-                        + " is not inside the area " + area);
+                throw new IllegalArgumentException("regions[" + i + "] (" + r.name() + ") " + r.shape().describe()
+                        + " is not inside the area " + area.describe());
             }
         }
         for (int i = 0; i < obstacles.size(); i++) {
             if (!obstacles.get(i).within(area)) {
-                throw new IllegalArgumentException("obstacles[" + i + "] " + obstacles.get(i)
-                        + " is not inside the area " + area);
+                throw new IllegalArgumentException("obstacles[" + i + "] " + obstacles.get(i).describe()
+                        + " is not inside the area " + area.describe());
             }
         }
         if (!obstacles.isEmpty() && !hasFreePoint(area, obstacles)) {
@@ -86,7 +86,7 @@ public record Scenario(String name, String description, Area area, double step, 
         }
         if (!area.contains(start.x(), start.y())) {
             throw new IllegalArgumentException("start (" + start.x() + ", " + start.y()
-                    + ") is outside the area " + area);
+                    + ") is outside the area " + area.describe());
         }
         for (int i = 0; i < obstacles.size(); i++) {
             if (obstacles.get(i).contains(start.x(), start.y())) {

@@ -92,16 +92,23 @@ final class ScenarioReader {
      */
     private static void refuseNulls(byte[] bytes, String source) throws IOException {
         try (JsonParser p = READER.createParser(bytes)) {
-            for (JsonToken t; (t = p.nextToken()) != null; ) {
-                if (t == JsonToken.VALUE_NULL && p.getParsingContext().inObject()) {
-                    JsonLocation at = p.currentTokenLocation();
-                    String field = p.getParsingContext().pathAsPointer().toString().substring(1).replace('/', '.');
-                    throw new InvalidInputException(source + ":" + at.getLineNr() + ":" + at.getColumnNr()
-                            + ": field '" + field + "' is null; give a value or leave the field out for its default");
+            try {
+                for (JsonToken t; (t = p.nextToken()) != null; ) {
+                    if (t == JsonToken.VALUE_NULL && p.getParsingContext().inObject()) {
+                        JsonLocation at = p.currentTokenLocation();
+                        String field = p.getParsingContext().pathAsPointer().toString().substring(1).replace('/', '.');
+                        throw new InvalidInputException(source + ":" + at.getLineNr() + ":" + at.getColumnNr()
+                                + ": field '" + field + "' is null; give a value or leave the field out for its default");
+                    }
                 }
+            } catch (com.fasterxml.jackson.core.exc.StreamConstraintsException e) {
+                JsonLocation at = p.currentLocation();
+                throw new InvalidInputException(source + ":" + at.getLineNr() + ":" + at.getColumnNr() + ": "
+                        + io.github.qualmdp.files.Quote.jsonLimit(e.getOriginalMessage()), e);
             }
         }
     }
+
 
     private Scenario build(ScenarioJson j, String baseName) {
         if (j.area() == null) {

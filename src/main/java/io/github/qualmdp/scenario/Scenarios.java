@@ -96,14 +96,23 @@ public final class Scenarios {
                 throw new UncheckedIOException("cannot read bundled " + res, e);
             }
         }
+        if (file != null && Files.exists(file)) {
+            throw new InvalidInputException(nameOrPath + ": " + notRegular(file));
+        }
         throw new InvalidInputException(nameOrPath + ": no such scenario file, nor a bundled scenario (bundled: "
                 + String.join(", ", BUNDLED) + ")");
+    }
+
+    /** What a path that exists but is no regular file is, for a message: a folder, a device or a pipe. */
+    private static String notRegular(Path file) {
+        return (Files.isDirectory(file) ? "is a folder" : "is not a regular file (a device, a pipe or a socket)")
+                + ", expected a scenario file (JSON) or a bundled name";
     }
 
     /** Reads and validates a scenario file. */
     public static Scenario read(Path file) {
         if (!Files.isRegularFile(file)) {
-            throw InvalidInputException.at(file, "no such file");
+            throw InvalidInputException.at(file, Files.exists(file) ? notRegular(file) : "no such file");
         }
         String base = file.getFileName().toString();
         if (base.toLowerCase(java.util.Locale.ROOT).endsWith(".json")) {

@@ -26,4 +26,7 @@ public sealed interface Shape permits Rect, Circle {
 
     /** Largest y of the shape. */
     double maxY();
+
+    /** The shape for a message: {@code rect x [1, 2] y [3, 4]}, {@code circle (5, 4) r 1.2}. */
+    String describe();
 }
