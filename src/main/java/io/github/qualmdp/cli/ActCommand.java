@@ -60,7 +60,10 @@ public final class ActCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         if (out != null) {
-            OutputFiles.checkWritable(out, force);
+            java.util.Map<String, java.nio.file.Path> inputs = new java.util.LinkedHashMap<>();
+            inputs.put("--states", input.states);
+            inputs.put("--model", model);
+            OutputFiles.checkWritable(out, force, inputs);
         }
         PolicyQueries q = new PolicyQueries(ModelJson.readPolicy(model), clip);
         PrintWriter err = spec.commandLine().getErr();

@@ -42,9 +42,13 @@ public final class RefineFlags {
         return refine != null;
     }
 
-    /** The refinement options, or null when {@code --refine} was not given. */
+    /**
+     * The refinement options, or null when {@code --refine} was not given; the other refinement
+     * flags are checked either way, so that {@code --refine-budget 0} is not ignored without a word.
+     */
     RefineOptions options() {
-        return refine == null ? null : build(refine);
+        RefineOptions o = optionsOrDefault();
+        return refine == null ? null : o;
     }
 
     /** The refinement options, with the default criteria when {@code --refine} was not given. */
@@ -61,7 +65,16 @@ public final class RefineFlags {
                     d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps(),
                     d.referenceSteps(), d.structureShare(), d.solutionRounds());
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--refine: " + e.getMessage());
+            String m = String.valueOf(e.getMessage());
+            // name the flag that gave the value, not the field of RefineOptions
+            String[][] flags = {{"maxQStates", "--refine-budget"}, {"maxRounds", "--refine-rounds"},
+                {"minSamples", "--refine-min-samples"}, {"minGain", "--refine-min-gain"}};
+            for (String[] f : flags) {
+                if (m.startsWith(f[0] + " ")) {
+                    throw new InvalidInputException(f[1] + m.substring(f[0].length()));
+                }
+            }
+            throw new InvalidInputException("--refine: " + m);
         }
     }
 }

@@ -325,6 +325,18 @@ final class LogTable {
     }
 
     /** {@code file:line: attribute 'name': message}. */
+    /**
+     * The largest reward magnitude read: the solvers sum rewards over a horizon and square returns,
+     * and ±1e308 overflows to infinity there ({@link TransitionDataset#MAX_REWARD}).
+     */
+    double reward(int c, double v, String quoted) {
+        if (role[c] == Role.REWARD && !(Math.abs(v) <= TransitionDataset.MAX_REWARD)) {
+            throw error(c, quoted + " is beyond the largest reward magnitude, " + TransitionDataset.MAX_REWARD
+                    + " (sums over a horizon and squares of returns must stay finite); rescale the rewards");
+        }
+        return v;
+    }
+
     InvalidInputException error(int c, String message) {
         String m = kindOfColumn + " " + LogInput.quote(shown == null ? names[c] : shown[c]) + ": " + message;
         return valueLine == null ? in.error(m) : InvalidInputException.at(in.file(), valueLine[c], m);
@@ -527,6 +539,13 @@ final class LogTable {
             mapT1[v] = map(dict[c1].texts(), at);
             vars.add(StateVariable.nominal(bases.get(v), union));
         }
+        for (StateVariable v : vars) {
+            if (v.name().equals(QSTATE_FACTOR)) {
+                throw InvalidInputException.at(file, "columns " + LogInput.quote(v.atT()) + " and "
+                        + LogInput.quote(v.atT1()) + ": the state variable name " + QSTATE_FACTOR + " is the q-state "
+                        + "factor's (Q_t, Q_t1 in qualified.arff and the DBNs); rename the columns");
+            }
+        }
         List<String> actions = dict[colAction].texts();
         TransitionSchema schema;
         try {
@@ -544,6 +563,9 @@ final class LogTable {
         double[] reward = num[colReward].toArray();
         return TransitionDataset.ofColumns(schema, t, t1, action, reward);
     }
+
+    /** The name of the q-state factor of the qualified data ({@code qtree.Abstraction.Q}), not a state variable's. */
+    static final String QSTATE_FACTOR = "Q";
 
     /** A number written with a decimal comma, as a European spreadsheet exports it ({@code 8140,5}). */
     private static final java.util.regex.Pattern DECIMAL_COMMA = java.util.regex.Pattern.compile("[+-]?[0-9]+,[0-9]+");

@@ -10,6 +10,13 @@ import java.util.Objects;
  * callers must not modify them.
  */
 public final class TransitionDataset {
+    /**
+     * The largest reward magnitude of a log: the solvers sum rewards over a horizon and the
+     * evaluation squares returns, and rewards of ±1e308 overflow to infinity there (a scenario's
+     * rewards have the same bound).
+     */
+    public static final double MAX_REWARD = 1e100;
+
     private final TransitionSchema schema;
     private final double[][] atT;
     private final double[][] atT1;

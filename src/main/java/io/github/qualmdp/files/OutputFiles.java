@@ -22,6 +22,7 @@ import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.ThreadLocalRandom;
 
 /**
@@ -51,6 +52,32 @@ public final class OutputFiles {
     public interface TextBody {
         /** Writes the whole content to {@code out}; the writer is closed by the caller. */
         void writeTo(Writer out) throws IOException;
+    }
+
+    /**
+     * {@link #checkWritable(Path, boolean)}, also refusing a target that is one of {@code inputs}
+     * (by the name of its option, {@code --states}), which {@code --force} would replace by its output.
+     */
+    public static void checkWritable(Path target, boolean force, Map<String, Path> inputs) {
+        for (Map.Entry<String, Path> in : inputs.entrySet()) {
+            if (in.getValue() != null && sameFile(target, in.getValue())) {
+                throw new InvalidInputException(target + ": is the " + in.getKey() + " file, an input; write the "
+                        + "output elsewhere (--force never replaces an input)");
+            }
+        }
+        checkWritable(target, force);
+    }
+
+    /** True when {@code a} and {@code b} name the same file (through links too), or the same path. */
+    static boolean sameFile(Path a, Path b) {
+        try {
+            if (Files.exists(a) && Files.exists(b)) {
+                return Files.isSameFile(a, b);
+            }
+        } catch (IOException e) {
+            // fall back to the paths
+        }
+        return a.toAbsolutePath().normalize().equals(b.toAbsolutePath().normalize());
     }
 
     /**

@@ -206,15 +206,33 @@ public final class RunFolder {
     }
 
     /**
-     * {@code name} reduced to letters, digits, {@code .}, {@code _} and {@code -} (anything else
-     * becomes {@code _}; {@code .} and {@code ..} become {@code _}): a name safe as one folder level.
+     * {@code name} reduced to letters, digits, {@code .}, {@code _} and {@code -}: a name safe as one
+     * folder level. In an ASCII name anything else becomes {@code _} ({@code .} and {@code ..} become
+     * {@code _}). A name with other characters keeps its letters and digits of any script, the rest
+     * become {@code _}, and {@code -} and 8 hex digits of the name's SHA-256 follow, so that names that
+     * differ only outside ASCII ({@code gøal-😀} and {@code gøal-😁}, a lone surrogate) keep apart.
      */
     public static String clean(String name) {
-        String safe = name.replaceAll("[^A-Za-z0-9._-]", "_");
-        if (safe.isEmpty() || safe.equals(".") || safe.equals("..")) {
-            return "_";
+        if (name.chars().allMatch(c -> c < 0x80)) {
+            String safe = name.replaceAll("[^A-Za-z0-9._-]", "_");
+            return safe.isEmpty() || safe.equals(".") || safe.equals("..") ? "_" : safe;
         }
-        return safe;
+        StringBuilder b = new StringBuilder();
+        for (int i = 0; i < name.length(); ) {
+            int c = name.codePointAt(i);
+            boolean whole = !Character.isSurrogate(name.charAt(i)) || Character.isSupplementaryCodePoint(c);
+            b.append(whole && (Character.isLetterOrDigit(c) || c == '.' || c == '_' || c == '-')
+                    ? new String(Character.toChars(c)) : "_");
+            i += whole ? Character.charCount(c) : 1;
+        }
+        String safe = b.toString();
+        if (safe.isEmpty() || safe.equals(".") || safe.equals("..")) {
+            safe = "_";
+        }
+        // the hash of the name's UTF-16 units, so that a lone surrogate counts too
+        StringBuilder units = new StringBuilder();
+        name.chars().forEach(c -> units.append(String.format("%04x", c)));
+        return safe + "-" + Hashes.sha256(units.toString()).substring(0, 8);
     }
 
     /** A scenario's default folder, {@code output/<name>} with the name {@linkplain #clean cleaned}. */
