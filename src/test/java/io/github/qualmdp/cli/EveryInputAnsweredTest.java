@@ -263,6 +263,123 @@ class EveryInputAnsweredTest {
         assertTrue(json.contains("\"score\" : null") && json.contains("\"oracleJ\" : null"), json);
     }
 
+    /** A model learned from the log ({@code --no-grid}), once. */
+    static Path model() {
+        Path m = tmp.resolve("learned");
+        if (!Files.exists(m.resolve("model.json"))) {
+            CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", m.toString(), "--quiet",
+                    "--no-grid", "--no-exports");
+            assertEquals(0, r.status(), r.err());
+        }
+        return m.resolve("model.json");
+    }
+
+    /** Case 6: a model learned on a 10 x 10 m area is refused in a 20 x 10 m scenario, as a smaller area is. */
+    @Test
+    void case06AModelOfPartOfTheAreaIsRefused() throws IOException {
+        Path wide = scenario("wide", s -> {
+            ((ObjectNode) s.get("area")).put("xMax", 20);
+            return s;
+        });
+        refused(within(20, "evaluate", wide.toString(), "--model", model().toString(), "--eval-episodes", "20"),
+                model().toString(), "does not match the area of scenario wide");
+    }
+
+    /** Case 7: scenario names that differ only outside ASCII get folders of their own. */
+    @Test
+    void case07NamesThatDifferOutsideAsciiKeepTheirFoldersApart() {
+        String a = io.github.qualmdp.files.RunFolder.clean("g\u00f8al-\u30b4\u30fc\u30eb-\ud83d\ude00");
+        String b = io.github.qualmdp.files.RunFolder.clean("g\u00f8al-\u30b4\u30fc\u30eb-\ud83d\ude01");
+        String lone = io.github.qualmdp.files.RunFolder.clean("a\ud800b");
+        assertFalse(a.equals(b), a);
+        assertFalse(lone.equals("a_b") || lone.equals(io.github.qualmdp.files.RunFolder.clean("a_b")), lone);
+        assertTrue(a.startsWith("g\u00f8al-\u30b4\u30fc\u30eb-_-"), a);
+        for (String n : List.of(a, b, lone)) {
+            assertTrue(io.github.qualmdp.files.RunFolder.isPlainName(n), n);
+            assertEquals(1, io.github.qualmdp.files.RunFolder.defaultFolder(n).getNameCount() - 1, n);
+        }
+        // ASCII names keep their folders
+        assertEquals("one-goal", io.github.qualmdp.files.RunFolder.clean("one-goal"));
+    }
+
+    /** Case 8: act refuses to write its answers over its own --states (or --model), even with --force. */
+    @Test
+    void case08ActNeverReplacesItsInput() throws IOException {
+        Path states = tmp.resolve("states.csv");
+        String text = "x,y,boundX,boundY\n1,1,none,none\n";
+        Files.writeString(states, text);
+        refused(within(20, "act", "--model", model().toString(), "--states", states.toString(), "--out",
+                states.toString(), "--force"), states.toString(), "--states");
+        assertEquals(text, Files.readString(states));
+        Path same = states.getParent().resolve(".").resolve(states.getFileName());
+        refused(within(20, "act", "--model", model().toString(), "--states", states.toString(), "--out",
+                same.toString(), "--force"), "--states");
+        Path copy = tmp.resolve("model-copy.json");
+        Files.copy(model(), copy, java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        refused(within(20, "act", "--model", copy.toString(), "--states", states.toString(), "--out", copy.toString(),
+                "--force"), "--model");
+    }
+
+    /** Case 9: refinement flags out of range are refused even without --refine. */
+    @Test
+    void case09RefineFlagsAreCheckedWithoutRefine() {
+        String[][] bad = {{"--refine-budget", "0"}, {"--refine-budget", "-1"}, {"--refine-rounds", "-1"},
+            {"--refine-min-samples", "-1"}};
+        for (String[] b : bad) {
+            Path out = tmp.resolve("o9");
+            refused(within(20, "learn", "--data", log.toString(), "--out", out.toString(), b[0], b[1]), b[0]);
+            assertFalse(Files.exists(out));
+            refused(within(20, with(FAST, "run", "one-goal", "--out", out.toString(), b[0], b[1])), b[0]);
+        }
+    }
+
+    // ------------------------------------------------------ exit 1 where the input is at fault
+
+    /** Case 10: rewards of +-1e308, in a scenario or a log, are refused naming the input, never exit 1. */
+    @Test
+    void case10HugeRewardsAreTheInputsFault() throws IOException {
+        Path big = scenario("big-rewards", s -> {
+            s.put("defaultReward", -1e308);
+            ((ObjectNode) s.get("regions").get(0)).put("reward", 1e308);
+            return s;
+        });
+        refused(within(20, with(FAST, "run", big.toString(), "--out", tmp.resolve("o10").toString())), big.toString(),
+                "reward");
+        StringBuilder b = new StringBuilder();
+        for (String line : logText.split("\n")) {
+            if (b.length() == 0) {
+                b.append(line).append('\n');
+                continue;
+            }
+            int comma = line.lastIndexOf(',');
+            b.append(line, 0, comma + 1).append(Double.parseDouble(line.substring(comma + 1)) > 0 ? "1e308" : "-1e308")
+                    .append('\n');
+        }
+        Path rewards = tmp.resolve("rewards.csv");
+        Files.writeString(rewards, b.toString());
+        refused(within(20, "learn", "--data", rewards.toString(), "--out", tmp.resolve("o10").toString()),
+                rewards + ":2:", "reward");
+        // rewards of 1e100 are still learned and scored
+        Path large = scenario("large-rewards", s -> {
+            ((ObjectNode) s.get("regions").get(0)).put("reward", 1e100);
+            return s;
+        });
+        CliHarness.Result r = within(60, with(FAST, "run", large.toString(), "--quiet", "--oracle-cell", "0.25", "--out",
+                tmp.resolve("o10-ok").toString()));
+        assertEquals(0, r.status(), r.err());
+        assertFalse(r.out().contains("NaN") || r.out().contains("Infinity"), r.out());
+    }
+
+    /** Case 11: columns Q_t, Q_t1 are refused naming the file and the clash. */
+    @Test
+    void case11ColumnsNamedQAreRefused() throws IOException {
+        Path q = tmp.resolve("q.csv");
+        int nl = logText.indexOf('\n');
+        Files.writeString(q, logText.substring(0, nl).replace("x_", "Q_") + logText.substring(nl));
+        refused(within(20, "learn", "--data", q.toString(), "--out", tmp.resolve("o11").toString()), q.toString(),
+                "'Q_t'", "q-state");
+    }
+
     // ------------------------------------------------------------------ valid input refused
 
     /** Case 12: CR-only line endings, and a mix of \n, \r\n and \r, read as the same log. */
@@ -294,6 +411,72 @@ class EveryInputAnsweredTest {
     }
 
     // -------------------------------------------------------------------------------- unclear
+
+    /** Case 13: a folder, a FIFO or /dev/null as the scenario is named for what it is. */
+    @Test
+    void case13AFolderOrDeviceAsTheScenarioIsNamedAsSuch() throws IOException, InterruptedException {
+        Path dir = Files.createDirectories(tmp.resolve("a-folder"));
+        refused(within(20, "run", dir.toString(), "--out", tmp.resolve("o13").toString()), dir.toString(), "is a folder");
+        refused(within(20, "explore", dir.toString(), "--out", tmp.resolve("o13.arff").toString()), "is a folder");
+        if (Files.exists(Path.of("/dev/null"))) {
+            refused(within(20, "run", "/dev/null", "--out", tmp.resolve("o13").toString()), "/dev/null",
+                    "not a regular file");
+        }
+        Path fifo = tmp.resolve("fifo");
+        Process p = new ProcessBuilder("mkfifo", fifo.toString()).start();
+        if (p.waitFor() == 0) {
+            refused(within(20, "run", fifo.toString(), "--out", tmp.resolve("o13").toString()), fifo.toString(),
+                    "not a regular file");
+        }
+    }
+
+    /** Case 14: nesting 2,000 deep and a 5,000-digit number are named in words, with the line, not Jackson's names. */
+    @Test
+    void case14JsonBeyondTheParsersLimitsIsNamedInWords() throws IOException {
+        Path deep = tmp.resolve("deep.json");
+        Files.writeString(deep, "{\"name\": \"d\",\n \"regions\": " + "[".repeat(2000) + "]".repeat(2000) + "}");
+        refused(within(20, "run", deep.toString(), "--out", tmp.resolve("o14").toString()), deep + ":2:",
+                "nested more than 1000 deep");
+        Path digits = tmp.resolve("digits.json");
+        Files.writeString(digits, Scenarios.text("one-goal").replace("\"step\": 0.5", "\"step\": 0." + "5".repeat(5000)));
+        refused(within(20, "run", digits.toString(), "--out", tmp.resolve("o14").toString()), digits + ":",
+                "more than 1000 digits");
+        Path model = tmp.resolve("deep-model.json");
+        Files.writeString(model, "{\"format\": \"qualmdp-model/1\", \"x\": " + "[".repeat(2000) + "]".repeat(2000) + "}");
+        CliHarness.Result r = within(20, "evaluate", "one-goal", "--model", model.toString());
+        refused(r, model.toString(), "nested more than 1000 deep", "line 1");
+        for (CliHarness.Result x : List.of(r)) {
+            assertFalse(x.err().contains("StreamReadConstraints"), x.err());
+        }
+    }
+
+    /** Case 15: mismatched variables, shapes and areas are named in words, never as Java records. */
+    @Test
+    void case15MessagesShowNoJavaRecords() throws IOException {
+        Path ab = tmp.resolve("ab.csv");
+        int nl = logText.indexOf('\n');
+        Files.writeString(ab, logText.substring(0, nl).replace("x_", "a_").replace("y_", "b_") + logText.substring(nl));
+        Path m = tmp.resolve("o15");
+        assertEquals(0, CliHarness.run("learn", "--data", ab.toString(), "--out", m.toString(), "--quiet", "--no-grid",
+                "--no-exports").status());
+        CliHarness.Result r = within(20, "evaluate", "one-goal", "--model", m.resolve("model.json").toString());
+        refused(r, "are not those of scenario one-goal", "a (numeric)", "x (numeric)");
+        assertFalse(r.err().contains("StateVariable"), r.err());
+        Path outside = scenario("outside", s -> {
+            ((ObjectNode) s.get("regions").get(0)).put("xMax", 11);
+            s.putArray("obstacles").add(rect(s, 9, 12, 0, 1));
+            return s;
+        });
+        r = within(20, "run", outside.toString(), "--out", tmp.resolve("o15").toString());
+        refused(r, "rect x [7.3, 11] y [7.7, 9.4] is not inside the area x [0, 10] y [0, 10]");
+        assertFalse(r.err().contains("Rect[") || r.err().contains("Area["), r.err());
+        Path obstacle = scenario("obstacle-outside", s -> {
+            s.putArray("obstacles").add(s.objectNode().put("shape", "circle").put("cx", 9.5).put("cy", 5).put("r", 1));
+            return s;
+        });
+        r = within(20, "run", obstacle.toString(), "--out", tmp.resolve("o15").toString());
+        refused(r, "circle (9.5, 5) r 1 is not inside the area x [0, 10] y [0, 10]");
+    }
 
     /** Case 16: a gzip log (named .csv.gz, or .csv) learns to the same model files; xz, zstd, bzip2 are named. */
     @Test
