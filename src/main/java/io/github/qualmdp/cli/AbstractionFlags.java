@@ -97,7 +97,11 @@ public final class AbstractionFlags {
             return new J48Options(u, confidence == null ? J48Options.DEFAULT_CONFIDENCE : confidence, minLeaf, useMdl,
                     splitAtDataValue, j48Sample);
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("J48 options: " + e.getMessage());
+            // name the flag that gave the value
+            String m = String.valueOf(e.getMessage());
+            String flag = m.startsWith("confidence") ? "--j48-confidence" : m.startsWith("minLeaf") ? "--j48-min-leaf"
+                    : m.contains("sample limit") ? "--j48-sample" : "J48 options";
+            throw new InvalidInputException(flag + ": " + m);
         }
     }
 

@@ -40,8 +40,15 @@ public final class EvaluationFlags {
         }
     }
 
+    /** The most evaluation episodes: a million episodes of three policies already take a minute. */
+    static final int MAX_EPISODES = 1_000_000;
+
     /** The evaluation's settings. */
     public Evaluator.Options evaluation() {
+        if (episodes > MAX_EPISODES) {
+            throw new InvalidInputException("--eval-episodes " + episodes + ": at most " + MAX_EPISODES
+                    + " (each episode is a full rollout of every policy)");
+        }
         try {
             return new Evaluator.Options(episodes, evalSeed);
         } catch (IllegalArgumentException e) {

@@ -78,6 +78,8 @@ public final class ExploreCommand implements Callable<Integer> {
             throw new picocli.CommandLine.ParameterException(spec.commandLine(),
                     "--episode-length must be > 0, got " + len);
         }
+        io.github.qualmdp.scenario.Exploration.requireFits(transitions != null ? "--transitions"
+                : "the scenario's exploration.transitions", n);
         Path file = out != null ? out : defaultOut(s);
         OutputFiles.checkWritable(file, force);
         Path dir = file.toAbsolutePath().getParent();

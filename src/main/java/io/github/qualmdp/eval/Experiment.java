@@ -65,6 +65,7 @@ public final class Experiment {
             if (transitions < 1) {
                 throw new IllegalArgumentException("transitions must be >= 1, got " + transitions);
             }
+            io.github.qualmdp.scenario.Exploration.requireFits("--transitions", transitions);
             if (episodeLength < 1) {
                 throw new IllegalArgumentException("episode length must be >= 1, got " + episodeLength);
             }
