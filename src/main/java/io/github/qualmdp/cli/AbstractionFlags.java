@@ -71,7 +71,8 @@ public final class AbstractionFlags {
                     + "), values (nominal values or bins of one variable, " + Limits.DEFAULT_VALUES + "), reward-classes "
                     + "(largest --reward-classes, " + Limits.DEFAULT_REWARD_CLASSES + "), horizon (steps H with "
                     + "discount^H < 1e-3, " + Limits.DEFAULT_HORIZON + "), shapes (regions and obstacles of a scenario run, "
-                    + io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES + "). Repeatable.")
+                    + io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES + "), obstacles (of those, "
+                    + io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_OBSTACLES + "). Repeatable.")
     Map<String, String> limit = new LinkedHashMap<>();
 
     /** The limits, the defaults with {@code --limit}'s changes. */

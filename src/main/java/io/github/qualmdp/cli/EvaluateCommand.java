@@ -79,7 +79,7 @@ public final class EvaluateCommand implements Callable<Integer> {
         Oracle.Options oo = evaluation.oracle(s);
         io.github.qualmdp.learn.Limits.DEFAULTS.requireHorizon("the discount", s.discount());
         io.github.qualmdp.scenario.Scorable.require(s, oo.cell(), io.github.qualmdp.learn.Limits.DEFAULTS.shapes(),
-                "run and compare take --limit shapes=N");
+                io.github.qualmdp.learn.Limits.DEFAULTS.obstacles(), "run and compare take --limit NAME=N");
         Evaluator ev = new Evaluator(world, s.discount(), evaluation.evaluation());
         progress.live();
         Oracle oracle = OracleCache.lookup(s, world, s.discount(), oo,

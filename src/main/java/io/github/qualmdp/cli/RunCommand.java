@@ -119,7 +119,7 @@ public final class RunCommand implements Callable<Integer> {
         Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
                 new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
         io.github.qualmdp.scenario.Scorable.require(s, st.oracle().cell(), st.learn().limits().shapes(),
-                "--limit shapes=N raises it");
+                st.learn().limits().obstacles(), "--limit NAME=N raises it");
         boolean refined = st.refine() != null;
         List<String> files = new ArrayList<>(List.of(RunFolder.EXPLORATION, RunFolder.SCENARIO, RunFolder.ORACLE,
                 RunFolder.REPORT));

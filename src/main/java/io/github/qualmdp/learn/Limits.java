@@ -25,7 +25,9 @@ import java.util.Locale;
  *     iteration needs a few H sweeps, so a discount of 0.999999 (H near 7 million) is refused
  *     rather than left to run for hours;</li>
  * <li>{@code shapes} (default {@value io.github.qualmdp.scenario.Scorable#DEFAULT_MAX_SHAPES}): regions
- *     and obstacles of a scenario that is run or evaluated, each checked per move and per oracle cell.</li>
+ *     and obstacles of a scenario that is run or evaluated, each checked per move and per oracle cell;</li>
+ * <li>{@code obstacles} (default {@value io.github.qualmdp.scenario.Scorable#DEFAULT_MAX_OBSTACLES}): the
+ *     obstacles among them, which the oracle checks every sampled move against (999 take minutes).</li>
  * </ul>
  *
  * @param qStates        most q-states
@@ -34,8 +36,10 @@ import java.util.Locale;
  * @param rewardClasses  most reward classes
  * @param horizon        most steps of the discount's horizon
  * @param shapes         most regions and obstacles of a scenario
+ * @param obstacles      most obstacles of a scenario
  */
-public record Limits(int qStates, long factoredStates, int values, int rewardClasses, int horizon, int shapes) {
+public record Limits(int qStates, long factoredStates, int values, int rewardClasses, int horizon, int shapes,
+                     int obstacles) {
     public static final int DEFAULT_QSTATES = 4_096;
     public static final long DEFAULT_FACTORED_STATES = 1_000_000;
     public static final int DEFAULT_VALUES = 1_000;
@@ -44,19 +48,20 @@ public record Limits(int qStates, long factoredStates, int values, int rewardCla
     public static final int DEFAULT_HORIZON = 10_000;
     /** The defaults. */
     public static final Limits DEFAULTS = new Limits(DEFAULT_QSTATES, DEFAULT_FACTORED_STATES, DEFAULT_VALUES,
-            DEFAULT_REWARD_CLASSES, DEFAULT_HORIZON, io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES);
+            DEFAULT_REWARD_CLASSES, DEFAULT_HORIZON, io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES,
+            io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_OBSTACLES);
     /** The names of the limits, as {@code --limit NAME=N} spells them. */
     public static final List<String> NAMES = List.of("qstates", "factored-states", "values", "reward-classes",
-            "horizon", "shapes");
+            "horizon", "shapes", "obstacles");
 
     /** Limits with the default horizon and shape limits. */
     public Limits(int qStates, long factoredStates, int values, int rewardClasses) {
         this(qStates, factoredStates, values, rewardClasses, DEFAULT_HORIZON,
-                io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES);
+                io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_SHAPES, io.github.qualmdp.scenario.Scorable.DEFAULT_MAX_OBSTACLES);
     }
 
     public Limits {
-        if (qStates < 1 || factoredStates < 1 || values < 1 || rewardClasses < 1 || horizon < 1 || shapes < 1) {
+        if (qStates < 1 || factoredStates < 1 || values < 1 || rewardClasses < 1 || horizon < 1 || shapes < 1 || obstacles < 1) {
             throw new IllegalArgumentException("limits must be at least 1, got " + this);
         }
     }
@@ -78,12 +83,13 @@ public record Limits(int qStates, long factoredStates, int values, int rewardCla
         }
         int v = (int) Math.min(value, Integer.MAX_VALUE);
         return switch (n) {
-            case "qstates" -> new Limits(v, factoredStates, values, rewardClasses, horizon, shapes);
-            case "factored-states" -> new Limits(qStates, value, values, rewardClasses, horizon, shapes);
-            case "values" -> new Limits(qStates, factoredStates, v, rewardClasses, horizon, shapes);
-            case "horizon" -> new Limits(qStates, factoredStates, values, rewardClasses, v, shapes);
-            case "shapes" -> new Limits(qStates, factoredStates, values, rewardClasses, horizon, v);
-            default -> new Limits(qStates, factoredStates, values, v, horizon, shapes);
+            case "qstates" -> new Limits(v, factoredStates, values, rewardClasses, horizon, shapes, obstacles);
+            case "factored-states" -> new Limits(qStates, value, values, rewardClasses, horizon, shapes, obstacles);
+            case "values" -> new Limits(qStates, factoredStates, v, rewardClasses, horizon, shapes, obstacles);
+            case "horizon" -> new Limits(qStates, factoredStates, values, rewardClasses, v, shapes, obstacles);
+            case "shapes" -> new Limits(qStates, factoredStates, values, rewardClasses, horizon, v, obstacles);
+            case "obstacles" -> new Limits(qStates, factoredStates, values, rewardClasses, horizon, shapes, v);
+            default -> new Limits(qStates, factoredStates, values, v, horizon, shapes, obstacles);
         };
     }
 

@@ -15,24 +15,36 @@ import java.util.Locale;
 public final class Scorable {
     /** The most regions and obstacles together, by default: the simulator and the oracle scan them all per move. */
     public static final int DEFAULT_MAX_SHAPES = 1_000;
+    /**
+     * The most obstacles, by default: the oracle checks every sampled move near one against all of
+     * them (999 small ones took two minutes on two cores, 100 about 12 s).
+     */
+    public static final int DEFAULT_MAX_OBSTACLES = 50;
     /** Most sample points per side of the reward check. */
-    static final int SAMPLES = 500;
+    static final int SAMPLES = 400;
 
     private Scorable() {
     }
 
     /**
-     * Refuses {@code s} when it has more than {@code maxShapes} regions and obstacles, when
+     * Refuses {@code s} when it has more than {@code maxShapes} regions and obstacles (or more than
+     * {@code maxObstacles} obstacles), when
      * {@code oracleCell} is coarser than its step, or when every free position earns the same reward.
      *
-     * @param raise how to raise the shape limit, for the message ({@code --limit shapes=N})
+     * @param raise how to raise a limit, for the message, NAME standing for the limit's name
+     *              ({@code --limit NAME=N raises it})
      */
-    public static void require(Scenario s, double oracleCell, int maxShapes, String raise) {
+    public static void require(Scenario s, double oracleCell, int maxShapes, int maxObstacles, String raise) {
         int shapes = s.regions().size() + s.obstacles().size();
         if (shapes > maxShapes) {
             throw new InvalidInputException(String.format(Locale.ROOT, "scenario %s: %,d regions and %,d obstacles, "
                     + "more than the limit of %,d shapes that every move and every oracle cell is checked against (%s)",
-                    s.name(), s.regions().size(), s.obstacles().size(), maxShapes, raise));
+                    s.name(), s.regions().size(), s.obstacles().size(), maxShapes, raise.replace("NAME", "shapes")));
+        }
+        if (s.obstacles().size() > maxObstacles) {
+            throw new InvalidInputException(String.format(Locale.ROOT, "scenario %s: %,d obstacles, more than the "
+                    + "limit of %,d that the oracle checks every sampled move against (%s)", s.name(),
+                    s.obstacles().size(), maxObstacles, raise.replace("NAME", "obstacles")));
         }
         if (oracleCell > s.step()) {
             throw new InvalidInputException("--oracle-cell " + oracleCell + " is coarser than the step of scenario "
