@@ -111,7 +111,8 @@ public final class EvaluateCommand implements Callable<Integer> {
                 ms.learnedIn() == null ? "; the model records none"
                         : ms.learnedIn().equals(s.name()) ? "; the model was learned in it"
                         : "; the model was learned in " + ms.learnedIn(), s.discount());
-        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %.4f%n", j.mean(), j.standardError(), score);
+        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %s%n", j.mean(), j.standardError(),
+                Double.isNaN(score) ? "n/a (the oracle is no better than random)" : String.format(Locale.ROOT, "%.4f", score));
         w.printf(Locale.ROOT, "oracle J = %.4f ± %.4f (%d cells)   random J = %.4f ± %.4f   (%d episodes, horizon %d)%n",
                 jo.mean(), jo.standardError(), oracle.states(), jr.mean(), jr.standardError(), ev.episodes(),
                 ev.horizon());

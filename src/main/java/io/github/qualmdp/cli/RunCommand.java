@@ -215,8 +215,10 @@ public final class RunCommand implements Callable<Integer> {
     static void print(PrintWriter w, ScenarioResult r) {
         w.printf(Locale.ROOT, "oracle J = %.3f, random J = %.3f%n", r.oracle().mean(), r.random().mean());
         for (ModelScore m : r.models()) {
-            w.printf(Locale.ROOT, "%-12s %5d q-states %6d states %8d transitions  solve %.2e s  J = %.3f  score = %.3f%n",
-                    m.model(), m.qStates(), m.states(), m.nonZeros(), m.solveSeconds(), m.returns().mean(), m.score());
+            // an undefined score (the oracle no better than random) is "n/a", as in report.md, never NaN
+            w.printf(Locale.ROOT, "%-12s %5d q-states %6d states %8d transitions  solve %.2e s  J = %.3f  score = %s%n",
+                    m.model(), m.qStates(), m.states(), m.nonZeros(), m.solveSeconds(), m.returns().mean(),
+                    Double.isNaN(m.score()) ? "n/a" : String.format(Locale.ROOT, "%.3f", m.score()));
         }
     }
 }
