@@ -1,5 +1,6 @@
 package io.github.qualmdp.learn;
 
+import io.github.qualmdp.motion.MotionCheck;
 import io.github.qualmdp.bn.DbnLearner;
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.data.StateVariable;
@@ -59,9 +60,11 @@ public final class Learner {
                                            Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        requireRewardVaries(data);
         RewardTree rt;
         try (Stages.Stage st = stages.begin("reward tree (J48)", 0)) {
-            rt = RewardTree.learn(rewardSamples, o.rewardVariables(), o.maxRewardClasses(), o.j48(), o.domain());
+            rt = RewardTree.learn(Terminals.rewardSamples(rewardSamples, data), o.rewardVariables(),
+                    o.maxRewardClasses(), o.j48(), o.domain());
         }
         return fromQTree(ModelKind.QUALITATIVE, data, rt.qtree(), rt, o, t0, stages);
     }
@@ -84,12 +87,69 @@ public final class Learner {
                                     LearnOptions o, Stages stages) {
         long t0 = System.nanoTime();
         checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        requireRewardVaries(data);
         List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
         Box dom = o.domain() != null ? o.domain()
                 : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
         checkGrid(vars, dom, cell, o.limits());
         requireGridFeasible(gridCells(dom.lo(), dom.hi(), cell), data.schema().actions().size(), cell);
         QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cell).withStatistics(rewardSamples);
+        return fromQTree(ModelKind.GRID, data, g, null, o, t0, stages);
+    }
+
+    /**
+     * Refuses a log whose every row has the same reward and no row ends its episode: no model can
+     * tell one policy from another (every policy has the same value), so any policy it printed would
+     * be a tie broken by chance.
+     *
+     * @throws InvalidInputException naming the reward
+     */
+    public static void requireRewardVaries(TransitionDataset data) {
+        if (data.hasTerminals()) {
+            return; // reaching a terminal state sooner or later is what tells policies apart
+        }
+        double[] r = data.rewards();
+        for (int i = 1; i < r.length; i++) {
+            if (Double.compare(r[i], r[0]) != 0) {
+                return;
+            }
+        }
+        if (r.length > 0) {
+            throw new InvalidInputException("the reward is constant over the log (" + r[0] + " in all " + r.length
+                    + " rows): every policy has the same value");
+        }
+    }
+
+    /**
+     * The grid baseline with a cell size of its own on every reward variable: {@code cells[v]} on the
+     * v-th of {@link RewardTree#resolveVariables} (a system whose variables differ in range and
+     * units, where one size in the log's units would give one cell on some variable).
+     *
+     * @throws InvalidInputException when the grid has more cells than the q-state limit or its
+     *         transition table cannot be built
+     */
+    public static LearnedModel grid(TransitionDataset data, TransitionDataset rewardSamples, double[] cells,
+                                    LearnOptions o, Stages stages) {
+        long t0 = System.nanoTime();
+        checkInputs(data.schema(), o.rewardVariables(), o.maxRewardClasses(), o.discretize(), o.limits());
+        requireRewardVaries(data);
+        List<String> vars = RewardTree.resolveVariables(data.schema(), o.rewardVariables());
+        if (cells.length != vars.size()) {
+            throw new IllegalArgumentException(cells.length + " cell sizes for the reward variables " + vars);
+        }
+        Box dom = o.domain() != null ? o.domain()
+                : RewardTree.dataDomain(data, vars.stream().mapToInt(data.schema()::indexOf).toArray());
+        long n = 1;
+        for (int v = 0; v < cells.length; v++) {
+            n = saturatedProduct(n, gridCells(dom.lo(v), dom.hi(v), cells[v]));
+        }
+        String sizes = java.util.Arrays.toString(cells);
+        if (n > o.limits().qStates()) {
+            throw Limits.exceeded("a grid of cells " + sizes + " over " + vars + " has " + count(n) + " cells",
+                    o.limits().qStates(), "q-states", "qstates", null);
+        }
+        requireGridFeasible(n, data.schema().actions().size(), sizes);
+        QTree g = QTree.uniformGrid(vars, dom.lo(), dom.hi(), cells).withStatistics(rewardSamples);
         return fromQTree(ModelKind.GRID, data, g, null, o, t0, stages);
     }
 
@@ -122,6 +182,10 @@ public final class Learner {
      * @throws io.github.qualmdp.mdp.ModelTooLargeException when the tables would not fit in the heap
      */
     public static void requireGridFeasible(long cells, int actions, double cell) {
+        requireGridFeasible(cells, actions, String.valueOf(cell));
+    }
+
+    private static void requireGridFeasible(long cells, int actions, String cell) {
         double entries = (double) cells * cells;
         if (entries > Integer.MAX_VALUE - 8) {
             throw new io.github.qualmdp.files.InvalidInputException(String.format(java.util.Locale.ROOT,
@@ -144,8 +208,15 @@ public final class Learner {
         Abstraction ab = Abstraction.build(data, qtree, o.discretize());
         checkAbstraction(ab, o.limits());
         QualifiedDataset qd = ab.qualify(data);
-        // the motion prior completes Q_t1's CPT from Q_t, so Q_t stays its parent
-        DbnLearner learner = new DbnLearner(o.k2(), o.prior(), o.motion() != null);
+        // the motion prior assumes a robot's motion: used only where the data shows it holds
+        MotionCheck motionCheck = o.motion() == null ? null : MotionCheck.test(data, qtree.variables());
+        if (motionCheck != null && !motionCheck.holds()) {
+            o = o.withMotion(null);
+        }
+        boolean[] terminal = Terminals.of(data, qd, qtree.size());
+        // the motion prior completes Q_t1's CPT from Q_t, and a terminal q-state is absorbing in it,
+        // so Q_t stays its parent
+        DbnLearner learner = new DbnLearner(o.k2(), o.prior(), o.motion() != null || terminal != null);
         List<String> actions = data.schema().actions();
         List<DbnLearner.Learned> dbns;
         try (Stages.Stage st = stages.begin("K2 (" + kind.label() + ", " + actions.size() + " actions)",
@@ -176,12 +247,15 @@ public final class Learner {
                 dbns = o.motion().apply(dbns, data, ab, qd);
             }
         }
+        if (terminal != null) {
+            dbns = Terminals.absorbing(dbns, terminal);
+        }
         List<QState> qs = qtree.states();
         double background = background(qs);
         double[] rq = new double[qs.size()];
         for (int i = 0; i < rq.length; i++) {
             double r = qs.get(i).reward();
-            rq[i] = Double.isFinite(r) ? r : background;
+            rq[i] = terminal != null && terminal[i] ? 0 : Double.isFinite(r) ? r : background;
         }
         List<io.github.qualmdp.bn.Dbn> nets = new ArrayList<>();
         dbns.forEach(l -> nets.add(l.dbn()));
@@ -197,7 +271,8 @@ public final class Learner {
         }
         long solveNanos = System.nanoTime() - s0;
         CompiledPolicy policy = new CompiledPolicy(ab, actions, sol.policy());
-        return new LearnedModel(kind, ab, rt, dbns, mdp, flat.nonZeros(), sol, policy, o, learnNanos, solveNanos);
+        return new LearnedModel(kind, ab, rt, dbns, mdp, flat.nonZeros(), sol, policy, o, learnNanos, solveNanos,
+                motionCheck);
     }
 
     /**
