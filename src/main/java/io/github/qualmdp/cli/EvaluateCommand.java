@@ -77,7 +77,8 @@ public final class EvaluateCommand implements Callable<Integer> {
         Scenario s = scenarioFlags.apply(ms.scenario());
         World world = new World(s);
         Oracle.Options oo = evaluation.oracle(s);
-        io.github.qualmdp.learn.Limits.DEFAULTS.requireHorizon("the discount", s.discount());
+        io.github.qualmdp.learn.Limits.DEFAULTS.requireHorizon("the discount", s.discount(),
+                "give a smaller --discount; run and learn take --limit horizon=N");
         io.github.qualmdp.scenario.Scorable.require(s, oo.cell(), io.github.qualmdp.learn.Limits.DEFAULTS.shapes(),
                 io.github.qualmdp.learn.Limits.DEFAULTS.obstacles(), "run and compare take --limit NAME=N");
         Evaluator ev = new Evaluator(world, s.discount(), evaluation.evaluation());

@@ -106,10 +106,25 @@ public record Limits(int qStates, long factoredStates, int values, int rewardCla
     public void requireHorizon(String what, double gamma) {
         long h = horizonOf(gamma);
         if (h > horizon) {
-            throw exceeded(what + " = " + gamma + " has a horizon (gamma^H < 1e-3) of " + String.format(
-                    Locale.ROOT, "%,d", h) + " steps, each evaluation episode that long and value iteration a few "
-                    + "times as many sweeps", horizon, "steps", "horizon", "or give a discount nearer 0");
+            throw exceeded(horizonText(what, gamma, h), horizon, "steps", "horizon", "or give a discount nearer 0");
         }
+    }
+
+    /**
+     * {@link #requireHorizon(String, double)} for a command without {@code --limit} ({@code evaluate}):
+     * the message names the limit and the remedy it has.
+     */
+    public void requireHorizon(String what, double gamma, String remedy) {
+        long h = horizonOf(gamma);
+        if (h > horizon) {
+            throw new InvalidInputException(horizonText(what, gamma, h) + ", more than the limit of " + horizon
+                    + " steps (" + remedy + ")");
+        }
+    }
+
+    private static String horizonText(String what, double gamma, long h) {
+        return what + " = " + gamma + " has a horizon (gamma^H < 1e-3) of " + String.format(Locale.ROOT, "%,d", h)
+                + " steps, each evaluation episode that long and value iteration a few times as many sweeps";
     }
 
     /** {@code "what, more than the limit of L noun (--limit name=N raises it)"}. */

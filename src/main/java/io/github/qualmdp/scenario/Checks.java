@@ -11,18 +11,6 @@ final class Checks {
         }
     }
 
-    /** The largest reward magnitude, that of a log ({@code TransitionDataset.MAX_REWARD}). */
-    static final double MAX_REWARD = 1e100;
-
-    /** A finite reward of at most {@link #MAX_REWARD} in magnitude. */
-    static void reward(String name, double v) {
-        finite(name, v);
-        if (!(Math.abs(v) <= MAX_REWARD)) {
-            throw new IllegalArgumentException(name + " = " + v + " is beyond the largest reward magnitude, " + MAX_REWARD
-                    + " (sums over a horizon and squares of returns must stay finite); rescale the rewards");
-        }
-    }
-
     /** Finite bounds with {@code xMin < xMax} and {@code yMin < yMax}: a box of positive area. */
     static void box(double xMin, double xMax, double yMin, double yMax) {
         finite("xMin", xMin);

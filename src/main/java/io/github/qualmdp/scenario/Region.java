@@ -14,6 +14,6 @@ public record Region(String name, Shape shape, double reward) {
         if (name.isBlank()) {
             throw new IllegalArgumentException("name is blank");
         }
-        Checks.reward("reward", reward);
+        Checks.finite("reward", reward);
     }
 }

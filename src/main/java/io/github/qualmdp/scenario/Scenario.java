@@ -65,7 +65,7 @@ public record Scenario(String name, String description, Area area, double step, 
             throw new IllegalArgumentException("noise.sigma = " + noise.sigma() + " must be at most the step ("
                     + step + " m): noise larger than a move drowns the actions");
         }
-        Checks.reward("defaultReward", defaultReward);
+        Checks.finite("defaultReward", defaultReward);
         io.github.qualmdp.mdp.Discount.check("discount", discount);
         for (int i = 0; i < regions.size(); i++) {
             Region r = regions.get(i);

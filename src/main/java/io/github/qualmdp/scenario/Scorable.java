@@ -9,8 +9,8 @@ import java.util.Locale;
  * normalized score (J − J_random) / (J_oracle − J_random) is 0 / 0 when every policy earns the same,
  * and an oracle of cells coarser than a move cannot tell apart positions a move apart. A
  * degenerate scenario (no regions, a constant reward, every goal under an obstacle, an oracle
- * coarser than a step) and one of more shapes than the geometry is scanned for in reasonable time
- * are refused, naming why, instead of running for minutes or printing {@code NaN}.
+ * coarser than a step), one of more shapes than the geometry is scanned for in reasonable time
+ * and one of rewards whose sums overflow are refused, naming why, instead of running for minutes or printing {@code NaN}.
  */
 public final class Scorable {
     /** The most regions and obstacles together, by default: the simulator and the oracle scan them all per move. */
@@ -46,6 +46,11 @@ public final class Scorable {
                     + "limit of %,d that the oracle checks every sampled move against (%s)", s.name(),
                     s.obstacles().size(), maxObstacles, raise.replace("NAME", "obstacles")));
         }
+        rewardInRange(s, "defaultReward", s.defaultReward());
+        for (int i = 0; i < s.regions().size(); i++) {
+            rewardInRange(s, "regions[" + i + "] (" + s.regions().get(i).name() + ") reward",
+                    s.regions().get(i).reward());
+        }
         if (oracleCell > s.step()) {
             throw new InvalidInputException("--oracle-cell " + oracleCell + " is coarser than the step of scenario "
                     + s.name() + " (" + s.step() + " m): the oracle could not tell apart positions a move apart; "
@@ -62,6 +67,22 @@ public final class Scorable {
                     + r + "; a region covers the whole area, has defaultReward's value or lies under an obstacle), "
                     + "every policy scores the same and the normalized score is undefined; give some free position "
                     + "another reward");
+        }
+    }
+
+    /** The largest reward magnitude of a scenario that is run, that of a log ({@code TransitionDataset.MAX_REWARD}). */
+    public static final double MAX_REWARD = 1e100;
+
+    /**
+     * Refuses a reward beyond {@link #MAX_REWARD} in magnitude: the solvers sum rewards over a horizon
+     * and the evaluation squares returns, and ±1e308 overflows to infinity there (a scenario file
+     * may hold such a reward; it is refused when the scenario is to be run, not when it is read).
+     */
+    private static void rewardInRange(Scenario s, String what, double r) {
+        if (!(Math.abs(r) <= MAX_REWARD)) {
+            throw new InvalidInputException("scenario " + s.name() + ": " + what + " = " + r + " is beyond the largest "
+                    + "reward magnitude, " + MAX_REWARD + " (sums over a horizon and squares of returns must stay "
+                    + "finite); rescale the rewards");
         }
     }
 

@@ -162,6 +162,8 @@ class EveryInputAnsweredTest {
         assertFalse(Files.exists(out));
         refused(within(20, "learn", "--data", log.toString(), "--discount", "0.999999", "--out", out.toString()),
                 "--limit horizon=N");
+        refused(within(20, "evaluate", "one-goal", "--model", model().toString(), "--discount", "0.999999"),
+                "6,907,752 steps", "--discount");
         // a horizon under the limit still runs
         CliHarness.Result r = within(60, with(FAST, "run", "one-goal", "--discount", "0.99", "--quiet", "--out",
                 tmp.resolve("o3-ok").toString(), "--oracle-cell", "0.25"));
@@ -343,8 +345,10 @@ class EveryInputAnsweredTest {
             ((ObjectNode) s.get("regions").get(0)).put("reward", 1e308);
             return s;
         });
-        refused(within(20, with(FAST, "run", big.toString(), "--out", tmp.resolve("o10").toString())), big.toString(),
-                "reward");
+        refused(within(20, with(FAST, "run", big.toString(), "--out", tmp.resolve("o10").toString())),
+                "scenario big-rewards", "reward", "1.0E100");
+        // the scenario file itself still reads (and writes back) as it is; a log has the same bound
+        assertEquals(io.github.qualmdp.data.TransitionDataset.MAX_REWARD, io.github.qualmdp.scenario.Scorable.MAX_REWARD);
         StringBuilder b = new StringBuilder();
         for (String line : logText.split("\n")) {
             if (b.length() == 0) {
