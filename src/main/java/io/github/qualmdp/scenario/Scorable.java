@@ -37,9 +37,10 @@ public final class Scorable {
     public static void require(Scenario s, double oracleCell, int maxShapes, int maxObstacles, String raise) {
         int shapes = s.regions().size() + s.obstacles().size();
         if (shapes > maxShapes) {
-            throw new InvalidInputException(String.format(Locale.ROOT, "scenario %s: %,d regions and %,d obstacles, "
-                    + "more than the limit of %,d shapes that every move and every oracle cell is checked against (%s)",
-                    s.name(), s.regions().size(), s.obstacles().size(), maxShapes, raise.replace("NAME", "shapes")));
+            throw new InvalidInputException(String.format(Locale.ROOT, "scenario %s: %s and %s, more than the limit of "
+                    + "%,d shapes that every move and every oracle cell is checked against (%s)", s.name(),
+                    count(s.regions().size(), "region"), count(s.obstacles().size(), "obstacle"), maxShapes,
+                    raise.replace("NAME", "shapes")));
         }
         if (s.obstacles().size() > maxObstacles) {
             throw new InvalidInputException(String.format(Locale.ROOT, "scenario %s: %,d obstacles, more than the "
@@ -63,11 +64,16 @@ public final class Scorable {
         }
         double r = constantReward(s);
         if (!Double.isNaN(r)) {
-            throw new InvalidInputException("scenario " + s.name() + ": every free position earns the same reward ("
-                    + r + "; a region covers the whole area, has defaultReward's value or lies under an obstacle), "
-                    + "every policy scores the same and the normalized score is undefined; give some free position "
-                    + "another reward");
+            throw new InvalidInputException("scenario " + s.name() + ": every free position earns the same reward, "
+                    + r + " (the regions of other rewards lie under obstacles or under an earlier region that covers "
+                    + "them): every policy scores the same and the normalized score is undefined; give some free "
+                    + "position another reward");
         }
+    }
+
+    /** {@code 1 region}, {@code 2 regions}, {@code 10,000 regions}. */
+    private static String count(int n, String noun) {
+        return String.format(Locale.ROOT, "%,d %s%s", n, noun, n == 1 ? "" : "s");
     }
 
     /** The largest reward magnitude of a scenario that is run, that of a log ({@code TransitionDataset.MAX_REWARD}). */
