@@ -56,9 +56,7 @@ class FileSafetyTest {
 
     @BeforeAll
     static void explore() {
-        log = tmp.resolve("log.arff");
-        assertEquals(0, CliHarness.run("explore", "one-goal", "--out", log.toString(), "--transitions", "2000")
-                .status());
+        log = OneGoalLog.explore(tmp.resolve("log.arff"), 2000);
     }
 
     /** Item 1: a run.json of another tool does not make a folder qualmdp's. */
@@ -316,15 +314,15 @@ class FileSafetyTest {
         Path sc = tmp.resolve("huge.json");
         Files.writeString(sc, "{\"name\": \"huge\", \"area\": {\"xMin\": 0, \"xMax\": 1000000, \"yMin\": 0, "
                 + "\"yMax\": 1000000}}");
-        long t0 = System.nanoTime();
         CliHarness.Result r = CliHarness.run("run", sc.toString(), "--out", tmp.resolve("huge").toString());
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("4.00e+14 cells") && r.err().contains("--oracle-cell"), r.err());
+        assertEquals(1, r.err().lines().count(), r.err());
         r = CliHarness.run("run", sc.toString(), "--out", tmp.resolve("huge").toString(), "--oracle-cell", "10000");
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("--grid-cell"), r.err());
+        // refused before any work: one line and no stage's progress line, and no folder made
         assertEquals(1, r.err().lines().count(), r.err());
-        assertTrue((System.nanoTime() - t0) / 1e9 < 20, "refused before any work");
         assertFalse(Files.exists(tmp.resolve("huge")));
         r = CliHarness.run("run", "one-goal", "--out", tmp.resolve("fine").toString(), "--oracle-cell", "0.0005");
         assertEquals(1, r.status(), r.err());
