@@ -209,6 +209,9 @@ public final class CompareCommand implements Callable<Integer> {
                 checkCache(oracleCache.resolve(RunFolder.compareOracle(s.name())));
             }
             Oracle.requireFeasible(s, evaluation.oracle(s));
+            io.github.qualmdp.learn.Limits limits = model.options(s.discount()).limits();
+            io.github.qualmdp.scenario.Scorable.require(s, evaluation.oracle(s).cell(), limits.shapes(),
+                    limits.obstacles(), "--limit NAME=N raises it");
             Learner.requireGridFeasible(Learner.gridCells(new double[] {s.area().xMin(), s.area().yMin()},
                     new double[] {s.area().xMax(), s.area().yMax()}, gridCell), World.ACTIONS.size(), gridCell);
         }

@@ -57,4 +57,14 @@ class CompareSystemsTest {
         assertEquals(2, r.status());
         assertTrue(r.err().contains("no world family 'pendulm'") && r.err().contains("pendulum, mountain-car"), r.err());
     }
+
+    @Test
+    void aDegenerateScenarioIsRefusedBeforeAnyWorkAsRunRefusesIt(@TempDir Path tmp) throws Exception {
+        Path scenario = Path.of(CompareSystemsTest.class.getResource("/cli/no-regions.json").toURI());
+        Path out = tmp.resolve("cmp");
+        CliHarness.Result r = CliHarness.run("compare", scenario.toString(), "--out=" + out, "--transitions", "500");
+        assertEquals(2, r.status(), r.out() + r.err());
+        assertTrue(r.err().contains("has no regions") && r.err().contains("normalized score is undefined"), r.err());
+        assertTrue(!Files.exists(out), "nothing written");
+    }
 }
