@@ -66,7 +66,10 @@ public final class AbstractionFlags {
             description = "Raises (or lowers) a limit on the model's size, checked before the work: qstates ("
                     + AbstractionSettings.DEFAULT_QSTATES + " unless changed), factored-states (" + AbstractionSettings.DEFAULT_FACTORED_STATES
                     + "), values (nominal values or bins of one variable, " + AbstractionSettings.DEFAULT_VALUES + "), reward-classes "
-                    + "(largest --reward-classes, " + AbstractionSettings.DEFAULT_REWARD_CLASSES + "). Repeatable.")
+                    + "(largest --reward-classes, " + AbstractionSettings.DEFAULT_REWARD_CLASSES + "), horizon (steps H with "
+                    + "discount^H < 1e-3, " + AbstractionSettings.DEFAULT_HORIZON + "), shapes (regions and obstacles of a "
+                    + "scenario run, " + AbstractionSettings.DEFAULT_MAX_SHAPES + "), obstacles (of those, "
+                    + AbstractionSettings.DEFAULT_MAX_OBSTACLES + "). Repeatable.")
     Map<String, String> limit = new LinkedHashMap<>();
 
     /** The settings these flags give ({@code --j48-pruned} the same switch as {@code --no-j48-unpruned}). */

@@ -72,7 +72,9 @@ public final class EvaluateCommand implements Callable<Integer> {
                 r.learnedIn() == null ? "; the model records none"
                         : r.learnedIn().equals(r.scenario()) ? "; the model was learned in it"
                         : "; the model was learned in " + r.learnedIn(), r.discount());
-        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %.4f%n", j.mean(), j.standardError(), r.score());
+        w.printf(Locale.ROOT, "J = %.4f ± %.4f   normalized score = %s%n", j.mean(), j.standardError(),
+                Double.isNaN(r.score()) ? "n/a (the oracle is no better than random)"
+                        : String.format(Locale.ROOT, "%.4f", r.score()));
         w.printf(Locale.ROOT, "oracle J = %.4f ± %.4f (%d cells)   random J = %.4f ± %.4f   (%d episodes, horizon %d)%n",
                 jo.mean(), jo.standardError(), r.oracleCells(), jr.mean(), jr.standardError(), r.episodes(),
                 r.horizon());

@@ -513,9 +513,14 @@ public final class RunFolder extends RunStatus {
         }
     }
 
+    /**
+     * Writes a record or marker; an undefined number (a NaN score, an infinite spread) is
+     * {@code null}, as {@code --json} prints it, not the string {@code "NaN"} that strict JSON readers
+     * take for text ({@link Json#STANDARD_OUTPUT}: finite numbers are written as by {@link Json#MAPPER}).
+     */
     private static void writeJson(Path file, Object value) {
         try {
-            OutputFiles.writeString(file, true, MAPPER.writeValueAsString(value) + "\n");
+            OutputFiles.writeString(file, true, Json.STANDARD_OUTPUT.writeValueAsString(value) + "\n");
         } catch (JsonProcessingException e) {
             throw new IllegalStateException(e);
         }

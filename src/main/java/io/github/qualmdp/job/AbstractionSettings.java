@@ -6,6 +6,7 @@ import io.github.qualmdp.qtree.Abstraction;
 import io.github.qualmdp.qtree.Discretizer;
 import io.github.qualmdp.qtree.J48Options;
 import io.github.qualmdp.qtree.RewardTree;
+import io.github.qualmdp.scenario.Scorable;
 
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -43,6 +44,12 @@ public record AbstractionSettings(List<String> rewardVars, List<String> discreti
     public static final int DEFAULT_VALUES = Limits.DEFAULT_VALUES;
     /** Default limit on {@code rewardClasses}. */
     public static final int DEFAULT_REWARD_CLASSES = Limits.DEFAULT_REWARD_CLASSES;
+    /** Default limit on the evaluation's horizon, in steps. */
+    public static final int DEFAULT_HORIZON = Limits.DEFAULT_HORIZON;
+    /** Default limit on a scenario's regions and obstacles. */
+    public static final int DEFAULT_MAX_SHAPES = Scorable.DEFAULT_MAX_SHAPES;
+    /** Default limit on a scenario's obstacles. */
+    public static final int DEFAULT_MAX_OBSTACLES = Scorable.DEFAULT_MAX_OBSTACLES;
 
     /** The paper's settings: every numeric variable, J48 unpruned without MDL, 16 reward classes. */
     public static final AbstractionSettings DEFAULTS = new AbstractionSettings(List.of(), List.of(),
@@ -77,7 +84,11 @@ public record AbstractionSettings(List<String> rewardVars, List<String> discreti
                     confidence == null ? J48Options.DEFAULT_CONFIDENCE : confidence, minLeaf, mdl, splitAtDataValue,
                     j48Sample);
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("J48 options: " + e.getMessage());
+            // name the flag that gave the value
+            String m = String.valueOf(e.getMessage());
+            String flag = m.startsWith("confidence") ? "--j48-confidence" : m.startsWith("minLeaf") ? "--j48-min-leaf"
+                    : m.contains("sample limit") ? "--j48-sample" : "J48 options";
+            throw new InvalidInputException(flag + ": " + m);
         }
     }
 

@@ -49,7 +49,10 @@ public final class ActJob {
     public Result run(Writer stdout) {
         Path out = st.out();
         if (out != null) {
-            OutputFiles.checkWritable(out, st.force());
+            java.util.Map<String, Path> inputs = new java.util.LinkedHashMap<>();
+            inputs.put("--states", st.states());
+            inputs.put("--model", st.model());
+            OutputFiles.checkWritable(out, st.force(), inputs);
         }
         PolicyQueries q = new PolicyQueries(ModelJson.readPolicy(st.model()), st.clip());
         if (st.state() != null) {

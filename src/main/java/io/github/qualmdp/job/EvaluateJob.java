@@ -8,10 +8,12 @@ import io.github.qualmdp.eval.Returns;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.CompiledPolicy;
+import io.github.qualmdp.learn.Limits;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.mdp.Discount;
 import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scorable;
 import io.github.qualmdp.sim.World;
 
 import java.nio.file.Path;
@@ -80,6 +82,10 @@ public final class EvaluateJob {
         Scenario s = st.discount() == null ? ms.scenario() : ms.scenario().withDiscount(st.discount());
         World world = new World(s);
         Oracle.Options oo = st.evaluation().oracle(s);
+        Limits.DEFAULTS.requireHorizon("the discount", s.discount(),
+                "give a smaller --discount; run and learn take --limit horizon=N");
+        Scorable.require(s, oo.cell(), Limits.DEFAULTS.shapes(), Limits.DEFAULTS.obstacles(),
+                "run and compare take --limit NAME=N");
         Evaluator ev = new Evaluator(world, s.discount(), st.evaluation().evaluation());
         reporter.live();
         Oracle oracle = OracleCache.lookup(s, world, s.discount(), oo,

@@ -32,8 +32,15 @@ public record EvaluationSettings(Double oracleCell, int oracleSamples, int episo
         }
     }
 
+    /** The most evaluation episodes: a million episodes of three policies already take a minute. */
+    public static final int MAX_EPISODES = 1_000_000;
+
     /** The evaluation's settings. */
     public Evaluator.Options evaluation() {
+        if (episodes > MAX_EPISODES) {
+            throw new InvalidInputException("--eval-episodes " + episodes + ": at most " + MAX_EPISODES
+                    + " (each episode is a full rollout of every policy)");
+        }
         try {
             return new Evaluator.Options(episodes, seed);
         } catch (IllegalArgumentException e) {

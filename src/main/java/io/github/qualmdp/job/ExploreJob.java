@@ -6,6 +6,7 @@ import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.learn.Stages;
+import io.github.qualmdp.scenario.Exploration;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.sim.Explorer;
 import io.github.qualmdp.sim.World;
@@ -25,16 +26,20 @@ public final class ExploreJob {
     /**
      * What to explore and where to write.
      *
-     * @param scenario      the world
-     * @param transitions   rows to collect, above 0
+     * @param scenario        the world
+     * @param transitions     rows to collect, above 0
+     * @param transitionsFrom where {@code transitions} came from, as an error names it ({@code --transitions}
+     *                        or the scenario's field)
      * @param episodeLength steps per episode, above 0
      * @param seed          seed of every random choice
      * @param out           the output file
      * @param force         overwrite it if it exists
      */
-    public record Settings(Scenario scenario, int transitions, int episodeLength, long seed, Path out, boolean force) {
+    public record Settings(Scenario scenario, int transitions, String transitionsFrom, int episodeLength, long seed,
+                           Path out, boolean force) {
         public Settings {
             Objects.requireNonNull(scenario, "scenario");
+            Objects.requireNonNull(transitionsFrom, "transitionsFrom");
             Objects.requireNonNull(out, "out");
             if (transitions <= 0) {
                 throw new InvalidInputException("--transitions must be > 0, got " + transitions);
@@ -52,6 +57,7 @@ public final class ExploreJob {
                                   boolean force) {
             Objects.requireNonNull(s, "scenario");
             return new Settings(s, transitions != null ? transitions : s.exploration().transitions(),
+                    transitions != null ? "--transitions" : "the scenario's exploration.transitions",
                     episodeLength != null ? episodeLength : s.exploration().episodeLength(),
                     seed != null ? seed : s.exploration().seed(), out != null ? out : defaultOut(s), force);
         }
@@ -69,8 +75,12 @@ public final class ExploreJob {
         this.reporter = Objects.requireNonNull(reporter, "reporter");
     }
 
-    /** Explores and writes the file (atomically: on an error, no file and no folder created for it). */
+    /**
+     * Explores and writes the file (atomically: on an error, no file and no folder created for it); an
+     * exploration the Java heap cannot hold is refused first.
+     */
     public Result run() {
+        Exploration.requireFits(st.transitionsFrom(), st.transitions());
         Scenario s = st.scenario();
         Path file = st.out();
         OutputFiles.checkWritable(file, st.force());

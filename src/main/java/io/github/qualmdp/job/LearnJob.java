@@ -7,7 +7,6 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.eval.RunRecords;
-import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
@@ -168,7 +167,7 @@ public final class LearnJob {
             Learner.requireGridFeasible(Learner.gridCells(log, st.gridCell(), lo), log.schema().actions().size(),
                     st.gridCell());
         }
-        String sha = Hashes.sha256(data);
+        String sha = TransitionIO.sha256(data);
         List<String> files = files(log);
         List<String> warnings = new ArrayList<>();
         for (String warning : Stream.concat(readNotes.stream(), rareActions(log).stream()).toList()) {

@@ -67,6 +67,7 @@ public record ModelSettings(AbstractionSettings abstraction, int maxParents, Str
             throw new InvalidInputException("--motion-lattice: " + e.getMessage());
         }
         AbstractionSettings a = abstraction;
+        a.sizeLimits().requireHorizon("the discount", gamma);
         return new LearnOptions(a.rewardVars(), a.checkedRewardClasses(), a.j48(), a.discretizers(), k2, prior, vi,
                 null, a.sizeLimits(), motion);
     }

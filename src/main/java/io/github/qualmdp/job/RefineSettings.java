@@ -19,9 +19,13 @@ public record RefineSettings(String criteria, Integer budget, Integer minSamples
     public static final RefineSettings DEFAULTS = new RefineSettings(null, RefineOptions.defaults().maxQStates(), null,
             RefineOptions.defaults().minGain(), RefineOptions.defaults().maxRounds());
 
-    /** The refinement options, or null when not refining. */
+    /**
+     * The refinement options, or null when not refining; the stopping rule is checked either way, so
+     * that {@code --refine-budget 0} is not ignored without a word.
+     */
     public RefineOptions options() {
-        return criteria == null ? null : build(criteria);
+        RefineOptions o = optionsOrDefault();
+        return criteria == null ? null : o;
     }
 
     /** The refinement options, with the default criteria when none are given. */
@@ -38,7 +42,16 @@ public record RefineSettings(String criteria, Integer budget, Integer minSamples
                     d.splitsPerRound(), d.capSteps(), d.rewardSteps(), d.minSideSteps(), d.minLeafSteps(),
                     d.referenceSteps(), d.structureShare(), d.solutionRounds());
         } catch (IllegalArgumentException e) {
-            throw new InvalidInputException("--refine: " + e.getMessage());
+            String m = String.valueOf(e.getMessage());
+            // name the flag that gave the value, not the field of RefineOptions
+            String[][] flags = {{"maxQStates", "--refine-budget"}, {"maxRounds", "--refine-rounds"},
+                {"minSamples", "--refine-min-samples"}, {"minGain", "--refine-min-gain"}};
+            for (String[] f : flags) {
+                if (m.startsWith(f[0] + " ")) {
+                    throw new InvalidInputException(f[1] + m.substring(f[0].length()));
+                }
+            }
+            throw new InvalidInputException("--refine: " + m);
         }
     }
 }

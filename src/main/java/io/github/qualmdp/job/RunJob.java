@@ -25,6 +25,7 @@ import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.scenario.Area;
 import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.Scorable;
 import io.github.qualmdp.sim.World;
 
 import java.nio.file.Path;
@@ -104,6 +105,8 @@ public final class RunJob {
             Learner.checkGrid(List.of("x", "y"), Box.domain(lo0, hi), st.gridCell(), lo.limits());
             Learner.requireGridFeasible(Learner.gridCells(lo0, hi, st.gridCell()), World.ACTIONS.size(),
                     st.gridCell());
+            Scorable.require(s, st.oracle().cell(), lo.limits().shapes(), lo.limits().obstacles(),
+                    "--limit NAME=N raises it");
         }
     }
 
