@@ -1,6 +1,7 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.job.ActJob;
+import io.github.qualmdp.learn.PolicyStream;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -24,7 +25,11 @@ import picocli.CommandLine.Model.CommandSpec;
                 + "x_t,…, any order, other columns kept) or from --state x=1.2,y=3.4,boundX=none,boundY=none. The "
                 + "output repeats each row with an action column added (for --state: the action alone). A state "
                 + "outside the model's domain or with an infinite value is refused, naming its line and column, "
-                + "unless --clip is given.%n"})
+                + "unless --clip is given.%n",
+            "With --stream, states come from standard input (a header line, then one state a line) and each line is "
+                + "answered by its action alone, flushed at once, until the end of input; a bad line is answered ? "
+                + "(and named on standard error) and the stream goes on, unless --strict. Exit 0 when every line "
+                + "got an action, 2 when one was answered ?.%n"})
 public final class ActCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -41,7 +46,16 @@ public final class ActCommand implements Callable<Integer> {
 
         @Option(names = "--state", paramLabel = "VAR=VALUE,…", description = "One state, e.g. x=1.2,y=3.4,boundX=none,boundY=none.")
         String state;
+
+        @Option(names = "--stream", description = "Read a header and then one state a line from standard input, until "
+                + "its end, and answer each line with its action alone, at once: for a control loop, which pays the "
+                + "start-up once. A bad line is answered ? and described on standard error (line and column).")
+        boolean stream;
     }
+
+    @Option(names = "--strict", description = "With --stream: stop at the first bad line (exit 2) instead of answering "
+            + "it ? and going on. Off by default, so that one bad reading does not stop a robot's controller.")
+    boolean strict;
 
     @Option(names = "--out", paramLabel = "FILE", description = "Where to write the answers (default: standard output); "
             + "written atomically, so nothing is written on an error.")
@@ -56,8 +70,12 @@ public final class ActCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        ActJob.Result r = new ActJob(new ActJob.Settings(model, input.states, input.state, out, force.force, clip))
-                .run(spec.commandLine().getOut());
+        ActJob job = new ActJob(new ActJob.Settings(model, input.states, input.state, out, force.force, clip,
+                input.stream, strict));
+        if (input.stream) {
+            return stream(job);
+        }
+        ActJob.Result r = job.run(spec.commandLine().getOut());
         spec.commandLine().getOut().flush();
         PrintWriter err = spec.commandLine().getErr();
         if (input.state != null) {
@@ -71,5 +89,19 @@ public final class ActCommand implements Callable<Integer> {
         }
         err.flush();
         return 0;
+    }
+
+    /** Exit 0 when every line got an action, 2 when some were answered ? (the input was at fault). */
+    private int stream(ActJob job) {
+        PrintWriter err = spec.commandLine().getErr();
+        PolicyStream.Answered a = job.stream(System.in, spec.commandLine().getOut(), err);
+        if (a.clipped() > 0) {
+            err.printf("qualmdp: act: clipped %d of %d rows to the model's domain%n", a.clipped(), a.rows() + a.bad());
+        }
+        if (a.bad() > 0) {
+            err.printf("qualmdp: act: answered %d of %d lines ? (each named above)%n", a.bad(), a.rows() + a.bad());
+        }
+        err.flush();
+        return a.bad() > 0 ? Cli.BAD_INPUT : 0;
     }
 }

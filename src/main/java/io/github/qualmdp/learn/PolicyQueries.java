@@ -12,11 +12,6 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.io.Writer;
-import java.nio.ByteBuffer;
-import java.nio.charset.CharacterCodingException;
-import java.nio.charset.CharsetDecoder;
-import java.nio.charset.CodingErrorAction;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -170,7 +165,7 @@ public final class PolicyQueries {
      * Stores variable {@code v}'s value {@code text} into {@code s[v]}; true when it was clipped.
      * Messages name {@code source:line: column c}, or {@code source} alone when {@code line < 0}.
      */
-    private boolean value(int v, String text, double[] s, String source, long line, int column) {
+    boolean value(int v, String text, double[] s, String source, long line, int column) {
         StateVariable var = schema.variable(v);
         if (!var.isNumeric()) {
             Integer i = nominal.get(v).get(text);
@@ -204,7 +199,7 @@ public final class PolicyQueries {
                 : source + ":" + line + ": column " + column + ": " + message);
     }
 
-    private String names() {
+    String names() {
         return String.join(",", schema.variables().stream().map(StateVariable::name).toList());
     }
 
@@ -260,7 +255,8 @@ public final class PolicyQueries {
         return "";
     }
 
-    private Answered answer(Lines lines, String source, Writer out) throws IOException {
+    /** The first line of {@code lines}, its byte-order mark dropped; refuses an empty input. */
+    String header(Lines lines, String source) {
         String header = lines.next();
         if (header == null) {
             throw new InvalidInputException(source + ":1: empty file, expected a header naming " + names());
@@ -268,7 +264,14 @@ public final class PolicyQueries {
         if (!header.isEmpty() && header.charAt(0) == '\uFEFF') {
             header = header.substring(1);
         }
-        List<String> cols = new ArrayList<>();
+        return header;
+    }
+
+    /**
+     * The column of each state variable in a states CSV's header ({@code cols} receives the
+     * header's fields): every variable once, by base name or with {@code _t}; other columns ignored.
+     */
+    int[] columns(String header, String source, List<String> cols) {
         if (!Fields.split(header, cols)) {
             throw new InvalidInputException(source + ":1: unterminated quote in the header");
         }
@@ -297,6 +300,14 @@ public final class PolicyQueries {
                         + schema.variable(v).name() + "' (the header must name " + names() + ")" + otherDelimiter(cols));
             }
         }
+        return colOf;
+    }
+
+    private Answered answer(Lines lines, String source, Writer out) throws IOException {
+        String header = header(lines, source);
+        List<String> cols = new ArrayList<>();
+        int[] colOf = columns(header, source, cols);
+        int k = schema.size();
         out.write(header);
         out.write(",action\n");
         int width = cols.size();
@@ -392,98 +403,6 @@ public final class PolicyQueries {
                     return true;
                 }
                 i++; // the comma
-            }
-        }
-    }
-
-    /**
-     * Lines of a UTF-8 byte stream, each at most {@link #MAX_LINE} bytes, without their line ends.
-     * Lines are cut at byte {@code \n} (never part of a multi-byte character) and decoded one by
-     * one, so a byte that is not UTF-8 is reported on its own line.
-     */
-    private static final class Lines {
-        private final InputStream in;
-        private final String source;
-        private final byte[] buf = new byte[1 << 16];
-        private final CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder()
-                .onMalformedInput(CodingErrorAction.REPORT).onUnmappableCharacter(CodingErrorAction.REPORT);
-        private int pos;
-        private int end;
-        private long number;
-        private byte[] line = new byte[256];
-        private int len;
-
-        Lines(InputStream in, String source) {
-            this.in = in;
-            this.source = source;
-        }
-
-        /** The number of the last line returned, from 1. */
-        long number() {
-            return number;
-        }
-
-        /** The next line, or null at the end. */
-        String next() {
-            len = 0;
-            boolean any = false;
-            boolean ascii = true;
-            while (true) {
-                if (pos >= end && !fill()) {
-                    if (!any) {
-                        return null;
-                    }
-                    break;
-                }
-                any = true;
-                int start = pos;
-                while (pos < end && buf[pos] != '\n') {
-                    ascii &= buf[pos] >= 0;
-                    pos++;
-                }
-                append(start, pos - start);
-                if (pos < end) {
-                    pos++;
-                    break;
-                }
-            }
-            number++;
-            if (len > 0 && line[len - 1] == '\r') {
-                len--;
-            }
-            if (ascii) {
-                return new String(line, 0, len, StandardCharsets.ISO_8859_1);
-            }
-            try {
-                return utf8.reset().decode(ByteBuffer.wrap(line, 0, len)).toString();
-            } catch (CharacterCodingException e) {
-                throw new InvalidInputException(source + ":" + number + ": not UTF-8 text");
-            }
-        }
-
-        private void append(int from, int n) {
-            if (len + n > MAX_LINE) {
-                throw new InvalidInputException(source + ":" + (number + 1) + ": line longer than " + MAX_LINE
-                        + " bytes");
-            }
-            if (len + n > line.length) {
-                line = java.util.Arrays.copyOf(line, Math.max(len + n, 2 * line.length));
-            }
-            System.arraycopy(buf, from, line, len, n);
-            len += n;
-        }
-
-        private boolean fill() {
-            try {
-                int n = in.read(buf, 0, buf.length);
-                if (n <= 0) {
-                    return false;
-                }
-                pos = 0;
-                end = n;
-                return true;
-            } catch (IOException e) {
-                throw new UncheckedIOException("cannot read " + source + ": " + e.getMessage(), e);
             }
         }
     }
