@@ -34,11 +34,14 @@ import picocli.CommandLine.Model.CommandSpec;
  * domain into a temporary CSV, then times in this JVM reading the model and answering the file:
  * the first (cold) call, which is what one {@code act} call pays after the JVM starts, and the
  * median of warm repetitions, beside the time to read the same file's lines alone. The thread's CPU
- * time is printed beside the wall time: on a loaded machine it is the steadier figure.
+ * time is printed beside the wall time: on a loaded machine it is the steadier figure. Then, unless
+ * {@code --no-processes}, the costs a controller meets from outside ({@link StreamBench}): today's
+ * {@code act --state} and {@code act --states} beside {@code act --stream}'s round trip and batch.
  */
 @Command(name = "act", mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
         description = {"Times policy queries: reading a model and answering a CSV of random states inside its domain",
-            "(cold, then the median of warm repetitions), beside reading the file's lines alone."})
+            "(cold, then the median of warm repetitions), beside reading the file's lines alone;",
+            "then, in child JVMs, act --state, act --states and act --stream (round trip and batch) side by side."})
 public final class BenchActCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -56,10 +59,24 @@ public final class BenchActCommand implements Callable<Integer> {
     @Option(names = "--seed", paramLabel = "N", defaultValue = "1", description = "Seed of the states (default: ${DEFAULT-VALUE}).")
     long seed;
 
+    @Option(names = "--processes", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "Also time child JVMs as a controller meets them: act --state (a JVM a call), act --states on "
+                + "the same states, act --stream's start-up, one-line round trip and piped batch (default: "
+                + "${DEFAULT-VALUE}; --no-processes for the in-process figures alone).")
+    boolean processes;
+
+    @Option(names = "--calls", paramLabel = "N", defaultValue = "3",
+            description = "act --state calls timed, each its own JVM (default: ${DEFAULT-VALUE}: each costs a start-up).")
+    int calls;
+
+    @Option(names = "--round-trips", paramLabel = "N", defaultValue = "1000",
+            description = "One-line round trips timed on act --stream (default: ${DEFAULT-VALUE}).")
+    int roundTrips;
+
     @Override
     public Integer call() {
-        if (rows < 1 || repetitions < 1) {
-            throw new InvalidInputException("--rows and --repeat must be at least 1");
+        if (rows < 1 || repetitions < 1 || calls < 1 || roundTrips < 1) {
+            throw new InvalidInputException("--rows, --repeat, --calls and --round-trips must be at least 1");
         }
         PrintWriter out = spec.commandLine().getOut();
         long t0 = System.nanoTime();
@@ -115,11 +132,15 @@ public final class BenchActCommand implements Callable<Integer> {
                 out.println();
             }
             out.flush();
+            if (processes) {
+                new StreamBench(model, csv, csv.resolveSibling(csv.getFileName() + ".runs")).run(calls, roundTrips, out);
+            }
             return 0;
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         } finally {
             try {
+                Files.deleteIfExists(csv.resolveSibling(csv.getFileName() + ".runs"));
                 Files.deleteIfExists(csv);
             } catch (IOException e) {
                 // a temporary file left behind is harmless

@@ -17,8 +17,11 @@ class BenchActCommandTest {
         assertEquals(0, BenchHarness.qualmdp("learn", "--data", log.toString(), "--out", dir.resolve("m").toString(),
                 "--no-grid").status());
         BenchHarness.Result r = BenchHarness.run("act", "--model", dir.resolve("m/model.json").toString(),
-                "--rows", "2000", "--repeat", "1");
+                "--rows", "2000", "--repeat", "1", "--calls", "1", "--round-trips", "20");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("answer 2,000 states") && r.out().contains("answering / reading"), r.out());
+        assertTrue(r.out().contains("today's act --state (a JVM a call)"), r.out());
+        assertTrue(r.out().contains("today's act --states on 2,000 states"), r.out());
+        assertTrue(r.out().contains("2,000 states piped in batch") && r.out().contains("over 20"), r.out());
     }
 }
