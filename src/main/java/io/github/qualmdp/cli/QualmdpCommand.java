@@ -16,6 +16,7 @@ import picocli.CommandLine.Command;
             LearnCommand.class,
             RunCommand.class,
             ActCommand.class,
+            ExportPolicyCommand.class,
             EvaluateCommand.class,
             CompareCommand.class,
             GenerateCommand.class,
