@@ -17,6 +17,7 @@ import picocli.CommandLine.Command;
             RunCommand.class,
             ActCommand.class,
             ExportPolicyCommand.class,
+            ExplainCommand.class,
             EvaluateCommand.class,
             CompareCommand.class,
             GenerateCommand.class,

@@ -87,52 +87,35 @@ public final class ModelReport {
     }
 
     /**
-     * The policy in words: for each q-state its box, mean reward and the actions of its factored
-     * states that the solver kept (observed in the data or reachable from them), the most frequent
-     * first.
+     * The policy in words ({@link PolicyExplanation}): for each q-state its box, its action over
+     * the factored states that the solver kept, their values and its samples, q-states under one
+     * split that take one action merged; a model of more than {@link #MAX_LISTED} rules gets a summary.
      */
     public static String policy(LearnedModel m) {
-        QTree t = m.abstraction().qtree();
-        List<QState> qs = t.states();
+        ModelView view = ModelView.of(m);
+        List<PolicyExplanation.Rule> rules = PolicyExplanation.rules(view);
         CompiledPolicy p = m.policy();
         List<String> names = p.actionNames();
-        int per = p.states() / qs.size();
         StringBuilder b = new StringBuilder();
-        if (qs.size() > MAX_LISTED) {
+        if (rules.size() > MAX_LISTED) {
             int[] total = new int[names.size()];
             for (int s = 0; s < p.states(); s++) {
                 if (m.mdp().isIncluded(s)) {
                     total[p.actionOfState(s)]++;
                 }
             }
-            return b.append(qs.size()).append(" q-states; actions over the kept factored states: ")
+            return b.append(m.abstraction().qtree().size()).append(" q-states in ").append(rules.size())
+                    .append(" rules; actions over the kept factored states: ")
                     .append(counts(total, names, java.util.Arrays.stream(total).sum())).append(".\n").toString();
         }
         b.append("Each q-state's action over its factored states (q-state × the other factors) that the solver "
-                + "kept, i.e. seen in the data or reachable from them:\n\n");
-        for (QState q : qs) {
-            int[] n = new int[names.size()];
-            int kept = 0;
-            for (int s = q.id() * per; s < (q.id() + 1) * per; s++) {
-                if (m.mdp().isIncluded(s)) {
-                    n[p.actionOfState(s)]++;
-                    kept++;
-                }
-            }
-            b.append("- ").append(q.name()).append(" (").append(box(t, q)).append("; reward ")
-                    .append(Double.isNaN(q.reward()) ? "n/a" : num(q.reward()))
-                    .append("): ");
-            if (kept == 0) {
-                b.append("no factored state kept (no sample reaches it)");
-            } else {
-                b.append(counts(n, names, kept));
-            }
-            b.append('\n');
-        }
-        return b.toString();
+                + "kept, i.e. seen in the data or reachable from them, with their values and the q-state's samples; "
+                + "q-states under one split of the Q-tree that take one action are one rule (`qualmdp explain` "
+                + "prints the same):\n\n");
+        return b.append(PolicyExplanation.text(view)).toString();
     }
 
-    private static String counts(int[] n, List<String> names, int kept) {
+    static String counts(int[] n, List<String> names, int kept) {
         List<Integer> order = new ArrayList<>();
         for (int a = 0; a < n.length; a++) {
             if (n[a] > 0) {
@@ -152,10 +135,15 @@ public final class ModelReport {
 
     /** A q-state's box as constraints, e.g. {@code x <= 2.5, 3 < y <= 7} ({@code everywhere} for the whole domain). */
     public static String box(QTree t, QState q) {
+        return box(t, q.box());
+    }
+
+    /** A box of {@code t}'s variables as constraints ({@code everywhere} for the whole domain). */
+    public static String box(QTree t, io.github.qualmdp.qtree.Box box) {
         List<String> parts = new ArrayList<>();
         for (int v = 0; v < t.variables().size(); v++) {
-            double lo = q.box().lo(v);
-            double hi = q.box().hi(v);
+            double lo = box.lo(v);
+            double hi = box.hi(v);
             boolean hasLo = lo > t.domain().lo(v);
             boolean hasHi = hi < t.domain().hi(v);
             String name = t.variables().get(v);
@@ -170,7 +158,7 @@ public final class ModelReport {
         return parts.isEmpty() ? "everywhere" : String.join(", ", parts);
     }
 
-    private static String num(double v) {
+    static String num(double v) {
         return String.format(Locale.ROOT, "%.4g", v).replaceAll("(\\.\\d*?)0+$", "$1").replaceAll("\\.$", "");
     }
 
