@@ -298,7 +298,7 @@ final class ArffLogReader {
                 if (Double.isInfinite(v)) {
                     throw t.error(c, LogInput.quote(src, off, len) + " is beyond the range of a double");
                 }
-                t.rowNum[c] = t.reward(c, v, LogInput.quote(src, off, len));
+                t.rowNum[c] = t.reward(c, v, src, off, len);
             }
             case NOMINAL -> {
                 int code = t.dict[c].find(src, off, len);

@@ -511,7 +511,7 @@ final class CsvLogReader {
         if (Double.isInfinite(v)) {
             throw t.error(c, LogInput.quote(src, off, len) + " is beyond the range of a double");
         }
-        return t.reward(c, v, LogInput.quote(src, off, len));
+        return t.reward(c, v, src, off, len);
     }
 
     private boolean decimalComma() {

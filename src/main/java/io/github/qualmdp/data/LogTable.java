@@ -324,19 +324,21 @@ final class LogTable {
         return names.length;
     }
 
-    /** {@code file:line: attribute 'name': message}. */
     /**
-     * The largest reward magnitude read: the solvers sum rewards over a horizon and square returns,
-     * and ±1e308 overflows to infinity there ({@link TransitionDataset#MAX_REWARD}).
+     * Returns value {@code v} of column {@code c}, refused if the column is the reward and {@code v}
+     * exceeds the largest reward magnitude ({@link TransitionDataset#MAX_REWARD}): the solvers sum
+     * rewards over a horizon and square returns, and ±1e308 overflows to infinity there. The bytes it
+     * was read from are quoted only for the message, since this runs once per value read.
      */
-    double reward(int c, double v, String quoted) {
+    double reward(int c, double v, byte[] src, int off, int len) {
         if (role[c] == Role.REWARD && !(Math.abs(v) <= TransitionDataset.MAX_REWARD)) {
-            throw error(c, quoted + " is beyond the largest reward magnitude, " + TransitionDataset.MAX_REWARD
+            throw error(c, LogInput.quote(src, off, len) + " is beyond the largest reward magnitude, " + TransitionDataset.MAX_REWARD
                     + " (sums over a horizon and squares of returns must stay finite); rescale the rewards");
         }
         return v;
     }
 
+    /** {@code file:line: attribute 'name': message}. */
     InvalidInputException error(int c, String message) {
         String m = kindOfColumn + " " + LogInput.quote(shown == null ? names[c] : shown[c]) + ": " + message;
         return valueLine == null ? in.error(m) : InvalidInputException.at(in.file(), valueLine[c], m);
