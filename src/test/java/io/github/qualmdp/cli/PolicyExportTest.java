@@ -265,9 +265,13 @@ class PolicyExportTest {
                         }
                     }
                     public static void main(String[] args) throws Exception {
-                        int m = Integer.parseInt(args[0]);
+                        for (int m = 0; m < args.length; m++) {
+                            answerAll(m, Path.of(args[m]), Path.of("answers-" + m + ".txt"));
+                        }
+                    }
+                    static void answerAll(int m, Path in, Path answers) throws Exception {
                         StringBuilder out = new StringBuilder();
-                        for (String line : Files.readAllLines(Path.of(args[1]))) {
+                        for (String line : Files.readAllLines(in)) {
                             String[] t = line.split(" ");
                             double[] x = new double[t.length];
                             for (int i = 0; i < t.length; i++) {
@@ -279,14 +283,16 @@ class PolicyExportTest {
                             };
                             out.append(a[0]).append(' ').append(a[1]).append('\\n');
                         }
-                        System.out.print(out);
+                        Files.writeString(answers, out);
                     }
                 }
                 """);
         runTool(dir, javac);
+        List<String> run = new ArrayList<>(List.of("java", "-cp", "classes", "Harness"));
+        numbers.forEach(n -> run.add(n.toString()));
+        runTool(dir, run);
         for (int m = 0; m < models.size(); m++) {
-            assertSameAnswers(m, runTool(dir, List.of("java", "-cp", "classes", "Harness", Integer.toString(m),
-                    numbers.get(m).toString())), "Java");
+            assertSameAnswers(m, Files.readAllLines(dir.resolve("answers-" + m + ".txt")), "Java");
         }
     }
 
