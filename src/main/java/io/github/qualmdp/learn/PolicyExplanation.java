@@ -10,8 +10,8 @@ import java.util.List;
 
 /**
  * The policy as rules a person reads ({@code qualmdp explain}, and the policy section of
- * {@code report.md}): one line per q-state, its box, its action, the values and the samples behind
- * it. A q-state's action is counted over its factored states that the solver kept (seen in the data
+ * {@code report.md}): one line per q-state, its box and mean reward, its action, the values and the
+ * samples behind it. A q-state's action is counted over its factored states that the solver kept (seen in the data
  * or reachable from them), its value ranges over the same states, its samples are those that fell
  * in its box. Where every q-state under one split of the Q-tree takes one action in all its kept
  * states, they are one rule: their union is the split's box, so the merged line is exact. Equal
@@ -95,6 +95,27 @@ public final class PolicyExplanation {
         }
     }
 
+    /** The q-states' mean rewards: one value, a range, or n/a where no sample fell. */
+    private static String rewards(List<QState> qs) {
+        double lo = Double.POSITIVE_INFINITY;
+        double hi = Double.NEGATIVE_INFINITY;
+        boolean none = false;
+        for (QState q : qs) {
+            if (Double.isNaN(q.reward())) {
+                none = true;
+            } else {
+                lo = Math.min(lo, q.reward());
+                hi = Math.max(hi, q.reward());
+            }
+        }
+        if (lo > hi) {
+            return "n/a";
+        }
+        String r = ModelReport.num(lo).equals(ModelReport.num(hi)) ? ModelReport.num(lo)
+                : ModelReport.num(lo) + " to " + ModelReport.num(hi);
+        return none ? r + ", n/a where no sample fell" : r;
+    }
+
     private Rule rule(List<QState> qs, Box box) {
         List<String> names = view.policy().actionNames();
         int[] n = new int[names.size()];
@@ -119,7 +140,7 @@ public final class PolicyExplanation {
         if (qs.size() > 1) {
             b.append(qs.size() == 2 ? ", " : " to ").append(last.name());
         }
-        b.append(" (").append(ModelReport.box(tree, box)).append("): ");
+        b.append(" (").append(ModelReport.box(tree, box)).append("; reward ").append(rewards(qs)).append("): ");
         if (kept == 0) {
             b.append("no factored state kept (no sample reaches it)");
         } else {
