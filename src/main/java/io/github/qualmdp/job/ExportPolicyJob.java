@@ -39,7 +39,8 @@ public final class ExportPolicyJob {
             } catch (IllegalArgumentException e) {
                 throw new InvalidInputException("--lang " + e.getMessage());
             }
-            if (lang.equalsIgnoreCase("java") && !JavaSource.isClassName(unit(out))) {
+            if (lang.equalsIgnoreCase("java") && (!JavaSource.isClassName(unit(out))
+                    || !String.valueOf(out.getFileName()).endsWith(".java"))) {
                 throw new InvalidInputException("--out " + out + ": a Java file is named after its class, so its name "
                         + "must be a Java identifier and end in .java (e.g. QualmdpPolicy.java)");
             }

@@ -347,6 +347,10 @@ class PolicyExportTest {
                 tmp.resolve("not-a-class.java").toString());
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains("Java identifier"), r.err());
+        r = CliHarness.run("export-policy", "--model", models.get(0).toString(), "--lang", "java", "--out",
+                tmp.resolve("Policy.txt").toString());
+        assertEquals(2, r.status(), r.err());
+        assertTrue(r.err().contains("end in .java"), r.err());
         r = CliHarness.run("export-policy", "--model", models.get(0).toString(), "--lang", "rust", "--out",
                 tmp.resolve("p.rs").toString());
         assertEquals(2, r.status(), r.err());
