@@ -503,7 +503,7 @@ public final class Learner {
      * The cells of {@link QTree#uniformGrid} on one variable: one more than the multiples of
      * {@code cell} strictly inside {@code (lo, hi)}, counted without enumerating them.
      */
-    static long gridCells(double lo, double hi, double cell) {
+    public static long gridCells(double lo, double hi, double cell) {
         if (!(cell > 0) || !Double.isFinite(cell) || !(hi > lo)) {
             return 1;
         }

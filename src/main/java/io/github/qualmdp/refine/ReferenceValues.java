@@ -66,7 +66,18 @@ final class ReferenceValues {
 
     /** The reference of a {@code cell}-metre grid learned from {@code data} with {@code learn}. */
     static ReferenceValues learn(TransitionDataset data, double cell, LearnOptions learn) {
-        LearnedModel ref = Learner.grid(data, cell, learn);
+        return of(Learner.grid(data, cell, learn), data, learn);
+    }
+
+    /**
+     * The reference of a grid of {@code cells[v]} on each reward variable, learned from {@code data}
+     * with {@code learn} (variables of different units and ranges).
+     */
+    static ReferenceValues learn(TransitionDataset data, double[] cells, LearnOptions learn) {
+        return of(Learner.grid(data, data, cells, learn, io.github.qualmdp.learn.Stages.NONE), data, learn);
+    }
+
+    private static ReferenceValues of(LearnedModel ref, TransitionDataset data, LearnOptions learn) {
         FlatMdp flat = FlatMdp.fromFactored(ref.mdp());
         double[] v = ref.solution().values();
         double gamma = learn.solver().gamma();

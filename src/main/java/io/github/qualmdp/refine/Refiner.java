@@ -8,6 +8,7 @@ import io.github.qualmdp.learn.ModelKind;
 import io.github.qualmdp.motion.MotionCheck;
 import io.github.qualmdp.motion.MotionPrior;
 import io.github.qualmdp.motion.OccupancyMap;
+import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.QState;
 import io.github.qualmdp.qtree.QTree;
 
@@ -120,18 +121,25 @@ public final class Refiner {
         // finer than the q-state limit allows (a 100,000-row log over 100 m² would ask for 8,464
         // cells: 6.5 GB, where the limit's 4,096 fit)
         double cell = o.referenceCell(data.size(), step, base0.domain().volume());
+        double[] cells = null;
         if (o.referenceSteps() == 0) {
             cell = Math.max(cell, Learner.finestCell(base0.domain(), learn.limits().qStates()));
             if (learn.motion() == null || !robotMotion) {
                 // without the motion prior a cell's moves are its own samples alone: a reference of
-                // a few samples a cell and action is noise, so it gets UNPRIORED_REFERENCE_SAMPLES a cell
-                cell = Math.max(cell, Learner.finestCell(base0.domain(),
-                        Math.max(1, data.size() / UNPRIORED_REFERENCE_SAMPLES)));
+                // a few samples a cell and action is noise, so it gets UNPRIORED_REFERENCE_SAMPLES a
+                // cell; a log that is not a robot's gets as many cells on each variable whatever its
+                // units (a robot's area is measured in metres on both axes: square cells, as before)
+                long fit = Math.max(1, data.size() / UNPRIORED_REFERENCE_SAMPLES);
+                if (robotMotion) {
+                    cell = Math.max(cell, Learner.finestCell(base0.domain(), fit));
+                } else {
+                    cells = evenCells(base0.domain(), Math.min(learn.limits().qStates(), fit));
+                }
             }
         }
-        ReferenceValues ref = o.criteria().stream().anyMatch(Criterion::readsReference)
-                ? ReferenceValues.learn(data, cell, learn)
-                : null;
+        ReferenceValues ref = !o.criteria().stream().anyMatch(Criterion::readsReference) ? null
+                : cells != null ? ReferenceValues.learn(data, cells, learn)
+                : ReferenceValues.learn(data, cell, learn);
         // the motion prior's map (its default settings when the models have no prior), for the
         // criteria that read it
         OccupancyMap map = null;
@@ -336,5 +344,36 @@ public final class Refiner {
             }
         }
         return chosen;
+    }
+
+    /**
+     * Cell sizes of a grid over {@code domain} with the same number of cells on every variable that
+     * spans a range, at most {@code maxCells} in all as {@link Learner#gridCells(double, double, double)}
+     * counts them (a grid's cuts sit at multiples of its cell, so a side can hold one cell more
+     * than its range over the cell): a variable's range over the largest such count. On a pendulum
+     * (θ over 2π, θ̇ over 16 rad/s) a square cell of the same count gives θ 12 cells and θ̇ 30, too
+     * coarse where the pole balances (pendulum seeds 1-20: refined 0.79 with square cells, 0.84
+     * with even ones; docs/history.md).
+     */
+    static double[] evenCells(Box domain, long maxCells) {
+        int spanned = 0;
+        for (int v = 0; v < domain.dimensions(); v++) {
+            spanned += domain.hi(v) > domain.lo(v) ? 1 : 0;
+        }
+        long side = Math.max(1, (long) Math.floor(Math.pow(maxCells, 1.0 / Math.max(1, spanned)) + 1e-9));
+        while (true) {
+            double[] cells = new double[domain.dimensions()];
+            double n = 1;
+            for (int v = 0; v < cells.length; v++) {
+                double w = domain.hi(v) - domain.lo(v);
+                // a hair over range / side, so that rounding never adds a cut
+                cells[v] = w > 0 ? Math.nextUp(w / side) : 1;
+                n *= Learner.gridCells(domain.lo(v), domain.hi(v), cells[v]);
+            }
+            if (n <= maxCells || side == 1) {
+                return cells;
+            }
+            side--;
+        }
     }
 }
