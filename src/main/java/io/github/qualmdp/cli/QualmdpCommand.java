@@ -16,6 +16,8 @@ import picocli.CommandLine.Command;
             LearnCommand.class,
             RunCommand.class,
             ActCommand.class,
+            ExportPolicyCommand.class,
+            ExplainCommand.class,
             EvaluateCommand.class,
             CompareCommand.class,
             GenerateCommand.class,
