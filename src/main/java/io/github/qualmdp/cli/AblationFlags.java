@@ -1,10 +1,5 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.eval.Ablation;
-import io.github.qualmdp.eval.Experiment;
-
-import java.util.List;
-
 import picocli.CommandLine.Option;
 
 /**
@@ -15,12 +10,4 @@ import picocli.CommandLine.Option;
 public final class AblationFlags {
     @Option(names = "--ablation", description = "With refinement: also refine with each criterion alone and report the ablation table.")
     boolean ablation;
-
-    /** The ablation rows of {@code o} when {@code --ablation} and refinement were asked for, else null. */
-    List<Ablation.Row> ablation(Experiment.Outcome o, Experiment.Settings st) {
-        if (!ablation || st.refine() == null) {
-            return null;
-        }
-        return Ablation.run(o, st, st.refine());
-    }
 }

@@ -1,9 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.eval.Evaluator;
-import io.github.qualmdp.eval.Oracle;
 import io.github.qualmdp.job.EvaluationSettings;
-import io.github.qualmdp.scenario.Scenario;
 
 import picocli.CommandLine.Option;
 
@@ -31,15 +28,5 @@ public final class EvaluationFlags {
     /** The settings these flags give. */
     public EvaluationSettings settings() {
         return new EvaluationSettings(oracleCell, oracleSamples, episodes, evalSeed);
-    }
-
-    /** The oracle's settings for scenario {@code s} ({@link EvaluationSettings#oracle}). */
-    public Oracle.Options oracle(Scenario s) {
-        return settings().oracle(s);
-    }
-
-    /** The evaluation's settings ({@link EvaluationSettings#evaluation}). */
-    public Evaluator.Options evaluation() {
-        return settings().evaluation();
     }
 }

@@ -2,7 +2,6 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.job.Flags;
 import io.github.qualmdp.job.ModelSettings;
-import io.github.qualmdp.learn.LearnOptions;
 
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -11,7 +10,7 @@ import picocli.CommandLine.Option;
  * The flags of the whole learning pipeline: the abstraction's ({@link AbstractionFlags}), K2's
  * ({@code --max-parents}, {@code --score}, {@code --alpha}), the CPT prior, and the solver's.
  * {@link #settings()} gathers them into {@link ModelSettings}, which checks them and makes the
- * {@link LearnOptions}.
+ * {@code learn.LearnOptions}.
  */
 public final class ModelFlags {
     @Mixin
@@ -63,10 +62,5 @@ public final class ModelFlags {
     public ModelSettings settings() {
         return new ModelSettings(abstraction.settings(), maxParents, score, alpha, cptPrior, motionPrior, motionLattice,
                 epsilon, sweep);
-    }
-
-    /** The learning options with discount {@code gamma} ({@link ModelSettings#options}). */
-    public LearnOptions options(double gamma) {
-        return settings().options(gamma);
     }
 }

@@ -2,7 +2,6 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.job.RefineSettings;
 import io.github.qualmdp.refine.Criterion;
-import io.github.qualmdp.refine.RefineOptions;
 
 import picocli.CommandLine.Option;
 
@@ -39,23 +38,8 @@ public final class RefineFlags {
     @Option(names = "--refine-rounds", paramLabel = "N", description = "Refinement: most rounds (default: ${DEFAULT-VALUE}).")
     Integer rounds = RefineSettings.DEFAULTS.rounds();
 
-    /** Whether {@code --refine} was given. */
-    boolean given() {
-        return refine != null;
-    }
-
     /** The settings these flags give. */
     RefineSettings settings() {
         return new RefineSettings(refine, budget, minSamples, minGain, rounds);
-    }
-
-    /** The refinement options, or null when {@code --refine} was not given ({@link RefineSettings#options}). */
-    RefineOptions options() {
-        return settings().options();
-    }
-
-    /** The refinement options, with the default criteria when {@code --refine} was not given. */
-    RefineOptions optionsOrDefault() {
-        return settings().optionsOrDefault();
     }
 }

@@ -1,8 +1,6 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.mdp.Discount;
-import io.github.qualmdp.scenario.Scenario;
 
 import picocli.CommandLine.Option;
 
@@ -21,16 +19,4 @@ public final class ScenarioFlags {
             description = "Discount factor in (0, 1) (default: the scenario's discount, " + Discount.DEFAULT
                     + " when its file gives none).")
     Double discount;
-
-    /** {@code s} with the discount of {@code --discount}, checked; {@code s} itself without it. */
-    Scenario apply(Scenario s) {
-        if (discount == null) {
-            return s;
-        }
-        try {
-            return s.withDiscount(Discount.check("--discount", discount));
-        } catch (IllegalArgumentException e) {
-            throw new InvalidInputException(e.getMessage());
-        }
-    }
 }

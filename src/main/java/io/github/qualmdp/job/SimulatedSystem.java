@@ -5,15 +5,18 @@ import io.github.qualmdp.mdp.Discount;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.ScenarioWriter;
 import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.control.ControlFamilies;
+import io.github.qualmdp.sim.control.ControlSystem;
 
 import java.util.Objects;
 
 /**
- * The system a {@link RunJob} explores, learns and scores policies in. Today it is always the robot
- * world of a scenario ({@link Robot}); a control system ({@code sim.DynamicSystem}) is the next kind,
- * added as another record here and a case in {@link RunJob}.
+ * The system a job explores, learns and scores policies in: the robot world of a scenario
+ * ({@link Robot}) or a control task of a family ({@link Control}); both are a
+ * {@code sim.DynamicSystem} (docs/architecture.md §2b). The robot world brings what only it has
+ * (a scenario file, an oracle cache, the area figures); a job asks for those by kind.
  */
-public sealed interface SimulatedSystem permits SimulatedSystem.Robot {
+public sealed interface SimulatedSystem permits SimulatedSystem.Robot, SimulatedSystem.Control {
     /** The scenario a run or an exploration takes when none is named. */
     String DEFAULT_SCENARIO = Scenarios.DEFAULT;
 
@@ -51,9 +54,79 @@ public sealed interface SimulatedSystem permits SimulatedSystem.Robot {
             return new Robot(s, ScenarioWriter.json(s));
         }
 
+        /**
+         * The robot world of scenario {@code s} (a generated world, say), its discount replaced by
+         * {@code discount} unless that is null; {@link #scenarioJson()} is the scenario written out.
+         */
+        public static Robot of(Scenario s, Double discount) {
+            if (discount != null) {
+                try {
+                    s = s.withDiscount(Discount.check("--discount", discount));
+                } catch (IllegalArgumentException e) {
+                    throw new InvalidInputException(e.getMessage());
+                }
+            }
+            return new Robot(s, ScenarioWriter.json(s));
+        }
+
         @Override
         public String name() {
             return scenario.name();
+        }
+    }
+
+    /**
+     * A control system of a family ({@code pendulum}, {@code mountain-car}, ...), with the discount
+     * it is solved and scored at.
+     *
+     * @param system   the system, its constants drawn from its seed
+     * @param discount the discount (the family's unless a setting replaced it)
+     */
+    record Control(ControlSystem system, double discount) implements SimulatedSystem {
+        public Control {
+            Objects.requireNonNull(system, "system");
+            Discount.check("discount", discount);
+        }
+
+        /** {@code system} at its family's discount. */
+        public Control(ControlSystem system) {
+            this(system, system.discount());
+        }
+
+        /**
+         * The system of {@code spec}, {@code FAMILY:SEED} ({@code pendulum:3}), at {@code discount}
+         * unless that is null (then its family's).
+         *
+         * @throws InvalidInputException naming the families, or the seed, when {@code spec} is not one
+         */
+        public static Control parse(String spec, Double discount) {
+            int colon = spec.indexOf(':');
+            String family = colon < 0 ? spec.strip() : spec.substring(0, colon).strip();
+            if (!ControlFamilies.names().contains(family)) {
+                throw new InvalidInputException("--system " + spec + ": unknown family '" + family
+                        + "', expected FAMILY:SEED with FAMILY one of " + String.join(", ", ControlFamilies.names()));
+            }
+            long seed;
+            try {
+                seed = Long.parseLong(colon < 0 ? "" : spec.substring(colon + 1).strip());
+            } catch (NumberFormatException e) {
+                throw new InvalidInputException("--system " + spec + ": expected FAMILY:SEED with SEED a whole number, "
+                        + "e.g. " + family + ":1");
+            }
+            ControlSystem c = ControlFamilies.system(family, seed);
+            if (discount == null) {
+                return new Control(c);
+            }
+            try {
+                return new Control(c, Discount.check("--discount", discount));
+            } catch (IllegalArgumentException e) {
+                throw new InvalidInputException(e.getMessage());
+            }
+        }
+
+        @Override
+        public String name() {
+            return system.name();
         }
     }
 }
