@@ -2,6 +2,7 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.job.ExploreJob;
+import io.github.qualmdp.job.SimulatedSystem;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 
@@ -30,9 +31,12 @@ public final class ExploreCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = Scenarios.DEFAULT,
-            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
+            description = ScenarioFlags.SCENARIO + " (default: " + Scenarios.DEFAULT + ").")
     String scenario;
+
+    @Mixin
+    SystemFlag system = new SystemFlag();
 
     @Option(names = "--out", paramLabel = "FILE",
             description = "Output file: CSV when it ends in .csv, else ARFF (default: output/<scenario name>/exploration.arff).")
@@ -59,7 +63,7 @@ public final class ExploreCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Scenario s = Scenarios.load(scenario);
+        SimulatedSystem s = system.resolve(spec, scenario, null);
         ExploreJob.Settings settings;
         try {
             settings = ExploreJob.Settings.of(s, transitions, episodeLength, seed, out, force.force);

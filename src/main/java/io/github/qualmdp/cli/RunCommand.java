@@ -20,8 +20,8 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 
 /**
- * {@code qualmdp run}: parses the flags into {@link RunJob.Settings} (the scenario's robot world as
- * the system), runs the {@link RunJob} (explore, learn, solve, evaluate, write the run folder) and
+ * {@code qualmdp run}: parses the flags into {@link RunJob.Settings} (the scenario's robot world, or
+ * the control system of {@code --system}), runs the {@link RunJob} (explore, learn, solve, evaluate, write the run folder) and
  * prints the scores, or {@code --json}.
  */
 @Command(name = Flags.RUN, mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
@@ -36,8 +36,11 @@ public final class RunCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
-            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
-    String scenario = SimulatedSystem.DEFAULT_SCENARIO;
+            description = ScenarioFlags.SCENARIO + " (default: " + SimulatedSystem.DEFAULT_SCENARIO + ").")
+    String scenario;
+
+    @Mixin
+    SystemFlag system = new SystemFlag();
 
     @Option(names = Flags.OUT, paramLabel = "DIR", description = "Output folder (default: output/NAME, NAME the scenario's name).")
     Path out;
@@ -88,11 +91,15 @@ public final class RunCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         // the scenario's text is read now, before the folder is opened: it may be the scenario.json the run replaces
-        SimulatedSystem.Robot system = SimulatedSystem.Robot.load(scenario, scenarioFlags.discount);
+        SimulatedSystem sys = system.resolve(spec, scenario, scenarioFlags.discount);
         Progress progress = output.progress(spec);
-        RunJob.Settings settings = RunJob.Settings.of(system, out, force.force, transitions, episodeLength, seed,
-                gridCell.cell, repeat, model.settings(), evaluation.settings(), refineFlags.settings(),
-                ablationFlags.ablation, exportFlags.exports());
+        RunJob.Settings settings = sys instanceof SimulatedSystem.Robot robot
+                ? RunJob.Settings.of(robot, out, force.force, transitions, episodeLength, seed, gridCell.cell, repeat,
+                        model.settings(), evaluation.settings(), refineFlags.settings(), ablationFlags.ablation,
+                        exportFlags.exports())
+                : RunJob.Settings.of((SimulatedSystem.Control) sys, out, force.force, transitions, episodeLength, seed,
+                        repeat, model.settings(), evaluation.settings(), refineFlags.settings(), ablationFlags.ablation,
+                        exportFlags.exports());
         RunJob.Result r = new RunJob(settings, progress).run();
         if (output.json) {
             OutputFlags.printJson(spec, new Json(r.folder().toString(), r.record()));

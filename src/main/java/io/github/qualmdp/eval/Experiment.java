@@ -97,16 +97,36 @@ public final class Experiment {
      */
     public record Outcome(Scenario scenario, World world, TransitionDataset data, LearnedModel qualitative,
                           LearnedModel grid, Oracle oracle, ScenarioResult result, Map<String, Long> timingsMillis,
-                          Refinement refinement) {
+                          Refinement refinement) implements Measurement {
         /** An outcome without refinement. */
         public Outcome(Scenario scenario, World world, TransitionDataset data, LearnedModel qualitative,
                        LearnedModel grid, Oracle oracle, ScenarioResult result, Map<String, Long> timingsMillis) {
             this(scenario, world, data, qualitative, grid, oracle, result, timingsMillis, null);
         }
 
-        /** The refined model, or null. */
-        public LearnedModel refined() {
-            return refinement == null ? null : refinement.model();
+        @Override
+        public String name() {
+            return scenario.name();
+        }
+
+        @Override
+        public String description() {
+            return scenario.description();
+        }
+
+        @Override
+        public String starts() {
+            return "uniformly drawn free starts";
+        }
+
+        @Override
+        public double discount() {
+            return scenario.discount();
+        }
+
+        @Override
+        public io.github.qualmdp.files.RunRecord.Input input() {
+            return RunRecords.scenario(scenario);
         }
     }
 
@@ -300,11 +320,31 @@ public final class Experiment {
 
     /**
      * What a run on a system produced: the data, the models (the refinement null when none was
-     * asked), the oracle, the measurements and timings (ms).
+     * asked), the oracle, the measurements and timings (ms), and the discount it was run at.
      */
     public record SystemOutcome(DynamicSystem system, TransitionDataset data, LearnedModel qualitative,
                                 LearnedModel grid, Refinement refinement, GridOracle oracle, ScenarioResult result,
-                                Map<String, Long> timingsMillis) {
+                                Map<String, Long> timingsMillis, double discount) implements Measurement {
+        @Override
+        public String name() {
+            return system.name();
+        }
+
+        /** The system's name and constants ({@code pendulum-3{gravity=9.8, ...}}). */
+        @Override
+        public String description() {
+            return "A control system: " + system + ".";
+        }
+
+        @Override
+        public String starts() {
+            return "the system's own starts";
+        }
+
+        @Override
+        public io.github.qualmdp.files.RunRecord.Input input() {
+            return RunRecords.system(system);
+        }
     }
 
     /**
@@ -349,7 +389,7 @@ public final class Experiment {
         ms.put("evaluate", millis(t));
         ScenarioResult r = new ScenarioResult(system.name(), st.seed(), data.size(), oracle.states(), sc.oracle(),
                 sc.random(), sc.models());
-        return new SystemOutcome(system, data, q, g, rf, oracle, r, ms);
+        return new SystemOutcome(system, data, q, g, rf, oracle, r, ms, gamma);
     }
 
     /**

@@ -19,14 +19,21 @@ public final class ModelLegend {
      * metres, refined with {@code refine} (null: no refined row).
      */
     public static String markdown(LearnOptions learn, double gridCell, RefineOptions refine) {
+        return markdown(learn, String.format(Locale.ROOT, "%s", gridCell) + " m grid over the reward variables", refine);
+    }
+
+    /**
+     * The legend as {@link #markdown(LearnOptions, double, RefineOptions)}, the grid in words
+     * ({@code grid}, after "a uniform"): a control system's grid has its cells per variable.
+     */
+    public static String markdown(LearnOptions learn, String grid, RefineOptions refine) {
         String k2 = "one K2 DBN per action (CPT prior " + learn.prior().label() + ")";
         String motion = learn.motion() == null ? ", no motion prior"
                 : " with the motion prior (" + learn.motion().label() + ")";
         StringBuilder b = new StringBuilder("Models:\n\n");
         b.append("- **qualitative**: the paper's model: one q-state per leaf of J48's reward tree, ").append(k2)
                 .append(", no motion prior.\n");
-        b.append("- **grid**: the baseline: a uniform ").append(String.format(Locale.ROOT, "%s", gridCell))
-                .append(" m grid over the reward variables, ").append(k2).append(motion).append(".\n");
+        b.append("- **grid**: the baseline: a uniform ").append(grid).append(", ").append(k2).append(motion).append(".\n");
         if (refine != null) {
             b.append("- **refined**: the paper's q-states split by ")
                     .append(criteria(refine.criteria()))

@@ -27,6 +27,11 @@ public final class RunRecords {
         return new RunRecord.Input("scenario", s.name(), Hashes.sha256(s.toString()), null);
     }
 
+    /** The record input of a simulated system other than a scenario's: its name and the digest of its constants. */
+    public static RunRecord.Input system(DynamicSystem s) {
+        return new RunRecord.Input("system", s.name(), Hashes.sha256(s.toString()), null);
+    }
+
     /** The record input of a data file (a log or the written exploration). */
     public static RunRecord.Input data(String name, String sha256, int rows) {
         return new RunRecord.Input("data", name, sha256, rows);
@@ -40,6 +45,28 @@ public final class RunRecords {
     /** As {@link #run(Experiment.Outcome, Experiment.Settings, String)} with the run's timings of every stage. */
     public static RunRecord run(Experiment.Outcome o, Experiment.Settings st, String explorationSha256,
                                 Map<String, Long> timingsMillis) {
+        RunRecord.Settings settings = new RunRecord.Settings(st.transitions(), st.episodeLength(), null,
+                o.scenario().discount(), st.gridCell(), st.oracle().toString(), st.evaluation().toString(),
+                st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
+                Provenances.options(o.qualitative().options()), null);
+        return run(o, settings, st.seed(), explorationSha256, timingsMillis);
+    }
+
+    /**
+     * The record of {@code run} on a control system: as for a scenario, with the grid's cells per
+     * variable and the oracle's grid in words, as their settings record them.
+     */
+    public static RunRecord run(Experiment.SystemOutcome o, Experiment.SystemSettings st, String explorationSha256,
+                                Map<String, Long> timingsMillis) {
+        RunRecord.Settings settings = new RunRecord.Settings(st.transitions(), st.episodeLength(), null,
+                o.discount(), null, "cells=" + java.util.Arrays.toString(st.oracleCells()) + " " + st.oracle(),
+                st.evaluation().toString(), st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
+                Provenances.options(o.qualitative().options()), null);
+        return run(o, settings, st.seed(), explorationSha256, timingsMillis);
+    }
+
+    private static RunRecord run(Measurement o, RunRecord.Settings settings, long seed, String explorationSha256,
+                                 Map<String, Long> timingsMillis) {
         List<LearnedModel> models = new ArrayList<>(List.of(o.qualitative(), o.grid()));
         if (o.refined() != null) {
             models.add(o.refined());
@@ -52,12 +79,8 @@ public final class RunRecords {
                     models.get(i).solution().iterations(), m.learnSeconds(), m.solveSeconds(), m.returns().mean(),
                     m.score()));
         }
-        RunRecord.Settings settings = new RunRecord.Settings(st.transitions(), st.episodeLength(), null,
-                o.scenario().discount(), st.gridCell(), st.oracle().toString(), st.evaluation().toString(),
-                st.solveRepeats(), st.refine() == null ? null : st.refine().toString(),
-                Provenances.options(o.qualitative().options()), null);
-        return RunRecord.of("run", List.of(scenario(o.scenario()), data("exploration.arff", explorationSha256,
-                o.data().size())), st.seed(), settings, Provenances.versions(), timingsMillis,
+        return RunRecord.of("run", List.of(o.input(), data("exploration.arff", explorationSha256,
+                o.data().size())), seed, settings, Provenances.versions(), timingsMillis,
                 new RunRecord.Results(r.oracle().mean(), r.random().mean(), rows));
     }
 
@@ -105,7 +128,7 @@ public final class RunRecords {
         RunRecord.Settings settings = new RunRecord.Settings(transitions, null, List.copyOf(seeds), null, gridCell,
                 null, null, solveRepeats, refine, null, null);
         List<RunRecord.Input> inputs = new java.util.ArrayList<>(scenarios.stream().map(RunRecords::scenario).toList());
-        systems.forEach(s -> inputs.add(new RunRecord.Input("system", s.name(), Hashes.sha256(s.toString()), null)));
+        systems.forEach(s -> inputs.add(system(s)));
         return RunRecord.of("compare", inputs, null, settings, Provenances.versions(), null, null);
     }
 }

@@ -44,15 +44,15 @@ public final class RunReport {
      * The report as {@link #markdown(Experiment.Outcome, List, Diagnostics)}, with {@code legend}
      * ({@link ModelLegend}; null: none) under the comparison.
      */
-    public static String markdown(Experiment.Outcome o, List<Ablation.Row> ablation, Diagnostics d, String legend) {
+    public static String markdown(Measurement o, List<Ablation.Row> ablation, Diagnostics d, String legend) {
         ScenarioResult r = o.result();
         StringBuilder b = new StringBuilder();
-        b.append("# qualmdp run: ").append(o.scenario().name()).append("\n\n");
-        b.append(o.scenario().description()).append("\n\n");
+        b.append("# qualmdp run: ").append(o.name()).append("\n\n");
+        b.append(o.description()).append("\n\n");
         b.append("Exploration: ").append(r.transitions()).append(" transitions, seed ").append(r.seed())
                 .append(". Evaluation: ").append(r.oracle().episodes())
-                .append(" episodes from uniformly drawn free starts, common random numbers, discount ")
-                .append(o.scenario().discount()).append(".\n\n");
+                .append(" episodes from ").append(o.starts()).append(", common random numbers, discount ")
+                .append(o.discount()).append(".\n\n");
         b.append("## Comparison\n\n");
         b.append("| policy | q-states / cells | factored states | non-zero transitions | J (± s.e.) | normalized score |\n");
         b.append("|---|---:|---:|---:|---:|---:|\n");

@@ -57,7 +57,7 @@ public record CompareSettings(List<Entry> entries, List<String> sets, Path out, 
      */
     public static final int DEFAULT_GENERATED_REPEAT = 3;
     /** Transitions a control system's exploration takes when none are given. */
-    public static final int DEFAULT_SYSTEM_TRANSITIONS = 20_000;
+    public static final int DEFAULT_SYSTEM_TRANSITIONS = SimulatedSystem.Control.DEFAULT_TRANSITIONS;
 
     /** What the legend adds when control systems are measured: where their models differ from the robot world's. */
     public static final String SYSTEMS_LEGEND = "- **control systems**: each explored from its own starts for its own "

@@ -4,12 +4,11 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.Stages;
 import io.github.qualmdp.scenario.Exploration;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.sim.Explorer;
-import io.github.qualmdp.sim.World;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -18,27 +17,28 @@ import java.util.List;
 import java.util.Objects;
 
 /**
- * Random exploration of a scenario's world into an exploration log (ARFF, or CSV for a name ending
- * in {@code .csv}): the use case of {@code qualmdp explore}. The same scenario and seed give a
+ * Random exploration of a simulated system (a scenario's robot world or a control system, through
+ * the one seam {@code sim.DynamicSystem}) into an exploration log (ARFF, or CSV for a name ending
+ * in {@code .csv}): the use case of {@code qualmdp explore}. The same system and seed give a
  * byte-identical file.
  */
 public final class ExploreJob {
     /**
      * What to explore and where to write.
      *
-     * @param scenario        the world
+     * @param system          the system explored
      * @param transitions     rows to collect, above 0
      * @param transitionsFrom where {@code transitions} came from, as an error names it ({@code --transitions}
-     *                        or the scenario's field)
+     *                        or the system's default)
      * @param episodeLength steps per episode, above 0
      * @param seed          seed of every random choice
      * @param out           the output file
      * @param force         overwrite it if it exists
      */
-    public record Settings(Scenario scenario, int transitions, String transitionsFrom, int episodeLength, long seed,
+    public record Settings(SimulatedSystem system, int transitions, String transitionsFrom, int episodeLength, long seed,
                            Path out, boolean force) {
         public Settings {
-            Objects.requireNonNull(scenario, "scenario");
+            Objects.requireNonNull(system, "system");
             Objects.requireNonNull(transitionsFrom, "transitionsFrom");
             Objects.requireNonNull(out, "out");
             if (transitions <= 0) {
@@ -50,20 +50,21 @@ public final class ExploreJob {
         }
 
         /**
-         * The settings, each value not given (null) the scenario's, the file
-         * {@code output/<scenario name>/exploration.arff} by default.
+         * The settings, each value not given (null) the system's, the file
+         * {@code output/<system name>/exploration.arff} by default.
          */
-        public static Settings of(Scenario s, Integer transitions, Integer episodeLength, Long seed, Path out,
+        public static Settings of(SimulatedSystem s, Integer transitions, Integer episodeLength, Long seed, Path out,
                                   boolean force) {
-            Objects.requireNonNull(s, "scenario");
-            return new Settings(s, transitions != null ? transitions : s.exploration().transitions(),
-                    transitions != null ? "--transitions" : "the scenario's exploration.transitions",
-                    episodeLength != null ? episodeLength : s.exploration().episodeLength(),
-                    seed != null ? seed : s.exploration().seed(), out != null ? out : defaultOut(s), force);
+            Objects.requireNonNull(s, "system");
+            return new Settings(s, transitions != null ? transitions : s.defaultTransitions(),
+                    transitions != null ? "--transitions" : s.transitionsOrigin(),
+                    episodeLength != null ? episodeLength : s.defaultEpisodeLength(),
+                    seed != null ? seed : s.defaultSeed(), out != null ? out : defaultOut(s.name()), force);
         }
+
     }
 
-    /** What was explored: the scenario's name, the rows, the episode length, the seed and the file. */
+    /** What was explored: the system's name, the rows, the episode length, the seed and the file. */
     public record Result(String scenario, int transitions, int episodeLength, long seed, Path file) {
     }
 
@@ -81,7 +82,7 @@ public final class ExploreJob {
      */
     public Result run() {
         Exploration.requireFits(st.transitionsFrom(), st.transitions());
-        Scenario s = st.scenario();
+        SimulatedSystem s = st.system();
         Path file = st.out();
         OutputFiles.checkWritable(file, st.force());
         Path dir = file.toAbsolutePath().getParent();
@@ -95,9 +96,8 @@ public final class ExploreJob {
         boolean done = false;
         try {
             warnOfStrayTemporaries(dir, file.getFileName().toString());
-            World w = new World(s);
             try (Stages.Stage p = reporter.live().begin("explore " + s.name(), st.transitions())) {
-                data = Explorer.explore(w, st.transitions(), st.episodeLength(), st.seed(), p::progress);
+                data = Explorer.explore(s.dynamics(), st.transitions(), st.episodeLength(), st.seed(), p::progress);
             }
             TransitionIO.write(data, s.name(), file, st.force());
             done = true;
@@ -131,6 +131,11 @@ public final class ExploreJob {
 
     /** {@code output/<scenario name>/exploration.arff}, the name reduced to letters, digits, '.', '_' and '-'. */
     public static Path defaultOut(Scenario s) {
-        return RunFolder.defaultFolder(s.name()).resolve(RunFolder.EXPLORATION);
+        return defaultOut(s.name());
+    }
+
+    /** {@code output/<name>/exploration.arff}, the name reduced to letters, digits, '.', '_' and '-'. */
+    static Path defaultOut(String name) {
+        return RunLayout.defaultFolder(name).resolve(RunLayout.EXPLORATION);
     }
 }

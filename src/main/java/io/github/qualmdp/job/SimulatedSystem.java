@@ -5,6 +5,9 @@ import io.github.qualmdp.mdp.Discount;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.ScenarioWriter;
 import io.github.qualmdp.scenario.Scenarios;
+import io.github.qualmdp.sim.DynamicSystem;
+import io.github.qualmdp.sim.RobotSystem;
+import io.github.qualmdp.sim.World;
 import io.github.qualmdp.sim.control.ControlFamilies;
 import io.github.qualmdp.sim.control.ControlSystem;
 
@@ -22,6 +25,24 @@ public sealed interface SimulatedSystem permits SimulatedSystem.Robot, Simulated
 
     /** The system's name (the run folder's default name). */
     String name();
+
+    /** The system behind the seam: what exploration and evaluation step. */
+    DynamicSystem dynamics();
+
+    /** The discount the system is solved and scored at. */
+    double discount();
+
+    /** Transitions an exploration takes when none are given. */
+    int defaultTransitions();
+
+    /** Steps per exploration episode when none are given. */
+    int defaultEpisodeLength();
+
+    /** Exploration seed when none is given. */
+    long defaultSeed();
+
+    /** Where {@link #defaultTransitions()} comes from, as an error names it. */
+    String transitionsOrigin();
 
     /**
      * The robot world of scenario {@code scenario}.
@@ -72,6 +93,36 @@ public sealed interface SimulatedSystem permits SimulatedSystem.Robot, Simulated
         @Override
         public String name() {
             return scenario.name();
+        }
+
+        @Override
+        public DynamicSystem dynamics() {
+            return new RobotSystem(new World(scenario));
+        }
+
+        @Override
+        public double discount() {
+            return scenario.discount();
+        }
+
+        @Override
+        public int defaultTransitions() {
+            return scenario.exploration().transitions();
+        }
+
+        @Override
+        public int defaultEpisodeLength() {
+            return scenario.exploration().episodeLength();
+        }
+
+        @Override
+        public long defaultSeed() {
+            return scenario.exploration().seed();
+        }
+
+        @Override
+        public String transitionsOrigin() {
+            return "the scenario's exploration.transitions";
         }
     }
 
@@ -124,9 +175,37 @@ public sealed interface SimulatedSystem permits SimulatedSystem.Robot, Simulated
             }
         }
 
+        /** Transitions a control system's exploration takes when none are given. */
+        public static final int DEFAULT_TRANSITIONS = 20_000;
+
         @Override
         public String name() {
             return system.name();
+        }
+
+        @Override
+        public DynamicSystem dynamics() {
+            return system;
+        }
+
+        @Override
+        public int defaultTransitions() {
+            return DEFAULT_TRANSITIONS;
+        }
+
+        @Override
+        public int defaultEpisodeLength() {
+            return system.episodeLength();
+        }
+
+        @Override
+        public long defaultSeed() {
+            return system.seed();
+        }
+
+        @Override
+        public String transitionsOrigin() {
+            return "the default of a control system";
         }
     }
 }

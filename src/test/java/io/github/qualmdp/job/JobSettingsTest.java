@@ -71,7 +71,7 @@ class JobSettingsTest {
 
     @Test
     void exploreSettingsRefuseCountsBelowOne() {
-        var s = Scenarios.load("one-goal");
+        var s = SimulatedSystem.Robot.load("one-goal", null);
         assertEquals("--transitions must be > 0, got 0", assertThrows(InvalidInputException.class,
                 () -> ExploreJob.Settings.of(s, 0, null, null, null, false)).getMessage());
         assertEquals("--episode-length must be > 0, got -1", assertThrows(InvalidInputException.class,
@@ -81,7 +81,7 @@ class JobSettingsTest {
     @Test
     void exploreLearnAndActRunWithoutTheCommandLine() throws Exception {
         Path log = dir.resolve("e.arff");
-        ExploreJob.Result e = new ExploreJob(ExploreJob.Settings.of(Scenarios.load("one-goal"), 2000, null, 3L, log,
+        ExploreJob.Result e = new ExploreJob(ExploreJob.Settings.of(SimulatedSystem.Robot.load("one-goal", null), 2000, null, 3L, log,
                 false), Reporter.SILENT).run();
         assertEquals(2000, e.transitions());
         assertTrue(Files.size(log) > 0);
