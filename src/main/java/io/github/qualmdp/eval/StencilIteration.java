@@ -45,7 +45,7 @@ final class StencilIteration {
         private final int ny;
         private final int dirs;
         /** The distinct y kernels; {@code yOf[d]} is direction d's index among them. */
-        private final OracleGrid.Kernel[] yKernels;
+        private final AxisKernel[] yKernels;
         private final int[] yOf;
         private final int pad;
         /** yKernel-convolved values, one array per distinct y kernel. */
@@ -61,12 +61,12 @@ final class StencilIteration {
             this.nx = g.nx;
             this.ny = g.ny;
             this.dirs = g.xKernel.length;
-            Map<OracleGrid.Kernel, Integer> ids = new IdentityHashMap<>();
-            List<OracleGrid.Kernel> ks = new ArrayList<>();
+            Map<AxisKernel, Integer> ids = new IdentityHashMap<>();
+            List<AxisKernel> ks = new ArrayList<>();
             yOf = new int[dirs];
             int p = 0;
             for (int d = 0; d < dirs; d++) {
-                OracleGrid.Kernel k = g.yKernel[d];
+                AxisKernel k = g.yKernel[d];
                 Integer id = ids.get(k);
                 if (id == null) {
                     id = ks.size();
@@ -76,7 +76,7 @@ final class StencilIteration {
                 }
                 yOf[d] = id;
             }
-            yKernels = ks.toArray(new OracleGrid.Kernel[0]);
+            yKernels = ks.toArray(new AxisKernel[0]);
             pad = p;
             uniform = g.unit != null ? new Uniform(g) : null;
             conv = uniform != null ? null : new double[yKernels.length][nx * ny];
@@ -183,7 +183,7 @@ final class StencilIteration {
                     buf[pad + ny + i] = last;
                 }
                 for (int m = 0; m < yKernels.length; m++) {
-                    OracleGrid.Kernel k = yKernels[m];
+                    AxisKernel k = yKernels[m];
                     double[] out = conv[m];
                     double[] w = k.w;
                     java.util.Arrays.fill(out, base, base + ny, 0.0);
@@ -196,7 +196,7 @@ final class StencilIteration {
 
         /** E_d of column ix: the x kernel of d over conv (the y kernel of d applied within the columns). */
         private void expectation(int d, int ix, double[] ed) {
-            OracleGrid.Kernel k = g.xKernel[d];
+            AxisKernel k = g.xKernel[d];
             double[] src = conv[yOf[d]];
             java.util.Arrays.fill(ed, 0.0);
             for (int a = 0; a < k.band; a++) {
@@ -299,7 +299,7 @@ final class StencilIteration {
     }
 
     /** ed[cell − base] = Σ P V over the explicit rows of column ix. */
-    static void explicitRows(OracleGrid.Explicit x, int ix, int base, double[] v, double[] ed) {
+    static void explicitRows(ObstacleRows x, int ix, int base, double[] v, double[] ed) {
         for (int r = x.firstOfColumn[ix]; r < x.firstOfColumn[ix + 1]; r++) {
             double sum = 0;
             for (int j = x.ptr[r]; j < x.ptr[r + 1]; j++) {
