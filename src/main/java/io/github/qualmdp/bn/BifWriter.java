@@ -2,6 +2,7 @@ package io.github.qualmdp.bn;
 
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunLayout;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -29,7 +30,7 @@ public final class BifWriter {
 
     /** The file name of an action's DBN: {@code dbn-<action>.xml}. */
     public static String fileName(String action) {
-        return io.github.qualmdp.files.RunFolder.dbn(action);
+        return io.github.qualmdp.files.RunLayout.dbn(action);
     }
 
     /** Writes {@code dbn} to {@code folder/dbn-<action>.xml} atomically; returns the path. */

@@ -1,7 +1,7 @@
 package io.github.qualmdp.chart;
 
 import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 
 import java.awt.Color;
 import java.awt.Font;
@@ -105,11 +105,11 @@ public final class ComparisonCharts {
     /** The charts by file name: {@code comparison-states.png}, {@code comparison-solve-time.png}, {@code comparison-score.png}. */
     public static Map<String, JFreeChart> charts(Table t) {
         Map<String, JFreeChart> m = new LinkedHashMap<>();
-        m.put(RunFolder.COMPARISON_STATES_PNG, logBars(t, "States per scenario and model", "states (log scale)",
+        m.put(RunLayout.COMPARISON_STATES_PNG, logBars(t, "States per scenario and model", "states (log scale)",
                 Row::states, "#,##0"));
-        m.put(RunFolder.COMPARISON_SOLVE_TIME_PNG, logBars(t, "Solve time per scenario and model",
+        m.put(RunLayout.COMPARISON_SOLVE_TIME_PNG, logBars(t, "Solve time per scenario and model",
                 "solve time, ms (log scale)", r -> r.solveSeconds() * 1000, "#,##0.##"));
-        m.put(RunFolder.COMPARISON_SCORE_PNG, score(t));
+        m.put(RunLayout.COMPARISON_SCORE_PNG, score(t));
         return m;
     }
 

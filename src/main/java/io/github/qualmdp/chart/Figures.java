@@ -1,9 +1,9 @@
 package io.github.qualmdp.chart;
 
-import io.github.qualmdp.files.OutputFiles;
-import io.github.qualmdp.files.RunFolder;
 import io.github.qualmdp.eval.LossMap;
 import io.github.qualmdp.eval.ModelScenario;
+import io.github.qualmdp.files.OutputFiles;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.scenario.Area;
 
@@ -61,9 +61,9 @@ public final class Figures {
      */
     public static List<String> runFigureFiles(RunData run) {
         if (run.plane() == null) {
-            return List.of(RunFolder.REWARD_TREE_PNG);
+            return List.of(RunLayout.REWARD_TREE_PNG);
         }
-        return RunFolder.runFigures(run.scenario() != null, run.grid() != null, run.oracle() != null,
+        return RunLayout.runFigures(run.scenario() != null, run.grid() != null, run.oracle() != null,
                 run.refined() != null, run.diagnostics() != null && run.diagnostics().coverage() != null);
     }
 
@@ -76,64 +76,64 @@ public final class Figures {
         ModelView r = run.refined();
         double[] rewards = AreaGeometry.rewardRange(run);
         if (run.plane() == null) {
-            f.add(() -> new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
+            f.add(() -> new Figure(RunLayout.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
                     "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
             return f;
         }
         double aspect = AreaGeometry.aspect(run);
         double[] range = AreaGeometry.valueRange(run);
         if (run.scenario() != null) {
-            f.add(() -> new Figure(RunFolder.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
+            f.add(() -> new Figure(RunLayout.AREA_PNG, "Area", AreaCharts.area(run), null, aspect, q));
         }
-        f.add(() -> new Figure(RunFolder.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
+        f.add(() -> new Figure(RunLayout.REWARD_TREE_PNG, "Reward tree", null, RewardTreeFigure.render(q, rewards,
                 "Reward tree (Q-tree): " + name, SIZE, SIZE), Double.NaN, null));
-        f.add(() -> new Figure(RunFolder.PARTITION_PNG, "Partition", AreaCharts.partition(run, q,
+        f.add(() -> new Figure(RunLayout.PARTITION_PNG, "Partition", AreaCharts.partition(run, q,
                 "Q-state partition: " + name), null, aspect, q));
-        f.add(() -> new Figure(RunFolder.POLICY_PNG, "Policy", AreaCharts.policy(run, q,
+        f.add(() -> new Figure(RunLayout.POLICY_PNG, "Policy", AreaCharts.policy(run, q,
                 "Qualitative MDP policy: " + name), null, aspect, q));
         if (g != null) {
-            f.add(() -> new Figure(RunFolder.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g,
+            f.add(() -> new Figure(RunLayout.POLICY_GRID_PNG, "Grid policy", AreaCharts.policy(run, g,
                     "Grid MDP policy: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(() -> new Figure(RunFolder.POLICY_ORACLE_PNG, "Oracle policy",
+            f.add(() -> new Figure(RunLayout.POLICY_ORACLE_PNG, "Oracle policy",
                     AreaCharts.oraclePolicy(run, AreaCharts.ORACLE_SPACING), null, aspect, q));
         }
-        f.add(() -> new Figure(RunFolder.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
+        f.add(() -> new Figure(RunLayout.VALUES_PNG, "Values", AreaCharts.values(run, q, range[0], range[1],
                 "Qualitative MDP value function: " + name), null, aspect, q));
         if (g != null) {
-            f.add(() -> new Figure(RunFolder.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0],
+            f.add(() -> new Figure(RunLayout.VALUES_GRID_PNG, "Grid values", AreaCharts.values(run, g, range[0],
                     range[1], "Grid MDP value function: " + name), null, aspect, g));
         }
         if (run.oracle() != null) {
-            f.add(() -> new Figure(RunFolder.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run,
+            f.add(() -> new Figure(RunLayout.VALUES_ORACLE_PNG, "Oracle values", AreaCharts.oracleValues(run,
                     range[0], range[1]), null, aspect, q));
         }
         if (g != null) {
-            f.add(() -> new Figure(RunFolder.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
+            f.add(() -> new Figure(RunLayout.PARTITION_GRID_PNG, "Grid partition", AreaCharts.partition(run, g,
                     "Grid partition: " + name), null, aspect, g));
         }
         if (run.diagnostics() != null && run.diagnostics().coverage() != null) {
-            f.add(() -> new Figure(RunFolder.COVERAGE_PNG, "Coverage", AreaCharts.coverage(run), null, aspect, q));
+            f.add(() -> new Figure(RunLayout.COVERAGE_PNG, "Coverage", AreaCharts.coverage(run), null, aspect, q));
         }
         if (r != null) {
-            f.add(() -> new Figure(RunFolder.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
+            f.add(() -> new Figure(RunLayout.PARTITION_REFINED_PNG, "Refined partition", AreaCharts.partition(run, r,
                     "Refined q-state partition: " + name), null, aspect, r));
-            f.add(() -> new Figure(RunFolder.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
+            f.add(() -> new Figure(RunLayout.POLICY_REFINED_PNG, "Refined policy", AreaCharts.policy(run, r,
                     "Refined qualitative MDP policy: " + name), null, aspect, r));
-            f.add(() -> new Figure(RunFolder.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0],
+            f.add(() -> new Figure(RunLayout.VALUES_REFINED_PNG, "Refined values", AreaCharts.values(run, r, range[0],
                     range[1], "Refined qualitative MDP value function: " + name), null, aspect, r));
         }
         if (run.oracle() != null && run.world() != null) {
             LossMaps losses = new LossMaps(run);
-            f.add(() -> new Figure(RunFolder.LOSS_PNG, "Loss", AreaCharts.loss(run, q, losses.of(0), losses.max(),
+            f.add(() -> new Figure(RunLayout.LOSS_PNG, "Loss", AreaCharts.loss(run, q, losses.of(0), losses.max(),
                     "Qualitative MDP policy's loss against the oracle: " + name), null, aspect, q));
             if (g != null) {
-                f.add(() -> new Figure(RunFolder.LOSS_GRID_PNG, "Grid loss", AreaCharts.loss(run, g, losses.of(1),
+                f.add(() -> new Figure(RunLayout.LOSS_GRID_PNG, "Grid loss", AreaCharts.loss(run, g, losses.of(1),
                         losses.max(), "Grid MDP policy's loss against the oracle: " + name), null, aspect, g));
             }
             if (r != null) {
-                f.add(() -> new Figure(RunFolder.LOSS_REFINED_PNG, "Refined loss", AreaCharts.loss(run, r,
+                f.add(() -> new Figure(RunLayout.LOSS_REFINED_PNG, "Refined loss", AreaCharts.loss(run, r,
                         losses.of(2), losses.max(), "Refined qualitative MDP policy's loss against the oracle: " + name),
                         null, aspect, r));
             }

@@ -4,6 +4,7 @@ import io.github.qualmdp.eval.Oracle;
 import io.github.qualmdp.eval.OracleCache;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.Diagnostics;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.learn.ModelView;
@@ -78,16 +79,16 @@ public record RunData(Path dir, Scenario scenario, World world, ModelView qualit
         if (!Files.isDirectory(dir)) {
             throw new InvalidInputException(dir + ": not a folder");
         }
-        Path sc = dir.resolve(RunFolder.SCENARIO);
-        Path model = dir.resolve(RunFolder.MODEL);
+        Path sc = dir.resolve(RunLayout.SCENARIO);
+        Path model = dir.resolve(RunLayout.MODEL);
         if (!Files.isRegularFile(model)) {
-            throw new InvalidInputException(dir + ": holds no run (expected " + RunFolder.MODEL + "; run 'qualmdp run "
+            throw new InvalidInputException(dir + ": holds no run (expected " + RunLayout.MODEL + "; run 'qualmdp run "
                     + "SCENARIO --out " + dir + "' or 'qualmdp learn --data LOG --out " + dir + "' first)");
         }
         ModelView q = ModelJson.readView(model);
-        ModelView g = optional(dir.resolve(RunFolder.GRID_MODEL));
-        ModelView r = optional(dir.resolve(RunFolder.REFINED_MODEL));
-        Path dg = dir.resolve(RunFolder.DIAGNOSTICS);
+        ModelView g = optional(dir.resolve(RunLayout.GRID_MODEL));
+        ModelView r = optional(dir.resolve(RunLayout.REFINED_MODEL));
+        Path dg = dir.resolve(RunLayout.DIAGNOSTICS);
         Diagnostics d = Files.isRegularFile(dg) ? Diagnostics.read(dg) : null;
         for (ModelView m : new ModelView[] {g, r}) {
             if (m != null && !m.policy().abstraction().schema().variables()
@@ -103,7 +104,7 @@ public record RunData(Path dir, Scenario scenario, World world, ModelView qualit
         }
         Scenario s = Scenarios.read(sc);
         World w = new World(s);
-        Path ob = dir.resolve(RunFolder.ORACLE);
+        Path ob = dir.resolve(RunLayout.ORACLE);
         Oracle o = Files.isRegularFile(ob) ? OracleCache.read(s, w, ob) : null;
         for (ModelView m : new ModelView[] {q, g, r}) {
             if (m != null && !m.policy().abstraction().schema().variables().equals(w.schema().variables())) {

@@ -23,7 +23,8 @@ import picocli.CommandLine.Model.CommandSpec;
             "Explores a scenario's simulated world at random and writes the transitions as an ARFF file "
                 + "(or CSV, for an --out name ending in .csv) (x_t, y_t, boundX_t, boundY_t, action, x_t1, y_t1, boundX_t1, boundY_t1, reward), "
                 + "the input of 'qualmdp learn'. Episodes start at uniformly drawn free positions and take "
-                + "uniformly random actions; the same scenario and seed give a byte-identical file.",
+                + "uniformly random actions; the same scenario and seed give a byte-identical file. With --system, "
+                + "a control system is explored instead, from its own starts, its log's columns its state variables.",
             ""},
         footer = {"", "Bundled scenarios: one-goal, multi-goal, goals-and-pits, mixed, u-trap, many-goals, walls-with-gaps.",
             "Example: qualmdp explore mixed --transitions 50000 --seed 7"})

@@ -25,12 +25,12 @@ import picocli.CommandLine.Model.CommandSpec;
  * prints the scores, or {@code --json}.
  */
 @Command(name = Flags.RUN, mixinStandardHelpOptions = true, versionProvider = VersionProvider.class,
-        description = {"Runs the main job on a scenario: explore, learn, solve, evaluate.",
+        description = {"Runs the main job on a scenario (or, with --system, a control system): explore, learn, solve, evaluate.",
             "%nExplores the scenario at random, learns the qualitative MDP (J48 reward tree -> Q-tree -> one K2 "
                 + "DBN per action -> value iteration) and the uniform-grid baseline from the same samples, solves "
                 + "both, scores them against the oracle, and writes exploration.arff, the Weka exports, model.json, "
-                + "grid-model.json, dbn-<action>.xml, report.md and run.json into the output folder. Running it "
-                + "again replaces its own earlier folder.%n"})
+                + "grid-model.json, dbn-<action>.xml, report.md and run.json into the output folder (a scenario's run also "
+                + "scenario.json, its oracle cache and the figures). Running it again replaces its own earlier folder.%n"})
 public final class RunCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;

@@ -1,6 +1,7 @@
 package io.github.qualmdp.cli;
 
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
+import io.github.qualmdp.files.RunStatus;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 import io.github.qualmdp.viewer.ViewerApp;
@@ -70,8 +71,8 @@ public final class ViewCommand implements Callable<Integer> {
             } else {
                 Scenario s = Scenarios.load(target);
                 scenario = target;
-                if (RunFolder.status(RunFolder.defaultFolder(s.name())).ours()) {
-                    dir = RunFolder.defaultFolder(s.name());
+                if (RunStatus.status(RunLayout.defaultFolder(s.name())).ours()) {
+                    dir = RunLayout.defaultFolder(s.name());
                 }
             }
         }

@@ -3,7 +3,7 @@ package io.github.qualmdp.eval;
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionSchema;
 import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.CompiledPolicy;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.learn.Provenances;
@@ -56,14 +56,14 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
     }
 
     private static ModelScenario recorded(Path model, String name, String sha) {
-        Path beside = model.toAbsolutePath().getParent().resolve(RunFolder.SCENARIO);
+        Path beside = model.toAbsolutePath().getParent().resolve(RunLayout.SCENARIO);
         Scenario local = Files.isRegularFile(beside) ? Scenarios.read(beside) : null;
         if (name == null) {
             if (local != null) {
                 return new ModelScenario(local, beside.toString(), null);
             }
             throw new InvalidInputException(model + ": records no scenario (learned from a log) and no "
-                    + RunFolder.SCENARIO + " is beside it; name the scenario to evaluate it in: qualmdp evaluate "
+                    + RunLayout.SCENARIO + " is beside it; name the scenario to evaluate it in: qualmdp evaluate "
                     + "--model " + model + " SCENARIO");
         }
         if (local != null && Provenances.scenario(local).sha256().equals(sha)) {
@@ -76,7 +76,7 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
             }
         }
         throw new InvalidInputException(model + ": was learned in scenario " + name + " (sha256 " + sha
-                + "), but neither a " + RunFolder.SCENARIO + " beside it nor a bundled scenario has that digest; name "
+                + "), but neither a " + RunLayout.SCENARIO + " beside it nor a bundled scenario has that digest; name "
                 + "the scenario: qualmdp evaluate --model " + model + " SCENARIO");
     }
 

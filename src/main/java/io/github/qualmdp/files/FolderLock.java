@@ -17,7 +17,7 @@ import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * The exclusive right of one qualmdp run to write into a folder: the hidden lock file
- * {@value RunFolder#LOCK} held with {@link FileChannel#tryLock()}, holding the owner's process id,
+ * {@value RunLayout#LOCK} held with {@link FileChannel#tryLock()}, holding the owner's process id,
  * start time and command. A second writer is refused at once with a message naming the first. The
  * operating system drops the lock when its process dies, so a killed run never blocks the next.
  *
@@ -57,7 +57,7 @@ public final class FolderLock implements AutoCloseable {
     public static FolderLock acquire(Path dir, String command) {
         Path file;
         try {
-            file = dir.toRealPath().resolve(RunFolder.LOCK);
+            file = dir.toRealPath().resolve(RunLayout.LOCK);
         } catch (IOException e) {
             throw new InvalidInputException(dir + ": cannot use this folder: " + OutputFiles.reason(e), e);
         }

@@ -1,5 +1,22 @@
 package io.github.qualmdp.files;
 
+import io.github.qualmdp.files.RunStatus.InProgress;
+import io.github.qualmdp.files.RunStatus.State;
+import static io.github.qualmdp.files.RunStatus.isOwnTemporary;
+import static io.github.qualmdp.files.RunStatus.json;
+import static io.github.qualmdp.files.RunStatus.list;
+import static io.github.qualmdp.files.RunStatus.reserved;
+
+import static io.github.qualmdp.files.RunLayout.COMPARE_RECORD;
+import static io.github.qualmdp.files.RunLayout.IN_PROGRESS;
+import static io.github.qualmdp.files.RunLayout.LOCK;
+import static io.github.qualmdp.files.RunLayout.ORACLE;
+import static io.github.qualmdp.files.RunLayout.RECORD;
+import static io.github.qualmdp.files.RunLayout.RECORDS;
+import static io.github.qualmdp.files.RunLayout.isCache;
+import static io.github.qualmdp.files.RunLayout.isOutputName;
+import static io.github.qualmdp.files.RunLayout.isPlainName;
+
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
@@ -51,10 +68,10 @@ import com.fasterxml.jackson.databind.ObjectMapper;
  * </ul>
  *
  * <p>The names are {@link RunLayout}'s; the record, the marker and the state of a folder are
- * {@link RunStatus}'s; this class holds the session, the amendment and the retry of unclosed
- * sessions.
+ * {@link RunStatus}'s, what an earlier run left {@link EarlierRun}'s, the rewriting of a finished
+ * run {@link RunAmendment}'s; this class holds the session and the retry of unclosed sessions.
  */
-public final class RunFolder extends RunStatus {
+public final class RunFolder {
     private static final AtomicLong RUNS = new AtomicLong();
     private static final ObjectMapper MAPPER = Json.MAPPER;
 
@@ -161,52 +178,8 @@ public final class RunFolder extends RunStatus {
             this.lock = lock;
             List<String> entries = list(dir);
             entries.remove(LOCK);
-            InProgress earlier = readMarker(dir.resolve(IN_PROGRESS));
-            Set<String> ours = new TreeSet<>();
-            boolean qualmdps = earlier != null;
-            // a marker is read, not trusted: a name no qualmdp command writes (a user's notes.txt that a
-            // tampered marker lists) is never the killed run's to delete
-            List<String> killed = earlier == null ? List.of()
-                    : earlier.files().stream().filter(RunFolder::isOutputName).toList();
-            ours.addAll(killed);
-            Map<String, String> changed = new LinkedHashMap<>();
-            // a marker is written whole (temporary, then move): a file of its name that does not parse
-            // as one is not qualmdp's, and is replaced only under force
-            boolean foreignMarker = earlier == null && Files.exists(dir.resolve(IN_PROGRESS), LinkOption.NOFOLLOW_LINKS);
-            if (foreignMarker) {
-                changed.put(IN_PROGRESS, "not a qualmdp in-progress marker (it does not parse as one)");
-            }
-            String foreignRecord = null;
-            for (String n : RECORDS) {
-                Path p = dir.resolve(n);
-                if (!Files.exists(p, LinkOption.NOFOLLOW_LINKS)) {
-                    continue;
-                }
-                RunRecord r = readRecord(p);
-                if (r == null) {
-                    if (!ours.contains(n)) {
-                        foreignRecord = n;
-                    }
-                    continue;
-                }
-                qualmdps = true;
-                ours.add(n);
-                for (RunRecord.FileEntry f : r.files()) {
-                    String why = Files.exists(dir.resolve(f.name()), LinkOption.NOFOLLOW_LINKS)
-                            ? mismatch(dir.resolve(f.name()), f) : null;
-                    if (why == null || isCache(f.name())) {
-                        ours.add(f.name()); // a cache is checked by its own digests when it is read
-                    } else {
-                        changed.put(f.name(), why + " (" + n + " lists it)");
-                    }
-                }
-            }
-            // a qualmdp temporary outlives its write only under a marker (a killed run's, naming every
-            // file it may leave) or as the marker's own (a run killed while writing it, proved by its
-            // content): a temporary of a name only a record lists was not left by qualmdp
-            Set<String> listed = new TreeSet<>(killed);
-            ours.retainAll(entries);
-            changed.keySet().removeAll(ours);
+            EarlierRun sv = EarlierRun.of(dir, entries);
+            Set<String> ours = sv.ours();
             checkInputs(inputs, ours);
             Set<String> writes = new TreeSet<>(planned);
             writes.add(recordName);
@@ -220,26 +193,25 @@ public final class RunFolder extends RunStatus {
             List<String> strays = new ArrayList<>();
             List<String> others = new ArrayList<>();
             for (String e : entries) {
-                if (isOwnTemporary(dir, e, listed, qualmdps)) {
+                if (isOwnTemporary(dir, e, sv.listed(), sv.qualmdps())) {
                     strays.add(e);
-                } else if (!ours.contains(e) && (foreignMarker || !e.equals(IN_PROGRESS))) {
+                } else if (!ours.contains(e) && (sv.foreignMarker() || !e.equals(IN_PROGRESS))) {
                     others.add(e);
                 }
             }
-            if (!qualmdps && !others.isEmpty() && !force) {
-                throw new InvalidInputException(dir + ": folder is not empty and holds no qualmdp record ("
-                        + (foreignRecord == null ? "no " + RECORD : foreignRecord + " is not one")
-                        + "); pass --force to write into it anyway (files qualmdp did not write are never deleted)");
-            }
-            Set<String> conflicts = new TreeSet<>(planned);
-            conflicts.add(recordName);
-            conflicts.add(IN_PROGRESS);
-            conflicts.retainAll(others);
-            if (!conflicts.isEmpty() && !force) {
-                String f = conflicts.iterator().next();
-                String why = changed.getOrDefault(f, "not written by qualmdp (no record or marker here names it)");
-                throw new InvalidInputException(dir.resolve(f) + ": " + why + "; pass --force to overwrite it");
-            }
+            Set<String> conflicts = conflicts(sv, others, force);
+            this.old = ours;
+            this.marker = new InProgress(InProgress.FORMAT, command, runId(), ProcessHandle.current().pid(),
+                    Instant.now().toString(), List.copyOf(leaves(conflicts, ours)));
+            writeJson(dir.resolve(IN_PROGRESS), marker);
+            clearEarlier(ours, strays);
+        }
+
+        /**
+         * The files this run may leave: those it plans that are not a user's, the earlier run's, and
+         * its record unless that is a user's.
+         */
+        private Set<String> leaves(Set<String> conflicts, Set<String> ours) {
             Set<String> leaves = new TreeSet<>(planned);
             leaves.removeAll(conflicts);
             leaves.addAll(ours);
@@ -248,10 +220,33 @@ public final class RunFolder extends RunStatus {
                 leaves.add(recordName);
             }
             leaves.remove(IN_PROGRESS);
-            this.old = ours;
-            this.marker = new InProgress(InProgress.FORMAT, command, runId(), ProcessHandle.current().pid(),
-                    Instant.now().toString(), List.copyOf(leaves));
-            writeJson(dir.resolve(IN_PROGRESS), marker);
+            return leaves;
+        }
+
+        /**
+         * Refuses a folder that is not qualmdp's and not empty, and a file this run would overwrite
+         * that is not qualmdp's (of {@code others}), unless {@code force}; returns those files.
+         */
+        private Set<String> conflicts(EarlierRun sv, List<String> others, boolean force) {
+            if (!sv.qualmdps() && !others.isEmpty() && !force) {
+                throw new InvalidInputException(dir + ": folder is not empty and holds no qualmdp record ("
+                        + (sv.foreignRecord() == null ? "no " + RECORD : sv.foreignRecord() + " is not one")
+                        + "); pass --force to write into it anyway (files qualmdp did not write are never deleted)");
+            }
+            Set<String> conflicts = new TreeSet<>(planned);
+            conflicts.add(recordName);
+            conflicts.add(IN_PROGRESS);
+            conflicts.retainAll(others);
+            if (!conflicts.isEmpty() && !force) {
+                String f = conflicts.iterator().next();
+                String why = sv.changed().getOrDefault(f, "not written by qualmdp (no record or marker here names it)");
+                throw new InvalidInputException(dir.resolve(f) + ": " + why + "; pass --force to overwrite it");
+            }
+            return conflicts;
+        }
+
+        /** Deletes the earlier run's files (its verified caches aside) and the temporaries it provably left. */
+        private void clearEarlier(Set<String> ours, List<String> strays) {
             try {
                 for (String n : RECORDS) {
                     if (ours.contains(n)) {
@@ -411,96 +406,6 @@ public final class RunFolder extends RunStatus {
         }
     }
 
-    /**
-     * Rewrites some files of a finished run in place ({@code qualmdp figures}): under the folder's
-     * lock and its in-progress marker (a kill leaves the folder marked incomplete), {@code writer}
-     * writes files whose names are among {@code names} and returns them; the files of {@code names}
-     * that the record lists and the writer did not write are deleted; the record keeps everything
-     * else and lists the new files with their digests.
-     *
-     * @param writes the names among {@code names} that the writer is to write: one that exists and
-     *               that the record does not list (a user's) refuses the amendment unless {@code force}
-     * @return the record written
-     * @throws InvalidInputException when the folder is not a finished qualmdp run whose files match
-     *         its record, or a file of {@code writes} is not the record's (unless {@code force}: then
-     *         only a missing record refuses)
-     */
-    public static RunRecord amend(Path dir, String command, Collection<String> names, Collection<String> writes,
-                                  boolean force, java.util.function.Supplier<List<Path>> writer) {
-        Status st0 = status(dir);
-        if (st0.state() != State.COMPLETE && !(force && st0.state() == State.MODIFIED)) {
-            throw new InvalidInputException(st0.detail() + (st0.state() == State.MODIFIED
-                    ? "; pass --force to redraw anyway" : ""));
-        }
-        try (FolderLock lock = FolderLock.acquire(dir, command)) {
-            Status st = status(dir);
-            if (st.state() != State.COMPLETE && !(force && st.state() == State.MODIFIED)) {
-                throw new InvalidInputException(st.detail());
-            }
-            if (!force && Files.exists(dir.resolve(IN_PROGRESS), LinkOption.NOFOLLOW_LINKS)) {
-                // status is COMPLETE or MODIFIED, so this file is no qualmdp marker
-                throw new InvalidInputException(dir.resolve(IN_PROGRESS) + ": not a qualmdp in-progress marker"
-                        + " (it does not parse as one); pass --force to overwrite it");
-            }
-            String recordName = Files.exists(dir.resolve(RECORD)) && readRecord(dir.resolve(RECORD)) != null ? RECORD
-                    : COMPARE_RECORD;
-            RunRecord r = st.record();
-            if (!force) {
-                // a file of a name to write that the record does not list is a user's (a figure that an
-                // older version did not draw, say): the same rule as a run's
-                Set<String> listed = new TreeSet<>();
-                r.files().forEach(f -> listed.add(f.name()));
-                for (String n : new TreeSet<>(writes)) {
-                    if (!listed.contains(n) && Files.exists(dir.resolve(n), LinkOption.NOFOLLOW_LINKS)) {
-                        throw new InvalidInputException(dir.resolve(n) + ": not written by qualmdp (" + recordName
-                                + " does not list it); pass --force to overwrite it");
-                    }
-                }
-            }
-            Set<String> all = new TreeSet<>(names);
-            r.files().forEach(f -> all.add(f.name()));
-            all.add(recordName);
-            InProgress marker = new InProgress(InProgress.FORMAT, command, r.runId(), ProcessHandle.current().pid(),
-                    Instant.now().toString(), List.copyOf(all));
-            writeJson(dir.resolve(IN_PROGRESS), marker);
-            Set<String> written = new TreeSet<>();
-            for (Path p : writer.get()) {
-                String n = p.getFileName().toString();
-                if (!names.contains(n) || !Objects.equals(p.toAbsolutePath().getParent(), dir.toAbsolutePath())) {
-                    throw new IllegalStateException(p + " is not one of the files to rewrite in " + dir);
-                }
-                written.add(n);
-            }
-            List<RunRecord.FileEntry> manifest = new ArrayList<>();
-            try {
-                for (RunRecord.FileEntry f : r.files()) {
-                    if (!names.contains(f.name())) {
-                        manifest.add(f);
-                    } else if (!written.contains(f.name())) {
-                        Files.deleteIfExists(dir.resolve(f.name()));
-                    }
-                }
-                for (String n : written) {
-                    Path p = dir.resolve(n);
-                    manifest.add(new RunRecord.FileEntry(n, Files.size(p), Hashes.sha256(p)));
-                }
-            } catch (IOException e) {
-                throw new UncheckedIOException("cannot update " + dir + ": " + OutputFiles.reason(e), e);
-            }
-            manifest.sort(java.util.Comparator.comparing(RunRecord.FileEntry::name));
-            RunRecord done = new RunRecord(r.format(), r.command(), r.runId(), r.started(), r.finished(), r.inputs(),
-                    r.seed(), r.settings(), r.versions(), r.timingsMillis(), r.results(), manifest);
-            writeJson(dir.resolve(recordName), done);
-            try {
-                Files.deleteIfExists(dir.resolve(IN_PROGRESS));
-            } catch (IOException e) {
-                throw new UncheckedIOException("cannot remove " + dir.resolve(IN_PROGRESS) + ": "
-                        + OutputFiles.reason(e), e);
-            }
-            return done;
-        }
-    }
-
     private static final java.util.Queue<Session> UNCLOSED = new java.util.concurrent.ConcurrentLinkedQueue<>();
 
     /**
@@ -518,7 +423,7 @@ public final class RunFolder extends RunStatus {
      * {@code null}, as {@code --json} prints it, not the string {@code "NaN"} that strict JSON readers
      * take for text ({@link Json#STANDARD_OUTPUT}: finite numbers are written as by {@link Json#MAPPER}).
      */
-    private static void writeJson(Path file, Object value) {
+    static void writeJson(Path file, Object value) {
         try {
             OutputFiles.writeString(file, true, Json.STANDARD_OUTPUT.writeValueAsString(value) + "\n");
         } catch (JsonProcessingException e) {

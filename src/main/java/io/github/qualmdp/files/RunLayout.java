@@ -13,12 +13,8 @@ import java.util.regex.Pattern;
  * {@code abstract} and {@code compare} write, for writers and readers alike, the figures of a folder
  * in the viewer's order, and which names are qualmdp's. {@link RunStatus} reads a folder's record
  * and marker, {@link RunFolder} writes a run into it.
- *
- * <p>The three are one chain of classes ({@code RunFolder} extends {@code RunStatus} extends
- * {@code RunLayout}) only so that a caller's {@code RunFolder.MODEL} or {@code RunFolder.status}
- * resolves as before; new code names the class it means.
  */
-public class RunLayout {
+public final class RunLayout {
     /** The record of {@code run}, {@code learn} and {@code abstract}, written last. */
     public static final String RECORD = "run.json";
     /** The record of {@code compare}, written last. */
@@ -109,7 +105,7 @@ public class RunLayout {
     static final List<String> RECORDS = List.of(RECORD, COMPARE_RECORD);
     private static final Pattern ACTION = Pattern.compile("[A-Za-z0-9._-]+");
 
-    RunLayout() {
+    private RunLayout() {
     }
 
 

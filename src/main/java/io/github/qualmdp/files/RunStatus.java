@@ -1,5 +1,12 @@
 package io.github.qualmdp.files;
 
+import static io.github.qualmdp.files.RunLayout.COMPARE_RECORD;
+import static io.github.qualmdp.files.RunLayout.IN_PROGRESS;
+import static io.github.qualmdp.files.RunLayout.LOCK;
+import static io.github.qualmdp.files.RunLayout.RECORD;
+import static io.github.qualmdp.files.RunLayout.RECORDS;
+import static io.github.qualmdp.files.RunLayout.isPlainName;
+
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
@@ -22,7 +29,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
  * folder's {@linkplain State state} from them and the manifest's digests, and which hidden
  * temporaries qualmdp can prove it left. {@link RunFolder} writes what this reads.
  */
-public class RunStatus extends RunLayout {
+public final class RunStatus {
     private static final Pattern SHA256 = Pattern.compile("[0-9a-f]{64}");
     private static final long MAX_RECORD_BYTES = 64L << 20;
     private static final ObjectMapper MAPPER = Json.MAPPER;
@@ -33,7 +40,7 @@ public class RunStatus extends RunLayout {
     private static final String RECORD_HEAD = head(RunRecord.of("", List.of(), null, null, null, null, null),
             RunRecord.FORMAT);
 
-    RunStatus() {
+    private RunStatus() {
     }
 
 

@@ -7,6 +7,7 @@ import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.Learner;
 import io.github.qualmdp.learn.Limits;
 import io.github.qualmdp.qtree.Abstraction;
@@ -131,18 +132,18 @@ public final class AbstractJob {
 
     private void write(TransitionDataset log, RewardTree tree, QTree q, QualifiedDataset qd) {
         Path out = st.out();
-        List<String> files = new ArrayList<>(List.of(RunFolder.REWARD_ARFF, RunFolder.QUALIFIED_ARFF));
-        qd.actions().forEach(a -> files.add(RunFolder.qualified(a)));
-        files.addAll(List.of(RunFolder.QTREE_TXT, RunFolder.QTREE_JSON));
+        List<String> files = new ArrayList<>(List.of(RunLayout.REWARD_ARFF, RunLayout.QUALIFIED_ARFF));
+        qd.actions().forEach(a -> files.add(RunLayout.qualified(a)));
+        files.addAll(List.of(RunLayout.QTREE_TXT, RunLayout.QTREE_JSON));
         String sha = TransitionIO.sha256(st.data());
-        try (RunFolder.Session folder = RunFolder.open(out, "abstract", RunFolder.RECORD, files, st.force(),
+        try (RunFolder.Session folder = RunFolder.open(out, "abstract", RunLayout.RECORD, files, st.force(),
                 List.of(st.data()))) {
-            WekaExports.writeReward(tree, folder.file(RunFolder.REWARD_ARFF), true);
-            WekaExports.writeQualified(qd, folder.file(RunFolder.QUALIFIED_ARFF), true);
-            qd.actions().forEach(a -> folder.file(RunFolder.qualified(a)));
+            WekaExports.writeReward(tree, folder.file(RunLayout.REWARD_ARFF), true);
+            WekaExports.writeQualified(qd, folder.file(RunLayout.QUALIFIED_ARFF), true);
+            qd.actions().forEach(a -> folder.file(RunLayout.qualified(a)));
             WekaExports.writePerAction(qd, out, true);
-            OutputFiles.writeString(folder.file(RunFolder.QTREE_TXT), true, QTreeText.format(q));
-            QTreeJson.write(q, folder.file(RunFolder.QTREE_JSON), true);
+            OutputFiles.writeString(folder.file(RunLayout.QTREE_TXT), true, QTreeText.format(q));
+            QTreeJson.write(q, folder.file(RunLayout.QTREE_JSON), true);
             folder.commit(RunRecords.abstraction(st.data().toString(), sha, log.size(), st.format()));
         }
     }

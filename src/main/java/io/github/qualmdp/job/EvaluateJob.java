@@ -6,7 +6,7 @@ import io.github.qualmdp.eval.Oracle;
 import io.github.qualmdp.eval.OracleCache;
 import io.github.qualmdp.eval.Returns;
 import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.CompiledPolicy;
 import io.github.qualmdp.learn.Limits;
 import io.github.qualmdp.learn.ModelJson;
@@ -89,7 +89,7 @@ public final class EvaluateJob {
         Evaluator ev = new Evaluator(world, s.discount(), st.evaluation().evaluation());
         reporter.live();
         Oracle oracle = OracleCache.lookup(s, world, s.discount(), oo,
-                model.toAbsolutePath().getParent().resolve(RunFolder.ORACLE));
+                model.toAbsolutePath().getParent().resolve(RunLayout.ORACLE));
         if (oracle == null) {
             Oracle.requireFeasible(s, oo);
             try (Stages.Stage x = reporter.begin("oracle", 0)) {

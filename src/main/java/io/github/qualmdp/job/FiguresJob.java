@@ -3,7 +3,9 @@ package io.github.qualmdp.job;
 import io.github.qualmdp.chart.Figures;
 import io.github.qualmdp.chart.RunData;
 import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunAmendment;
+import io.github.qualmdp.files.RunLayout;
+import io.github.qualmdp.files.RunStatus;
 import io.github.qualmdp.learn.Stages;
 
 import java.nio.file.Files;
@@ -18,7 +20,7 @@ import java.util.function.Supplier;
  * Redraws the figures of any folder from its files: a run's or a log's (from its models, scenario,
  * oracle and diagnostics), or a comparison's (from {@code table.csv}): the use case of
  * {@code qualmdp figures}. In a folder qualmdp wrote, the record's manifest is updated
- * ({@link RunFolder#amend}); in any other folder an existing file of a figure's name is replaced only
+ * ({@link RunAmendment#amend}); in any other folder an existing file of a figure's name is replaced only
  * when forced.
  */
 public final class FiguresJob {
@@ -57,27 +59,27 @@ public final class FiguresJob {
     public Result run() {
         Path dir = st.dir();
         reporter.live();
-        boolean comparison = Files.isRegularFile(dir.resolve(RunFolder.TABLE_CSV))
-                && !Files.isRegularFile(dir.resolve(RunFolder.MODEL));
+        boolean comparison = Files.isRegularFile(dir.resolve(RunLayout.TABLE_CSV))
+                && !Files.isRegularFile(dir.resolve(RunLayout.MODEL));
         List<String> names = new ArrayList<>();
         List<String> drawn = new ArrayList<>();
         Supplier<List<Path>> writer;
         if (comparison) {
-            drawn.addAll(RunFolder.comparisonFigures());
+            drawn.addAll(RunLayout.comparisonFigures());
             names.addAll(drawn);
-            writer = () -> Figures.writeComparisonFigures(dir.resolve(RunFolder.TABLE_CSV), dir);
+            writer = () -> Figures.writeComparisonFigures(dir.resolve(RunLayout.TABLE_CSV), dir);
         } else {
             RunData run = RunData.load(dir);
             drawn.addAll(Figures.runFigureFiles(run));
             names.addAll(drawn);
-            names.addAll(RunFolder.runFigures(true, true, true, true, true));
+            names.addAll(RunLayout.runFigures(true, true, true, true, true));
             writer = () -> Figures.writeRunFigures(dir, run);
         }
         List<Path> written = new ArrayList<>();
-        RunFolder.Status status = RunFolder.status(dir);
+        RunStatus.Status status = RunStatus.status(dir);
         try (Stages.Stage x = reporter.begin("figures", 0)) {
             if (status.ours()) {
-                RunFolder.amend(dir, "figures", names, drawn, st.force(), () -> {
+                RunAmendment.amend(dir, "figures", names, drawn, st.force(), () -> {
                     written.addAll(writer.get());
                     return written;
                 });

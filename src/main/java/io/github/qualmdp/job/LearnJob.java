@@ -10,6 +10,7 @@ import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.files.RunRecord;
 import io.github.qualmdp.learn.Diagnostics;
 import io.github.qualmdp.learn.LearnOptions;
@@ -175,7 +176,7 @@ public final class LearnJob {
         }
         List<LearnedModel> models = new ArrayList<>();
         RunRecord record;
-        try (RunFolder.Session folder = RunFolder.open(st.out(), "learn", RunFolder.RECORD, files, st.force(),
+        try (RunFolder.Session folder = RunFolder.open(st.out(), "learn", RunLayout.RECORD, files, st.force(),
                 List.of(data))) {
             reporter.live();
             // once every input is accepted: an input fault stays one line on stderr
@@ -190,12 +191,12 @@ public final class LearnJob {
         boolean refined = st.refine() != null;
         List<String> files;
         try {
-            files = new ArrayList<>(RunFolder.modelFiles(log.schema().actions(), st.grid(), refined));
+            files = new ArrayList<>(RunLayout.modelFiles(log.schema().actions(), st.grid(), refined));
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(st.data() + ": " + e.getMessage());
         }
-        files.addAll(List.of(RunFolder.DIAGNOSTICS, RunFolder.REPORT));
-        files.addAll(RunFolder.runFigures(false, st.grid(), false, refined, true));
+        files.addAll(List.of(RunLayout.DIAGNOSTICS, RunLayout.REPORT));
+        files.addAll(RunLayout.runFigures(false, st.grid(), false, refined, true));
         return files;
     }
 
@@ -241,8 +242,8 @@ public final class LearnJob {
             RunFiles.writeRefined(folder, rf, Provenances.of(sha, log.size(), seed, rf.model().options(), rewardOf));
         }
         Diagnostics d = Diagnostics.of(log, q, fit);
-        d.write(folder.file(RunFolder.DIAGNOSTICS), true);
-        OutputFiles.writeString(folder.file(RunFolder.REPORT), true,
+        d.write(folder.file(RunLayout.DIAGNOSTICS), true);
+        OutputFiles.writeString(folder.file(RunLayout.REPORT), true,
                 ModelReport.learn(st.data().toString(), st.discount(), models, d));
         try (Stages.Stage s = reporter.begin("figures", 0)) {
             folder.wrote(Figures.writeRunFigures(st.out()));

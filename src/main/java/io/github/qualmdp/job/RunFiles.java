@@ -6,6 +6,7 @@ import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.files.Provenance;
 import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.qtree.QTreeJson;
@@ -38,31 +39,31 @@ final class RunFiles {
                                  boolean exports) {
         if (exports) {
             QualifiedDataset qd = m.abstraction().qualify(data);
-            WekaExports.writeReward(m.rewardTree(), s.file(RunFolder.REWARD_ARFF), true);
-            WekaExports.writeQualified(qd, s.file(RunFolder.QUALIFIED_ARFF), true);
-            qd.actions().forEach(a -> s.file(RunFolder.qualified(a)));
+            WekaExports.writeReward(m.rewardTree(), s.file(RunLayout.REWARD_ARFF), true);
+            WekaExports.writeQualified(qd, s.file(RunLayout.QUALIFIED_ARFF), true);
+            qd.actions().forEach(a -> s.file(RunLayout.qualified(a)));
             WekaExports.writePerAction(qd, s.dir(), true);
         }
         if (m.rewardTree() != null) {
             provenance = provenance.withRewardTree(new Provenance.RewardTree(data.size(), m.rewardTree().sampleRows(),
                     m.rewardTree().agreement()));
         }
-        OutputFiles.writeString(s.file(RunFolder.QTREE_TXT), true, QTreeText.format(m.abstraction().qtree()));
-        QTreeJson.write(m.abstraction().qtree(), s.file(RunFolder.QTREE_JSON), true);
+        OutputFiles.writeString(s.file(RunLayout.QTREE_TXT), true, QTreeText.format(m.abstraction().qtree()));
+        QTreeJson.write(m.abstraction().qtree(), s.file(RunLayout.QTREE_JSON), true);
         for (DbnLearner.Learned l : m.dbns()) {
-            s.file(RunFolder.dbn(l.dbn().action()));
+            s.file(RunLayout.dbn(l.dbn().action()));
             BifWriter.write(l.dbn(), s.dir(), true);
         }
-        ModelJson.write(m, provenance, List.of(), s.file(RunFolder.MODEL), true);
+        ModelJson.write(m, provenance, List.of(), s.file(RunLayout.MODEL), true);
     }
 
     /** Writes the refined model, its splits in {@code refinements}, as {@code refined-model.json}. */
     static void writeRefined(RunFolder.Session s, io.github.qualmdp.refine.Refinement r, Provenance provenance) {
-        ModelJson.write(r.model(), provenance, r.json(), s.file(RunFolder.REFINED_MODEL), true);
+        ModelJson.write(r.model(), provenance, r.json(), s.file(RunLayout.REFINED_MODEL), true);
     }
 
     /** Writes the grid model's file. */
     static void writeGrid(RunFolder.Session s, LearnedModel m, Provenance provenance) {
-        ModelJson.write(m, provenance, List.of(), s.file(RunFolder.GRID_MODEL), true);
+        ModelJson.write(m, provenance, List.of(), s.file(RunLayout.GRID_MODEL), true);
     }
 }

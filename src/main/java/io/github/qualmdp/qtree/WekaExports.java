@@ -5,6 +5,7 @@ import io.github.qualmdp.data.DiscreteDataset;
 import io.github.qualmdp.data.DiscreteVariable;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.data.WekaSupport;
+import io.github.qualmdp.files.RunLayout;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -77,6 +78,6 @@ public final class WekaExports {
 
     /** {@code qualified-<action>.arff}, with characters unsafe in file names replaced by {@code _}. */
     public static String perActionFileName(String action) {
-        return io.github.qualmdp.files.RunFolder.qualified(action);
+        return io.github.qualmdp.files.RunLayout.qualified(action);
     }
 }

@@ -1,6 +1,6 @@
 package io.github.qualmdp.scenario;
 
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 
 import java.util.List;
 import java.util.Objects;
@@ -42,7 +42,7 @@ public record Scenario(String name, String description, Area area, double step, 
         if (name.isBlank()) {
             throw new IllegalArgumentException("name is blank");
         }
-        if (!RunFolder.isPlainName(name)) {
+        if (!RunLayout.isPlainName(name)) {
             throw new IllegalArgumentException("name '" + printable(name) + "' must be a plain file name (it names "
                     + "the output folder): no / or \\, no control characters, not . or .., at most "
                     + io.github.qualmdp.files.OutputFiles.MAX_NAME_BYTES + " bytes");

@@ -4,7 +4,8 @@ import io.github.qualmdp.chart.Figure;
 import io.github.qualmdp.chart.Figures;
 import io.github.qualmdp.chart.RunData;
 import io.github.qualmdp.files.InvalidInputException;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
+import io.github.qualmdp.files.RunStatus;
 import io.github.qualmdp.learn.ModelView;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
@@ -175,12 +176,12 @@ public final class ViewerPanel extends JPanel {
 
     /** The figures of {@code dir}: a run folder's, or a compare folder's ({@code table.csv}); reads files only. */
     public static Loaded load(Path dir) {
-        RunFolder.Status st = RunFolder.status(dir);
-        if (st.state() == RunFolder.State.INCOMPLETE) {
+        RunStatus.Status st = RunStatus.status(dir);
+        if (st.state() == RunStatus.State.INCOMPLETE) {
             throw new InvalidInputException(st.detail());
         }
-        if (Files.isRegularFile(dir.resolve(RunFolder.TABLE_CSV)) && !Files.isRegularFile(dir.resolve(RunFolder.MODEL))) {
-            return new Loaded(dir, null, Figures.comparisonFigures(dir.resolve(RunFolder.TABLE_CSV)));
+        if (Files.isRegularFile(dir.resolve(RunLayout.TABLE_CSV)) && !Files.isRegularFile(dir.resolve(RunLayout.MODEL))) {
+            return new Loaded(dir, null, Figures.comparisonFigures(dir.resolve(RunLayout.TABLE_CSV)));
         }
         RunData r = RunData.load(dir);
         return new Loaded(dir, r, Figures.runFigures(r));
@@ -322,7 +323,7 @@ public final class ViewerPanel extends JPanel {
 
     /** The default output folder of a scenario, as {@code qualmdp run} uses it. */
     static Path defaultOut(String scenarioName) {
-        return RunFolder.defaultFolder(scenarioName);
+        return RunLayout.defaultFolder(scenarioName);
     }
 
     /** Selects scenario {@code name}: opens its run in {@code output/<name>/} if there is one. */
@@ -341,7 +342,7 @@ public final class ViewerPanel extends JPanel {
         seed.setValue(s.exploration().seed());
         transitions.setValue(s.exploration().transitions());
         Path dir = defaultOut(s.name());
-        if (RunFolder.status(dir).ours()) {
+        if (RunStatus.status(dir).ours()) {
             open(dir);
         } else {
             showMessage("No run of " + s.name() + " yet (looked in " + dir + "): press Run.");
@@ -406,10 +407,10 @@ public final class ViewerPanel extends JPanel {
         String scenario = name;
         boolean same = current != null && current.scenario() != null && current.scenario().name().equals(name);
         if (same && !Scenarios.bundledNames().contains(name)) {
-            scenario = current.dir().resolve(RunFolder.SCENARIO).toString();
+            scenario = current.dir().resolve(RunLayout.SCENARIO).toString();
         }
         Path out = same ? current.dir() : defaultOut(name);
-        if (Files.isDirectory(out) && !RunFolder.status(out).ours()) {
+        if (Files.isDirectory(out) && !RunStatus.status(out).ours()) {
             // a folder qualmdp cannot prove its own is never written into: a fresh one instead, or,
             // when none can be made, the run refuses the folder and says why
             try (var s = Files.list(out)) {

@@ -5,7 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.qualmdp.eval.OracleCache;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
+import io.github.qualmdp.files.RunStatus;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -32,7 +33,7 @@ class CompareCommandTest {
     @Test
     void aUsersFileOrLinkInTheOracleCacheFolderIsReplacedOnlyWithForce(@TempDir Path tmp) throws IOException {
         Path cache = Files.createDirectories(tmp.resolve("oracles"));
-        Path mine = Files.writeString(cache.resolve(RunFolder.compareOracle("one-goal")), "my notes\n");
+        Path mine = Files.writeString(cache.resolve(RunLayout.compareOracle("one-goal")), "my notes\n");
         CliHarness.Result r = compare(tmp.resolve("a"), "--oracle-cache", cache.toString());
         assertEquals(2, r.status(), r.err());
         assertTrue(r.err().contains(mine + ": exists and is not a qualmdp oracle cache; pass --force"), r.err());
@@ -61,6 +62,6 @@ class CompareCommandTest {
         assertEquals(0, compare(out, "--oracle-cache", out.toString()).status());
         CliHarness.Result r = compare(out);
         assertEquals(0, r.status(), "the cache the first run left is listed in its manifest: " + r.err());
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(out).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(out).state());
     }
 }

@@ -1,5 +1,6 @@
 package io.github.qualmdp.cli;
 
+import io.github.qualmdp.files.RunLayout;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
@@ -257,10 +258,10 @@ class EveryInputAnsweredTest {
                                 1.0, Double.NaN))));
         Path dir = tmp.resolve("o5-record");
         try (io.github.qualmdp.files.RunFolder.Session s = io.github.qualmdp.files.RunFolder.open(dir, "run",
-                io.github.qualmdp.files.RunFolder.RECORD, List.of(), false)) {
+                io.github.qualmdp.files.RunLayout.RECORD, List.of(), false)) {
             s.commit(rec);
         }
-        String json = Files.readString(dir.resolve(io.github.qualmdp.files.RunFolder.RECORD));
+        String json = Files.readString(dir.resolve(io.github.qualmdp.files.RunLayout.RECORD));
         assertFalse(json.contains("NaN") || json.contains("Infinity"), json);
         assertTrue(json.contains("\"score\" : null") && json.contains("\"oracleJ\" : null"), json);
     }
@@ -290,18 +291,18 @@ class EveryInputAnsweredTest {
     /** Case 7: scenario names that differ only outside ASCII get folders of their own. */
     @Test
     void case07NamesThatDifferOutsideAsciiKeepTheirFoldersApart() {
-        String a = io.github.qualmdp.files.RunFolder.clean("g\u00f8al-\u30b4\u30fc\u30eb-\ud83d\ude00");
-        String b = io.github.qualmdp.files.RunFolder.clean("g\u00f8al-\u30b4\u30fc\u30eb-\ud83d\ude01");
-        String lone = io.github.qualmdp.files.RunFolder.clean("a\ud800b");
+        String a = io.github.qualmdp.files.RunLayout.clean("g\u00f8al-\u30b4\u30fc\u30eb-\ud83d\ude00");
+        String b = io.github.qualmdp.files.RunLayout.clean("g\u00f8al-\u30b4\u30fc\u30eb-\ud83d\ude01");
+        String lone = io.github.qualmdp.files.RunLayout.clean("a\ud800b");
         assertFalse(a.equals(b), a);
-        assertFalse(lone.equals("a_b") || lone.equals(io.github.qualmdp.files.RunFolder.clean("a_b")), lone);
+        assertFalse(lone.equals("a_b") || lone.equals(io.github.qualmdp.files.RunLayout.clean("a_b")), lone);
         assertTrue(a.startsWith("g\u00f8al-\u30b4\u30fc\u30eb-_-"), a);
         for (String n : List.of(a, b, lone)) {
-            assertTrue(io.github.qualmdp.files.RunFolder.isPlainName(n), n);
-            assertEquals(1, io.github.qualmdp.files.RunFolder.defaultFolder(n).getNameCount() - 1, n);
+            assertTrue(io.github.qualmdp.files.RunLayout.isPlainName(n), n);
+            assertEquals(1, io.github.qualmdp.files.RunLayout.defaultFolder(n).getNameCount() - 1, n);
         }
         // ASCII names keep their folders
-        assertEquals("one-goal", io.github.qualmdp.files.RunFolder.clean("one-goal"));
+        assertEquals("one-goal", io.github.qualmdp.files.RunLayout.clean("one-goal"));
     }
 
     /** Case 8: act refuses to write its answers over its own --states (or --model), even with --force. */

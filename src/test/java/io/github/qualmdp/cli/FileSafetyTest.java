@@ -6,8 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.qualmdp.files.FolderLock;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.files.RunRecord;
+import io.github.qualmdp.files.RunStatus;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -90,7 +91,7 @@ class FileSafetyTest {
         Files.writeString(d.resolve("run.json"), "other tool log");
         CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", d.toString(), "--force");
         assertEquals(0, r.status(), r.err());
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(d).state());
         r = CliHarness.run("learn", "--data", log.toString(), "--out", d.toString(), "--no-grid");
         assertEquals(0, r.status(), r.err());
         assertEquals("mine", Files.readString(d.resolve("notes.txt")));
@@ -117,7 +118,7 @@ class FileSafetyTest {
         assertEquals(2, r.status(), "a folder of such files is not qualmdp's: " + r.err());
         r = CliHarness.run("learn", "--data", log.toString(), "--out", d.toString(), "--force");
         assertEquals(0, r.status(), r.err());
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(d).state());
         for (var f : users.entrySet()) {
             assertTrue(Files.exists(d.resolve(f.getKey())), f.getKey() + " was deleted");
             assertArrayEquals(f.getValue(), Files.readAllBytes(d.resolve(f.getKey())), f.getKey());
@@ -129,8 +130,8 @@ class FileSafetyTest {
     void abstractAndCompareFoldersHaveAManifestAndReplaceOnlyTheirOwnFiles() throws IOException {
         Path a = tmp.resolve("abstract");
         assertEquals(0, CliHarness.run("abstract", "--data", log.toString(), "--out", a.toString()).status());
-        RunFolder.Status st = RunFolder.status(a);
-        assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+        RunStatus.Status st = RunStatus.status(a);
+        assertEquals(RunStatus.State.COMPLETE, st.state(), st.detail());
         assertEquals("abstract", st.record().command());
         assertTrue(st.record().files().stream().anyMatch(f -> f.name().equals("qtree.json")));
         Files.writeString(a.resolve("qtree.txt"), "my notes on the tree");
@@ -144,10 +145,10 @@ class FileSafetyTest {
         for (int i = 0; i < 2; i++) {
             r = CliHarness.run(cmp);
             assertEquals(0, r.status(), r.err());
-            st = RunFolder.status(c);
-            assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+            st = RunStatus.status(c);
+            assertEquals(RunStatus.State.COMPLETE, st.state(), st.detail());
             assertEquals("compare", st.record().command());
-            assertTrue(Files.exists(c.resolve(RunFolder.COMPARE_RECORD)) && !Files.exists(c.resolve(RunFolder.RECORD)));
+            assertTrue(Files.exists(c.resolve(RunLayout.COMPARE_RECORD)) && !Files.exists(c.resolve(RunLayout.RECORD)));
             Set<String> listed = st.record().files().stream().map(RunRecord.FileEntry::name).collect(Collectors.toSet());
             assertTrue(listed.containsAll(List.of("table.md", "table.csv", "oracle-one-goal.bin",
                     "comparison-score.png")), listed.toString());
@@ -174,22 +175,22 @@ class FileSafetyTest {
         Path d = tmp.resolve("rerun");
         CliHarness.Result r = run(d, "--refine", "reward-size");
         assertEquals(0, r.status(), r.err());
-        assertTrue(Files.exists(d.resolve(RunFolder.REFINED_MODEL)) && Files.exists(d.resolve(RunFolder.POLICY_REFINED_PNG)));
-        RunRecord first = RunFolder.readRecord(d.resolve(RunFolder.RECORD));
+        assertTrue(Files.exists(d.resolve(RunLayout.REFINED_MODEL)) && Files.exists(d.resolve(RunLayout.POLICY_REFINED_PNG)));
+        RunRecord first = RunStatus.readRecord(d.resolve(RunLayout.RECORD));
         r = run(d, "--seed", "2");
         assertEquals(0, r.status(), r.err());
-        for (String gone : List.of(RunFolder.REFINED_MODEL, RunFolder.POLICY_REFINED_PNG, RunFolder.VALUES_REFINED_PNG,
-                RunFolder.PARTITION_REFINED_PNG)) {
+        for (String gone : List.of(RunLayout.REFINED_MODEL, RunLayout.POLICY_REFINED_PNG, RunLayout.VALUES_REFINED_PNG,
+                RunLayout.PARTITION_REFINED_PNG)) {
             assertFalse(Files.exists(d.resolve(gone)), gone);
         }
-        RunFolder.Status st = RunFolder.status(d);
-        assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+        RunStatus.Status st = RunStatus.status(d);
+        assertEquals(RunStatus.State.COMPLETE, st.state(), st.detail());
         RunRecord second = st.record();
         assertEquals(2L, second.seed());
         Set<String> listed = second.files().stream().map(RunRecord.FileEntry::name).collect(Collectors.toSet());
         Set<String> present = names(d);
-        present.remove(RunFolder.RECORD);
-        assertTrue(present.remove(RunFolder.LOCK), "the lock file stays");
+        present.remove(RunLayout.RECORD);
+        assertTrue(present.remove(RunLayout.LOCK), "the lock file stays");
         assertEquals(present, listed, "every file in the folder is the second run's and listed");
         assertTrue(!first.runId().equals(second.runId()));
         assertTrue(second.results().models().containsKey("grid") && !second.results().models().containsKey("refined"));
@@ -200,15 +201,15 @@ class FileSafetyTest {
     void theRunAfterAnUnfinishedOneRepairsTheFolder() throws IOException {
         Path d = tmp.resolve("unfinished");
         Files.createDirectories(d);
-        RunFolder.InProgress killed = new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "9-9-9", 99999,
+        RunStatus.InProgress killed = new RunStatus.InProgress(RunStatus.InProgress.FORMAT, "run", "9-9-9", 99999,
                 "2026-01-01T00:00:00Z", List.of("exploration.arff", "model.json", "report.md"));
-        Files.writeString(d.resolve(RunFolder.IN_PROGRESS), RunFolder.json(killed));
+        Files.writeString(d.resolve(RunLayout.IN_PROGRESS), RunStatus.json(killed));
         Files.writeString(d.resolve("model.json"), "half");
         Files.write(d.resolve(".exploration.arff.4242.tmp"), new byte[1 << 20]);
         CliHarness.Result r = run(d);
         assertEquals(0, r.status(), r.err());
         assertFalse(Files.exists(d.resolve(".exploration.arff.4242.tmp")));
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(d).state());
     }
 
     /**
@@ -245,25 +246,25 @@ class FileSafetyTest {
     void evaluateNeverReplacesAnotherRunsCacheAndADamagedCacheIsRecomputed() throws IOException {
         Path d = tmp.resolve("cache");
         assertEquals(0, run(d).status());
-        byte[] before = Files.readAllBytes(d.resolve(RunFolder.ORACLE));
+        byte[] before = Files.readAllBytes(d.resolve(RunLayout.ORACLE));
         CliHarness.Result r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(), 
                 "mixed", "--eval-episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
         assertEquals(0, r.status(), r.err());
-        assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+        assertArrayEquals(before, Files.readAllBytes(d.resolve(RunLayout.ORACLE)));
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(d).state());
         // the same scenario and settings read the cache (and leave it too)
         r = CliHarness.run("evaluate", "--model", d.resolve("model.json").toString(),  "one-goal",
                 "--eval-episodes", "50", "--oracle-cell", "0.25", "--oracle-samples", "8");
         assertEquals(0, r.status(), r.err());
-        assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));
+        assertArrayEquals(before, Files.readAllBytes(d.resolve(RunLayout.ORACLE)));
         // zeroed actions: the rerun notices and recomputes; scores are numbers again
         byte[] bad = before.clone();
         Arrays.fill(bad, 200, bad.length - 40, (byte) 0);
-        Files.write(d.resolve(RunFolder.ORACLE), bad);
-        assertEquals(RunFolder.State.MODIFIED, RunFolder.status(d).state());
+        Files.write(d.resolve(RunLayout.ORACLE), bad);
+        assertEquals(RunStatus.State.MODIFIED, RunStatus.status(d).state());
         r = run(d);
         assertEquals(0, r.status(), r.err());
-        assertArrayEquals(before, Files.readAllBytes(d.resolve(RunFolder.ORACLE)));
+        assertArrayEquals(before, Files.readAllBytes(d.resolve(RunLayout.ORACLE)));
         assertFalse(r.out().contains("NaN"), r.out());
     }
 
@@ -277,7 +278,7 @@ class FileSafetyTest {
             assertTrue(r.err().contains("another qualmdp run is writing into this folder")
                     && r.err().contains("pid " + ProcessHandle.current().pid()), r.err());
         }
-        assertEquals(Set.of(RunFolder.LOCK), names(d), "the refused run wrote nothing (the lock file is the test's)");
+        assertEquals(Set.of(RunLayout.LOCK), names(d), "the refused run wrote nothing (the lock file is the test's)");
     }
 
     /** Item 15: a failed learn leaves no folder it created; explore into a file's child names the file. */
@@ -334,22 +335,22 @@ class FileSafetyTest {
     void aCommandNeverDeletesItsInputAndARunRerunsTheScenarioOfItsFolder() throws IOException {
         Path d = tmp.resolve("input-inside");
         assertEquals(0, run(d).status());
-        Path data = d.resolve(RunFolder.EXPLORATION);
+        Path data = d.resolve(RunLayout.EXPLORATION);
         byte[] before = Files.readAllBytes(data);
         for (String cmd : List.of("learn", "abstract")) {
             CliHarness.Result r = CliHarness.run(cmd, "--data", data.toString(), "--out", d.toString());
             assertEquals(2, r.status(), cmd + ": " + r.err());
             assertTrue(r.err().contains(data + ": is a file of the output folder"), r.err());
             assertArrayEquals(before, Files.readAllBytes(data), cmd + " keeps its log");
-            assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state(), cmd + " left the run as it was");
+            assertEquals(RunStatus.State.COMPLETE, RunStatus.status(d).state(), cmd + " left the run as it was");
         }
-        Path scenario = d.resolve(RunFolder.SCENARIO);
+        Path scenario = d.resolve(RunLayout.SCENARIO);
         byte[] text = Files.readAllBytes(scenario);
         List<String> a = new ArrayList<>(List.of("run", scenario.toString(), "--out=" + d));
         a.addAll(Arrays.asList(FAST));
         CliHarness.Result r = CliHarness.run(a.toArray(String[]::new));
         assertEquals(0, r.status(), r.err());
         assertArrayEquals(text, Files.readAllBytes(scenario));
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(d).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(d).state());
     }
 }

@@ -7,8 +7,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.OutputFiles;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.files.RunRecord;
+import io.github.qualmdp.files.RunStatus;
 import io.github.qualmdp.learn.ModelJson;
 
 import java.io.IOException;
@@ -106,7 +107,7 @@ class KillTest {
                 assertTrue(h.equals(digests[0]) || h.equals(digests[1]), "kill " + i + ": a half-written " + target);
             }
             for (String n : names(d)) {
-                assertTrue(n.equals("x.arff") || n.equals(RunFolder.LOCK) || OutputFiles.isTemporaryOf(n, "x.arff"),
+                assertTrue(n.equals("x.arff") || n.equals(RunLayout.LOCK) || OutputFiles.isTemporaryOf(n, "x.arff"),
                         "kill " + i + ": " + n);
             }
         }
@@ -140,7 +141,7 @@ class KillTest {
         Process first = ChildJvm.start(tmp.resolve("busy.log"), JVM, run(d, 0));
         try {
             long deadline = System.nanoTime() + 120_000_000_000L;
-            while (!Files.exists(d.resolve(RunFolder.IN_PROGRESS)) && first.isAlive() && System.nanoTime() < deadline) {
+            while (!Files.exists(d.resolve(RunLayout.IN_PROGRESS)) && first.isAlive() && System.nanoTime() < deadline) {
                 Thread.sleep(20);
             }
             assertTrue(first.isAlive(), "the first run is still writing");
@@ -153,7 +154,7 @@ class KillTest {
         }
         assertEquals(0, first.exitValue(), Files.readString(tmp.resolve("busy.log")));
         checkWhole(d, "the first run, undisturbed");
-        assertEquals(1L, RunFolder.status(d).record().seed());
+        assertEquals(1L, RunStatus.status(d).record().seed());
     }
 
     /** The i-th of {@value #KILLS} moments spread over {@code span} nanoseconds. */
@@ -179,13 +180,13 @@ class KillTest {
         for (int i = 0; i < KILLS; i++) {
             int k = i + 1;
             kill(ChildJvm.start(log, JVM, c.args(d, k)), moment(span, i));
-            RunFolder.Status st = RunFolder.status(d);
+            RunStatus.Status st = RunStatus.status(d);
             String at = "kill " + i + " (" + st.detail() + ")";
-            if (st.state() == RunFolder.State.COMPLETE) {
+            if (st.state() == RunStatus.State.COMPLETE) {
                 complete++;
                 checkWholeAfterKill(d, at);
             } else {
-                assertEquals(RunFolder.State.INCOMPLETE, st.state(), at);
+                assertEquals(RunStatus.State.INCOMPLETE, st.state(), at);
                 incomplete++;
                 checkIncomplete(d, st, at);
             }
@@ -210,12 +211,12 @@ class KillTest {
      */
     static void checkWholeAfterKill(Path d, String at) throws IOException {
         Set<String> present = names(d);
-        String head = RunFolder.json(new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "", 0, "",
+        String head = RunStatus.json(new RunStatus.InProgress(RunStatus.InProgress.FORMAT, "run", "", 0, "",
                 List.of()));
-        head = head.substring(0, head.indexOf(RunFolder.InProgress.FORMAT) + RunFolder.InProgress.FORMAT.length());
+        head = head.substring(0, head.indexOf(RunStatus.InProgress.FORMAT) + RunStatus.InProgress.FORMAT.length());
         for (java.util.Iterator<String> it = present.iterator(); it.hasNext(); ) {
             String n = it.next();
-            if (OutputFiles.isTemporaryOf(n, RunFolder.IN_PROGRESS)) {
+            if (OutputFiles.isTemporaryOf(n, RunLayout.IN_PROGRESS)) {
                 String text = Files.readString(d.resolve(n));
                 String common = text.substring(0, Math.min(text.length(), head.length()));
                 assertTrue(head.startsWith(common), at + ": " + n + " does not hold a qualmdp marker: " + text);
@@ -226,14 +227,14 @@ class KillTest {
     }
 
     private static void checkWhole(Path d, String at, Set<String> present) throws IOException {
-        RunFolder.Status st = RunFolder.status(d);
-        assertEquals(RunFolder.State.COMPLETE, st.state(), at + ": " + st.detail());
+        RunStatus.Status st = RunStatus.status(d);
+        assertEquals(RunStatus.State.COMPLETE, st.state(), at + ": " + st.detail());
         Set<String> listed = st.record().files().stream().map(RunRecord.FileEntry::name)
                 .collect(Collectors.toCollection(TreeSet::new));
-        present.remove(RunFolder.RECORD);
-        present.remove(RunFolder.LOCK); // a lock file a killed run left is stale, and nobody's data
+        present.remove(RunLayout.RECORD);
+        present.remove(RunLayout.LOCK); // a lock file a killed run left is stale, and nobody's data
         assertEquals(listed, present, at + ": files outside the manifest");
-        for (String m : List.of(RunFolder.MODEL, RunFolder.GRID_MODEL, RunFolder.REFINED_MODEL)) {
+        for (String m : List.of(RunLayout.MODEL, RunLayout.GRID_MODEL, RunLayout.REFINED_MODEL)) {
             if (listed.contains(m)) {
                 assertEquals(st.record().seed(), seed(d.resolve(m)), at + ": " + m + " is another run's");
             }
@@ -244,14 +245,14 @@ class KillTest {
      * An unfinished run: only files its marker names; any model among them is the killed run's
      * (the earlier run's files went before it wrote one); a record still there matches its files.
      */
-    static void checkIncomplete(Path d, RunFolder.Status st, String at) throws IOException {
-        RunFolder.InProgress m = st.marker();
+    static void checkIncomplete(Path d, RunStatus.Status st, String at) throws IOException {
+        RunStatus.InProgress m = st.marker();
         assertNotNull(m, at);
         Set<String> present = names(d);
         for (String n : present) {
-            boolean ours = n.equals(RunFolder.IN_PROGRESS) || n.equals(RunFolder.LOCK) || m.files().contains(n)
+            boolean ours = n.equals(RunLayout.IN_PROGRESS) || n.equals(RunLayout.LOCK) || m.files().contains(n)
                     || m.files().stream().anyMatch(f -> OutputFiles.isTemporaryOf(n, f))
-                    || OutputFiles.isTemporaryOf(n, RunFolder.IN_PROGRESS);
+                    || OutputFiles.isTemporaryOf(n, RunLayout.IN_PROGRESS);
             assertTrue(ours, at + ": " + n + " is not the killed run's");
         }
         RunRecord old = st.record();
@@ -264,13 +265,13 @@ class KillTest {
             return;
         }
         Map<String, Long> seeds = new java.util.TreeMap<>();
-        for (String model : List.of(RunFolder.MODEL, RunFolder.GRID_MODEL, RunFolder.REFINED_MODEL)) {
+        for (String model : List.of(RunLayout.MODEL, RunLayout.GRID_MODEL, RunLayout.REFINED_MODEL)) {
             if (present.contains(model)) {
                 seeds.put(model, seed(d.resolve(model)));
             }
         }
         assertTrue(seeds.values().stream().distinct().count() <= 1, at + ": models of two runs " + seeds);
-        Path arff = d.resolve(RunFolder.EXPLORATION);
+        Path arff = d.resolve(RunLayout.EXPLORATION);
         for (String model : seeds.keySet()) {
             if (Files.exists(arff)) {
                 assertEquals(Hashes.sha256(arff), ModelJson.readTree(d.resolve(model)).path("provenance").path("data")

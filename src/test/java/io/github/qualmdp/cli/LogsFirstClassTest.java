@@ -7,7 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.qualmdp.chart.Figure;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
+import io.github.qualmdp.files.RunStatus;
 import io.github.qualmdp.learn.CompiledPolicy;
 import io.github.qualmdp.learn.Diagnostics;
 import io.github.qualmdp.learn.ModelJson;
@@ -99,14 +100,14 @@ class LogsFirstClassTest {
     void aLogsFolderHoldsReportDiagnosticsAndFiguresAndIsComplete() throws IOException {
         assertEquals(0, learnedT1.status(), learnedT1.err());
         assertFalse(learnedT1.err().contains("warning"), "the right reward time is not warned about: " + learnedT1.err());
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(atT1).state());
-        String report = Files.readString(atT1.resolve(RunFolder.REPORT));
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(atT1).state());
+        String report = Files.readString(atT1.resolve(RunLayout.REPORT));
         for (String part : List.of("# qualmdp learn", "## Q-tree", "## Policy", "## Data diagnostics",
                 "### Samples per q-state and action", "### Unseen configurations", "state at t+1",
                 "| q-state | samples | east | west | north | south |", "mode_t1 depends on")) {
             assertTrue(report.contains(part), "report.md holds " + part);
         }
-        Diagnostics d = Diagnostics.read(atT1.resolve(RunFolder.DIAGNOSTICS));
+        Diagnostics d = Diagnostics.read(atT1.resolve(RunLayout.DIAGNOSTICS));
         assertEquals(6000, d.rows());
         assertEquals(6000, d.qstates().stream().mapToInt(Diagnostics.QStateSamples::samples).sum(),
                 "every row counted once");
@@ -129,7 +130,7 @@ class LogsFirstClassTest {
     @Test
     void theRewardOfTheStateReachedGivesASmallQTreeAndAPolicyTowardsTheGoal() throws IOException {
         assertEquals(0, learnedT1.status(), learnedT1.err());
-        CompiledPolicy p = ModelJson.readPolicy(atT1.resolve(RunFolder.MODEL));
+        CompiledPolicy p = ModelJson.readPolicy(atT1.resolve(RunLayout.MODEL));
         int q = p.abstraction().qtree().size();
         assertTrue(q <= 6, "the goal's box and a few more: " + q + " q-states");
         for (double[] at : new double[][] {{3, 3}, {8, 3}, {3, 10}}) {
@@ -142,8 +143,8 @@ class LogsFirstClassTest {
         CliHarness.Result r = CliHarness.run("learn", "--data", log.toString(), "--out", atT.toString(), "--no-grid");
         assertEquals(0, r.status(), r.err());
         assertTrue(r.err().contains("warning") && r.err().contains("--reward-of t1"), r.err());
-        assertTrue(Files.readString(atT.resolve(RunFolder.REPORT)).contains("**Warning:**"));
-        int qt = ModelJson.readPolicy(atT.resolve(RunFolder.MODEL)).abstraction().qtree().size();
+        assertTrue(Files.readString(atT.resolve(RunLayout.REPORT)).contains("**Warning:**"));
+        int qt = ModelJson.readPolicy(atT.resolve(RunLayout.MODEL)).abstraction().qtree().size();
         assertTrue(qt > 2 * q, "the reward at t spreads over many leaves: " + qt + " against " + q);
     }
 
@@ -168,7 +169,7 @@ class LogsFirstClassTest {
         assertEquals(0, r.status(), r.err());
         assertTrue(r.out().contains("coverage.png"), r.out());
         assertArrayEquals(before, Files.readAllBytes(atT1.resolve("policy.png")), "the same files give the same figure");
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(atT1).state(), "the manifest lists the new files");
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(atT1).state(), "the manifest lists the new files");
     }
 
     @Test

@@ -4,7 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunStatus;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -31,7 +31,7 @@ class MemoryTest {
         assertTrue(last.startsWith("qualmdp: out of memory: 'qualmdp learn --data " + log) && last.contains("-Xmx")
                 && last.contains("--grid-cell"), last);
         assertTrue(err.lines().filter(l -> l.startsWith("qualmdp:")).count() == 1, err);
-        assertTrue(!Files.exists(out) || RunFolder.status(out).state() == RunFolder.State.INCOMPLETE,
+        assertTrue(!Files.exists(out) || RunStatus.status(out).state() == RunStatus.State.INCOMPLETE,
                 "no folder, or one that says it is incomplete");
     }
 }

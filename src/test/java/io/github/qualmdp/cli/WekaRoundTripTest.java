@@ -5,7 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import io.github.qualmdp.bn.BifWriter;
 import io.github.qualmdp.data.WekaSupport;
-import io.github.qualmdp.files.RunFolder;
+import io.github.qualmdp.files.RunLayout;
 import io.github.qualmdp.learn.ModelJson;
 import io.github.qualmdp.qtree.QTree;
 
@@ -98,14 +98,14 @@ class WekaRoundTripTest {
         Field root = J48.class.getDeclaredField("m_root");
         root.setAccessible(true);
         weka.core.Instances header = new weka.core.converters.ConverterUtils.DataSource(
-                dir.resolve(RunFolder.REWARD_ARFF).toString()).getStructure();
+                dir.resolve(RunLayout.REWARD_ARFF).toString()).getStructure();
         List<String> names = new ArrayList<>();
         for (int i = 0; i < header.numAttributes(); i++) {
             names.add(header.attribute(i).name().replaceFirst("_t$", ""));
         }
         Map<String, TreeSet<Double>> weka = new TreeMap<>();
         splits((ClassifierTree) root.get(j48), names, weka);
-        QTree ours = ModelJson.readPolicy(dir.resolve(RunFolder.MODEL)).abstraction().qtree();
+        QTree ours = ModelJson.readPolicy(dir.resolve(RunLayout.MODEL)).abstraction().qtree();
         Map<String, TreeSet<Double>> mine = new TreeMap<>();
         for (int v = 0; v < ours.variables().size(); v++) {
             TreeSet<Double> t = new TreeSet<>();
@@ -125,9 +125,9 @@ class WekaRoundTripTest {
         String readme = Files.readString(Path.of("README.md"));
         assertTrue(readme.contains(K2_LINE), "the README gives: " + K2_LINE);
         for (String action : List.of("right", "left", "up", "down")) {
-            String line = K2_LINE.replace("qualified-right.arff", RunFolder.qualified(action));
+            String line = K2_LINE.replace("qualified-right.arff", RunLayout.qualified(action));
             BayesNet net = (BayesNet) runLine(line, dir);
-            String bif = Files.readString(dir.resolve(RunFolder.dbn(action)));
+            String bif = Files.readString(dir.resolve(RunLayout.dbn(action)));
             Map<String, List<String>> ours = givens(bif);
             int n = net.getNrOfNodes();
             for (int i = n / 2; i < n; i++) {
@@ -174,7 +174,7 @@ class WekaRoundTripTest {
             }
         }
         // and the files carry those positions, in node order
-        String bif = Files.readString(dir.resolve(RunFolder.dbn("up")));
+        String bif = Files.readString(dir.resolve(RunLayout.dbn("up")));
         Matcher m = Pattern.compile("position = \\((\\d+), (\\d+)\\)").matcher(bif);
         int[][] want = BifWriter.positions(3);
         for (int[] w : want) {

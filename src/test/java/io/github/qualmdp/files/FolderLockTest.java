@@ -26,7 +26,7 @@ class FolderLockTest {
         for (boolean symbolic : new boolean[] {true, false}) {
             Path victim = tmp.resolve("victim-" + symbolic + ".txt");
             Path dir = folderBeside(victim);
-            Path lock = dir.resolve(RunFolder.LOCK);
+            Path lock = dir.resolve(RunLayout.LOCK);
             Files.deleteIfExists(lock);
             if (symbolic) {
                 Files.createSymbolicLink(lock, victim);
@@ -44,20 +44,20 @@ class FolderLockTest {
     @Test
     void aUsersFileOfTheLockFilesNameIsRefusedAndKept() throws IOException {
         Path dir = folderBeside(tmp.resolve("victim.txt"));
-        Files.writeString(dir.resolve(RunFolder.LOCK), "my notes\n");
+        Files.writeString(dir.resolve(RunLayout.LOCK), "my notes\n");
         InvalidInputException e = assertThrows(InvalidInputException.class, () -> FolderLock.acquire(dir, "run"));
         assertTrue(e.getMessage().contains("does not hold a qualmdp lock"), e.getMessage());
-        assertEquals("my notes\n", Files.readString(dir.resolve(RunFolder.LOCK)));
+        assertEquals("my notes\n", Files.readString(dir.resolve(RunLayout.LOCK)));
     }
 
     @Test
     void anEmptyOrStaleLockFileIsTakenOver() throws IOException {
         Path dir = folderBeside(tmp.resolve("victim.txt"));
-        Files.writeString(dir.resolve(RunFolder.LOCK), "");
+        Files.writeString(dir.resolve(RunLayout.LOCK), "");
         FolderLock.acquire(dir, "run").close();
-        Files.writeString(dir.resolve(RunFolder.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
+        Files.writeString(dir.resolve(RunLayout.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
         try (FolderLock l = FolderLock.acquire(dir, "learn")) {
-            assertEquals(l.owner() + "\n", Files.readString(dir.resolve(RunFolder.LOCK)));
+            assertEquals(l.owner() + "\n", Files.readString(dir.resolve(RunLayout.LOCK)));
         }
     }
 }

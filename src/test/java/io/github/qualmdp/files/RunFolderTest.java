@@ -35,7 +35,7 @@ class RunFolderTest {
 
     /** A finished run into {@code dir} that writes {@code names} with {@code content}. */
     static RunRecord run(Path dir, List<String> names, String content, boolean force) {
-        try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, force)) {
+        try (RunFolder.Session s = RunFolder.open(dir, "run", RunLayout.RECORD, FILES, force)) {
             for (String n : names) {
                 OutputFiles.writeString(s.file(n), true, content + " " + n);
             }
@@ -46,7 +46,7 @@ class RunFolderTest {
     /** The folder's files but the lock file, which stays in a folder qualmdp wrote. */
     static Set<String> names(Path dir) throws IOException {
         Set<String> n = allNames(dir);
-        n.remove(RunFolder.LOCK);
+        n.remove(RunLayout.LOCK);
         return n;
     }
 
@@ -66,9 +66,9 @@ class RunFolderTest {
             assertEquals(Hashes.sha256(dir.resolve(f.name())), f.sha256());
             assertEquals(Files.size(dir.resolve(f.name())), f.bytes());
         }
-        RunRecord read = RunFolder.readRecord(dir.resolve(RunFolder.RECORD));
+        RunRecord read = RunStatus.readRecord(dir.resolve(RunLayout.RECORD));
         assertEquals(r, read, "the record reads back as written");
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(dir).state());
         FolderLock.acquire(dir, "test").close();
     }
 
@@ -79,7 +79,7 @@ class RunFolderTest {
         run(dir, List.of("model.json", "report.md"), "second", false);
         assertEquals(Set.of("model.json", "report.md", "run.json"), names(dir), "refined-model.json of the first run goes");
         assertEquals("second model.json", Files.readString(dir.resolve("model.json")));
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(dir).state());
     }
 
     @Test
@@ -108,7 +108,7 @@ class RunFolderTest {
     void aFileNamedLikeTheMarkerThatIsNotOneNeedsForce() throws IOException {
         Path dir = tmp.resolve("d");
         run(dir, List.of("model.json", "report.md"), "a", false);
-        Path marker = dir.resolve(RunFolder.IN_PROGRESS);
+        Path marker = dir.resolve(RunLayout.IN_PROGRESS);
         Files.writeString(marker, "my notes on the run");
         Map<String, byte[]> before = new TreeMap<>();
         for (String n : names(dir)) {
@@ -116,11 +116,11 @@ class RunFolderTest {
         }
         InvalidInputException e = assertThrows(InvalidInputException.class,
                 () -> run(dir, List.of("model.json"), "b", false));
-        assertTrue(e.getMessage().contains(RunFolder.IN_PROGRESS) && e.getMessage().contains("not a qualmdp")
+        assertTrue(e.getMessage().contains(RunLayout.IN_PROGRESS) && e.getMessage().contains("not a qualmdp")
                 && e.getMessage().contains("--force"), e.getMessage());
         assertUnchanged(dir, before, "a refused run");
         assertEquals(before.keySet(), names(dir), "a refused run adds nothing");
-        e = assertThrows(InvalidInputException.class, () -> RunFolder.amend(dir, "figures", List.of("report.md"),
+        e = assertThrows(InvalidInputException.class, () -> RunAmendment.amend(dir, "figures", List.of("report.md"),
                 List.of("report.md"), false, () -> List.of()));
         assertTrue(e.getMessage().contains("--force"), e.getMessage());
         assertUnchanged(dir, before, "a refused amend");
@@ -128,9 +128,9 @@ class RunFolderTest {
 
         Path alone = tmp.resolve("alone");
         Files.createDirectories(alone);
-        Files.writeString(alone.resolve(RunFolder.IN_PROGRESS), "{}");
+        Files.writeString(alone.resolve(RunLayout.IN_PROGRESS), "{}");
         assertThrows(InvalidInputException.class, () -> run(alone, List.of("model.json"), "c", false));
-        assertEquals("{}", Files.readString(alone.resolve(RunFolder.IN_PROGRESS)));
+        assertEquals("{}", Files.readString(alone.resolve(RunLayout.IN_PROGRESS)));
 
         run(dir, List.of("model.json"), "forced", true);
         assertEquals(Set.of("model.json", "run.json"), names(dir), "--force replaces it, and the run ends clean");
@@ -156,21 +156,21 @@ class RunFolderTest {
             return draws.stream().map(dir::resolve).toList();
         };
         InvalidInputException e = assertThrows(InvalidInputException.class,
-                () -> RunFolder.amend(dir, "figures", names, draws, false, writer));
+                () -> RunAmendment.amend(dir, "figures", names, draws, false, writer));
         assertTrue(e.getMessage().contains("loss.png") && e.getMessage().contains("not written by qualmdp")
                 && e.getMessage().contains("--force"), e.getMessage());
         assertUnchanged(dir, before, "a refused redraw");
         assertEquals(before.keySet(), names(dir), "a refused redraw adds nothing");
 
-        RunRecord r = RunFolder.amend(dir, "figures", names, draws, true, writer);
+        RunRecord r = RunAmendment.amend(dir, "figures", names, draws, true, writer);
         assertEquals("drawn loss.png", Files.readString(dir.resolve("loss.png")), "--force replaces it");
         assertEquals("another of mine", Files.readString(dir.resolve("values-refined.png")),
                 "a user's file of a name it does not draw stays, even with --force");
         assertEquals(List.of("loss.png", "model.json", "report.md"),
                 r.files().stream().map(RunRecord.FileEntry::name).toList());
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(dir).state());
         // now the record lists loss.png: redrawing it needs no --force
-        RunFolder.amend(dir, "figures", names, draws, false, writer);
+        RunAmendment.amend(dir, "figures", names, draws, false, writer);
     }
 
     @Test
@@ -179,13 +179,13 @@ class RunFolderTest {
         run(dir, List.of("model.json", "report.md", "refined-model.json"), "a", false);
         Files.writeString(dir.resolve("report.md"), "my edits");
         Files.writeString(dir.resolve("refined-model.json"), "my refined model");
-        assertEquals(RunFolder.State.MODIFIED, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.MODIFIED, RunStatus.status(dir).state());
         InvalidInputException e = assertThrows(InvalidInputException.class,
                 () -> run(dir, List.of("model.json", "report.md"), "b", false));
         assertTrue(e.getMessage().contains("changed since qualmdp wrote it") && e.getMessage().contains("--force"),
                 e.getMessage());
         assertEquals("my edits", Files.readString(dir.resolve("report.md")));
-        assertEquals(RunFolder.State.MODIFIED, RunFolder.status(dir).state(), "the refused run touched nothing");
+        assertEquals(RunStatus.State.MODIFIED, RunStatus.status(dir).state(), "the refused run touched nothing");
         run(dir, List.of("model.json", "report.md"), "b", true);
         assertEquals("b report.md", Files.readString(dir.resolve("report.md")));
         assertEquals("my refined model", Files.readString(dir.resolve("refined-model.json")),
@@ -197,15 +197,15 @@ class RunFolderTest {
         Path dir = tmp.resolve("d");
         Files.createDirectories(dir);
         // what a run killed mid-way leaves: its marker, some of its files, a temporary
-        RunFolder.InProgress killed = new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999,
+        RunStatus.InProgress killed = new RunStatus.InProgress(RunStatus.InProgress.FORMAT, "run", "1-2-3", 99999,
                 "2026-01-01T00:00:00Z", List.of("model.json", "refined-model.json", "exploration.arff"));
-        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), RunFolder.json(killed));
+        Files.writeString(dir.resolve(RunLayout.IN_PROGRESS), RunStatus.json(killed));
         Files.writeString(dir.resolve("refined-model.json"), "half a run");
         Files.writeString(dir.resolve(".exploration.arff.123456.tmp"), "x".repeat(1000));
         Files.writeString(dir.resolve(".notes.txt.1.tmp"), "someone else's temporary");
         Files.writeString(dir.resolve("exploration.arff.tmp"), "not a qualmdp temporary name");
-        RunFolder.Status st = RunFolder.status(dir);
-        assertEquals(RunFolder.State.INCOMPLETE, st.state());
+        RunStatus.Status st = RunStatus.status(dir);
+        assertEquals(RunStatus.State.INCOMPLETE, st.state());
         assertTrue(st.detail().contains("99999") && st.detail().contains("did not finish"), st.detail());
 
         run(dir, List.of("model.json"), "next", false);
@@ -216,9 +216,9 @@ class RunFolderTest {
     void aMarkerIsWrittenBeforeTheEarlierRunIsClearedAndNamesBothRunsFiles() throws IOException {
         Path dir = tmp.resolve("d");
         run(dir, List.of("model.json", "refined-model.json"), "a", false);
-        try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, List.of("model.json", "report.md"),
+        try (RunFolder.Session s = RunFolder.open(dir, "run", RunLayout.RECORD, List.of("model.json", "report.md"),
                 false)) {
-            RunFolder.InProgress m = RunFolder.readMarker(dir.resolve(RunFolder.IN_PROGRESS));
+            RunStatus.InProgress m = RunStatus.readMarker(dir.resolve(RunLayout.IN_PROGRESS));
             assertNotNull(m);
             assertEquals(s.marker(), m);
             assertEquals(ProcessHandle.current().pid(), m.pid());
@@ -226,12 +226,12 @@ class RunFolderTest {
                     m.files().toString());
             assertFalse(Files.exists(dir.resolve("run.json")), "the old record goes first");
             assertFalse(Files.exists(dir.resolve("model.json")), "so no two runs' files are ever mixed");
-            assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
-            assertTrue(Files.exists(dir.resolve(RunFolder.LOCK)));
+            assertEquals(RunStatus.State.INCOMPLETE, RunStatus.status(dir).state());
+            assertTrue(Files.exists(dir.resolve(RunLayout.LOCK)));
             assertThrows(FolderLock.FolderBusyException.class, () -> FolderLock.acquire(dir, "test"));
         }
         assertEquals(Set.of(), names(dir), "a run that wrote nothing removes its marker; the earlier run is gone");
-        assertNull(RunFolder.readRecord(dir.resolve(RunFolder.RECORD)));
+        assertNull(RunStatus.readRecord(dir.resolve(RunLayout.RECORD)));
     }
 
     /**
@@ -244,7 +244,7 @@ class RunFolderTest {
             throws IOException {
         Path dir = tmp.resolve("d");
         RunRecord first = run(dir, List.of("model.json", "report.md"), "a", false);
-        String stray = OutputFiles.temporaryPrefix(RunFolder.IN_PROGRESS) + "8841297746183420011.tmp";
+        String stray = OutputFiles.temporaryPrefix(RunLayout.IN_PROGRESS) + "8841297746183420011.tmp";
         assertEquals("..qualmdp-in-progress.json.8841297746183420011.tmp", stray, "the name OutputFiles gives it");
         Files.writeString(dir.resolve(stray), "{\n  \"format\" : \"qualmdp-in-progress/1\",\n  \"comm");
         Set<String> lookAlikes = Set.of(".qualmdp-in-progress.json.1.tmp", "..qualmdp-in-progress.json.tmp",
@@ -252,8 +252,8 @@ class RunFolderTest {
         for (String n : lookAlikes) {
             Files.writeString(dir.resolve(n), "a user's file");
         }
-        RunFolder.Status st = RunFolder.status(dir);
-        assertEquals(RunFolder.State.COMPLETE, st.state(), st.detail());
+        RunStatus.Status st = RunStatus.status(dir);
+        assertEquals(RunStatus.State.COMPLETE, st.state(), st.detail());
         assertEquals(first, st.record(), "nothing of the earlier run changed");
 
         run(dir, List.of("model.json"), "b", false);
@@ -276,20 +276,20 @@ class RunFolderTest {
         Path fresh = tmp.resolve("fresh");
         Path cleared = tmp.resolve("cleared");
         Files.createDirectories(cleared);
-        RunFolder.InProgress killed = new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999,
+        RunStatus.InProgress killed = new RunStatus.InProgress(RunStatus.InProgress.FORMAT, "run", "1-2-3", 99999,
                 "2026-01-01T00:00:00Z", List.of("model.json", "run.json"));
-        Files.writeString(cleared.resolve(RunFolder.IN_PROGRESS), RunFolder.json(killed));
+        Files.writeString(cleared.resolve(RunLayout.IN_PROGRESS), RunStatus.json(killed));
         for (Path dir : List.of(fresh, cleared)) {
-            try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
-                assertTrue(s.marker().files().contains(RunFolder.RECORD), dir + ": " + s.marker().files());
+            try (RunFolder.Session s = RunFolder.open(dir, "run", RunLayout.RECORD, FILES, false)) {
+                assertTrue(s.marker().files().contains(RunLayout.RECORD), dir + ": " + s.marker().files());
                 OutputFiles.writeString(s.file("model.json"), true, "b");
                 // what a kill while the record is written leaves: its temporary beside the marker
-                Path recordTemp = dir.resolve(OutputFiles.temporaryPrefix(RunFolder.RECORD) + "42.tmp");
+                Path recordTemp = dir.resolve(OutputFiles.temporaryPrefix(RunLayout.RECORD) + "42.tmp");
                 Files.writeString(recordTemp, "{\n  \"format\" : \"qualmdp-ru");
-                RunFolder.Status st = RunFolder.status(dir);
-                assertEquals(RunFolder.State.INCOMPLETE, st.state(), st.detail());
+                RunStatus.Status st = RunStatus.status(dir);
+                assertEquals(RunStatus.State.INCOMPLETE, st.state(), st.detail());
                 for (String n : names(dir)) {
-                    assertTrue(n.equals(RunFolder.IN_PROGRESS) || st.marker().files().contains(n)
+                    assertTrue(n.equals(RunLayout.IN_PROGRESS) || st.marker().files().contains(n)
                             || st.marker().files().stream().anyMatch(f -> OutputFiles.isTemporaryOf(n, f)),
                             dir + ": " + n + " is not named by the marker " + st.marker().files());
                 }
@@ -297,7 +297,7 @@ class RunFolderTest {
                 s.commit(record());
             }
             assertEquals(Set.of("model.json", "run.json"), names(dir));
-            assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+            assertEquals(RunStatus.State.COMPLETE, RunStatus.status(dir).state());
         }
     }
 
@@ -305,7 +305,7 @@ class RunFolderTest {
     void cachesSurviveTheStartOfARunAndGoWhenTheRunDoesNotUseThem() throws IOException {
         Path dir = tmp.resolve("d");
         run(dir, List.of("model.json", "oracle.bin"), "a", false);
-        try (RunFolder.Session s = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
+        try (RunFolder.Session s = RunFolder.open(dir, "run", RunLayout.RECORD, FILES, false)) {
             assertEquals("a oracle.bin", Files.readString(dir.resolve("oracle.bin")), "kept for the run to check");
             OutputFiles.writeString(s.file("model.json"), true, "b");
             s.commit(record());
@@ -315,7 +315,7 @@ class RunFolderTest {
 
     @Test
     void aFolderOfAPlannedFilesNameIsRefusedBeforeTheEarlierRunIsCleared() throws IOException {
-        for (String n : List.of("oracle.bin", "model.json", RunFolder.RECORD)) {
+        for (String n : List.of("oracle.bin", "model.json", RunLayout.RECORD)) {
             Path dir = tmp.resolve("dir-" + n);
             run(dir, List.of("model.json", "report.md", "oracle.bin"), "a", false);
             Path in = dir.resolve(n);
@@ -323,7 +323,7 @@ class RunFolderTest {
             Files.createDirectories(in.resolve("kept"));
             Set<String> before = names(dir);
             InvalidInputException e = assertThrows(InvalidInputException.class,
-                    () -> RunFolder.open(dir, "run", RunFolder.RECORD, FILES, true));
+                    () -> RunFolder.open(dir, "run", RunLayout.RECORD, FILES, true));
             assertTrue(e.getMessage().startsWith(in + ": is a folder, expected a file"), e.getMessage());
             assertEquals(before, names(dir), n + ": nothing of the earlier run is deleted");
             assertTrue(Files.isDirectory(in.resolve("kept")));
@@ -335,9 +335,9 @@ class RunFolderTest {
         Path dir = tmp.resolve("d");
         run(dir, List.of("model.json"), "a", false);
         Files.writeString(dir.resolve("notes.txt"), "mine");
-        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), RunFolder.json(new RunFolder.InProgress(
-                RunFolder.InProgress.FORMAT, "run", "1", 1, "2026-01-01T00:00:00Z", List.of("notes.txt", "model.json"))));
-        assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
+        Files.writeString(dir.resolve(RunLayout.IN_PROGRESS), RunStatus.json(new RunStatus.InProgress(
+                RunStatus.InProgress.FORMAT, "run", "1", 1, "2026-01-01T00:00:00Z", List.of("notes.txt", "model.json"))));
+        assertEquals(RunStatus.State.INCOMPLETE, RunStatus.status(dir).state());
         run(dir, List.of("report.md"), "b", false);
         assertEquals("mine", Files.readString(dir.resolve("notes.txt")), "no qualmdp command writes notes.txt");
         assertEquals(Set.of("notes.txt", "report.md", "run.json"), names(dir), "model.json, a name qualmdp writes, goes");
@@ -348,26 +348,26 @@ class RunFolderTest {
         for (java.lang.reflect.Field f : RunFolder.class.getFields()) {
             if (f.getType() == String.class && java.lang.reflect.Modifier.isStatic(f.getModifiers())) {
                 String n = (String) f.get(null);
-                assertEquals(!n.startsWith("."), RunFolder.isOutputName(n), f.getName() + " = " + n);
+                assertEquals(!n.startsWith("."), RunLayout.isOutputName(n), f.getName() + " = " + n);
             }
         }
-        assertTrue(RunFolder.isOutputName(RunFolder.qualified("left")) && RunFolder.isOutputName(RunFolder.dbn("left"))
-                && RunFolder.isOutputName(RunFolder.compareOracle("mixed")));
-        assertFalse(RunFolder.isOutputName("notes.txt"));
+        assertTrue(RunLayout.isOutputName(RunLayout.qualified("left")) && RunLayout.isOutputName(RunLayout.dbn("left"))
+                && RunLayout.isOutputName(RunLayout.compareOracle("mixed")));
+        assertFalse(RunLayout.isOutputName("notes.txt"));
     }
 
     @Test
     void aSecondWriterIsRefusedWithTheFirstsPid() throws IOException {
         Path dir = tmp.resolve("d");
-        try (RunFolder.Session first = RunFolder.open(dir, "run", RunFolder.RECORD, FILES, false)) {
+        try (RunFolder.Session first = RunFolder.open(dir, "run", RunLayout.RECORD, FILES, false)) {
             FolderLock.FolderBusyException e = assertThrows(FolderLock.FolderBusyException.class,
-                    () -> RunFolder.open(dir, "learn", RunFolder.RECORD, FILES, true));
+                    () -> RunFolder.open(dir, "learn", RunLayout.RECORD, FILES, true));
             assertTrue(e.getMessage().contains("pid " + ProcessHandle.current().pid())
                     && e.getMessage().contains("qualmdp run"), e.getMessage());
             OutputFiles.writeString(first.file("model.json"), true, "first");
             first.commit(record());
         }
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(dir).state());
         FolderLock.acquire(dir, "test").close(); // free again
     }
 
@@ -375,7 +375,7 @@ class RunFolderTest {
     void aStaleLockFileOfAKilledRunDoesNotBlock() throws IOException {
         Path dir = tmp.resolve("d");
         Files.createDirectories(dir);
-        Files.writeString(dir.resolve(RunFolder.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
+        Files.writeString(dir.resolve(RunLayout.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
         run(dir, List.of("model.json"), "a", false);
         assertEquals(Set.of("model.json", "run.json"), names(dir));
     }
@@ -384,7 +384,7 @@ class RunFolderTest {
     void aRunThatFailsBeforeWritingLeavesNoFolderItCreated() {
         Path dir = tmp.resolve("new/d");
         assertThrows(IllegalStateException.class, () -> {
-            try (RunFolder.Session s = RunFolder.open(dir, "learn", RunFolder.RECORD, FILES, false)) {
+            try (RunFolder.Session s = RunFolder.open(dir, "learn", RunLayout.RECORD, FILES, false)) {
                 throw new IllegalStateException("K2 failed");
             }
         });
@@ -395,14 +395,14 @@ class RunFolderTest {
     void aRunThatFailsAfterWritingLeavesTheFolderMarkedIncomplete() {
         Path dir = tmp.resolve("d");
         assertThrows(IllegalStateException.class, () -> {
-            try (RunFolder.Session s = RunFolder.open(dir, "learn", RunFolder.RECORD, FILES, false)) {
+            try (RunFolder.Session s = RunFolder.open(dir, "learn", RunLayout.RECORD, FILES, false)) {
                 OutputFiles.writeString(s.file("model.json"), true, "half");
                 throw new IllegalStateException("disk full");
             }
         });
-        assertEquals(RunFolder.State.INCOMPLETE, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.INCOMPLETE, RunStatus.status(dir).state());
         run(dir, List.of("report.md"), "next", false);
-        assertEquals(RunFolder.State.COMPLETE, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.COMPLETE, RunStatus.status(dir).state());
         assertFalse(Files.exists(dir.resolve("model.json")), "the failed run's file is cleared");
     }
 
@@ -415,14 +415,14 @@ class RunFolderTest {
         for (String name : List.of("../precious.txt", "/etc/passwd", "a/b", "..", "", "x\u0000y", ".qualmdp.lock")) {
             RunRecord r = record().completed("id", "s", "e", List.of(new RunRecord.FileEntry(name, 4,
                     Hashes.sha256("keep"))));
-            Files.writeString(dir.resolve("run.json"), RunFolder.json(r));
-            assertNull(RunFolder.readRecord(dir.resolve("run.json")), name);
+            Files.writeString(dir.resolve("run.json"), RunStatus.json(r));
+            assertNull(RunStatus.readRecord(dir.resolve("run.json")), name);
             assertThrows(InvalidInputException.class, () -> run(dir, List.of("model.json"), "a", false), name);
             assertEquals("keep", Files.readString(outside));
         }
-        Files.writeString(dir.resolve(RunFolder.IN_PROGRESS), "{\"format\": \"qualmdp-in-progress/1\", "
+        Files.writeString(dir.resolve(RunLayout.IN_PROGRESS), "{\"format\": \"qualmdp-in-progress/1\", "
                 + "\"files\": [\"../precious.txt\"]}");
-        assertNull(RunFolder.readMarker(dir.resolve(RunFolder.IN_PROGRESS)));
+        assertNull(RunStatus.readMarker(dir.resolve(RunLayout.IN_PROGRESS)));
         run(dir, List.of("model.json"), "a", true);
         assertEquals("keep", Files.readString(outside));
     }
@@ -431,13 +431,13 @@ class RunFolderTest {
     void otherFormatTagsAreNotQualmdps() throws IOException {
         Path f = tmp.resolve("run.json");
         Files.writeString(f, "{\"format\": \"qualmdp-run/1\", \"command\": \"run\", \"seed\": 1}");
-        assertNull(RunFolder.readRecord(f), "the old untyped record is not read as ours");
+        assertNull(RunStatus.readRecord(f), "the old untyped record is not read as ours");
         Files.writeString(f, "[1, 2]");
-        assertNull(RunFolder.readRecord(f));
-        Files.writeString(f, RunFolder.json(record()).replace(RunRecord.FORMAT, "qualmdp-run/3"));
-        assertNull(RunFolder.readRecord(f));
-        Files.writeString(f, RunFolder.json(record()));
-        assertNotNull(RunFolder.readRecord(f));
+        assertNull(RunStatus.readRecord(f));
+        Files.writeString(f, RunStatus.json(record()).replace(RunRecord.FORMAT, "qualmdp-run/3"));
+        assertNull(RunStatus.readRecord(f));
+        Files.writeString(f, RunStatus.json(record()));
+        assertNotNull(RunStatus.readRecord(f));
     }
 
     /** A user's files named like qualmdp's temporaries, each with content that is not qualmdp's. */
@@ -477,8 +477,8 @@ class RunFolderTest {
         Files.writeString(dir.resolve("mine.txt"), "mine");
         var users = lookAlikeTemporaries(dir);
         String killedStart = "..qualmdp-in-progress.json.88.tmp";
-        Files.writeString(dir.resolve(killedStart), RunFolder.json(new RunFolder.InProgress(
-                RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999, "2026-01-01T00:00:00Z", List.of("model.json"))));
+        Files.writeString(dir.resolve(killedStart), RunStatus.json(new RunStatus.InProgress(
+                RunStatus.InProgress.FORMAT, "run", "1-2-3", 99999, "2026-01-01T00:00:00Z", List.of("model.json"))));
         assertThrows(InvalidInputException.class, () -> run(dir, List.of("model.json"), "a", false));
         assertUnchanged(dir, users, "refused");
 
@@ -501,7 +501,7 @@ class RunFolderTest {
         Path dir = tmp.resolve("d");
         Files.createDirectories(dir);
         var users = lookAlikeTemporaries(dir);
-        assertEquals(RunFolder.State.FOREIGN, RunFolder.status(dir).state());
+        assertEquals(RunStatus.State.FOREIGN, RunStatus.status(dir).state());
         InvalidInputException e = assertThrows(InvalidInputException.class,
                 () -> run(dir, List.of("model.json", "report.md"), "a", false));
         assertTrue(e.getMessage().contains("--force"), e.getMessage());
@@ -522,13 +522,13 @@ class RunFolderTest {
     void aFirstRunStoppedWhileWritingItsMarkerLeavesAnIncompleteFolder() throws IOException {
         Path dir = tmp.resolve("d");
         Files.createDirectories(dir);
-        Files.writeString(dir.resolve(RunFolder.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
-        String marker = RunFolder.json(new RunFolder.InProgress(RunFolder.InProgress.FORMAT, "run", "1-2-3", 99999,
+        Files.writeString(dir.resolve(RunLayout.LOCK), "qualmdp run (pid 99999, started 2026-01-01T00:00:00Z)\n");
+        String marker = RunStatus.json(new RunStatus.InProgress(RunStatus.InProgress.FORMAT, "run", "1-2-3", 99999,
                 "2026-01-01T00:00:00Z", List.of("model.json", "run.json")));
-        Path temp = dir.resolve(OutputFiles.temporaryPrefix(RunFolder.IN_PROGRESS) + "4711.tmp");
+        Path temp = dir.resolve(OutputFiles.temporaryPrefix(RunLayout.IN_PROGRESS) + "4711.tmp");
         Files.writeString(temp, marker.substring(0, marker.indexOf("\"command\"")));
-        RunFolder.Status st = RunFolder.status(dir);
-        assertEquals(RunFolder.State.INCOMPLETE, st.state(), st.detail());
+        RunStatus.Status st = RunStatus.status(dir);
+        assertEquals(RunStatus.State.INCOMPLETE, st.state(), st.detail());
         assertTrue(st.ours());
 
         run(dir, List.of("model.json"), "next", false);
@@ -537,7 +537,7 @@ class RunFolderTest {
         Path other = tmp.resolve("other");
         Files.createDirectories(other);
         Files.writeString(other.resolve(temp.getFileName().toString()), marker.substring(0, 20));
-        assertEquals(RunFolder.State.FOREIGN, RunFolder.status(other).state(), "20 bytes do not reach the format tag");
+        assertEquals(RunStatus.State.FOREIGN, RunStatus.status(other).state(), "20 bytes do not reach the format tag");
     }
 
     /** The start of a run record in a record's temporary proves it qualmdp's in any folder; other content does not. */
@@ -546,9 +546,9 @@ class RunFolderTest {
         Path dir = tmp.resolve("d");
         Files.createDirectories(dir);
         Files.writeString(dir.resolve("mine.txt"), "mine");
-        String record = RunFolder.json(record());
-        String ours = OutputFiles.temporaryPrefix(RunFolder.RECORD) + "9.tmp";
-        String theirs = OutputFiles.temporaryPrefix(RunFolder.COMPARE_RECORD) + "9.tmp";
+        String record = RunStatus.json(record());
+        String ours = OutputFiles.temporaryPrefix(RunLayout.RECORD) + "9.tmp";
+        String theirs = OutputFiles.temporaryPrefix(RunLayout.COMPARE_RECORD) + "9.tmp";
         Files.writeString(dir.resolve(ours), record.substring(0, record.indexOf(RunRecord.FORMAT) + RunRecord.FORMAT.length()));
         Files.writeString(dir.resolve(theirs), record.replace(RunRecord.FORMAT, "qualmdp-run/1"));
         run(dir, List.of("model.json"), "forced", true);
@@ -557,14 +557,14 @@ class RunFolderTest {
 
     @Test
     void defaultFoldersAreOneCleanLevelUnderOutput() {
-        assertEquals(Path.of("output", "one-goal"), RunFolder.defaultFolder("one-goal"));
-        assertEquals(Path.of("output", ".._.._esc"), RunFolder.defaultFolder("../../esc"));
-        assertEquals(Path.of("output", "_"), RunFolder.defaultFolder(".."));
-        assertEquals(Path.of("output", "a_b_c"), RunFolder.defaultFolder("a b\u0000c"));
+        assertEquals(Path.of("output", "one-goal"), RunLayout.defaultFolder("one-goal"));
+        assertEquals(Path.of("output", ".._.._esc"), RunLayout.defaultFolder("../../esc"));
+        assertEquals(Path.of("output", "_"), RunLayout.defaultFolder(".."));
+        assertEquals(Path.of("output", "a_b_c"), RunLayout.defaultFolder("a b\u0000c"));
         for (String n : List.of("../../esc", "..", ".", "a/b", "a\\b", "a\u0000b", "a\nb", "")) {
-            assertFalse(RunFolder.isPlainName(n), n);
-            assertEquals(1, RunFolder.defaultFolder(n).getNameCount() - 1);
+            assertFalse(RunLayout.isPlainName(n), n);
+            assertEquals(1, RunLayout.defaultFolder(n).getNameCount() - 1);
         }
-        assertTrue(RunFolder.isPlainName("my world (v2)"));
+        assertTrue(RunLayout.isPlainName("my world (v2)"));
     }
 }

@@ -1,5 +1,7 @@
 package io.github.qualmdp.viewer;
 
+import io.github.qualmdp.files.RunLayout;
+import io.github.qualmdp.files.RunStatus;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -44,9 +46,9 @@ class ViewerPanelTest {
         for (String f : List.of("scenario.json", "model.json", "grid-model.json")) {
             Files.copy(dir.resolve(f), killed.resolve(f));
         }
-        Files.writeString(killed.resolve(io.github.qualmdp.files.RunFolder.IN_PROGRESS),
-                io.github.qualmdp.files.RunFolder.json(new io.github.qualmdp.files.RunFolder.InProgress(
-                        io.github.qualmdp.files.RunFolder.InProgress.FORMAT, "run", "1-2-3", 4242,
+        Files.writeString(killed.resolve(io.github.qualmdp.files.RunLayout.IN_PROGRESS),
+                io.github.qualmdp.files.RunStatus.json(new io.github.qualmdp.files.RunStatus.InProgress(
+                        io.github.qualmdp.files.RunStatus.InProgress.FORMAT, "run", "1-2-3", 4242,
                         "2026-01-01T00:00:00Z", List.of("scenario.json", "model.json", "grid-model.json"))));
         List<String> messages = new ArrayList<>();
         ViewerPanel p = new ViewerPanel((title, msg) -> messages.add(title + ": " + msg));
