@@ -11,11 +11,7 @@ import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 
 import java.awt.BorderLayout;
-import java.awt.Dimension;
 import java.awt.Font;
-import java.awt.GridBagConstraints;
-import java.awt.GridBagLayout;
-import java.awt.Insets;
 import java.awt.event.MouseEvent;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
@@ -34,11 +30,8 @@ import javax.swing.JComponent;
 import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import javax.swing.JProgressBar;
 import javax.swing.JScrollPane;
-import javax.swing.JSpinner;
 import javax.swing.JTabbedPane;
-import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingConstants;
 import javax.swing.SwingWorker;
 
@@ -51,8 +44,7 @@ import org.jfree.chart.plot.XYPlot;
  * The viewer's content: a scenario picker and folder chooser, the figures of a run folder as
  * tabs (charts as {@link ChartPanel}s, the reward tree as a scrollable image), a status line that
  * describes the point under the cursor ({@link HoverInfo}), a PNG export of the shown figure, and
- * a run panel that runs {@code qualmdp run} off the event thread ({@link PipelineRun}) with a
- * progress bar and a cancel button. Problems (no run in a folder, a corrupt model file, a failed
+ * the {@link RunPanel}, which runs {@code qualmdp run} off the event thread. Problems (no run in a folder, a corrupt model file, a failed
  * run) go to the {@link ErrorSink} as a plain message; the panel stays usable. Can be built
  * headless (no frame); {@link #openNow} loads on the calling thread.
  */
@@ -62,25 +54,16 @@ public final class ViewerPanel extends JPanel {
     private final JTabbedPane tabs = new JTabbedPane();
     private final JLabel status = new JLabel(" ");
     private final JComboBox<String> scenarios = new JComboBox<>();
-    private final SpinnerNumberModel seed = new SpinnerNumberModel(1L, 0L, Long.MAX_VALUE, 1L);
-    private final SpinnerNumberModel transitions = new SpinnerNumberModel(20000, 1, 10_000_000, 1000);
-    private final SpinnerNumberModel minLeaf = new SpinnerNumberModel(2, 1, 100_000, 1);
-    private final SpinnerNumberModel maxParents = new SpinnerNumberModel(3, 0, 10, 1);
-    private final JComboBox<String> score = new JComboBox<>(new String[] {"ch", "dirichlet", "bdeu"});
-    private final JButton run = new JButton("Run");
-    private final JButton cancel = new JButton("Cancel");
-    private final JProgressBar progress = new JProgressBar();
-    private final JLabel runStatus = new JLabel(" ");
+    private final RunPanel runPanel;
     private final transient List<Figure> figures = new ArrayList<>();
     private transient RunData current;
-    private transient PipelineRun running;
-    private transient SwingWorker<Integer, String> worker;
     private boolean updatingPicker;
 
     /** A panel that reports problems to {@code errors}. */
     public ViewerPanel(ErrorSink errors) {
         super(new BorderLayout());
         this.errors = errors;
+        this.runPanel = new RunPanel(errors, this::request, this::open);
         for (String n : Scenarios.bundledNames()) {
             scenarios.addItem(n);
         }
@@ -104,54 +87,8 @@ public final class ViewerPanel extends JPanel {
         status.setFont(status.getFont().deriveFont(Font.PLAIN, 12f));
         status.setBorder(BorderFactory.createEmptyBorder(3, 6, 3, 6));
         add(status, BorderLayout.SOUTH);
-        add(runPanel(), BorderLayout.EAST);
+        add(runPanel, BorderLayout.EAST);
         showMessage("Pick a scenario or open a run folder.");
-    }
-
-    private JComponent runPanel() {
-        JPanel p = new JPanel(new GridBagLayout());
-        p.setBorder(BorderFactory.createTitledBorder("Run the pipeline"));
-        GridBagConstraints c = new GridBagConstraints();
-        c.insets = new Insets(3, 4, 3, 4);
-        c.anchor = GridBagConstraints.WEST;
-        c.fill = GridBagConstraints.HORIZONTAL;
-        Object[][] rows = {{"Seed", new JSpinner(seed)}, {"Transitions", new JSpinner(transitions)},
-            {"J48 min leaf", new JSpinner(minLeaf)}, {"K2 max parents", new JSpinner(maxParents)},
-            {"K2 score", score}};
-        int y = 0;
-        for (Object[] r : rows) {
-            if (r[1] instanceof JSpinner sp && sp.getEditor() instanceof JSpinner.DefaultEditor ed) {
-                ed.getTextField().setColumns(8);
-            }
-            c.gridx = 0;
-            c.gridy = y;
-            p.add(new JLabel((String) r[0]), c);
-            c.gridx = 1;
-            p.add((JComponent) r[1], c);
-            y++;
-        }
-        run.addActionListener(e -> startRun());
-        cancel.addActionListener(e -> cancelRun());
-        cancel.setEnabled(false);
-        c.gridx = 0;
-        c.gridy = y++;
-        p.add(run, c);
-        c.gridx = 1;
-        p.add(cancel, c);
-        c.gridx = 0;
-        c.gridy = y++;
-        c.gridwidth = 2;
-        progress.setStringPainted(true);
-        progress.setString("idle");
-        p.add(progress, c);
-        c.gridy = y++;
-        runStatus.setPreferredSize(new Dimension(220, 40));
-        runStatus.setVerticalAlignment(SwingConstants.TOP);
-        p.add(runStatus, c);
-        c.gridy = y;
-        c.weighty = 1;
-        p.add(new JPanel(), c);
-        return p;
     }
 
     /** The figures shown, in tab order. */
@@ -239,8 +176,8 @@ public final class ViewerPanel extends JPanel {
         current = l.run();
         if (current != null && current.scenario() != null) {
             select(current.scenario().name());
-            seed.setValue(current.scenario().exploration().seed());
-            transitions.setValue(current.scenario().exploration().transitions());
+            runPanel.exploration(current.scenario().exploration().seed(),
+                    current.scenario().exploration().transitions());
         } else if (current != null) {
             select(null);
         }
@@ -339,8 +276,7 @@ public final class ViewerPanel extends JPanel {
             return;
         }
         select(s.name());
-        seed.setValue(s.exploration().seed());
-        transitions.setValue(s.exploration().transitions());
+        runPanel.exploration(s.exploration().seed(), s.exploration().transitions());
         Path dir = defaultOut(s.name());
         if (RunStatus.status(dir).ours()) {
             open(dir);
@@ -421,86 +357,7 @@ public final class ViewerPanel extends JPanel {
                 // keep out: the run's own check names the folder and what it found
             }
         }
-        return new RunRequest(scenario, out, ((Number) seed.getValue()).longValue(),
-                ((Number) transitions.getValue()).intValue(), ((Number) minLeaf.getValue()).intValue(),
-                ((Number) maxParents.getValue()).intValue(), (String) score.getSelectedItem());
+        return runPanel.request(scenario, out);
     }
 
-    private void startRun() {
-        RunRequest r;
-        try {
-            r = request();
-        } catch (RuntimeException e) {
-            errors.show("Run", e.getMessage());
-            return;
-        }
-        run.setEnabled(false);
-        cancel.setEnabled(true);
-        progress.setIndeterminate(true);
-        progress.setString("running " + r.scenario() + " …");
-        runStatus.setText("<html>qualmdp " + String.join(" ", r.args()) + "</html>");
-        long t0 = System.nanoTime();
-        worker = new SwingWorker<>() {
-            @Override
-            protected Integer doInBackground() throws Exception {
-                running = PipelineRun.start(r);
-                return running.await(this::publish);
-            }
-
-            @Override
-            protected void process(List<String> lines) {
-                String last = lines.get(lines.size() - 1).replace("\r", "").trim();
-                if (!last.isEmpty()) {
-                    runStatus.setText("<html>" + escape(last) + "</html>");
-                }
-                progress.setString(String.format(java.util.Locale.ROOT, "running %s … %.0f s", r.scenario(),
-                        (System.nanoTime() - t0) / 1e9));
-            }
-
-            @Override
-            protected void done() {
-                run.setEnabled(true);
-                cancel.setEnabled(false);
-                progress.setIndeterminate(false);
-                if (isCancelled()) {
-                    progress.setString("cancelled");
-                    runStatus.setText("cancelled");
-                    return;
-                }
-                try {
-                    int code = get();
-                    if (code == 0) {
-                        progress.setValue(progress.getMaximum());
-                        progress.setString("done");
-                        open(r.out());
-                    } else {
-                        progress.setString("failed (exit " + code + ")");
-                        List<String> out = running.output();
-                        errors.show("Run failed", String.join("\n",
-                                out.subList(Math.max(0, out.size() - 8), out.size())));
-                    }
-                } catch (ExecutionException e) {
-                    progress.setString("failed");
-                    errors.show("Run failed", String.valueOf(e.getCause().getMessage()));
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            }
-        };
-        worker.execute();
-    }
-
-    private void cancelRun() {
-        PipelineRun p = running;
-        if (worker != null) {
-            worker.cancel(true);
-        }
-        if (p != null) {
-            new Thread(p::cancel, "qualmdp-cancel").start();
-        }
-    }
-
-    private static String escape(String s) {
-        return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;");
-    }
 }
