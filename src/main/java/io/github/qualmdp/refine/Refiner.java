@@ -108,9 +108,44 @@ public final class Refiner {
         }
         // a log whose moves follow its state (a control task, not a robot among obstacles)
         boolean robotMotion = MotionCheck.test(data, base0.variables()).holds();
+        Map<Criterion.Phase, List<SplitCriterion>> phases = criteria(o, learn, data, base0, smp, robotMotion);
+        List<SplitCriterion> reference = phases.get(Criterion.Phase.REFERENCE);
+        List<SplitCriterion> solved = phases.get(Criterion.Phase.SOLUTION);
+        int laterBudget = solved.isEmpty() ? o.maxQStates()
+                : Math.max(1, o.maxQStates() - o.solutionRounds() * o.splitsPerRound());
+        int structureBudget = reference.isEmpty() ? laterBudget
+                : Math.max(1, (int) Math.floor(o.structureShare() * o.maxQStates()));
+        Growth g = new Growth(o, data, smp, phases.get(Criterion.Phase.CLOSURE), qt,
+                o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size()),
+                o.minSideSteps() * step);
+        g.closeBase(structureBudget);
+        g.structure(phases.get(Criterion.Phase.STRUCTURE), structureBudget);
+        g.reference(reference, laterBudget);
+        if (g.round >= o.maxRounds()) {
+            g.stop = "max rounds (" + o.maxRounds() + ")";
+        }
+        boolean changed = merged > 0 || !g.splits.isEmpty() || !learn.equals(base.options());
+        LearnedModel cur = changed ? Learner.fromQTree(ModelKind.REFINED, data, g.qt, base.rewardTree(), learn, t0)
+                : base;
+        if (!solved.isEmpty()) {
+            cur = g.solution(solved, cur, q -> Learner.fromQTree(ModelKind.REFINED, data, q, base.rewardTree(), learn,
+                    t0));
+        } else if (g.qt.size() >= o.maxQStates()) {
+            g.stop = "q-state budget (" + o.maxQStates() + ")";
+        }
+        return new Refinement(cur, merged, g.splits, g.round, g.stop, System.nanoTime() - r0, o);
+    }
+
+    /**
+     * The criteria of {@code o}, each built once with what it reads (the reference model, the
+     * motion prior's map), by phase; the closure criteria only where the log shows a robot's motion
+     * ({@code robotMotion}): elsewhere they have no obstacles to find.
+     */
+    private static Map<Criterion.Phase, List<SplitCriterion>> criteria(RefineOptions o, LearnOptions learn,
+                                                                       TransitionDataset data, QTree base0,
+                                                                       Samples smp, boolean robotMotion) {
+        double step = smp.step();
         double background = Learner.background(base0.states());
-        int minSamples = o.minSamplesFor(data.size(), base0.domain().volume(), step, base0.variables().size());
-        double minSide = o.minSideSteps() * step;
         double density = data.size() / base0.domain().volume();
         Map<Criterion.Phase, List<SplitCriterion>> phases = new EnumMap<>(Criterion.Phase.class);
         for (Criterion.Phase p : Criterion.Phase.values()) {
@@ -141,52 +176,81 @@ public final class Refiner {
         }
         Criterion.Context context = new Criterion.Context(o, step, smp.noise(), background, density, ref, map);
         for (Criterion c : Criterion.values()) {
-            // the closure criteria find obstacles and cut rewards back to a robot's samples: where the
-            // data shows no robot's motion they have nothing to find
             boolean closure = c.phase() == Criterion.Phase.CLOSURE;
             if (o.criteria().contains(c) && (robotMotion || !closure)) {
                 phases.get(c.phase()).add(c.instance(context));
             }
         }
-        List<SplitCriterion> structure = phases.get(Criterion.Phase.STRUCTURE);
-        List<SplitCriterion> reference = phases.get(Criterion.Phase.REFERENCE);
-        List<SplitCriterion> solved = phases.get(Criterion.Phase.SOLUTION);
-        List<SplitCriterion> closure = phases.get(Criterion.Phase.CLOSURE);
-        List<Split> splits = new ArrayList<>();
-        int round = 0;
+        return phases;
+    }
+
+    /**
+     * The tree as the phases grow it: the current Q-tree, the splits made, the round and why the
+     * growth stopped. Each phase runs its criteria within its budget, and every split is followed by
+     * the closure criteria's.
+     */
+    private static final class Growth {
+        private final RefineOptions o;
+        private final TransitionDataset data;
+        private final Samples smp;
+        private final List<SplitCriterion> closure;
+        private final int minSamples;
+        private final double minSide;
+        QTree qt;
+        final List<Split> splits = new ArrayList<>();
+        int round;
         String stop = "no criterion proposed a split";
-        int laterBudget = solved.isEmpty() ? o.maxQStates()
-                : Math.max(1, o.maxQStates() - o.solutionRounds() * o.splitsPerRound());
-        int structureBudget = reference.isEmpty() ? laterBudget
-                : Math.max(1, (int) Math.floor(o.structureShare() * o.maxQStates()));
-        if (!closure.isEmpty() && round < o.maxRounds()) {
-            // the base tree's boxes too: the first round when it splits any
-            int before = splits.size();
-            qt = close(qt, closure, smp, structureBudget, 1, splits, data);
-            round = splits.size() > before ? 1 : 0;
+
+        Growth(RefineOptions o, TransitionDataset data, Samples smp, List<SplitCriterion> closure, QTree qt,
+               int minSamples, double minSide) {
+            this.o = o;
+            this.data = data;
+            this.smp = smp;
+            this.closure = closure;
+            this.qt = qt;
+            this.minSamples = minSamples;
+            this.minSide = minSide;
         }
-        while (!structure.isEmpty() && round < o.maxRounds()) {
-            if (qt.size() >= structureBudget) {
-                stop = "q-state budget (" + structureBudget + ")";
-                break;
+
+        /** The closure criteria on the base tree's boxes too: the first round when they split any. */
+        void closeBase(int budget) {
+            if (!closure.isEmpty() && round < o.maxRounds()) {
+                int before = splits.size();
+                qt = close(qt, closure, smp, budget, 1, splits, data);
+                round = splits.size() > before ? 1 : 0;
             }
-            List<Candidate> cs = firstPerState(structure, Round.of(qt, null, smp, minSamples, minSide));
-            if (cs.isEmpty()) {
-                stop = "every box within its size limits (or too few samples to split it)";
-                break;
-            }
-            cs.sort(Comparator.comparingInt((Candidate c) -> c.criterion().ordinal()).thenComparing(Candidate.BY_GAIN));
-            round++;
-            qt = apply(qt, cs.subList(0, Math.min(cs.size(), structureBudget - qt.size())), round, splits)
-                    .withStatistics(data);
-            qt = close(qt, closure, smp, structureBudget, round, splits, data);
         }
-        if (!reference.isEmpty() && round < o.maxRounds()) {
-            // one round: the tree grows a split at a time on the fixed reference, its criteria in turn
+
+        /** Rounds of the structure criteria: the first proposal per q-state, by criterion, then gain. */
+        void structure(List<SplitCriterion> structure, int budget) {
+            while (!structure.isEmpty() && round < o.maxRounds()) {
+                if (qt.size() >= budget) {
+                    stop = "q-state budget (" + budget + ")";
+                    break;
+                }
+                List<Candidate> cs = firstPerState(structure, Round.of(qt, null, smp, minSamples, minSide));
+                if (cs.isEmpty()) {
+                    stop = "every box within its size limits (or too few samples to split it)";
+                    break;
+                }
+                cs.sort(Comparator.comparingInt((Candidate c) -> c.criterion().ordinal())
+                        .thenComparing(Candidate.BY_GAIN));
+                round++;
+                qt = apply(qt, cs.subList(0, Math.min(cs.size(), budget - qt.size())), round, splits)
+                        .withStatistics(data);
+                qt = close(qt, closure, smp, budget, round, splits, data);
+            }
+        }
+
+        /** One round: the tree grows a split at a time on the fixed reference, its criteria in turn. */
+        void reference(List<SplitCriterion> reference, int budget) {
+            if (reference.isEmpty() || round >= o.maxRounds()) {
+                return;
+            }
             round++;
             for (int turn = 0; ; turn++) {
-                if (qt.size() >= laterBudget) {
-                    stop = "q-state budget (" + laterBudget + ")";
+                if (qt.size() >= budget) {
+                    stop = "q-state budget (" + budget + ")";
                     break;
                 }
                 Candidate best = bestInTurn(reference, turn, Round.of(qt, null, smp, minSamples, minSide));
@@ -195,16 +259,16 @@ public final class Refiner {
                     break;
                 }
                 qt = apply(qt, List.of(best), round, splits).withStatistics(data);
-                qt = close(qt, closure, smp, laterBudget, round, splits, data);
+                qt = close(qt, closure, smp, budget, round, splits, data);
             }
         }
-        if (round >= o.maxRounds()) {
-            stop = "max rounds (" + o.maxRounds() + ")";
-        }
-        boolean changed = merged > 0 || !splits.isEmpty() || !learn.equals(base.options());
-        LearnedModel cur = changed ? Learner.fromQTree(ModelKind.REFINED, data, qt, base.rewardTree(), learn, t0)
-                : base;
-        if (!solved.isEmpty()) {
+
+        /**
+         * Rounds of the solution criteria, each on the model {@code learn} makes of the tree so far
+         * (starting from {@code cur}); returns the last model.
+         */
+        LearnedModel solution(List<SplitCriterion> solved, LearnedModel cur,
+                              java.util.function.Function<QTree, LearnedModel> learn) {
             stop = "max rounds (" + o.maxRounds() + ")";
             while (round < o.maxRounds()) {
                 if (qt.size() >= o.maxQStates()) {
@@ -227,12 +291,10 @@ public final class Refiner {
                 round++;
                 qt = apply(qt, chosen, round, splits).withStatistics(data);
                 qt = close(qt, closure, smp, o.maxQStates(), round, splits, data);
-                cur = Learner.fromQTree(ModelKind.REFINED, data, qt, base.rewardTree(), learn, t0);
+                cur = learn.apply(qt);
             }
-        } else if (qt.size() >= o.maxQStates()) {
-            stop = "q-state budget (" + o.maxQStates() + ")";
+            return cur;
         }
-        return new Refinement(cur, merged, splits, round, stop, System.nanoTime() - r0, o);
     }
 
     /**
