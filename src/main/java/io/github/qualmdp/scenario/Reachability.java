@@ -88,26 +88,7 @@ public final class Reachability {
                 }
                 continue;
             }
-            double x = centreX(ix);
-            double y = centreY(iy);
-            int e = 0;
-            for (int dir = 0; dir < 4; dir++) {
-                double ux = DX[dir];
-                double uy = DY[dir];
-                for (int along : SPREAD) {
-                    for (int across : SPREAD) {
-                        double len = s.step() + along * cell;
-                        double tx = clip(x + len * ux - across * cell * uy, a.xMin(), a.xMax());
-                        double ty = clip(y + len * uy + across * cell * ux, a.yMin(), a.yMax());
-                        if (!blocked(obs, box, x, y, tx, ty)) {
-                            int t = cellOf(tx, ty);
-                            if (free[t] && t != c) {
-                                ends[e++] = t;
-                            }
-                        }
-                    }
-                }
-            }
+            int e = moveEnds(c, obs, box, ends);
             for (int j = 0; j < e; j++) {
                 if (mark[ends[j]] != c + 1) { // each successor once
                     mark[ends[j]] = c + 1;
@@ -123,23 +104,59 @@ public final class Reachability {
         returning = new boolean[n];
         if (free[startCell]) {
             search(start, succ, startCell, reachable);
-            // the reverse graph: who moves into c
-            int[] rstart = new int[n + 1];
-            for (int k = 0; k < m; k++) {
-                rstart[succ[k] + 1]++;
-            }
-            for (int c = 0; c < n; c++) {
-                rstart[c + 1] += rstart[c];
-            }
-            int[] fill = Arrays.copyOf(rstart, n);
-            int[] pred = new int[m];
-            for (int c = 0; c < n; c++) {
-                for (int k = start[c]; k < start[c + 1]; k++) {
-                    pred[fill[succ[k]]++] = c;
+            searchBack(start, succ, m, startCell, returning);
+        }
+    }
+
+    /**
+     * The free cells other than {@code c} that a move from {@code c}'s centre ends in, along each
+     * direction with the step spread by a cell along and across, a blocked segment left out; written
+     * to {@code ends} (possibly twice each), their count returned.
+     */
+    private int moveEnds(int c, List<Shape> obs, double[] box, int[] ends) {
+        Area a = scenario.area();
+        double x = centreX(c / ny);
+        double y = centreY(c % ny);
+        int e = 0;
+        for (int dir = 0; dir < 4; dir++) {
+            double ux = DX[dir];
+            double uy = DY[dir];
+            for (int along : SPREAD) {
+                for (int across : SPREAD) {
+                    double len = scenario.step() + along * cell;
+                    double tx = clip(x + len * ux - across * cell * uy, a.xMin(), a.xMax());
+                    double ty = clip(y + len * uy + across * cell * ux, a.yMin(), a.yMax());
+                    if (!blocked(obs, box, x, y, tx, ty)) {
+                        int t = cellOf(tx, ty);
+                        if (free[t] && t != c) {
+                            ends[e++] = t;
+                        }
+                    }
                 }
             }
-            search(rstart, pred, startCell, returning);
         }
+        return e;
+    }
+
+    /** Marks in {@code into} the cells from which {@code from} is reached: a search of the reverse of the {@code m} moves. */
+    private void searchBack(int[] start, int[] succ, int m, int from, boolean[] into) {
+        int n = nx * ny;
+        // the reverse graph: who moves into c
+        int[] rstart = new int[n + 1];
+        for (int k = 0; k < m; k++) {
+            rstart[succ[k] + 1]++;
+        }
+        for (int c = 0; c < n; c++) {
+            rstart[c + 1] += rstart[c];
+        }
+        int[] fill = Arrays.copyOf(rstart, n);
+        int[] pred = new int[m];
+        for (int c = 0; c < n; c++) {
+            for (int k = start[c]; k < start[c + 1]; k++) {
+                pred[fill[succ[k]]++] = c;
+            }
+        }
+        search(rstart, pred, from, into);
     }
 
     /** The reachability of {@code s} on cells of a tenth of its step (the oracle's default cell). */
