@@ -102,31 +102,10 @@ public final class K2 {
                 best = counter.score(scorer, cell, q, r);
             }
             while (nChosen < u) {
-                int bestCand = -1;
-                for (int pos2 = 0; pos2 < pos; pos2++) {
-                    int cand = order[pos2];
-                    if (isParent[cand] || !filter.allows(node, cand)) {
-                        continue;
-                    }
-                    int cc = card[cand];
-                    long cells = (long) q * cc * r;
-                    if (cells > MAX_CELLS) {
-                        throw new IllegalArgumentException("K2: node " + data.variable(node).name() + " with "
-                                + (nChosen + 1) + " parents would need " + cells + " counts; lower maxParents");
-                    }
-                    int stride = q * r;
-                    int[] xc = data.column(cand);
-                    int[] with = counter.keys;
-                    // the candidate is the slowest digit of the configuration
-                    for (int k = 0; k < rows; k++) {
-                        with[k] = xc[k] * stride + cell[k];
-                    }
-                    double s = counter.score(scorer, with, q * cc, r);
-                    if (s > best) {
-                        best = s;
-                        bestCand = cand;
-                    }
-                }
+                Pick p = bestCandidate(data, order, pos, node, filter, isParent, card, cell, q, r, counter, scorer,
+                        best, nChosen);
+                int bestCand = p.candidate();
+                best = p.score();
                 if (bestCand < 0) {
                     break;
                 }
@@ -138,6 +117,47 @@ public final class K2 {
             scores[node] = best;
         }
         return new Structure(order, parents, scores);
+    }
+
+    /** A candidate parent (-1: none) and the node's score with it. */
+    private record Pick(int candidate, double score) {
+    }
+
+    /**
+     * The allowed predecessor of {@code node} (not yet a parent) that raises its score the most above
+     * {@code best}, the node's cells with {@code q} parent configurations so far being {@code cell};
+     * -1 and {@code best} when none does.
+     */
+    private static Pick bestCandidate(DiscreteDataset data, int[] order, int pos, int node, ParentFilter filter,
+                                      boolean[] isParent, int[] card, int[] cell, int q, int r, Counter counter,
+                                      LocalScorer scorer, double best, int nChosen) {
+        int rows = data.rows();
+        int bestCand = -1;
+        for (int pos2 = 0; pos2 < pos; pos2++) {
+            int cand = order[pos2];
+            if (isParent[cand] || !filter.allows(node, cand)) {
+                continue;
+            }
+            int cc = card[cand];
+            long cells = (long) q * cc * r;
+            if (cells > MAX_CELLS) {
+                throw new IllegalArgumentException("K2: node " + data.variable(node).name() + " with "
+                        + (nChosen + 1) + " parents would need " + cells + " counts; lower maxParents");
+            }
+            int stride = q * r;
+            int[] xc = data.column(cand);
+            int[] with = counter.keys;
+            // the candidate is the slowest digit of the configuration
+            for (int k = 0; k < rows; k++) {
+                with[k] = xc[k] * stride + cell[k];
+            }
+            double s = counter.score(scorer, with, q * cc, r);
+            if (s > best) {
+                best = s;
+                bestCand = cand;
+            }
+        }
+        return new Pick(bestCand, best);
     }
 
     /**
