@@ -206,7 +206,6 @@ public final class BenchViCommand implements Callable<Integer> {
                 ValueIteration.solve(g, o.withMaxIterations(5)); // warm-up
                 double[] java = new double[rounds];
                 double[] c = new double[rounds];
-                String agree = "";
                 for (int r = 0; r < rounds; r++) {
                     List<Long> sweeps = new ArrayList<>();
                     Solution s = ValueIteration.solve(g, o, (it, res, ns) -> sweeps.add(ns));
@@ -218,18 +217,7 @@ public final class BenchViCommand implements Callable<Integer> {
                             r + 1, java[r] * 1e3, s.iterations(), median(sweeps) / 1e6, s.residual(), s.nanos() / 1e9,
                             java[r] / bound);
                     if (peerCsr != null) {
-                        Map<String, Object> m = peer(peerCsr, threads, dir.toString(), Integer.toString(g.stateCount()),
-                                "f64", Double.toString(base.stopThreshold()), Double.toString(base.gamma()));
-                        c[r] = number(m, "s_per_sweep");
-                        Path vf = dir.resolve("V_f64.f64");
-                        agree = "no values written";
-                        if (Files.isRegularFile(vf)) {
-                            double[] cv = CsrFiles.readDoubles(vf);
-                            agree = cv.length == g.stateCount() ? String.format(Locale.ROOT, "max |V_java - V_c| = %.3g",
-                                    maxDiff(cv, s.values())) : "values of another size";
-                        }
-                        out.printf("    C CSR,  %d thread%s, round %d: %.2f ms per sweep (mean of %d); %s%n", threads,
-                                threads == 1 ? " " : "s", r + 1, c[r] * 1e3, (long) number(m, "sweeps"), agree);
+                        c[r] = peerRound(out, g, dir, threads, r, s, base);
                     }
                     out.flush();
                 }
@@ -257,6 +245,28 @@ public final class BenchViCommand implements Callable<Integer> {
                 Files.deleteIfExists(dir);
             }
         }
+    }
+
+    /**
+     * One round of the C peer on the grid's CSR in {@code dir} with {@code threads} threads: prints its
+     * time per sweep and how far its values are from Java's solution {@code s}; returns its seconds
+     * per sweep.
+     */
+    private double peerRound(PrintWriter out, FlatMdp g, Path dir, int threads, int r, Solution s,
+                             ValueIterationOptions base) throws Exception {
+        Map<String, Object> m = peer(peerCsr, threads, dir.toString(), Integer.toString(g.stateCount()),
+                "f64", Double.toString(base.stopThreshold()), Double.toString(base.gamma()));
+        double c = number(m, "s_per_sweep");
+        Path vf = dir.resolve("V_f64.f64");
+        String agree = "no values written";
+        if (Files.isRegularFile(vf)) {
+            double[] cv = CsrFiles.readDoubles(vf);
+            agree = cv.length == g.stateCount() ? String.format(Locale.ROOT, "max |V_java - V_c| = %.3g",
+                    maxDiff(cv, s.values())) : "values of another size";
+        }
+        out.printf("    C CSR,  %d thread%s, round %d: %.2f ms per sweep (mean of %d); %s%n", threads,
+                threads == 1 ? " " : "s", r + 1, c * 1e3, (long) number(m, "sweeps"), agree);
+        return c;
     }
 
     /**

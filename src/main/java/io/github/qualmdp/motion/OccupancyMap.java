@@ -117,6 +117,16 @@ public final class OccupancyMap {
             h *= 1.25;
             cnt = counts(domain, h);
         }
+        BitSet visited = visitedCells(domain, h, cnt, t, t1);
+        BitSet met = metCells(domain, h, cnt, t, action, moves, visited);
+        int depth = Math.max(1, (int) Math.ceil(moves.step() / h - 1e-9));
+        return new OccupancyMap(domain, h, cnt, obstacles(visited, met, depth, cnt), null, 0);
+    }
+
+    /** The cells of side {@code h} that some move's segment, from {@code t} to {@code t1}, passes through (sampled at h / 2). */
+    private static BitSet visitedCells(Box domain, double h, int[] cnt, double[][] t, double[][] t1) {
+        int k = t.length;
+        int n = k == 0 ? 0 : t[0].length;
         BitSet visited = new BitSet();
         double[] a = new double[k];
         double[] b = new double[k];
@@ -137,9 +147,7 @@ public final class OccupancyMap {
                 visited.set(index(domain, h, cnt, p));
             }
         }
-        BitSet met = metCells(domain, h, cnt, t, action, moves, visited);
-        int depth = Math.max(1, (int) Math.ceil(moves.step() / h - 1e-9));
-        return new OccupancyMap(domain, h, cnt, obstacles(visited, met, depth, cnt), null, 0);
+        return visited;
     }
 
     /**

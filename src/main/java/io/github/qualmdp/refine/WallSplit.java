@@ -119,58 +119,8 @@ final class WallSplit implements SplitCriterion {
      */
     static Candidate wallEnd(int s, Box box, int[] rows, Samples smp, int minSamples, double minSide) {
         int[][] dir = smp.directions();
-        Candidate c = Thresholds.sweep(s, box, minSide, rows, smp, minSamples, Criterion.WALL, new Thresholds.SideScore() {
-            private int v;
-            private int nAll;
-            private int bAll;
-            private double parent;
-            private int nl;
-            private int bl;
-
-            @Override
-            public boolean reset(int var) {
-                v = var;
-                nAll = 0;
-                bAll = 0;
-                for (int r : rows) {
-                    if (dir[v][smp.action[r]] == 0) {
-                        nAll++;
-                        bAll += smp.walled[r] ? 1 : 0;
-                    }
-                }
-                parent = Thresholds.gini(bAll, nAll);
-                nl = 0;
-                bl = 0;
-                return bAll * 3 >= minSamples;
-            }
-
-            @Override
-            public void add(int r) {
-                if (dir[v][smp.action[r]] == 0) {
-                    nl++;
-                    bl += smp.walled[r] ? 1 : 0;
-                }
-            }
-
-            @Override
-            public double gain(int left) {
-                int nr = nAll - nl;
-                int br = bAll - bl;
-                if (nl == 0 || nr == 0) {
-                    return 0;
-                }
-                double fl = (double) bl / nl;
-                double fr = (double) br / nr;
-                int hiB = fl >= fr ? bl : br;
-                // requiring the higher fraction >= 2 x the slip rate (estimated from the data, so that
-                // moves that slipped into a face are not taken for its end) was measured worse: 0.919 vs
-                // 0.925 mean score
-                if (hiB * 3 < minSamples || Math.max(fl, fr) < 2 * Math.min(fl, fr)) {
-                    return 0;
-                }
-                return parent - Thresholds.gini(bl, nl) - Thresholds.gini(br, nr);
-            }
-        });
+        Candidate c = Thresholds.sweep(s, box, minSide, rows, smp, minSamples, Criterion.WALL,
+                new EndScore(rows, smp, dir, minSamples));
         if (c == null) {
             return null;
         }
@@ -199,6 +149,76 @@ final class WallSplit implements SplitCriterion {
         // an end that meets a wall across it (the foot of the U's arms on its base) goes into that wall
         thr = snapToFace(v, thr, box, rows, smp, minSamples, minSide);
         return new Candidate(s, v, thr, Criterion.WALL, c.gain() / smp.action.length);
+    }
+
+    /**
+     * The score of a wall end's threshold: among the moves along the other variables (those that
+     * do not move along {@code v}), the Gini impurity of blocked moves that the split removes, where
+     * the higher blocked fraction holds a third of {@code minSamples} and is at least twice the lower.
+     */
+    private static final class EndScore implements Thresholds.SideScore {
+        private final int[] rows;
+        private final Samples smp;
+        private final int[][] dir;
+        private final int minSamples;
+
+        private int v;
+        private int nAll;
+        private int bAll;
+        private double parent;
+        private int nl;
+        private int bl;
+
+        @Override
+        public boolean reset(int var) {
+            v = var;
+            nAll = 0;
+            bAll = 0;
+            for (int r : rows) {
+                if (dir[v][smp.action[r]] == 0) {
+                    nAll++;
+                    bAll += smp.walled[r] ? 1 : 0;
+                }
+            }
+            parent = Thresholds.gini(bAll, nAll);
+            nl = 0;
+            bl = 0;
+            return bAll * 3 >= minSamples;
+        }
+
+        @Override
+        public void add(int r) {
+            if (dir[v][smp.action[r]] == 0) {
+                nl++;
+                bl += smp.walled[r] ? 1 : 0;
+            }
+        }
+
+        @Override
+        public double gain(int left) {
+            int nr = nAll - nl;
+            int br = bAll - bl;
+            if (nl == 0 || nr == 0) {
+                return 0;
+            }
+            double fl = (double) bl / nl;
+            double fr = (double) br / nr;
+            int hiB = fl >= fr ? bl : br;
+            // requiring the higher fraction >= 2 x the slip rate (estimated from the data, so that
+            // moves that slipped into a face are not taken for its end) was measured worse: 0.919 vs
+            // 0.925 mean score
+            if (hiB * 3 < minSamples || Math.max(fl, fr) < 2 * Math.min(fl, fr)) {
+                return 0;
+            }
+            return parent - Thresholds.gini(bl, nl) - Thresholds.gini(br, nr);
+        }
+
+        EndScore(int[] rows, Samples smp, int[][] dir, int minSamples) {
+            this.rows = rows;
+            this.smp = smp;
+            this.dir = dir;
+            this.minSamples = minSamples;
+        }
     }
 
     /**
