@@ -66,12 +66,12 @@ public record ModelScenario(Scenario scenario, String source, String learnedIn) 
                     + RunLayout.SCENARIO + " is beside it; name the scenario to evaluate it in: qualmdp evaluate "
                     + "--model " + model + " SCENARIO");
         }
-        if (local != null && Provenances.scenario(local).sha256().equals(sha)) {
+        if (local != null && Provenances.recordedAs(local, sha)) {
             return new ModelScenario(local, beside.toString(), name);
         }
         if (Scenarios.bundledNames().contains(name)) {
             Scenario b = Scenarios.load(name);
-            if (Provenances.scenario(b).sha256().equals(sha)) {
+            if (Provenances.recordedAs(b, sha)) {
                 return new ModelScenario(b, "bundled", name);
             }
         }

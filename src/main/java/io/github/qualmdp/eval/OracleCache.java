@@ -4,6 +4,7 @@ import io.github.qualmdp.files.Hashes;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
 import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.ScenarioWriter;
 import io.github.qualmdp.sim.World;
 
 import java.io.ByteArrayInputStream;
@@ -23,11 +24,18 @@ import java.util.Arrays;
  * again. The file names what the oracle was computed from (the digest of the scenario, and of the
  * scenario, discount, oracle options and algorithm version together) and ends with the SHA-256 of
  * everything before it; it is used only when both match and every action and value is valid, and
- * is recomputed otherwise. Layout: magic {@code QOR3}, scenario digest and key (UTF), cell size,
- * sweeps, cell count, the actions (int) and values (double) of every cell, the 32-byte digest.
+ * is recomputed otherwise. Layout: magic {@code QOR4}, scenario digest and key (UTF), cell size,
+ * sweeps, cell count, the actions (int) and values (double) of every cell, the 32-byte digest. The
+ * scenario digest is {@link ScenarioWriter#digest}'s, over the scenario's canonical JSON, so that
+ * renaming a field of a Java record changes no cache. A cache of the previous format ({@code QOR3},
+ * its digests over the records' {@code toString()}) is still a qualmdp cache: it is replaced
+ * without {@code --force}, recomputed by a run (its key is never taken for a new one) and still read
+ * for the figures of the run that wrote it.
  */
 public final class OracleCache {
-    private static final int MAGIC = 0x514f5233; // "QOR3"
+    private static final int MAGIC = 0x514f5234; // "QOR4"
+    /** The previous format's magic: digests over the records' {@code toString()}. */
+    private static final int MAGIC_3 = 0x514f5233; // "QOR3"
     /** Bumped when the oracle's computation changes, so that older caches are not taken for new ones. */
     private static final String ALGORITHM = "oracle/2"; // 2: exact transitions as stencils away from obstacles
 
@@ -36,7 +44,7 @@ public final class OracleCache {
 
     /** What an oracle for these inputs is keyed by: the digest of scenario, discount, options and algorithm. */
     public static String key(Scenario scenario, double gamma, Oracle.Options o) {
-        return Hashes.sha256(ALGORITHM + "|" + scenario + "|" + gamma + "|" + o);
+        return Hashes.sha256(ALGORITHM + "|" + ScenarioWriter.digest(scenario) + "|" + gamma + "|" + o);
     }
 
     /**
@@ -88,7 +96,7 @@ public final class OracleCache {
             MessageDigest md = sha256();
             DataOutputStream d = new DataOutputStream(new java.security.DigestOutputStream(out, md));
             d.writeInt(MAGIC);
-            d.writeUTF(Hashes.sha256(scenario.toString()));
+            d.writeUTF(ScenarioWriter.digest(scenario));
             d.writeUTF(key);
             d.writeDouble(oracle.cell());
             d.writeInt(oracle.iterations());
@@ -113,7 +121,8 @@ public final class OracleCache {
      */
     public static boolean isCache(Path file) {
         byte[] bytes = Files.isRegularFile(file, LinkOption.NOFOLLOW_LINKS) ? intact(file) : null;
-        return bytes != null && bytes.length >= 4 && ByteBuffer.wrap(bytes).getInt() == MAGIC;
+        int magic = bytes != null && bytes.length >= 4 ? ByteBuffer.wrap(bytes).getInt() : 0;
+        return magic == MAGIC || magic == MAGIC_3;
     }
 
     /** The bytes of {@code cache} before its digest when the digest matches them, else null. */
@@ -143,10 +152,14 @@ public final class OracleCache {
             return null;
         }
         try (DataInputStream in = new DataInputStream(new ByteArrayInputStream(body))) {
-            if (in.readInt() != MAGIC) {
+            int magic = in.readInt();
+            // a cache of the previous format serves the figures of its run, never a run's lookup by key
+            boolean previous = magic == MAGIC_3 && key == null;
+            if (magic != MAGIC && !previous) {
                 return null;
             }
-            if (!in.readUTF().equals(Hashes.sha256(scenario.toString()))) {
+            String digest = previous ? Hashes.sha256(scenario.toString()) : ScenarioWriter.digest(scenario);
+            if (!in.readUTF().equals(digest)) {
                 return null;
             }
             String k = in.readUTF();

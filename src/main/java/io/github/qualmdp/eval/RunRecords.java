@@ -6,6 +6,7 @@ import io.github.qualmdp.learn.LearnOptions;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.Provenances;
 import io.github.qualmdp.scenario.Scenario;
+import io.github.qualmdp.scenario.ScenarioWriter;
 import io.github.qualmdp.sim.DynamicSystem;
 import io.github.qualmdp.files.Hashes;
 
@@ -24,7 +25,7 @@ public final class RunRecords {
 
     /** The record input of a scenario: its name and the digest of its canonical text. */
     public static RunRecord.Input scenario(Scenario s) {
-        return new RunRecord.Input("scenario", s.name(), Hashes.sha256(s.toString()), null);
+        return new RunRecord.Input("scenario", s.name(), ScenarioWriter.digest(s), null);
     }
 
     /** The record input of a simulated system other than a scenario's: its name and the digest of its constants. */

@@ -24,9 +24,19 @@ public final class Provenances {
                 versions());
     }
 
-    /** How a model records scenario {@code s}: its name and the digest of its canonical text. */
+    /** How a model records scenario {@code s}: its name and the digest of its canonical JSON ({@code ScenarioWriter.digest}). */
     public static Provenance.Scenario scenario(io.github.qualmdp.scenario.Scenario s) {
-        return new Provenance.Scenario(s.name(), io.github.qualmdp.files.Hashes.sha256(s.toString()));
+        return new Provenance.Scenario(s.name(), io.github.qualmdp.scenario.ScenarioWriter.digest(s));
+    }
+
+    /**
+     * Whether {@code sha256} is how a model file records scenario {@code s}: its digest now, or the
+     * digest of its {@code toString()} that the previous version recorded (such a model stays
+     * evaluable in its scenario).
+     */
+    public static boolean recordedAs(io.github.qualmdp.scenario.Scenario s, String sha256) {
+        return scenario(s).sha256().equals(sha256)
+                || io.github.qualmdp.files.Hashes.sha256(s.toString()).equals(sha256);
     }
 
     /** The learning options as recorded (rewards at t). */

@@ -17,6 +17,15 @@ public final class ScenarioWriter {
     private ScenarioWriter() {
     }
 
+    /**
+     * The scenario's digest: the SHA-256 of its canonical JSON ({@link #json}, the file as qualmdp
+     * writes it), not of a record's {@code toString()}, so that renaming a Java field changes no
+     * digest, no model's provenance and no oracle cache.
+     */
+    public static String digest(Scenario s) {
+        return io.github.qualmdp.files.Hashes.sha256(json(s));
+    }
+
     /** The scenario file's JSON text, ending with a newline. */
     public static String json(Scenario s) {
         StringBuilder b = new StringBuilder("{\n");

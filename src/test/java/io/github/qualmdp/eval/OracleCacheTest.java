@@ -122,4 +122,62 @@ class OracleCacheTest {
         assertArrayEquals(before, Files.readAllBytes(f));
         assertEquals(fresh.states(), OracleCache.read(scenario, world, f).states());
     }
+
+    /**
+     * A cache as the previous format wrote it, by that format's layout (magic QOR3, digests over the
+     * records' toString()), written here independently of OracleCache's writer.
+     */
+    static byte[] previousFormat(Oracle o) throws Exception {
+        java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+        java.io.DataOutputStream d = new java.io.DataOutputStream(bytes);
+        d.writeInt(0x514f5233);
+        d.writeUTF(io.github.qualmdp.files.Hashes.sha256(scenario.toString()));
+        d.writeUTF(io.github.qualmdp.files.Hashes.sha256("oracle/2|" + scenario + "|" + scenario.discount() + "|"
+                + options));
+        d.writeDouble(o.cell());
+        d.writeInt(o.iterations());
+        d.writeInt(o.policyArray().length);
+        for (int a : o.policyArray()) {
+            d.writeInt(a);
+        }
+        for (double v : o.valuesArray()) {
+            d.writeDouble(v);
+        }
+        d.flush();
+        byte[] body = bytes.toByteArray();
+        byte[] sum = java.security.MessageDigest.getInstance("SHA-256").digest(body);
+        byte[] all = Arrays.copyOf(body, body.length + sum.length);
+        System.arraycopy(sum, 0, all, body.length, sum.length);
+        return all;
+    }
+
+    @Test
+    void aCacheOfThePreviousFormatIsQualmdpsIsRecomputedByARunAndStillServesItsFigures() throws Exception {
+        Path f = tmp.resolve("oracle.bin");
+        Files.write(f, previousFormat(fresh));
+        assertTrue(OracleCache.isCache(f), "replaced without --force: it is qualmdp's");
+        assertNull(OracleCache.lookup(scenario, world, scenario.discount(), options, f),
+                "its key over toString() is never taken for a new one");
+        assertSameOracle(fresh, OracleCache.read(scenario, world, f));
+        Oracle again = OracleCache.solve(scenario, world, scenario.discount(), options, f, true);
+        assertSameOracle(fresh, again);
+        assertEquals(0x514f5234, ByteBuffer.wrap(Files.readAllBytes(f)).getInt(), "rewritten in the new format");
+        assertNotNull(OracleCache.lookup(scenario, world, scenario.discount(), options, f));
+    }
+
+    @Test
+    void theScenarioDigestIsTheSha256OfItsCanonicalJsonFile() throws Exception {
+        Path file = tmp.resolve("s.json");
+        Files.writeString(file, io.github.qualmdp.scenario.ScenarioWriter.json(scenario));
+        byte[] sum = java.security.MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(file));
+        StringBuilder hex = new StringBuilder();
+        for (byte b : sum) {
+            hex.append(String.format("%02x", b));
+        }
+        assertEquals(hex.toString(), io.github.qualmdp.scenario.ScenarioWriter.digest(scenario));
+        // the file read back is the same scenario, with the same digest; another discount is another
+        assertEquals(hex.toString(), io.github.qualmdp.scenario.ScenarioWriter.digest(Scenarios.read(file)));
+        assertTrue(!hex.toString().equals(io.github.qualmdp.scenario.ScenarioWriter.digest(
+                scenario.withDiscount(0.5))));
+    }
 }
