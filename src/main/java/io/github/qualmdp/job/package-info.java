@@ -1,7 +1,8 @@
 /**
  * The use cases, between the command line and the domain: one job per thing a user asks for
  * ({@link io.github.qualmdp.job.LearnJob learn a log}, {@link io.github.qualmdp.job.RunJob run a
- * simulated system}, {@link io.github.qualmdp.job.EvaluateJob score a model},
+ * simulated system}, {@link io.github.qualmdp.job.CompareJob compare the models over systems},
+ * {@link io.github.qualmdp.job.EvaluateJob score a model},
  * {@link io.github.qualmdp.job.ActJob answer a policy}, {@link io.github.qualmdp.job.ExploreJob
  * explore}, {@link io.github.qualmdp.job.AbstractJob abstract a log},
  * {@link io.github.qualmdp.job.FiguresJob redraw a folder's figures}). Each takes one settings
