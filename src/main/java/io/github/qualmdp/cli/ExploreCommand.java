@@ -32,8 +32,8 @@ public final class ExploreCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
-            description = ScenarioFlags.SCENARIO + " (default: " + Scenarios.DEFAULT + ").")
+    @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = Scenarios.DEFAULT,
+            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
     String scenario;
 
     @Mixin

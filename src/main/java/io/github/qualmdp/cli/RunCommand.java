@@ -36,8 +36,8 @@ public final class RunCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO",
-            description = ScenarioFlags.SCENARIO + " (default: " + SimulatedSystem.DEFAULT_SCENARIO + ").")
-    String scenario;
+            description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
+    String scenario = SimulatedSystem.DEFAULT_SCENARIO;
 
     @Mixin
     SystemFlag system = new SystemFlag();

@@ -24,13 +24,13 @@ final class SystemFlag {
 
     /**
      * The system asked for: {@code --system}'s control system, else the robot world of
-     * {@code scenario} (null: the default scenario); both given is a usage error.
+     * {@code scenario} (the positional, or its default); both given on the command line is a usage error.
      */
     SimulatedSystem resolve(CommandSpec spec, String scenario, Double discount) {
         if (system == null) {
-            return SimulatedSystem.Robot.load(scenario != null ? scenario : SimulatedSystem.DEFAULT_SCENARIO, discount);
+            return SimulatedSystem.Robot.load(scenario, discount);
         }
-        if (scenario != null) {
+        if (spec.commandLine().getParseResult().hasMatchedPositional(0)) {
             throw new ParameterException(spec.commandLine(), "give a SCENARIO or --system, not both");
         }
         return SimulatedSystem.Control.parse(system, discount);
