@@ -2,6 +2,7 @@ package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.job.ExploreJob;
+import io.github.qualmdp.job.SimulatedSystem;
 import io.github.qualmdp.scenario.Scenario;
 import io.github.qualmdp.scenario.Scenarios;
 
@@ -22,7 +23,8 @@ import picocli.CommandLine.Model.CommandSpec;
             "Explores a scenario's simulated world at random and writes the transitions as an ARFF file "
                 + "(or CSV, for an --out name ending in .csv) (x_t, y_t, boundX_t, boundY_t, action, x_t1, y_t1, boundX_t1, boundY_t1, reward), "
                 + "the input of 'qualmdp learn'. Episodes start at uniformly drawn free positions and take "
-                + "uniformly random actions; the same scenario and seed give a byte-identical file.",
+                + "uniformly random actions; the same scenario and seed give a byte-identical file. With --system, "
+                + "a control system is explored instead, from its own starts, its log's columns its state variables.",
             ""},
         footer = {"", "Bundled scenarios: one-goal, multi-goal, goals-and-pits, mixed, u-trap, many-goals, walls-with-gaps.",
             "Example: qualmdp explore mixed --transitions 50000 --seed 7"})
@@ -33,6 +35,9 @@ public final class ExploreCommand implements Callable<Integer> {
     @Parameters(index = "0", arity = "0..1", paramLabel = "SCENARIO", defaultValue = Scenarios.DEFAULT,
             description = ScenarioFlags.SCENARIO + " (default: ${DEFAULT-VALUE}).")
     String scenario;
+
+    @Mixin
+    SystemFlag system = new SystemFlag();
 
     @Option(names = "--out", paramLabel = "FILE",
             description = "Output file: CSV when it ends in .csv, else ARFF (default: output/<scenario name>/exploration.arff).")
@@ -59,7 +64,7 @@ public final class ExploreCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Scenario s = Scenarios.load(scenario);
+        SimulatedSystem s = system.resolve(spec, scenario, null);
         ExploreJob.Settings settings;
         try {
             settings = ExploreJob.Settings.of(s, transitions, episodeLength, seed, out, force.force);
