@@ -72,6 +72,16 @@ public final class Refiner {
      */
     static final int OVER_BUDGET_BASE_LEAVES = 1;
 
+    /**
+     * The most reward variables whose reference grid (on a log without a robot's motion) has the same
+     * count of cells on every variable ({@link #evenCells}); a log of more keeps square cells. Both
+     * were measured on held-out systems: with two variables even cells scored higher (pendulum
+     * 101-200 0.826 against 0.768, mountain car 101-110 0.789 against 0.668, double integrator
+     * even), with four lower (cart-pole 101-106 0.066 against 0.46: 4 cells on θ̇, not 12), so even
+     * cells are used only where they were shown to help.
+     */
+    static final int EVEN_CELLS_MAX_VARIABLES = 2;
+
     /** Refines {@code base}, learned from {@code data}, re-learning with {@code base}'s options. */
     public static Refinement refine(LearnedModel base, TransitionDataset data, RefineOptions o) {
         return refine(base, data, o, base.options());
@@ -162,10 +172,10 @@ public final class Refiner {
             if (learn.motion() == null || !robotMotion) {
                 // without the motion prior a cell's moves are its own samples alone: a reference of
                 // a few samples a cell and action is noise, so it gets UNPRIORED_REFERENCE_SAMPLES a
-                // cell; a log that is not a robot's gets as many cells on each variable whatever its
-                // units (a robot's area is measured in metres on both axes: square cells, as before)
+                // cell; a log of up to EVEN_CELLS_MAX_VARIABLES variables that is not a robot's gets
+                // as many cells on each whatever its units (a robot's area is in metres on both axes)
                 long fit = Math.max(1, data.size() / UNPRIORED_REFERENCE_SAMPLES);
-                if (robotMotion) {
+                if (robotMotion || base0.variables().size() > EVEN_CELLS_MAX_VARIABLES) {
                     cell = Math.max(cell, Learner.finestCell(base0.domain(), fit));
                 } else {
                     cells = evenCells(base0.domain(), Math.min(learn.limits().qStates(), fit));
