@@ -1,11 +1,14 @@
 package io.github.qualmdp.cli;
 
 import io.github.qualmdp.files.RunRecord;
+import io.github.qualmdp.job.DeclaredVariables;
+import io.github.qualmdp.job.GridCellSpec;
 import io.github.qualmdp.job.LearnJob;
 import io.github.qualmdp.learn.RewardTime;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -49,8 +52,33 @@ public final class LearnCommand implements Callable<Integer> {
     @Option(names = "--discount", paramLabel = "GAMMA", description = "Discount factor in (0, 1) (default: ${DEFAULT-VALUE}).")
     double discount = LearnJob.DEFAULT_DISCOUNT;
 
-    @Mixin
-    GridCellFlag gridCell = new GridCellFlag();
+    @Option(names = GridCellFlag.NAME, paramLabel = "SIZE|VAR=SIZE,…", description = "Cell size of the grid "
+            + "baseline, in the units of the log's numeric variables: one SIZE for every variable (0.5 is 50 cm of a "
+            + "log in metres; say 500 for millimetres), or a size per variable, VAR=SIZE,VAR=SIZE (theta=0.314,"
+            + "theta_dot=0.8; a variable not named gets the default below). Default: the data decide. A log whose "
+            + "moves are a robot's (the motion check: a move's displacement does not depend on where it starts) gets "
+            + "0.5 on every variable; any other gets 20 cells a side over each variable's range (its --bounds or "
+            + "--periodic, else its observed range) on two variables, round(20^(2/d)) on d, about 400 cells in all, "
+            + "since one size in the log's units gives a variable of small range (a car's velocity of range 0.14) a "
+            + "single cell. The cells chosen are printed; a variable left a single cell is warned about.")
+    String gridCell;
+
+    @Option(names = DeclaredVariables.BOUNDS, split = ",", paramLabel = "VAR=LO:HI", description = "Declares a numeric "
+            + "variable's bounds (repeatable, or a comma-separated list): they are the model's domain (the Q-tree's "
+            + "bounds, the grid's, equal-width discretizers', and the states act accepts) instead of the observed "
+            + "minimum and maximum. A value of the log outside them is clipped to them, counted in a warning: bounds "
+            + "are the limits a user knows, and a value a little beyond is noise whose state is the edge (act --clip "
+            + "does the same). Default: none, the observed range.")
+    List<String> bounds = new ArrayList<>();
+
+    @Option(names = DeclaredVariables.PERIODIC, split = ",", paramLabel = "VAR=LO:HI", description = "Declares that a "
+            + "numeric variable lives on a circle of period HI - LO (an angle: theta=-3.14159265:3.14159265): its "
+            + "values are wrapped into [LO, HI), its moves (the motion check and prior, the refinement's criteria) go "
+            + "the short way round, boxes at both ends of the period are neighbours, and act wraps a state into the "
+            + "period (theta=7 is 7 - 2π, never refused). The bounds are the period. Recorded in the model file "
+            + "(format qualmdp-model/2). A variable that jumps by more than half its range in over 2% of the "
+            + "transitions is warned about. Default: none.")
+    List<String> periodic = new ArrayList<>();
 
     @Option(names = "--grid", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "Also learn the grid baseline (default); --no-grid skips it.")
@@ -96,7 +124,9 @@ public final class LearnCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         LearnJob.Settings settings = LearnJob.Settings.of(data, logFlags.settings(), out, force.force, rewardOf,
-                discount, grid, gridCell.cell, seed, model.settings(), refineFlags.settings(), exportFlags.exports());
+                discount, grid, gridCell == null ? null : GridCellSpec.parse(gridCell),
+                DeclaredVariables.parse(bounds, periodic), seed, model.settings(), refineFlags.settings(),
+                exportFlags.exports());
         LearnJob.Result r = new LearnJob(settings, output.progress(spec)).run();
         if (output.json) {
             OutputFlags.printJson(spec, new Json(r.folder().toString(), r.record(), r.warnings()));

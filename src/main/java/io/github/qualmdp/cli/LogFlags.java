@@ -48,8 +48,17 @@ public final class LogFlags {
             + "episode; no transition crosses from one episode to the next. Without it the whole file is one episode.")
     String episodeColumn;
 
+    @Option(names = "--terminal-col", paramLabel = "NAME", description = "The column (0/1 or true/false) saying "
+            + "that the row's next state ended its episode: a terminal state, absorbing, with no reward after it (a "
+            + "goal that ends an episodic task). With --steps, each transition takes the flag of its earlier row, like "
+            + "its action and reward. A value that is not 0, 1, true or false is refused at its line. A log qualmdp "
+            + "writes of a system with terminal states has such a column, named terminal. Without it no state is "
+            + "terminal.")
+    String terminalColumn;
+
     /** The settings these flags give. */
     public LogSettings settings() {
-        return new LogSettings(actionColumn, rewardColumn, delimiter, ignore, skipIncomplete, steps, episodeColumn);
+        return new LogSettings(actionColumn, rewardColumn, delimiter, ignore, skipIncomplete, steps, episodeColumn,
+                terminalColumn);
     }
 }

@@ -289,6 +289,14 @@ final class ArffLogReader {
             }
             throw t.error(c, "missing value '?' (a transition needs every value)");
         }
+        if (t.isTerminal(c)) {
+            int f = TerminalFlags.parse(src, off, len);
+            if (f < 0) {
+                throw t.error(c, LogInput.quote(src, off, len) + ": " + TerminalFlags.EXPECTED);
+            }
+            t.rowNum[c] = f;
+            return;
+        }
         switch (t.kind[c]) {
             case NUMERIC -> {
                 double v = StrictNumbers.parse(src, off, len);

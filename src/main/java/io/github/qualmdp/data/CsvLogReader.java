@@ -174,9 +174,10 @@ final class CsvLogReader {
             }
         }
         int episode = ep == null ? -1 : index.get(ep);
+        int end = terminalOfSteps(format, index, listed);
         List<Integer> state = new ArrayList<>();
         for (int c = 0; c < w; c++) {
-            if (c != a && c != r && c != episode && !format.ignoredColumns().contains(names.get(c))) {
+            if (c != a && c != r && c != episode && c != end && !format.ignoredColumns().contains(names.get(c))) {
                 state.add(c);
             }
         }
@@ -194,11 +195,17 @@ final class CsvLogReader {
             }
         }
         int k = state.size();
-        // the transition columns: v_t…, action, v_t1…, reward; each from a step column of the earlier row or the later
+        // the transition columns: v_t…, action, v_t1…, reward (and the terminal flag); each from a step column of
+        // the earlier row or the later
         List<String> pairNames = new ArrayList<>();
-        int[] from = new int[2 * k + 2];
-        boolean[] earlier = new boolean[2 * k + 2];
-        String[] shown = new String[2 * k + 2];
+        int width = 2 * k + 2 + (end >= 0 ? 1 : 0);
+        int[] from = new int[width];
+        boolean[] earlier = new boolean[width];
+        String[] shown = new String[width];
+        if (end >= 0) {
+            from[width - 1] = end; // the flag of the earlier row: its next state ended the episode
+            earlier[width - 1] = true;
+        }
         for (int v = 0; v < k; v++) {
             from[v] = state.get(v);
             earlier[v] = true;
@@ -211,7 +218,7 @@ final class CsvLogReader {
         for (int c = 0; c < from.length; c++) {
             String n = names.get(from[c]);
             shown[c] = n;
-            pairNames.add(c == k || c == 2 * k + 1 ? n : n + (earlier[c] ? StateVariable.AT_T : StateVariable.AT_T1));
+            pairNames.add(c == k || c >= 2 * k + 1 ? n : n + (earlier[c] ? StateVariable.AT_T : StateVariable.AT_T1));
         }
         stepNames = names.toArray(new String[0]);
         LogTable t = new LogTable(in, pairNames, null, format.withIgnored(List.of()), "column");
@@ -227,6 +234,19 @@ final class CsvLogReader {
             throw t.outOfMemory();
         }
         return t.build();
+    }
+
+    /** The step column of the terminal flag, -1 when none is named; refuses a name not in the header. */
+    private int terminalOfSteps(LogFormat format, java.util.Map<String, Integer> index, String listed) {
+        String name = format.terminalColumn();
+        if (name == null) {
+            return -1;
+        }
+        Integer c = index.get(name);
+        if (c == null) {
+            throw in.error("--terminal-col: no column named " + LogInput.quote(name) + " (" + listed + ")");
+        }
+        return c;
     }
 
     private static String shortList(List<String> names) {
@@ -427,6 +447,10 @@ final class CsvLogReader {
             throw t.error(c, "missing value " + LogInput.quote(src, off, len) + " (a NaN; a transition needs every "
                     + "value: drop the row or fill it in)");
         }
+        if (t.isTerminal(c)) {
+            t.rowNum[c] = flag(t, c);
+            return;
+        }
         switch (k) {
             case NUMERIC -> t.rowNum[c] = number(t, c);
             case NOMINAL -> t.rowCode[c] = intern(t, c, problem);
@@ -493,6 +517,14 @@ final class CsvLogReader {
             n--;
         }
         return n == 3 && (src[i] | 0x20) == 'n' && (src[i + 1] | 0x20) == 'a' && (src[i + 2] | 0x20) == 'n';
+    }
+
+    private double flag(LogTable t, int c) {
+        int f = TerminalFlags.parse(src, off, len);
+        if (f < 0) {
+            throw t.error(c, LogInput.quote(src, off, len) + ": " + TerminalFlags.EXPECTED);
+        }
+        return f;
     }
 
     private double number(LogTable t, int c) {

@@ -23,9 +23,12 @@ import java.util.Set;
  *                       variable of its own name
  * @param episodeColumn  with {@code steps}, the column that names each row's episode; null: the whole file
  *                       is one episode
+ * @param terminalColumn the column that says, 0/1 or true/false, whether the row's next state ended its
+ *                       episode (a terminal state: absorbing, no reward after it); of a log of steps, the
+ *                       earlier row's, like the action and the reward; null: no row is terminal
  */
 public record LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns,
-                        boolean skipIncomplete, boolean steps, String episodeColumn) {
+                        boolean skipIncomplete, boolean steps, String episodeColumn, String terminalColumn) {
     /** {@code action}, {@code reward}, delimiter detected, nothing ignored. */
     public static final LogFormat DEFAULT = new LogFormat(TransitionSchema.ACTION, TransitionSchema.REWARD, null,
             List.of());
@@ -39,6 +42,12 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
     public LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns,
                      boolean skipIncomplete) {
         this(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, false, null);
+    }
+
+    /** A format without a terminal column. */
+    public LogFormat(String actionColumn, String rewardColumn, Character delimiter, List<String> ignoredColumns,
+                     boolean skipIncomplete, boolean steps, String episodeColumn) {
+        this(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, steps, episodeColumn, null);
     }
 
     /** Delimiters tried, in this order of preference, when none is given. */
@@ -74,6 +83,15 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
                         : "an ignored") + " column");
             }
         }
+        if (terminalColumn != null) {
+            checkName("terminal column", terminalColumn);
+            if (terminalColumn.equals(actionColumn) || terminalColumn.equals(rewardColumn)
+                    || terminalColumn.equals(episodeColumn) || ignoredColumns.contains(terminalColumn)) {
+                throw new IllegalArgumentException("column '" + terminalColumn + "' cannot be the terminal column: it is "
+                        + "the " + (terminalColumn.equals(actionColumn) ? "action" : terminalColumn.equals(rewardColumn)
+                        ? "reward" : terminalColumn.equals(episodeColumn) ? "episode" : "an ignored") + " column");
+            }
+        }
         if (delimiter != null) {
             char d = delimiter;
             if (d == '"' || d == '\n' || d == '\r' || d == '.' || d == '-' || d == '+' || Character.isLetterOrDigit(d)
@@ -92,22 +110,44 @@ public record LogFormat(String actionColumn, String rewardColumn, Character deli
 
     /** This format with another delimiter (null: detect). */
     public LogFormat withDelimiter(Character d) {
-        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns, skipIncomplete, steps, episodeColumn);
+        return new LogFormat(actionColumn, rewardColumn, d, ignoredColumns, skipIncomplete, steps, episodeColumn,
+                terminalColumn);
     }
 
     /** This format with the given columns ignored. */
     public LogFormat withIgnored(List<String> columns) {
-        return new LogFormat(actionColumn, rewardColumn, delimiter, columns, skipIncomplete, steps, episodeColumn);
+        return new LogFormat(actionColumn, rewardColumn, delimiter, columns, skipIncomplete, steps, episodeColumn,
+                terminalColumn);
     }
 
     /** This format, skipping rows with a missing value or not. */
     public LogFormat withSkipIncomplete(boolean skip) {
-        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skip, steps, episodeColumn);
+        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skip, steps, episodeColumn,
+                terminalColumn);
     }
 
     /** This format of one row per time step, episodes named by {@code episode} (null: one episode). */
     public LogFormat withSteps(String episode) {
-        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, true, episode);
+        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, true, episode,
+                terminalColumn);
+    }
+
+    /**
+     * The record's text, without the terminal column when there is none: the same text as before
+     * that column existed, which run records quote.
+     */
+    @Override
+    public String toString() {
+        return "LogFormat[actionColumn=" + actionColumn + ", rewardColumn=" + rewardColumn + ", delimiter=" + delimiter
+                + ", ignoredColumns=" + ignoredColumns + ", skipIncomplete=" + skipIncomplete + ", steps=" + steps
+                + ", episodeColumn=" + episodeColumn + (terminalColumn == null ? "" : ", terminalColumn=" + terminalColumn)
+                + "]";
+    }
+
+    /** This format with terminal column {@code column} (null: none). */
+    public LogFormat withTerminal(String column) {
+        return new LogFormat(actionColumn, rewardColumn, delimiter, ignoredColumns, skipIncomplete, steps, episodeColumn,
+                column);
     }
 
     /**

@@ -20,7 +20,7 @@ import java.util.Map;
  */
 final class LogTable {
     /** What a column holds. */
-    enum Role { IGNORED, STATE_T, STATE_T1, ACTION, REWARD }
+    enum Role { IGNORED, STATE_T, STATE_T1, ACTION, REWARD, TERMINAL }
 
     /** How a column's values are stored. */
     enum Kind {
@@ -56,6 +56,8 @@ final class LogTable {
     private final int[] colT1;
     private final int colAction;
     private final int colReward;
+    /** The terminal column ({@link LogFormat#terminalColumn()}), -1 when none. */
+    private final int colTerminal;
     private final LogFormat format;
     /** The scratch row. */
     final double[] rowNum;
@@ -122,6 +124,7 @@ final class LogTable {
         }
         colAction = a;
         colReward = r;
+        colTerminal = terminalColumn(index, format, file);
         for (String ig : format.ignoredColumns()) {
             if (!index.containsKey(ig)) {
                 throw InvalidInputException.at(file, "--ignore-cols: no " + kindOfColumn + " named " + LogInput.quote(ig)
@@ -141,6 +144,8 @@ final class LogTable {
                 role[c] = Role.ACTION;
             } else if (c == colReward) {
                 role[c] = Role.REWARD;
+            } else if (c == colTerminal) {
+                role[c] = Role.TERMINAL;
             } else if (format.ignoredColumns().contains(n)) {
                 role[c] = Role.IGNORED;
             } else if (n.endsWith(StateVariable.AT_T)) {
@@ -194,6 +199,8 @@ final class LogTable {
             Kind k;
             if (role[c] == Role.IGNORED) {
                 k = Kind.SKIPPED;
+            } else if (role[c] == Role.TERMINAL) {
+                k = Kind.NUMERIC; // 0 or 1, whatever its declared type: the readers parse its flags (TerminalFlags)
             } else if (declared != null) {
                 k = declared[c];
             } else {
@@ -227,6 +234,25 @@ final class LogTable {
         rowCode = new int[w];
         firstTextLine = new long[w];
         firstText = new String[w];
+    }
+
+    /** The index of the terminal column, -1 when the format names none; refuses a name not in the log. */
+    private int terminalColumn(Map<String, Integer> index, LogFormat format, Path file) {
+        String name = format.terminalColumn();
+        if (name == null) {
+            return -1;
+        }
+        Integer c = index.get(name);
+        if (c == null) {
+            throw InvalidInputException.at(file, "--terminal-col: no " + kindOfColumn + " named " + LogInput.quote(name)
+                    + didYouMean(name, null) + " (" + listed() + ")");
+        }
+        return c;
+    }
+
+    /** Whether column {@code c} is the terminal column, whose values the readers parse as flags. */
+    boolean isTerminal(int c) {
+        return c == colTerminal;
     }
 
     /**
@@ -561,7 +587,8 @@ final class LogTable {
         }
         int[] action = codes[colAction].toArray();
         double[] reward = num[colReward].toArray();
-        return TransitionDataset.ofColumns(schema, t, t1, action, reward);
+        TransitionDataset data = TransitionDataset.ofColumns(schema, t, t1, action, reward);
+        return colTerminal < 0 ? data : data.withTerminals(num[colTerminal].toArray());
     }
 
     /** The name of the q-state factor of the qualified data ({@code qtree.Abstraction.Q}), not a state variable's. */

@@ -85,6 +85,32 @@ public final class TransitionDataset {
         return schema;
     }
 
+    /** This log with row r's state at t+1 terminal where {@code flags[r]} is not 0 (none: no row is). */
+    TransitionDataset withTerminals(double[] flags) {
+        if (flags.length != size()) {
+            throw new IllegalArgumentException(flags.length + " terminal flags for " + size() + " rows");
+        }
+        boolean[] end = new boolean[flags.length];
+        boolean any = false;
+        for (int r = 0; r < end.length; r++) {
+            end[r] = flags[r] != 0;
+            any |= end[r];
+        }
+        return new TransitionDataset(schema, atT, atT1, action, reward, any ? end : null);
+    }
+
+    /**
+     * This log with schema {@code s} and the state columns {@code t} / {@code t1} (kept, not copied),
+     * the actions, rewards and terminal flags shared: what declaring a variable's range makes of it.
+     */
+    TransitionDataset withStates(TransitionSchema s, double[][] t, double[][] t1) {
+        if (s.size() != schema.size() || t.length != s.size() || t1.length != s.size()
+                || !s.actions().equals(schema.actions())) {
+            throw new IllegalArgumentException("schema " + s + " does not fit the log's " + schema);
+        }
+        return new TransitionDataset(s, t, t1, action, reward, terminal);
+    }
+
     /** Number of transitions. */
     public int size() {
         return reward.length;

@@ -67,7 +67,7 @@ public final class TransitionIO {
         return inst;
     }
 
-    /** The data set's columns in file order ({@code v_t…, action, v_t1…, reward}), for the writers. */
+    /** The data set's columns in file order ({@code v_t…, action, v_t1…, reward}, {@link #TERMINAL}), for the writers. */
     static List<ArffWriter.Column> columns(TransitionDataset data) {
         TransitionSchema s = data.schema();
         List<ArffWriter.Column> cols = new ArrayList<>();
@@ -79,8 +79,22 @@ public final class TransitionIO {
             cols.add(column(s.variable(v), s.variable(v).atT1(), data.columnT1(v)));
         }
         cols.add(ArffWriter.Column.numeric(s.rewardName(), data.rewards()));
+        if (data.hasTerminals()) {
+            double[] end = new double[data.size()];
+            for (int r = 0; r < end.length; r++) {
+                end[r] = data.terminal(r) ? 1 : 0;
+            }
+            cols.add(ArffWriter.Column.numeric(TERMINAL, end));
+        }
         return cols;
     }
+
+    /**
+     * The column, last, of a written log some of whose rows end their episode: 1 where the row's
+     * state at t+1 is terminal, else 0; {@code learn --terminal-col terminal} reads it back. A log
+     * without a terminal row has no such column, as before.
+     */
+    public static final String TERMINAL = "terminal";
 
     private static ArffWriter.Column column(StateVariable v, String name, double[] values) {
         return v.isNumeric() ? ArffWriter.Column.numeric(name, values) : ArffWriter.Column.nominal(name, v.values(), values);

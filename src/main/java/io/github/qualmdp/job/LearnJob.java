@@ -1,11 +1,13 @@
 package io.github.qualmdp.job;
 
 import io.github.qualmdp.chart.Figures;
+import io.github.qualmdp.data.DeclaredRanges;
 import io.github.qualmdp.data.LogFormat;
 import io.github.qualmdp.data.StateVariable;
 import io.github.qualmdp.data.TransitionDataset;
 import io.github.qualmdp.data.TransitionIO;
 import io.github.qualmdp.data.TransitionSchema;
+import io.github.qualmdp.data.VariableRange;
 import io.github.qualmdp.eval.RunRecords;
 import io.github.qualmdp.files.InvalidInputException;
 import io.github.qualmdp.files.OutputFiles;
@@ -29,6 +31,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Objects;
 import java.util.stream.Stream;
 
@@ -68,10 +71,13 @@ public final class LearnJob {
      * @param learn    the learning options, of discount {@code discount}
      * @param refine   the refinement (null: none); needs the reward of the state left
      * @param exports  write the Weka GUI exports
+     * @param gridSpec the grid baseline's cells as given (null: not given, the data decide; {@link GridCellSpec});
+     *                 {@code gridCell} is its one size, or the default
+     * @param ranges   the variables' declared bounds and periods ({@link DeclaredVariables}), by name
      */
     public record Settings(Path data, LogFormat format, Path out, boolean force, RewardTime rewardOf, double discount,
                            boolean grid, double gridCell, Long seed, LearnOptions learn, RefineOptions refine,
-                           boolean exports) {
+                           boolean exports, GridCellSpec gridSpec, Map<String, VariableRange> ranges) {
         public Settings {
             Objects.requireNonNull(data, "data");
             Objects.requireNonNull(format, "format");
@@ -81,6 +87,15 @@ public final class LearnJob {
             checkDiscount(discount);
             GridCell.check(Flags.GRID_CELL, gridCell);
             checkRefine(refine, rewardOf);
+            ranges = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(ranges));
+        }
+
+        /** Settings of a grid of one given size {@code gridCell} and no declared ranges. */
+        public Settings(Path data, LogFormat format, Path out, boolean force, RewardTime rewardOf, double discount,
+                        boolean grid, double gridCell, Long seed, LearnOptions learn, RefineOptions refine,
+                        boolean exports) {
+            this(data, format, out, force, rewardOf, discount, grid, gridCell, seed, learn, refine, exports,
+                    new GridCellSpec(gridCell, Map.of()), Map.of());
         }
 
         /**
@@ -90,13 +105,26 @@ public final class LearnJob {
         public static Settings of(Path data, LogSettings log, Path out, boolean force, RewardTime rewardOf,
                                   double discount, boolean grid, double gridCell, Long seed, ModelSettings model,
                                   RefineSettings refine, boolean exports) {
+            return of(data, log, out, force, rewardOf, discount, grid, new GridCellSpec(gridCell, Map.of()), Map.of(),
+                    seed, model, refine, exports);
+        }
+
+        /**
+         * {@link #of(Path, LogSettings, Path, boolean, RewardTime, double, boolean, double, Long, ModelSettings,
+         * RefineSettings, boolean)} with the grid's cells as given ({@code gridSpec}, null: not given) and the
+         * variables' declared ranges.
+         */
+        public static Settings of(Path data, LogSettings log, Path out, boolean force, RewardTime rewardOf,
+                                  double discount, boolean grid, GridCellSpec gridSpec, Map<String, VariableRange> ranges,
+                                  Long seed, ModelSettings model, RefineSettings refine, boolean exports) {
             checkDiscount(discount);
+            double gridCell = gridSpec != null && gridSpec.all() != null ? gridSpec.all() : GridCell.DEFAULT;
             GridCell.check(Flags.GRID_CELL, gridCell);
             RefineOptions r = refine.options();
             checkRefine(r, rewardOf);
             LearnOptions learn = model.options(discount);
             return new Settings(data, log.format(), out, force, rewardOf, discount, grid, gridCell, seed, learn, r,
-                    exports);
+                    exports, gridSpec, ranges);
         }
 
         private static void checkRefine(RefineOptions refine, RewardTime rewardOf) {
@@ -157,15 +185,27 @@ public final class LearnJob {
         try (Stages.Stage s = reporter.begin("read " + data.getFileName(), 0)) {
             log = TransitionIO.read(data, st.format(), readNotes::add);
         }
+        DeclaredRanges.Applied ranged = DeclaredRanges.apply(log, st.ranges(), data.toString(),
+                DeclaredVariables.BOUNDS + "/" + DeclaredVariables.PERIODIC);
+        log = ranged.data();
+        readNotes.addAll(ranged.notes());
         try {
             RewardTree.resolveVariables(log.schema(), lo.rewardVariables());
         } catch (IllegalArgumentException e) {
             throw new InvalidInputException(data + ": --reward-vars: " + e.getMessage());
         }
+        readNotes.addAll(PeriodHint.of(log));
+        GridCellSpec.Resolved gridCells = null;
         if (st.grid()) {
-            Learner.checkGrid(log, st.gridCell(), lo);
-            Learner.requireGridFeasible(Learner.gridCells(log, st.gridCell(), lo), log.schema().actions().size(),
-                    st.gridCell());
+            gridCells = GridCellSpec.resolve(st.gridSpec(), log, lo);
+            if (gridCells.all() != null) {
+                Learner.checkGrid(log, gridCells.all(), lo);
+                Learner.requireGridFeasible(Learner.gridCells(log, gridCells.all(), lo), log.schema().actions().size(),
+                        gridCells.all());
+            } else {
+                readNotes.add(gridCells.note());
+            }
+            readNotes.addAll(gridCells.singleCells(log, lo));
         }
         String sha = TransitionIO.sha256(data);
         List<String> files = files(log);
@@ -180,7 +220,7 @@ public final class LearnJob {
             reporter.live();
             // once every input is accepted: an input fault stays one line on stderr
             reporter.note(describe(data.toString(), log, st.format()));
-            record = learnInto(folder, log, sha, models, warnings);
+            record = learnInto(folder, log, sha, models, warnings, gridCells);
         }
         return new Result(st.out(), record, warnings, models.stream().map(ModelSummary::of).toList(),
                 models.get(0).rewardTree() == null ? null : models.get(0).rewardTree().summary());
@@ -205,7 +245,7 @@ public final class LearnJob {
     }
 
     private RunRecord learnInto(RunFolder.Session folder, TransitionDataset log, String sha, List<LearnedModel> models,
-                                List<String> warnings) {
+                                List<String> warnings, GridCellSpec.Resolved gridCells) {
         LearnOptions lo = st.learn();
         RewardTime rewardOf = st.rewardOf();
         TransitionDataset rewards = rewardOf.rewardSamples(log);
@@ -232,7 +272,8 @@ public final class LearnJob {
         RunFiles.writeQualitative(folder, log, q, Provenances.of(sha, log.size(), seed, q.options(), rewardOf),
                 st.exports());
         if (st.grid()) {
-            LearnedModel g = Learner.grid(log, rewards, st.gridCell(), lo, reporter);
+            LearnedModel g = gridCells.all() != null ? Learner.grid(log, rewards, gridCells.all(), lo, reporter)
+                    : Learner.grid(log, rewards, gridCells.cells(), lo, reporter);
             models.add(g);
             RunFiles.writeGrid(folder, g, Provenances.of(sha, log.size(), seed, g.options(), rewardOf));
         }
@@ -248,7 +289,7 @@ public final class LearnJob {
             folder.wrote(Figures.writeRunFigures(st.out()));
         }
         return folder.commit(RunRecords.learn(st.data().toString(), sha, log.size(), st.format(), seed, st.discount(),
-                st.grid() ? st.gridCell() : null, lo, rewardOf, st.refine(), models));
+                st.grid() ? gridCells.all() : null, lo, rewardOf, st.refine(), models));
     }
 
     /**

@@ -46,7 +46,7 @@ import com.fasterxml.jackson.databind.util.RawValue;
  * member that a reader uses; {@link #readPolicy} gives what {@code act} needs.
  */
 public final class ModelJson {
-    /** The format tag. */
+    /** The format tag of a model without declared ranges; one with them is {@code qualmdp-model/2} ({@link ModelRanges}). */
     public static final String FORMAT = "qualmdp-model/1";
     private static final ObjectMapper MAPPER = Json.MAPPER;
     private static final ObjectReader READER = Json.strictTrees();
@@ -82,10 +82,10 @@ public final class ModelJson {
 
     private static ObjectNode document(LearnedModel m, Object provenance, List<Map<String, Object>> refinements) {
         ObjectNode o = MAPPER.createObjectNode();
-        o.put("format", FORMAT);
-        o.put("kind", m.kind().label());
         Abstraction ab = m.abstraction();
         TransitionSchema schema = ab.schema();
+        o.put("format", ModelRanges.format(schema));
+        o.put("kind", m.kind().label());
         ObjectNode sch = o.putObject("schema");
         ArrayNode vars = sch.putArray("variables");
         for (StateVariable v : schema.variables()) {
@@ -93,6 +93,7 @@ public final class ModelJson {
             vn.put("name", v.name());
             if (v.isNumeric()) {
                 vn.put("type", "numeric");
+                ModelRanges.write(v, vn);
             } else {
                 vn.put("type", "nominal");
                 ArrayNode vals = vn.putArray("values");
@@ -290,9 +291,9 @@ public final class ModelJson {
             throw InvalidInputException.at(file, "empty file, expected a qualmdp model (\"format\": \"" + FORMAT + "\")");
         }
         JsonNode f = o.isObject() ? o.get("format") : null;
-        if (f == null || !f.isTextual() || !FORMAT.equals(f.asText())) {
+        if (f == null || !f.isTextual() || !ModelRanges.readable(f.asText())) {
             throw InvalidInputException.at(file, "$.format: not a qualmdp model (expected \"format\": \"" + FORMAT
-                    + "\", got " + QTreeJson.brief(f) + ")");
+                    + "\" or \"" + ModelRanges.FORMAT_RANGES + "\", got " + QTreeJson.brief(f) + ")");
         }
         return o;
     }

@@ -136,8 +136,9 @@ final class ModelReader {
             }
             throw bad("$.kind", "expected one of " + kinds + ", got " + brief(kindNode));
         }
-        TransitionSchema schema = schema(object(o, "schema", "$"));
+        TransitionSchema schema = schema(object(o, "schema", "$"), o.get("format").asText());
         QTree qt = QTreeJson.fromJson(object(o, "qtree", "$"), file.toString(), "$.qtree");
+        ModelRanges.check(schema, qt, file.toString());
         for (int v = 0; v < qt.variables().size(); v++) {
             int i = schema.indexOf(qt.variables().get(v));
             if (i < 0 || !schema.variable(i).isNumeric()) {
@@ -163,7 +164,7 @@ final class ModelReader {
         return new ModelView(kind, p, values, dbns);
     }
 
-    private TransitionSchema schema(JsonNode s) {
+    private TransitionSchema schema(JsonNode s, String format) {
         JsonNode vars = array(s, "variables", "$.schema");
         if (vars.isEmpty()) {
             throw bad("$.schema.variables", "expected at least one state variable, got []");
@@ -185,7 +186,7 @@ final class ModelReader {
                 if (v.has("values")) {
                     throw bad(p + ".values", "a numeric variable has no values");
                 }
-                out.add(StateVariable.numeric(name));
+                out.add(ModelRanges.read(name, v, format, p, file.toString()));
             } else if (type.equals("nominal")) {
                 out.add(StateVariable.nominal(name, distinctNames(array(v, "values", p), p + ".values", true)));
             } else {

@@ -182,6 +182,9 @@ public final class PolicyQueries {
             return false;
         }
         double x = Decimals.parse(text);
+        if (var.periodic() && Double.isFinite(x)) {
+            x = var.range().fold(x); // an angle of 7 is the state of 7 - 2π: wrapped, never refused
+        }
         if (x >= lo[v] && x <= hi[v] && Double.isFinite(x)) {
             s[v] = x;
             return false;

@@ -110,7 +110,7 @@ public record MotionCheck(boolean holds, double effect, String action, String va
             for (int j = 0; j < d; j++) {
                 double[] disp = new double[rows.length];
                 for (int i = 0; i < rows.length; i++) {
-                    disp[i] = data.valueT1(col[j], rows[i]) - data.valueT(col[j], rows[i]);
+                    disp[i] = data.schema().variable(col[j]).displacement(data.valueT(col[j], rows[i]), data.valueT1(col[j], rows[i]));
                 }
                 double e = effect(disp, bin, bins);
                 if (e > worst) {

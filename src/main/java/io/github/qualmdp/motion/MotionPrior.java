@@ -301,6 +301,8 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
         final double[][] t;
         final double[][][] disp; // [action][k][var]
         final OccupancyMap map;
+        /** Per dimension, the declared range of a periodic variable (null elsewhere): moves wrap round it. */
+        final io.github.qualmdp.data.VariableRange[] periodic;
 
         Motion(TransitionDataset data, QTree qt, double visitsPerCell, double cellSteps, int most) {
             this.qt = qt;
@@ -308,9 +310,15 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
             int k = idx.length;
             t = new double[k][];
             double[][] t1 = new double[k][];
+            periodic = new io.github.qualmdp.data.VariableRange[k];
             for (int v = 0; v < k; v++) {
                 t[v] = data.columnT(idx[v]);
                 t1[v] = data.columnT1(idx[v]);
+                io.github.qualmdp.data.StateVariable sv = data.schema().variable(idx[v]);
+                if (sv.periodic()) {
+                    periodic[v] = sv.range();
+                    t1[v] = shortWay(sv, t[v], t1[v]);
+                }
             }
             OccupancyMap visited = OccupancyMap.of(qt.domain(), t, t1, data.actions(), visitsPerCell, cellSteps);
             int actions = data.schema().actions().size();
@@ -344,6 +352,19 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
                 }
             }
             map = visited.withReach(reach);
+        }
+
+        /**
+         * The positions at t+1 of a periodic variable moved to the side of the positions at t that the
+         * short way round reaches ({@code t + displacement}), so that a move across the period's ends is
+         * a small step, not a jump by the period.
+         */
+        static double[] shortWay(io.github.qualmdp.data.StateVariable sv, double[] t, double[] t1) {
+            double[] out = new double[t1.length];
+            for (int r = 0; r < out.length; r++) {
+                out[r] = t[r] + sv.displacement(t[r], t1[r]);
+            }
+            return out;
         }
 
         /** Landing frequencies over the q-states of moves of {@code action} from the positions of {@code rows}. */
@@ -447,10 +468,20 @@ public record MotionPrior(double kappa, double visitsPerCell, double cellSteps, 
         private void land(double[] from, double[][] d, double[] to, long[] hits) {
             int k = from.length;
             for (double[] dv : d) {
+                boolean wraps = false;
                 for (int v = 0; v < k; v++) {
-                    to[v] = Math.max(qt.domain().lo(v), Math.min(qt.domain().hi(v), from[v] + dv[v]));
+                    to[v] = periodic[v] != null ? from[v] + dv[v]
+                            : Math.max(qt.domain().lo(v), Math.min(qt.domain().hi(v), from[v] + dv[v]));
+                    wraps |= periodic[v] != null && !periodic[v].contains(to[v]);
                 }
-                int q = map.pathFree(from, to) ? qt.lookup(to) : qt.lookup(from);
+                // the path is walked the short way round; the landing point is then folded into the period
+                boolean free = map.pathFree(from, to);
+                if (wraps) {
+                    for (int v = 0; v < k; v++) {
+                        to[v] = periodic[v] != null ? periodic[v].fold(to[v]) : to[v];
+                    }
+                }
+                int q = free ? qt.lookup(to) : qt.lookup(from);
                 if (q < hits.length) {
                     hits[q]++;
                 }

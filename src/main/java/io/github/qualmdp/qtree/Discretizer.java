@@ -85,7 +85,7 @@ public final class Discretizer {
             }
         }
 
-        /** The discretizer, using the data's range at t and t+1 for equal width. */
+        /** The discretizer, using the variable's declared range, else the data's range at t and t+1, for equal width. */
         public Discretizer resolve(TransitionDataset data) {
             if (bins == 0) {
                 return new Discretizer(variable, cuts.stream().mapToDouble(Double::doubleValue).toArray());
@@ -93,6 +93,10 @@ public final class Discretizer {
             int i = data.schema().indexOf(variable);
             if (i < 0) {
                 throw new IllegalArgumentException("discretized variable '" + variable + "' is not a state variable");
+            }
+            io.github.qualmdp.data.VariableRange declared = data.schema().variable(i).range();
+            if (declared != null) {
+                return equalWidth(variable, bins, declared.lo(), declared.hi());
             }
             double lo = Double.POSITIVE_INFINITY;
             double hi = Double.NEGATIVE_INFINITY;

@@ -169,11 +169,17 @@ public final class RewardTree {
         return vars;
     }
 
-    /** The bounding box of the variables' values at t and at t+1. */
+    /** The bounding box of the variables' values at t and at t+1; a variable's declared range instead where it has one. */
     public static Box dataDomain(TransitionDataset data, int[] schemaIndex) {
         double[] lo = new double[schemaIndex.length];
         double[] hi = new double[schemaIndex.length];
         for (int v = 0; v < schemaIndex.length; v++) {
+            io.github.qualmdp.data.VariableRange declared = data.schema().variable(schemaIndex[v]).range();
+            if (declared != null) {
+                lo[v] = declared.lo();
+                hi[v] = declared.hi();
+                continue;
+            }
             double a = Double.POSITIVE_INFINITY;
             double b = Double.NEGATIVE_INFINITY;
             for (double[] col : new double[][] {data.columnT(schemaIndex[v]), data.columnT1(schemaIndex[v])}) {

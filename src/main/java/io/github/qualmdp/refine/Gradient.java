@@ -1,5 +1,6 @@
 package io.github.qualmdp.refine;
 
+import io.github.qualmdp.data.VariableRange;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.qtree.Box;
 import io.github.qualmdp.qtree.QTree;
@@ -62,7 +63,7 @@ final class Gradient implements SplitCriterion {
             Box b = qt.state(s).box();
             double spread = 0;
             for (int t = 0; t < q; t++) {
-                if (t != s && moves[s][t] >= minMoves && !Double.isNaN(mean[t]) && adjacent(b, qt.state(t).box())) {
+                if (t != s && moves[s][t] >= minMoves && !Double.isNaN(mean[t]) && adjacent(b, qt.state(t).box(), smp.periodic)) {
                     spread = Math.max(spread, Math.abs(mean[s] - mean[t]));
                 }
             }
@@ -108,9 +109,20 @@ final class Gradient implements SplitCriterion {
 
     /** Whether boxes {@code a} and {@code b} share a face of positive size (touch on one variable, overlap on the others). */
     static boolean adjacent(Box a, Box b) {
+        return adjacent(a, b, new VariableRange[a.dimensions()]);
+    }
+
+    /**
+     * {@link #adjacent(Box, Box)} where dimension d is periodic when {@code periodic[d]} is not null:
+     * a box that ends at the period's upper end touches one that starts at its lower end (the two
+     * ends are the same state).
+     */
+    static boolean adjacent(Box a, Box b, VariableRange[] periodic) {
         int touch = 0;
         for (int d = 0; d < a.dimensions(); d++) {
-            if (a.hi(d) == b.lo(d) || b.hi(d) == a.lo(d)) {
+            VariableRange p = periodic[d];
+            boolean round = p != null && (a.hi(d) == p.hi() && b.lo(d) == p.lo() || b.hi(d) == p.hi() && a.lo(d) == p.lo());
+            if (a.hi(d) == b.lo(d) || b.hi(d) == a.lo(d) || round) {
                 touch++;
             } else if (!(Math.min(a.hi(d), b.hi(d)) > Math.max(a.lo(d), b.lo(d)))) {
                 return false;

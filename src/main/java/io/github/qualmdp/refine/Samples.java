@@ -16,6 +16,8 @@ import java.util.Arrays;
 final class Samples {
     final double[][] t;
     final double[][] t1;
+    /** Per reward variable, its declared range when periodic, else null. */
+    final io.github.qualmdp.data.VariableRange[] periodic;
     final int[] action;
     final double[] reward;
     final boolean[] blocked;
@@ -31,9 +33,12 @@ final class Samples {
         int[] idx = qt.schemaIndex(schema);
         t = new double[idx.length][];
         t1 = new double[idx.length][];
+        periodic = new io.github.qualmdp.data.VariableRange[idx.length];
         for (int v = 0; v < idx.length; v++) {
             t[v] = data.columnT(idx[v]);
             t1[v] = data.columnT1(idx[v]);
+            io.github.qualmdp.data.StateVariable sv = schema.variable(idx[v]);
+            periodic[v] = sv.periodic() ? sv.range() : null;
         }
         action = data.actions();
         reward = data.rewards();
@@ -57,6 +62,11 @@ final class Samples {
         }
     }
 
+    /** The displacement of row {@code r} along reward variable {@code v}: the short way round a periodic one. */
+    double disp(int v, int r) {
+        return periodic[v] == null ? t1[v][r] - t[v][r] : periodic[v].displacement(t[v][r], t1[v][r]);
+    }
+
     private double step = Double.NaN;
     private int[][] directions;
 
@@ -72,7 +82,7 @@ final class Samples {
                 if (!blocked[r]) {
                     cnt[action[r]]++;
                     for (int v = 0; v < t.length; v++) {
-                        sum[v][action[r]] += t1[v][r] - t[v][r];
+                        sum[v][action[r]] += disp(v, r);
                     }
                 }
             }
@@ -108,7 +118,7 @@ final class Samples {
                 double big = 0;
                 double small = Double.POSITIVE_INFINITY;
                 for (int v = 0; v < t.length; v++) {
-                    double m = Math.abs(t1[v][r] - t[v][r]);
+                    double m = Math.abs(disp(v, r));
                     if (m > big) {
                         small = Math.min(small, big == 0 ? Double.POSITIVE_INFINITY : big);
                         big = m;
@@ -147,7 +157,7 @@ final class Samples {
             if (!blocked[r]) {
                 double m = 0;
                 for (int v = 0; v < t.length; v++) {
-                    m = Math.max(m, Math.abs(t1[v][r] - t[v][r]));
+                    m = Math.max(m, Math.abs(disp(v, r)));
                 }
                 d[k++] = m;
             }
