@@ -121,7 +121,7 @@ final class Gradient implements SplitCriterion {
         int touch = 0;
         for (int d = 0; d < a.dimensions(); d++) {
             VariableRange p = periodic[d];
-            boolean round = p != null && (a.hi(d) == p.hi() && b.lo(d) == p.lo() || b.hi(d) == p.hi() && a.lo(d) == p.lo());
+            boolean round = p != null && p.periodic() && (a.hi(d) == p.hi() && b.lo(d) == p.lo() || b.hi(d) == p.hi() && a.lo(d) == p.lo());
             if (a.hi(d) == b.lo(d) || b.hi(d) == a.lo(d) || round) {
                 touch++;
             } else if (!(Math.min(a.hi(d), b.hi(d)) > Math.max(a.lo(d), b.lo(d)))) {
