@@ -25,7 +25,12 @@ import java.util.Map;
  * ({@code x <= 4.99}, the left branch taken when it holds), leaves their q-state and mean reward,
  * filled with the reward colour. A tidy top-down layout: subtrees are packed side by side as
  * closely as their outlines (contours) allow, level by level; the font shrinks (down to
- * {@value #MIN_FONT} pt) until the tree fits the width, and only then the picture grows wider.
+ * {@value #MIN_FONT} pt) until the tree fits the width, and only then the picture grows wider, up to
+ * {@value #MAX_WIDTH} px. A tree wider than that at the smallest font (the hundreds of leaves of a
+ * smooth reward) is drawn down to the deepest level that fits, each subtree below it one grey node
+ * that says how many leaves it holds and their range of rewards: the figure stays bounded in pixels,
+ * memory and time (a tree of 1,300 leaves drawn whole was 39,523 px wide), and {@code qtree.txt}
+ * holds every split.
  */
 public final class RewardTreeFigure {
     /** Smallest font size tried before the picture is widened. */
@@ -33,6 +38,8 @@ public final class RewardTreeFigure {
     private static final int MAX_FONT = 14;
     private static final int MARGIN = 16;
     private static final int TOP = 70;
+    /** The widest figure drawn, px: an A3 page at 600 dpi, far beyond any screen. */
+    public static final int MAX_WIDTH = 8000;
 
     private final QTree tree;
     private final double[] rewardRange;
@@ -41,6 +48,8 @@ public final class RewardTreeFigure {
     private final Map<QNode, Double> xs = new IdentityHashMap<>();
     private FontMetrics fm;
     private double gap;
+    /** Split nodes at this level and below are drawn as one collapsed node each. */
+    private int cut = Integer.MAX_VALUE;
 
     private RewardTreeFigure(QTree tree, double[] rewardRange) {
         this.tree = tree;
@@ -74,6 +83,12 @@ public final class RewardTreeFigure {
             }
         }
         font = Math.max(font, MIN_FONT);
+        while (treeWidth > MAX_WIDTH - 2 * MARGIN && depth > 1) {
+            // too wide at the smallest font: collapse the deepest levels until the rest fits
+            depth--;
+            cut = depth;
+            treeWidth = extent(layout());
+        }
         sg.dispose();
         int w = (int) Math.max(width, Math.ceil(treeWidth + 2 * MARGIN));
         double levelH = Math.max(nodeHeight(true) + 12, (height - TOP - MARGIN - nodeHeight(true)) / Math.max(1.0, depth));
@@ -91,7 +106,8 @@ public final class RewardTreeFigure {
             g.drawString(title, (w - tf.stringWidth(title)) / 2f, 26);
             g.setFont(AreaCharts.SUBTITLE);
             g.setPaint(new Color(0x44, 0x44, 0x44));
-            String sub = tree.states().size() + " q-states (leaves), depth " + depth
+            String sub = tree.states().size() + " q-states (leaves), depth " + (cut == Integer.MAX_VALUE ? depth
+                    : tree.depth() + ", drawn to depth " + cut + " (grey: a subtree's leaves; qtree.txt has them all)")
                     + "; left branch: the test holds, right branch: it does not; leaf fill = mean reward";
             g.drawString(sub, (w - g.getFontMetrics().stringWidth(sub)) / 2f, 46);
             g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, font));
@@ -124,16 +140,43 @@ public final class RewardTreeFigure {
         contours.clear();
         offsets.clear();
         gap = fm.charWidth('m') * 1.2;
-        return contour(tree.root());
+        return contour(tree.root(), 0);
+    }
+
+    /** Whether node {@code n} at {@code level} is drawn as one collapsed node (a split below the cut). */
+    private boolean collapsed(QNode n, int level) {
+        return level >= cut && n instanceof QNode.Split;
+    }
+
+    /** The collapsed subtree's text: its leaves and their range of mean rewards. */
+    private static String[] collapsedText(QNode n) {
+        double[] r = {Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, 0};
+        leaves(n, r);
+        return new String[] {String.format(Locale.ROOT, "%d leaves", (long) r[2]), r[0] > r[1] ? "no data"
+                : "r " + AreaGeometry.signed(r[0]) + " .. " + AreaGeometry.signed(r[1])};
+    }
+
+    private static void leaves(QNode n, double[] r) {
+        if (n instanceof QNode.Split s) {
+            leaves(s.le(), r);
+            leaves(s.gt(), r);
+            return;
+        }
+        double q = ((QNode.Leaf) n).state().reward();
+        r[2]++;
+        if (!Double.isNaN(q)) {
+            r[0] = Math.min(r[0], q);
+            r[1] = Math.max(r[1], q);
+        }
     }
 
     /** {left[], right[]} per level below and including the node, relative to its centre. */
-    private double[][] contour(QNode n) {
-        double w = nodeWidth(n);
+    private double[][] contour(QNode n, int level) {
+        double w = collapsed(n, level) ? textWidth(collapsedText(n)) : nodeWidth(n);
         double[][] c;
-        if (n instanceof QNode.Split s) {
-            double[][] a = contour(s.le());
-            double[][] b = contour(s.gt());
+        if (n instanceof QNode.Split s && !collapsed(n, level)) {
+            double[][] a = contour(s.le(), level + 1);
+            double[][] b = contour(s.gt(), level + 1);
             int common = Math.min(a[0].length, b[0].length);
             double sep = gap;
             for (int i = 0; i < common; i++) {
@@ -170,7 +213,7 @@ public final class RewardTreeFigure {
 
     private void place(QNode n, double x) {
         xs.put(n, x);
-        if (n instanceof QNode.Split s) {
+        if (n instanceof QNode.Split s && offsets.containsKey(s.le())) {
             place(s.le(), x + offsets.get(s.le()));
             place(s.gt(), x + offsets.get(s.gt()));
         }
@@ -189,8 +232,11 @@ public final class RewardTreeFigure {
         if (n instanceof QNode.Split s) {
             return fm.stringWidth(splitText(s)) + pad * 1.5;
         }
-        String[] t = leafText(((QNode.Leaf) n).state());
-        return Math.max(fm.stringWidth(t[0]), fm.stringWidth(t[1])) + pad * 1.5;
+        return textWidth(leafText(((QNode.Leaf) n).state()));
+    }
+
+    private double textWidth(String[] t) {
+        return Math.max(fm.stringWidth(t[0]), fm.stringWidth(t[1])) + fm.charWidth('n') * 1.5;
     }
 
     private double nodeHeight(boolean leaf) {
@@ -201,8 +247,9 @@ public final class RewardTreeFigure {
     private void drawNode(Graphics2D g, QNode n, int level, double levelH, double px, double py, String edge) {
         double x = xs.get(n);
         double y = TOP + level * levelH;
-        boolean leaf = n instanceof QNode.Leaf;
-        double w = nodeWidth(n);
+        boolean cutHere = collapsed(n, level);
+        boolean leaf = n instanceof QNode.Leaf || cutHere;
+        double w = cutHere ? textWidth(collapsedText(n)) : nodeWidth(n);
         double h = nodeHeight(leaf);
         if (!Double.isNaN(px)) {
             g.setPaint(new Color(0x70, 0x70, 0x70));
@@ -218,7 +265,9 @@ public final class RewardTreeFigure {
             g.setFont(f);
         }
         RoundRectangle2D r = new RoundRectangle2D.Double(x - w / 2, y, w, h, 8, 8);
-        if (n instanceof QNode.Split s) {
+        if (cutHere) {
+            drawCollapsed(g, r, collapsedText(n), x, y);
+        } else if (n instanceof QNode.Split s) {
             g.setPaint(Color.WHITE);
             g.fill(r);
             g.setPaint(new Color(0x55, 0x55, 0x55));
@@ -246,6 +295,18 @@ public final class RewardTreeFigure {
             g.setFont(f);
             g.drawString(t[1], (float) (x - fm.stringWidth(t[1]) / 2.0), (float) (y + 3 + line + fm.getAscent()));
         }
+    }
+
+    private void drawCollapsed(Graphics2D g, RoundRectangle2D r, String[] t, double x, double y) {
+        g.setPaint(new Color(0xDD, 0xDD, 0xDD));
+        g.fill(r);
+        g.setPaint(new Color(0x55, 0x55, 0x55));
+        g.setStroke(new BasicStroke(1f));
+        g.draw(r);
+        g.setPaint(Color.BLACK);
+        double line = fm.getAscent() + fm.getDescent();
+        g.drawString(t[0], (float) (x - fm.stringWidth(t[0]) / 2.0), (float) (y + 3 + fm.getAscent()));
+        g.drawString(t[1], (float) (x - fm.stringWidth(t[1]) / 2.0), (float) (y + 3 + line + fm.getAscent()));
     }
 
 }

@@ -90,10 +90,31 @@ public final class Cli {
         }
         c.getErr().println("qualmdp: out of memory: " + what(c) + " needs more than the Java heap of "
                 + (Runtime.getRuntime().maxMemory() >> 20) + " MiB; give Java more (java -Xmx8g -jar "
-                + "qualmdp.jar ...) or ask for less (a coarser --grid-cell or --oracle-cell, fewer "
-                + "--transitions, a smaller log)");
+                + "qualmdp.jar ...)" + less(c.getCommandSpec()));
         c.getErr().flush();
         return INTERNAL_ERROR;
+    }
+
+    /**
+     * What to ask for less of after an out-of-memory error, naming only options that {@code spec}'s
+     * command has (a log's {@code learn} has no {@code --transitions} or {@code --oracle-cell}).
+     */
+    static String less(CommandLine.Model.CommandSpec spec) {
+        java.util.List<String> ways = new java.util.ArrayList<>();
+        String[][] known = {
+            {"--grid-cell", "a coarser --grid-cell"}, {"--oracle-cell", "a coarser --oracle-cell"},
+            {"--transitions", "fewer --transitions"}, {"--grid", "--no-grid"},
+            {"--j48-sample", "a smaller --j48-sample"},
+        };
+        for (String[] k : known) {
+            if (spec.findOption(k[0]) != null) {
+                ways.add(k[1]);
+            }
+        }
+        if (spec.findOption("--data") != null) {
+            ways.add("a smaller log");
+        }
+        return ways.isEmpty() ? "" : " or ask for less (" + String.join(", ", ways) + ")";
     }
 
     /** The out-of-memory error among {@code t} and its causes, or null. */

@@ -76,7 +76,7 @@ public final class LearnCommand implements Callable<Integer> {
             + "values are wrapped into [LO, HI), its moves (the motion check and prior, the refinement's criteria) go "
             + "the short way round, boxes at both ends of the period are neighbours, and act wraps a state into the "
             + "period (theta=7 is 7 - 2π, never refused). The bounds are the period. Recorded in the model file "
-            + "(format qualmdp-model/2). A variable that jumps by more than half its range in over 2% of the "
+            + "(format qualmdp-model/2). A variable that jumps by more than half its range in over 2%% of the "
             + "transitions is warned about. Default: none.")
     List<String> periodic = new ArrayList<>();
 

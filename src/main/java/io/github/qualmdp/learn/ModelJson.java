@@ -46,7 +46,7 @@ import com.fasterxml.jackson.databind.util.RawValue;
  * member that a reader uses; {@link #readPolicy} gives what {@code act} needs.
  */
 public final class ModelJson {
-    /** The format tag of a model without declared ranges; one with them is {@code qualmdp-model/2} ({@link ModelRanges}). */
+    /** The format tag of a model without declared ranges; one with them is {@code qualmdp-model/2} ({@link ModelFormats}). */
     public static final String FORMAT = "qualmdp-model/1";
     private static final ObjectMapper MAPPER = Json.MAPPER;
     private static final ObjectReader READER = Json.strictTrees();
@@ -84,7 +84,8 @@ public final class ModelJson {
         ObjectNode o = MAPPER.createObjectNode();
         Abstraction ab = m.abstraction();
         TransitionSchema schema = ab.schema();
-        o.put("format", ModelRanges.format(schema));
+        String format = ModelFormats.format(schema, m.dbns());
+        o.put("format", format);
         o.put("kind", m.kind().label());
         ObjectNode sch = o.putObject("schema");
         ArrayNode vars = sch.putArray("variables");
@@ -93,7 +94,7 @@ public final class ModelJson {
             vn.put("name", v.name());
             if (v.isNumeric()) {
                 vn.put("type", "numeric");
-                ModelRanges.write(v, vn);
+                ModelFormats.write(v, vn);
             } else {
                 vn.put("type", "nominal");
                 ArrayNode vals = vn.putArray("values");
@@ -139,7 +140,7 @@ public final class ModelJson {
         }
         ArrayNode dbns = o.putArray("dbns");
         for (DbnLearner.Learned l : m.dbns()) {
-            dbns.add(dbn(l));
+            dbns.add(dbn(l, !ModelJson.FORMAT.equals(format)));
         }
         Solution sol = m.solution();
         ArrayNode pol = o.putArray("policy");
@@ -185,7 +186,7 @@ public final class ModelJson {
         return Double.isFinite(d) ? d : 0;
     }
 
-    private static ObjectNode dbn(DbnLearner.Learned l) {
+    private static ObjectNode dbn(DbnLearner.Learned l, boolean sparse) {
         Dbn d = l.dbn();
         ObjectNode o = MAPPER.createObjectNode();
         o.put("action", d.action());
@@ -201,7 +202,7 @@ public final class ModelJson {
                 ps.add(d.nodes().get(p).name());
             }
             cn.put("score", l.structure().nodeScore(c.node()));
-            cn.putRawValue("rows", new RawValue(rowsText(c)));
+            cn.putRawValue("rows", new RawValue(sparse ? ModelFormats.sparseRowsText(c) : rowsText(c)));
         }
         return o;
     }
@@ -291,9 +292,9 @@ public final class ModelJson {
             throw InvalidInputException.at(file, "empty file, expected a qualmdp model (\"format\": \"" + FORMAT + "\")");
         }
         JsonNode f = o.isObject() ? o.get("format") : null;
-        if (f == null || !f.isTextual() || !ModelRanges.readable(f.asText())) {
+        if (f == null || !f.isTextual() || !ModelFormats.readable(f.asText())) {
             throw InvalidInputException.at(file, "$.format: not a qualmdp model (expected \"format\": \"" + FORMAT
-                    + "\" or \"" + ModelRanges.FORMAT_RANGES + "\", got " + QTreeJson.brief(f) + ")");
+                    + "\" or \"" + ModelFormats.FORMAT_RANGES + "\", got " + QTreeJson.brief(f) + ")");
         }
         return o;
     }

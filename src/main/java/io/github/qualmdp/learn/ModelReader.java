@@ -39,6 +39,8 @@ final class ModelReader {
     static final double ROW_SUM_TOLERANCE = 1e-9;
 
     private final Path file;
+    /** The file's format tag, {@link ModelJson#FORMAT} or {@link ModelFormats#FORMAT_RANGES}. */
+    private String format;
 
     ModelReader(Path file) {
         this.file = file;
@@ -136,9 +138,10 @@ final class ModelReader {
             }
             throw bad("$.kind", "expected one of " + kinds + ", got " + brief(kindNode));
         }
-        TransitionSchema schema = schema(object(o, "schema", "$"), o.get("format").asText());
+        format = o.get("format").asText();
+        TransitionSchema schema = schema(object(o, "schema", "$"), format);
         QTree qt = QTreeJson.fromJson(object(o, "qtree", "$"), file.toString(), "$.qtree");
-        ModelRanges.check(schema, qt, file.toString());
+        ModelFormats.check(schema, qt, file.toString());
         for (int v = 0; v < qt.variables().size(); v++) {
             int i = schema.indexOf(qt.variables().get(v));
             if (i < 0 || !schema.variable(i).isNumeric()) {
@@ -186,7 +189,7 @@ final class ModelReader {
                 if (v.has("values")) {
                     throw bad(p + ".values", "a numeric variable has no values");
                 }
-                out.add(ModelRanges.read(name, v, format, p, file.toString()));
+                out.add(ModelFormats.read(name, v, format, p, file.toString()));
             } else if (type.equals("nominal")) {
                 out.add(StateVariable.nominal(name, distinctNames(array(v, "values", p), p + ".values", true)));
             } else {
@@ -380,27 +383,12 @@ final class ModelReader {
         if (rs.size() != rows) {
             throw bad(p + ".rows", rs.size() + " rows, expected " + rows + " (one per configuration of the parents)");
         }
-        for (int r = 0; r < rows; r++) {
-            JsonNode row = rs.get(r);
-            if (!row.isArray() || row.size() != card) {
-                throw bad(p + ".rows[" + r + "]", "expected " + card + " probabilities (one per value of " + name
-                        + "), got " + brief(row));
-            }
-        }
         Cpt.Builder table = Cpt.builder(node, parents, cards, card);
         double[] dist = new double[card];
         for (int r = 0; r < rows; r++) {
-            JsonNode row = rs.get(r);
+            ModelFormats.row(rs.get(r), dist, format, p + ".rows[" + r + "]", file.toString());
             double sum = 0;
-            for (int v = 0; v < card; v++) {
-                JsonNode e = row.get(v);
-                double x = e.doubleValue();
-                if (!e.isNumber() || !(x >= 0 && x <= 1)) {
-                    String at = p + ".rows[" + r + "][" + v + "]";
-                    finite(e, at);
-                    throw bad(at, "probability " + x + " is outside [0, 1]");
-                }
-                dist[v] = x;
+            for (double x : dist) {
                 sum += x;
             }
             if (Math.abs(sum - 1) > ROW_SUM_TOLERANCE) {

@@ -231,6 +231,7 @@ class DeclaredVariablesTest {
         ObjectNode v1 = v2.deepCopy();
         v1.put("format", "qualmdp-model/1");
         ((ObjectNode) v1.at("/schema/variables/0")).remove("range");
+        densify(v1, om);
         Path f1 = Files.writeString(tmp.resolve("v1.json"), om.writeValueAsString(v1));
         CliHarness.Result a1 = CliHarness.run("act", "--model", f1.toString(), "--state", "theta=0.5");
         assertEquals(0, a1.status(), a1.err());
@@ -243,6 +244,10 @@ class DeclaredVariablesTest {
             {"/schema/variables/0/range/lo", "3.5", "lo < hi"},
             {"/schema/variables/0/range/hi", "1.0", "is not the Q-tree's domain"},
             {"/schema/variables/0/range/lo", "\"-inf\"", "expected a finite number"},
+            {"/dbns/0/cpts/0/rows/0/at", "[0, 0]", "expected a value index above 0"},
+            {"/dbns/0/cpts/0/rows/0", "{\"at\": [0], \"p\": [2.0]}", "outside [0, 1]"},
+            {"/dbns/0/cpts/0/rows/0", "{\"at\": [0], \"p\": [0.5]}", "sum to 0.5"},
+            {"/dbns/0/cpts/0/rows/0", "{\"at\": [100000], \"p\": [1.0]}", "expected a value index above -1"},
         };
         for (String[] b : bad) {
             ObjectNode m = v2.deepCopy();
@@ -251,15 +256,46 @@ class DeclaredVariablesTest {
             for (int i = 0; i < path.length - 1; i++) {
                 parent = path[i].matches("[0-9]+") ? parent.get(Integer.parseInt(path[i])) : parent.get(path[i]);
             }
-            ((ObjectNode) parent).set(path[path.length - 1], om.readTree(b[1]));
+            String leaf = path[path.length - 1];
+            if (parent.isArray()) {
+                ((com.fasterxml.jackson.databind.node.ArrayNode) parent).set(Integer.parseInt(leaf), om.readTree(b[1]));
+            } else {
+                ((ObjectNode) parent).set(leaf, om.readTree(b[1]));
+            }
             Path f = Files.writeString(tmp.resolve("bad.json"), om.writeValueAsString(m));
             assertOneLine(CliHarness.run("act", "--model", f.toString(), "--state", "theta=0.5"), b[2],
-                    "$.schema.variables[0].range");
+                    b[0].startsWith("/dbns") ? "$.dbns[0].cpts[0].rows[0]" : "$.schema.variables[0].range");
         }
         ObjectNode early = v2.deepCopy();
         early.put("format", "qualmdp-model/1");
         Path f = Files.writeString(tmp.resolve("early.json"), om.writeValueAsString(early));
         assertOneLine(CliHarness.run("act", "--model", f.toString(), "--state", "theta=0.5"), "qualmdp-model/2");
+    }
+
+    /** Format 2's sparse CPT rows written out dense, as format 1 has them. */
+    static void densify(ObjectNode model, ObjectMapper om) {
+        Map<String, Integer> card = new java.util.HashMap<>();
+        model.get("factors").forEach(f -> card.put(f.get("name").asText(), f.get("values").size()));
+        for (JsonNode d : model.get("dbns")) {
+            for (JsonNode c : d.get("cpts")) {
+                String node = c.get("node").asText().replaceFirst("_t1$", "");
+                var dense = om.createArrayNode();
+                int sparse = 0;
+                for (JsonNode row : c.get("rows")) {
+                    double[] p = new double[card.get(node)];
+                    for (int i = 0; i < row.get("at").size(); i++) {
+                        p[row.get("at").get(i).asInt()] = row.get("p").get(i).asDouble();
+                    }
+                    var a = dense.addArray();
+                    for (double x : p) {
+                        a.add(x);
+                    }
+                    sparse++;
+                }
+                assertTrue(sparse > 0);
+                ((ObjectNode) c).set("rows", dense);
+            }
+        }
     }
 
     @Test

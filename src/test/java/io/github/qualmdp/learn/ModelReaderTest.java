@@ -147,7 +147,8 @@ class ModelReaderTest {
             assertHas(refused("no-" + f, o -> o.remove(f)), "$." + f, "missing");
         }
         assertHas(refused("kind", o -> o.put("kind", "bogus")), "$.kind", "bogus");
-        assertHas(refused("format", o -> o.put("format", "qualmdp-model/2")), "$.format");
+        // format 2 is read (ranges, sparse rows): a format this build does not know is refused
+        assertHas(refused("format", o -> o.put("format", "qualmdp-model/3")), "$.format");
         assertHas(refusedText("array", "[1, 2]"), "$.format", "not a qualmdp model");
         assertHas(refusedText("empty", ""), "empty file");
     }
