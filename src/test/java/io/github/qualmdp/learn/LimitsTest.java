@@ -121,12 +121,12 @@ class LimitsTest {
             double hi = lo + (i % 10 == 0 ? rng.nextInt(1, 5) : rng.nextDouble(0.01, 30));
             double cell = i % 7 == 0 ? (hi - lo) / rng.nextInt(1, 40) : rng.nextDouble(0.05, 5);
             QTree g = QTree.uniformGrid(List.of("x"), new double[] {lo}, new double[] {hi}, cell);
-            assertEquals(g.size(), Learner.gridCells(lo, hi, cell), lo + ".." + hi + " by " + cell);
+            assertEquals(g.size(), GridLimits.gridCells(lo, hi, cell), lo + ".." + hi + " by " + cell);
         }
-        assertEquals(Long.MAX_VALUE, Learner.gridCells(-1e308, 1e308, 1e-300));
+        assertEquals(Long.MAX_VALUE, GridLimits.gridCells(-1e308, 1e308, 1e-300));
         List<Long> counts = new ArrayList<>();
         for (double c : new double[] {0.5, 0.1, 1e-4}) {
-            counts.add(Learner.gridCells(0, 10, c));
+            counts.add(GridLimits.gridCells(0, 10, c));
         }
         assertEquals(List.of(20L, 100L, 100_000L), counts);
     }
