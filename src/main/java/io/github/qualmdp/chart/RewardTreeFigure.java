@@ -66,6 +66,11 @@ public final class RewardTreeFigure {
         return new RewardTreeFigure(m.policy().abstraction().qtree(), rewardRange).draw(title, width, height);
     }
 
+    /** The Q-tree {@code tree} drawn as {@link #render(ModelView, double[], String, int, int)} draws a model's. */
+    static BufferedImage render(QTree tree, double[] rewardRange, String title, int width, int height) {
+        return new RewardTreeFigure(tree, rewardRange).draw(title, width, height);
+    }
+
     private BufferedImage draw(String title, int width, int height) {
         BufferedImage scratch = new BufferedImage(1, 1, BufferedImage.TYPE_INT_RGB);
         Graphics2D sg = scratch.createGraphics();
@@ -298,7 +303,7 @@ public final class RewardTreeFigure {
     }
 
     private void drawCollapsed(Graphics2D g, RoundRectangle2D r, String[] t, double x, double y) {
-        g.setPaint(new Color(0xDD, 0xDD, 0xDD));
+        g.setPaint(new Color(0xCF, 0xD8, 0xDC)); // blue-grey: no reward colour is
         g.fill(r);
         g.setPaint(new Color(0x55, 0x55, 0x55));
         g.setStroke(new BasicStroke(1f));
