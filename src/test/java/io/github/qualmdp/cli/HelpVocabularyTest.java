@@ -147,6 +147,10 @@ class HelpVocabularyTest {
                 // the kind of value: a flag, or the element type (a list of N is still N)
                 String kind = (o.arity().max() == 0 ? "flag" : o.type().getSimpleName().replace("[]", ""))
                         .replace("Integer", "int").replace("Double", "double").replace("Long", "long");
+                if (n.equals(GridCellFlag.NAME) && name(c).equals("qualmdp learn") && kind.equals("String")) {
+                    // learn's --grid-cell takes the same SIZE as everywhere, or a size per variable (VAR=SIZE,…)
+                    kind = "double";
+                }
                 String seen = kinds.putIfAbsent(n, kind);
                 if (seen != null && !seen.equals(kind)) {
                     problems.add(n + " is " + seen + " in " + where.get(n) + " but " + kind + " in " + name(c));
