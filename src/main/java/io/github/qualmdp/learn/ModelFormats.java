@@ -22,7 +22,7 @@ import java.util.List;
  * ({@code learn --bounds}, {@code --periodic}); a CPT row is {@code {"at": [value, …], "p": [p, …]}},
  * the values in increasing order. A model is written as {@value #FORMAT_RANGES} when it has a range
  * (a reader of format 1 would not wrap a periodic variable) or when its CPTs hold more than
- * {@value #SPARSE_ABOVE} entries written out (the 1,300 q-states of a smooth reward's tree: 190 MB of
+ * {@value #SPARSE_ABOVE} entries written out (the 3,530 q-states of a smooth reward's tree: 190 MB of
  * zeros, which no reader holds in 1 GB); any other model stays {@value ModelJson#FORMAT}, byte for
  * byte as before. Readers read both.
  */
@@ -31,10 +31,12 @@ final class ModelFormats {
     static final String FORMAT_RANGES = "qualmdp-model/2";
 
     /**
-     * The CPT entries (rows x values, summed over the DBNs) above which rows are written sparse: a
-     * million, 10 MB of text; a robot's model of 200 q-states and 4 actions has 160,000.
+     * The CPT entries (rows x values, summed over the DBNs) above which rows are written sparse:
+     * 16 million, about 130 MB of text. A robot's grid of 0.25 m over 10 m (1,600 cells, 4 actions)
+     * has 10 million and stays format 1, byte for byte; the paper's model of a 100,000-row pendulum
+     * log (3,530 q-states, 3 actions) has 37 million: 191 MB dense, 4.5 MB sparse.
      */
-    static final long SPARSE_ABOVE = 1_000_000;
+    static final long SPARSE_ABOVE = 16_000_000;
 
     private ModelFormats() {
     }
