@@ -46,7 +46,7 @@ import com.fasterxml.jackson.databind.util.RawValue;
  * member that a reader uses; {@link #readPolicy} gives what {@code act} needs.
  */
 public final class ModelJson {
-    /** The format tag. */
+    /** The format tag of a model without declared ranges; one with them is {@code qualmdp-model/2} ({@link ModelFormats}). */
     public static final String FORMAT = "qualmdp-model/1";
     private static final ObjectMapper MAPPER = Json.MAPPER;
     private static final ObjectReader READER = Json.strictTrees();
@@ -82,10 +82,11 @@ public final class ModelJson {
 
     private static ObjectNode document(LearnedModel m, Object provenance, List<Map<String, Object>> refinements) {
         ObjectNode o = MAPPER.createObjectNode();
-        o.put("format", FORMAT);
-        o.put("kind", m.kind().label());
         Abstraction ab = m.abstraction();
         TransitionSchema schema = ab.schema();
+        String format = ModelFormats.format(schema, m.dbns());
+        o.put("format", format);
+        o.put("kind", m.kind().label());
         ObjectNode sch = o.putObject("schema");
         ArrayNode vars = sch.putArray("variables");
         for (StateVariable v : schema.variables()) {
@@ -93,6 +94,7 @@ public final class ModelJson {
             vn.put("name", v.name());
             if (v.isNumeric()) {
                 vn.put("type", "numeric");
+                ModelFormats.write(v, vn);
             } else {
                 vn.put("type", "nominal");
                 ArrayNode vals = vn.putArray("values");
@@ -138,7 +140,7 @@ public final class ModelJson {
         }
         ArrayNode dbns = o.putArray("dbns");
         for (DbnLearner.Learned l : m.dbns()) {
-            dbns.add(dbn(l));
+            dbns.add(dbn(l, !ModelJson.FORMAT.equals(format)));
         }
         Solution sol = m.solution();
         ArrayNode pol = o.putArray("policy");
@@ -184,7 +186,7 @@ public final class ModelJson {
         return Double.isFinite(d) ? d : 0;
     }
 
-    private static ObjectNode dbn(DbnLearner.Learned l) {
+    private static ObjectNode dbn(DbnLearner.Learned l, boolean sparse) {
         Dbn d = l.dbn();
         ObjectNode o = MAPPER.createObjectNode();
         o.put("action", d.action());
@@ -200,7 +202,7 @@ public final class ModelJson {
                 ps.add(d.nodes().get(p).name());
             }
             cn.put("score", l.structure().nodeScore(c.node()));
-            cn.putRawValue("rows", new RawValue(rowsText(c)));
+            cn.putRawValue("rows", new RawValue(sparse ? ModelFormats.sparseRowsText(c) : rowsText(c)));
         }
         return o;
     }
@@ -290,9 +292,9 @@ public final class ModelJson {
             throw InvalidInputException.at(file, "empty file, expected a qualmdp model (\"format\": \"" + FORMAT + "\")");
         }
         JsonNode f = o.isObject() ? o.get("format") : null;
-        if (f == null || !f.isTextual() || !FORMAT.equals(f.asText())) {
+        if (f == null || !f.isTextual() || !ModelFormats.readable(f.asText())) {
             throw InvalidInputException.at(file, "$.format: not a qualmdp model (expected \"format\": \"" + FORMAT
-                    + "\", got " + QTreeJson.brief(f) + ")");
+                    + "\" or \"" + ModelFormats.FORMAT_RANGES + "\", got " + QTreeJson.brief(f) + ")");
         }
         return o;
     }
