@@ -23,6 +23,9 @@ public final class CSource implements SourceLanguage {
             b.append((" * " + h).stripTrailing()).append('\n');
         }
         b.append(" * x[i] holds variable i; a nominal variable as its value's index (0 for the first value).\n");
+        if (p.anyPeriodic()) {
+            b.append(" * A periodic variable is folded into its period with fmod: link with -lm.\n");
+        }
         b.append(" * Declare in the caller: const char *qualmdp_action(const double *x);\n */\n");
         b.append("#include <math.h>\n#include <stddef.h>\n\n");
         b.append("const char *qualmdp_action(const double *x);\nconst char *qualmdp_action_clip(const double *x);\n\n");
@@ -46,6 +49,9 @@ public final class CSource implements SourceLanguage {
             b.append(f).append('\n');
         }
         bins(b, p);
+        if (p.anyPeriodic()) {
+            b.append(FOLD);
+        }
         act(b, p);
         b.append("const char *qualmdp_action(const double *x)\n{\n    return qualmdp_act(x, 0);\n}\n\n");
         b.append("const char *qualmdp_action_clip(const double *x)\n{\n    return qualmdp_act(x, 1);\n}\n");
@@ -78,6 +84,20 @@ public final class CSource implements SourceLanguage {
         }
     }
 
+    /** The fold of a value into {@code [lo, hi)}, the operations of {@code VariableRange.fold} in order (fmod is Java's %). */
+    private static final String FOLD = """
+            /* a periodic variable's value folded into its period [lo, hi), as act does */
+            static double qualmdp_fold(double x, double lo, double hi)
+            {
+                double p, w;
+                if (isinf(x) || isnan(x) || (x >= lo && x < hi)) return x;
+                p = hi - lo;
+                w = lo + fmod(fmod(x - lo, p) + p, p);
+                return w >= hi ? lo : w;
+            }
+
+            """;
+
     private static void act(StringBuilder b, PolicyProgram p) {
         int k = p.inputs().size();
         b.append("static const char *qualmdp_act(const double *x, int clip)\n{\n");
@@ -87,6 +107,11 @@ public final class CSource implements SourceLanguage {
             String x = "v[" + v + "]";
             b.append("    /* ").append(v).append(": ").append(Literals.comment(in.name())).append(" */\n");
             b.append("    ").append(x).append(" = x[").append(v).append("];\n");
+            if (in.periodic()) {
+                b.append("    ").append(x).append(" = qualmdp_fold(").append(x).append(", ")
+                        .append(Literals.decimal(in.periodLo())).append(", ").append(Literals.decimal(in.periodHi()))
+                        .append(");\n");
+            }
             switch (in.kind()) {
                 case BOUNDED -> {
                     String lo = Literals.decimal(in.lo());

@@ -51,6 +51,9 @@ public final class JavaSource implements SourceLanguage {
         b.append("    public static String actionClipped(double[] x) {\n        return act(x, true);\n    }\n\n");
         act(b, p);
         b.append(HELPERS);
+        if (p.anyPeriodic()) {
+            b.append(FOLD);
+        }
         for (String f : TreeCode.functions(p.root(), SYNTAX)) {
             b.append(f.indent(4)).append('\n');
         }
@@ -63,6 +66,25 @@ public final class JavaSource implements SourceLanguage {
     private static String str(String s) {
         return Literals.string(s, Literals.Strings.JAVA);
     }
+
+    /** {@code x[v]}, folded into its period first when the input is periodic (as act does). */
+    private static String folded(int v, PolicyProgram.Input in) {
+        return in.periodic() ? "fold(x[" + v + "], " + Literals.decimal(in.periodLo()) + ", "
+                + Literals.decimal(in.periodHi()) + ")" : "x[" + v + "]";
+    }
+
+    /** The fold of a value into {@code [lo, hi)}, the operations of {@code VariableRange.fold} in order. */
+    private static final String FOLD = """
+                private static double fold(double x, double lo, double hi) {
+                    if (!Double.isFinite(x) || (x >= lo && x < hi)) {
+                        return x;
+                    }
+                    double p = hi - lo;
+                    double w = lo + ((x - lo) % p + p) % p;
+                    return w >= hi ? lo : w;
+                }
+
+            """;
 
     private static final String HELPERS = """
                 private static double bounded(double x, double lo, double hi, boolean clip, String name) {
@@ -107,9 +129,9 @@ public final class JavaSource implements SourceLanguage {
             String name = str(in.name());
             b.append("        v[").append(v).append("] = ");
             switch (in.kind()) {
-                case BOUNDED -> b.append("bounded(x[").append(v).append("], ").append(Literals.decimal(in.lo()))
+                case BOUNDED -> b.append("bounded(").append(folded(v, in)).append(", ").append(Literals.decimal(in.lo()))
                         .append(", ").append(Literals.decimal(in.hi())).append(", clip, ").append(name).append(");\n");
-                case BINNED -> b.append("binned(x[").append(v).append("], clip, ").append(name).append(");\n");
+                case BINNED -> b.append("binned(").append(folded(v, in)).append(", clip, ").append(name).append(");\n");
                 case NOMINAL -> b.append("nominal(x[").append(v).append("], ").append(in.values().size()).append(", ")
                         .append(name).append(");\n");
             }

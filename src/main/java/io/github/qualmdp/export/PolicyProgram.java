@@ -54,13 +54,28 @@ public record PolicyProgram(String model, String digest, String version, String 
      * @param hi     upper bound ({@link Kind#BOUNDED}; else positive infinity)
      * @param cuts   the discretizer's cut points ({@link Kind#BINNED}; else empty)
      * @param values the nominal values ({@link Kind#NOMINAL}; else empty)
+     * @param periodLo the start of a periodic variable's period {@code [periodLo, periodHi)}, into
+     *                 which a value is folded before anything else (as {@code act} does); NaN when
+     *                 the variable is not periodic
+     * @param periodHi the end of the period; NaN when not periodic
      */
-    public record Input(String name, Kind kind, double lo, double hi, double[] cuts, List<String> values) {
+    public record Input(String name, Kind kind, double lo, double hi, double[] cuts, List<String> values,
+                        double periodLo, double periodHi) {
         public Input {
             Objects.requireNonNull(name, "name");
             Objects.requireNonNull(kind, "kind");
             cuts = cuts.clone();
             values = List.copyOf(values);
+        }
+
+        /** An input of a variable that is not periodic. */
+        public Input(String name, Kind kind, double lo, double hi, double[] cuts, List<String> values) {
+            this(name, kind, lo, hi, cuts, values, Double.NaN, Double.NaN);
+        }
+
+        /** Whether values are folded into {@code [periodLo, periodHi)} first. */
+        public boolean periodic() {
+            return !Double.isNaN(periodLo);
         }
 
         @Override
@@ -107,13 +122,17 @@ public record PolicyProgram(String model, String digest, String version, String 
             if (!sv.isNumeric()) {
                 inputs.add(new Input(sv.name(), Kind.NOMINAL, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
                         new double[0], sv.values()));
-            } else if (q >= 0) {
-                inputs.add(new Input(sv.name(), Kind.BOUNDED, d.lo(q), d.hi(q), new double[0], List.of()));
             } else {
-                Discretizer disc = ab.discretizers().stream().filter(x -> x.variable().equals(sv.name())).findFirst()
-                        .orElseThrow(() -> new IllegalStateException("no discretizer of " + sv.name()));
-                inputs.add(new Input(sv.name(), Kind.BINNED, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
-                        disc.cuts(), List.of()));
+                double plo = sv.periodic() ? sv.range().lo() : Double.NaN;
+                double phi = sv.periodic() ? sv.range().hi() : Double.NaN;
+                if (q >= 0) {
+                    inputs.add(new Input(sv.name(), Kind.BOUNDED, d.lo(q), d.hi(q), new double[0], List.of(), plo, phi));
+                } else {
+                    Discretizer disc = ab.discretizers().stream().filter(x -> x.variable().equals(sv.name()))
+                            .findFirst().orElseThrow(() -> new IllegalStateException("no discretizer of " + sv.name()));
+                    inputs.add(new Input(sv.name(), Kind.BINNED, Double.NEGATIVE_INFINITY, Double.POSITIVE_INFINITY,
+                            disc.cuts(), List.of(), plo, phi));
+                }
             }
         }
         List<Integer> factors = new ArrayList<>();
@@ -146,5 +165,10 @@ public record PolicyProgram(String model, String digest, String version, String 
             return new QNode.Split(idx[s.var()], s.threshold(), remap(s.le(), idx), remap(s.gt(), idx));
         }
         return n;
+    }
+
+    /** Whether any input is periodic (the generated file then holds a fold function). */
+    public boolean anyPeriodic() {
+        return inputs.stream().anyMatch(Input::periodic);
     }
 }

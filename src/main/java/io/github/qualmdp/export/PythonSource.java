@@ -55,6 +55,9 @@ public final class PythonSource implements SourceLanguage {
             }
         }
         b.append(HELPERS);
+        if (p.anyPeriodic()) {
+            b.append(FOLD);
+        }
         act(b, p);
         return b.toString();
     }
@@ -62,6 +65,26 @@ public final class PythonSource implements SourceLanguage {
     private static String str(String s) {
         return Literals.string(s, Literals.Strings.PYTHON);
     }
+
+    /** Folds x into a periodic input's period, as act does (math.fmod is Java's and C's remainder). */
+    private static void fold(StringBuilder b, PolicyProgram.Input in) {
+        if (in.periodic()) {
+            b.append("    x = _fold(x, ").append(Literals.decimal(in.periodLo())).append(", ")
+                    .append(Literals.decimal(in.periodHi())).append(")\n");
+        }
+    }
+
+    /** The fold of a value into {@code [lo, hi)}, the operations of {@code VariableRange.fold} in order. */
+    static final String FOLD = """
+            def _fold(x, lo, hi):
+                if math.isinf(x) or lo <= x < hi:
+                    return x
+                p = hi - lo
+                w = lo + math.fmod(math.fmod(x - lo, p) + p, p)
+                return lo if w >= hi else w
+
+
+            """;
 
     private static final String HELPERS = """
             def _number(state, name):
@@ -105,6 +128,7 @@ public final class PythonSource implements SourceLanguage {
                     String lo = Literals.decimal(in.lo());
                     String hi = Literals.decimal(in.hi());
                     b.append("    x = _number(state, ").append(name).append(")\n");
+                    fold(b, in);
                     b.append("    if not (").append(lo).append(" <= x <= ").append(hi).append("):\n");
                     b.append("        if not clip:\n");
                     b.append("            raise ValueError(").append(name).append(" + \" = \" + repr(x) + \" is outside ")
@@ -115,6 +139,7 @@ public final class PythonSource implements SourceLanguage {
                 }
                 case BINNED -> {
                     b.append("    x = _number(state, ").append(name).append(")\n");
+                    fold(b, in);
                     b.append("    if math.isinf(x) and not clip:\n");
                     b.append("        raise ValueError(").append(name).append(" + \" is not finite\")\n");
                     b.append("    v[").append(v).append("] = x\n");

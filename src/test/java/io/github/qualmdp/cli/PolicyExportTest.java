@@ -235,7 +235,7 @@ class PolicyExportTest {
         for (int m = 0; m < models.size(); m++) {
             export(m, "c", dir.resolve("policy" + m + ".c"));
             runTool(dir, List.of("gcc", "-std=c99", "-O1", "-Wall", "-Werror", "-o", "policy" + m, "main.c",
-                    "policy" + m + ".c"));
+                    "policy" + m + ".c", "-lm"));
             assertSameAnswers(m, runTool(dir, List.of(dir.resolve("policy" + m).toString(), numbers.get(m).toString())),
                     "C");
         }

@@ -14,7 +14,8 @@ import java.util.SplittableRandom;
  * Small learned models shared by the tests of the policy's ways to the robot (stream, generated
  * code, explanation), learned once per test JVM: the robot world's qualitative, grid and refined
  * models (x, y numeric in the Q-tree; boundX, boundY nominal) and a log's model with a nominal
- * variable of its own and a numeric variable outside the Q-tree (discretized).
+ * variable of its own and a numeric variable outside the Q-tree (discretized), and that log's model
+ * with both numeric variables periodic.
  */
 final class PolicyModels {
     private static Path dir;
@@ -22,13 +23,14 @@ final class PolicyModels {
     private PolicyModels() {
     }
 
-    /** The robot world's {@code model.json}, {@code grid-model.json}, {@code refined-model.json}, then the log's model. */
+    /** The robot world's {@code model.json}, {@code grid-model.json}, {@code refined-model.json}, then the log's models. */
     static synchronized List<Path> all() {
         if (dir == null) {
             dir = learn();
         }
         return List.of(dir.resolve("robot/model.json"), dir.resolve("robot/grid-model.json"),
-                dir.resolve("robot/refined-model.json"), dir.resolve("log/model.json"));
+                dir.resolve("robot/refined-model.json"), dir.resolve("log/model.json"),
+                dir.resolve("periodic/model.json"));
     }
 
     /** The robot world's qualitative model. */
@@ -53,6 +55,11 @@ final class PolicyModels {
             writeModesLog(csv, 1500, 7);
             r = CliHarness.run("learn", "--data", csv.toString(), "--out", d.resolve("log").toString(), "--reward-vars",
                     "x,y", "--discretize", "z=#3", "--no-grid", "--quiet");
+            assertEquals(0, r.status(), r.err());
+            // the same log with x (in the Q-tree) and z (discretized) declared periodic
+            r = CliHarness.run("learn", "--data", csv.toString(), "--out", d.resolve("periodic").toString(),
+                    "--reward-vars", "x,y", "--discretize", "z=#3", "--periodic", "x=0:4", "--periodic", "z=-1:1",
+                    "--no-grid", "--quiet");
             assertEquals(0, r.status(), r.err());
             return d;
         } catch (IOException e) {
