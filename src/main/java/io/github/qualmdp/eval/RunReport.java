@@ -3,7 +3,6 @@ package io.github.qualmdp.eval;
 import io.github.qualmdp.learn.Diagnostics;
 import io.github.qualmdp.learn.LearnedModel;
 import io.github.qualmdp.learn.ModelReport;
-import io.github.qualmdp.qtree.QTreeText;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -111,8 +110,8 @@ public final class RunReport {
                     + "squared error removed; reward-size "
                     + "and size-cap, the length of the halved side (m); gradient, the largest value difference to a "
                     + "neighbouring q-state times the halved side (value x m).\n\n");
-            b.append("### Refined Q-tree\n\n```\n").append(QTreeText.format(rf.model().abstraction().qtree()))
-                    .append("```\n\n");
+            b.append("### Refined Q-tree\n\n")
+                    .append(ModelReport.treeBlock(rf.model().abstraction().qtree(), "`refined-model.json`"));
         }
         return b.toString();
     }

@@ -62,7 +62,20 @@ public final class ModelReport {
 
     /** The Q-tree section. */
     public static String qtree(LearnedModel m) {
-        return "## Q-tree (qualitative model)\n\n```\n" + QTreeText.format(m.abstraction().qtree()) + "```\n\n";
+        return "## Q-tree (qualitative model)\n\n" + treeBlock(m.abstraction().qtree(), "`qtree.txt` and `qtree.json`");
+    }
+
+    /**
+     * A Q-tree as a fenced text block, or past {@value #MAX_LISTED} q-states one line that says
+     * where the tree is ({@code where}): a smooth reward gives J48 thousands of leaves, and a
+     * report of a pendulum's log was a megabyte of tree.
+     */
+    public static String treeBlock(QTree t, String where) {
+        if (t.size() <= MAX_LISTED) {
+            return "```\n" + QTreeText.format(t) + "```\n\n";
+        }
+        return t.size() + " q-states, more than the " + MAX_LISTED + " a report lists: the tree is in " + where
+                + ".\n\n";
     }
 
     /** Each action's DBN in words: every t+1 node with its parents. */
