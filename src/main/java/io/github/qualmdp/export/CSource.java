@@ -142,37 +142,6 @@ public final class CSource implements SourceLanguage {
         b.append("    return qualmdp_actions[qualmdp_table[s]];\n}\n\n");
     }
 
-    private static final TreeCode.Syntax SYNTAX = new TreeCode.Syntax() {
-        public String open(int fn) {
-            return "static int qualmdp_q" + fn + "(const double *x)\n{";
-        }
-
-        public String close() {
-            return "}";
-        }
-
-        public String ifLe(int var, String threshold) {
-            return "if (x[" + var + "] <= " + threshold + ") {";
-        }
-
-        public String orElse() {
-            return "} else {";
-        }
-
-        public String endIf() {
-            return "}";
-        }
-
-        public String ret(String expr) {
-            return "return " + expr + ";";
-        }
-
-        public String call(int fn) {
-            return "qualmdp_q" + fn + "(x)";
-        }
-
-        public String indent() {
-            return "    ";
-        }
-    };
+    private static final TreeCode.Syntax SYNTAX = new TreeCode.Braces(
+            fn -> "static int qualmdp_q" + fn + "(const double *x)\n{", "qualmdp_q");
 }

@@ -186,37 +186,6 @@ public final class JavaSource implements SourceLanguage {
                 .append(" * i + ").append(w).append("), 36);\n        }\n        return a;\n    }\n");
     }
 
-    private static final TreeCode.Syntax SYNTAX = new TreeCode.Syntax() {
-        public String open(int fn) {
-            return "private static int q" + fn + "(double[] x) {";
-        }
-
-        public String close() {
-            return "}";
-        }
-
-        public String ifLe(int var, String threshold) {
-            return "if (x[" + var + "] <= " + threshold + ") {";
-        }
-
-        public String orElse() {
-            return "} else {";
-        }
-
-        public String endIf() {
-            return "}";
-        }
-
-        public String ret(String expr) {
-            return "return " + expr + ";";
-        }
-
-        public String call(int fn) {
-            return "q" + fn + "(x)";
-        }
-
-        public String indent() {
-            return "    ";
-        }
-    };
+    private static final TreeCode.Syntax SYNTAX = new TreeCode.Braces(
+            fn -> "private static int q" + fn + "(double[] x) {", "q");
 }

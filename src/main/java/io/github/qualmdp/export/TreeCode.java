@@ -43,6 +43,53 @@ public final class TreeCode {
         String indent();
     }
 
+    /**
+     * The syntax of a language of braces ({@code if (…) {}, } else {}, {@code return …;}, four-space
+     * indentation), as C and Java share it: functions open with {@code signature.apply(fn)} and
+     * are called as {@code prefix + fn + "(x)"}.
+     */
+    public record Braces(java.util.function.IntFunction<String> signature, String prefix) implements Syntax {
+        @Override
+        public String open(int fn) {
+            return signature.apply(fn);
+        }
+
+        @Override
+        public String close() {
+            return "}";
+        }
+
+        @Override
+        public String ifLe(int var, String threshold) {
+            return "if (x[" + var + "] <= " + threshold + ") {";
+        }
+
+        @Override
+        public String orElse() {
+            return "} else {";
+        }
+
+        @Override
+        public String endIf() {
+            return "}";
+        }
+
+        @Override
+        public String ret(String expr) {
+            return "return " + expr + ";";
+        }
+
+        @Override
+        public String call(int fn) {
+            return prefix + fn + "(x)";
+        }
+
+        @Override
+        public String indent() {
+            return "    ";
+        }
+    }
+
     private TreeCode() {
     }
 
